@@ -1,0 +1,32 @@
+# vislight: the two commands of the quick start, and a few helpers.
+#   make run   set up, then open the GUI (with a display) or render the default scene to out/
+#   make test  set up, then run the whole test suite (Qt tests under Xvfb)
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.vislight-installed
+
+.PHONY: run test lint bench clean setup
+
+$(STAMP): pyproject.toml scripts/setup.sh
+	bash scripts/setup.sh
+	touch $(STAMP)
+
+setup: $(STAMP)
+
+run: $(STAMP)
+	$(PY) -m vislight run
+
+test: $(STAMP)
+	$(PY) -m ruff check vislight ui tests benchmarks
+	$(VENV)/bin/lint-imports
+	$(PY) -m pytest
+
+lint: $(STAMP)
+	$(PY) -m ruff check vislight ui tests benchmarks
+	$(VENV)/bin/lint-imports
+
+bench: $(STAMP)
+	$(PY) -m vislight bench -o out/bench
+
+clean:
+	rm -rf out .pytest_cache

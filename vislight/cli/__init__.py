@@ -1,0 +1,68 @@
+"""The ``vislight`` command line: one module per subcommand.
+
+Each module in :data:`COMMANDS` has ``add_arguments(parser)`` and ``run(args) -> int``;
+heavy imports (VTK, matplotlib) happen inside ``run`` so ``--help`` stays fast. Errors in
+user input print one line (``error: FILE: FIELD: what was expected``) and exit with 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import importlib.util
+import sys
+
+from vislight import __version__
+from vislight.errors import VislightError
+
+#: subcommand -> (module, one-line help)
+COMMANDS: dict[str, tuple[str, str]] = {
+    "render": ("vislight.cli.render", "render a scene offscreen to a PNG"),
+    "run": ("vislight.cli.run", "the main job without a display: render the shipped scenes to out/"),
+}
+
+#: commands other issues add register here too; missing modules are skipped
+OPTIONAL_COMMANDS: dict[str, tuple[str, str]] = {
+    "compare": ("vislight.cli.compare", "render through VTK and the exact reference; print the error"),
+    "normals": ("vislight.cli.normals", "normals diagnostics and a render with the normals as arrows"),
+    "bench": ("vislight.cli.bench", "sweep shapes x shading x resolution: frame time against error"),
+    "transforms": ("vislight.cli.transforms", "normal-matrix error against anisotropy and shear"),
+}
+
+
+def build_parser(extra: dict[str, tuple[str, str]] | None = None) -> argparse.ArgumentParser:
+    """Build the argument parser with every available subcommand."""
+    parser = argparse.ArgumentParser(
+        prog="vislight",
+        description="A lab for the Phong illumination model (VTK + custom GLSL).",
+    )
+    parser.add_argument("--version", action="version", version=f"vislight {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    table = {**COMMANDS}
+    for name, spec in OPTIONAL_COMMANDS.items():
+        if importlib.util.find_spec(spec[0]) is not None:
+            table[name] = spec
+    table.update(extra or {})
+    for name, (module, help_text) in table.items():
+        p = sub.add_parser(name, help=help_text, description=help_text)
+        mod = importlib.import_module(module)
+        mod.add_arguments(p)
+        p.set_defaults(_run=mod.run)
+    return parser
+
+
+def main(argv: list[str] | None = None, extra: dict[str, tuple[str, str]] | None = None) -> int:
+    """Run the command line; return the exit code."""
+    parser = build_parser(extra)
+    args = parser.parse_args(argv)
+    if not getattr(args, "_run", None):
+        parser.print_help()
+        return 0
+    try:
+        return int(args._run(args) or 0)
+    except VislightError as exc:
+        print(f"error: {exc.one_line()}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130

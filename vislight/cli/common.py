@@ -1,0 +1,64 @@
+"""Pieces the subcommands share: loading a scene with overrides, writing files safely."""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import os
+import tempfile
+from pathlib import Path
+
+from vislight.errors import VislightError
+from vislight.scene import Scene, apply_override, load_scene, parse_override
+
+
+def add_scene_arguments(p: argparse.ArgumentParser) -> None:
+    """SCENE, --size and --set, as every command that renders takes them."""
+    p.add_argument("scene", help="scene file (TOML); see docs/scene-format.md")
+    p.add_argument("--size", metavar="WxH", help="window size, overriding [window].size")
+    p.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a scene key, e.g. shading.interpolation=vertex or objects.0.resolution=16",
+    )
+
+
+def scene_from_args(args: argparse.Namespace) -> tuple[Scene, Path]:
+    """Load ``args.scene`` and apply ``--size`` and ``--set`` (validated like the file)."""
+    path = Path(args.scene)
+    scene = load_scene(path)
+    for text in args.overrides:
+        key, value = parse_override(text)
+        scene = apply_override(scene, key, value, file=f"--set {key}")
+    if args.size:
+        try:
+            w, h = (int(x) for x in args.size.lower().split("x"))
+        except ValueError:
+            raise VislightError(f"expected WIDTHxHEIGHT, got {args.size!r}", "--size") from None
+        scene = apply_override(scene, "window.size", [w, h], file="--size")
+    return scene, path
+
+
+@contextlib.contextmanager
+def atomic_output(path: str | os.PathLike):
+    """Yield a temporary path beside ``path``; move it into place only on success."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=path.suffix, dir=path.parent)
+    os.close(fd)
+    try:
+        yield Path(tmp)
+        os.replace(tmp, path)
+    finally:
+        Path(tmp).unlink(missing_ok=True)
+
+
+def save_png(path: str | os.PathLike, image) -> None:
+    """Write an RGB uint8 array as PNG, atomically."""
+    from PIL import Image
+
+    with atomic_output(path) as tmp:
+        Image.fromarray(image).save(tmp, format="PNG")

@@ -1,0 +1,62 @@
+"""``vislight render``: a scene rendered offscreen through VTK with our shaders."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+
+from vislight.cli.common import add_scene_arguments, save_png, scene_from_args
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    """Arguments of ``vislight render``."""
+    add_scene_arguments(p)
+    p.add_argument("-o", "--output", metavar="OUT.png", help="write the image here")
+    p.add_argument("--frames", type=int, default=1, help="render N frames (timing)")
+    p.add_argument("--json", action="store_true", help="print one JSON object of figures")
+
+
+def render_stats(view, frames: int) -> dict:
+    """Render ``frames`` frames; return first and median frame times and the counts."""
+    times = [view.render() for _ in range(max(1, frames))]
+    rest = times[1:] or times
+    return {
+        "first_frame_ms": round(times[0], 3),
+        "median_frame_ms": round(statistics.median(rest), 3),
+        "frames": len(times),
+        "triangles": view.triangles,
+        "size": list(view.scene.window.size),
+        "shader_builds": view.builds.builds,
+        "resolutions": [oa.resolution for oa in view.objects],
+    }
+
+
+def run(args: argparse.Namespace) -> int:
+    """Render; write the PNG (atomically) and print figures."""
+    scene, path = scene_from_args(args)
+    from vislight.render.scene_view import SceneView, read_pixels
+    from vislight.warnings import regime_warnings
+
+    for w in regime_warnings(scene):
+        print(f"warning: {path}: {w}", file=sys.stderr)
+    view = SceneView(scene, base_dir=path.parent)
+    try:
+        stats = render_stats(view, args.frames)
+        image = read_pixels(view.plotter.ren_win)
+    finally:
+        view.close()
+    if args.output:
+        save_png(args.output, image)
+        stats["output"] = str(args.output)
+    if args.json:
+        print(json.dumps(stats))
+    else:
+        where = f" -> {args.output}" if args.output else ""
+        print(
+            f"{path}: {stats['triangles']:,} triangles, {scene.window.size[0]}x"
+            f"{scene.window.size[1]}, first frame {stats['first_frame_ms']:.1f} ms, "
+            f"median {stats['median_frame_ms']:.1f} ms{where}"
+        )
+    return 0

@@ -1,0 +1,41 @@
+"""``vislight run``: the main job without a display: every shipped scene rendered to ``out/``."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from vislight.cli.common import save_png
+from vislight.paths import DEFAULT_SCENE, SCENES_DIR
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    """Arguments of ``vislight run``."""
+    p.add_argument("scene", nargs="?", help="a scene file (default: the shipped scenes)")
+    p.add_argument("-o", "--out", default="out", help="output folder (default: out/)")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Render the default scene (and the other shipped scenes) headless into ``out/``."""
+    from vislight.render.scene_view import SceneView
+    from vislight.scene import load_scene
+
+    if args.scene:
+        scenes = [Path(args.scene)]
+    else:
+        scenes = [DEFAULT_SCENE] + sorted(p for p in SCENES_DIR.glob("*.toml") if p != DEFAULT_SCENE)
+    out = Path(args.out)
+    print(f"no display: rendering {len(scenes)} scene(s) headless into {out.resolve()}/")
+    for path in scenes:
+        scene = load_scene(path)
+        view = SceneView(scene, base_dir=path.parent)
+        try:
+            image = view.image()
+            tris = view.triangles
+        finally:
+            view.close()
+        target = out / f"{path.stem}.png"
+        save_png(target, image)
+        print(f"  {path.name:28s} {tris:>9,} triangles -> {target}")
+    print(f"done: open {out / (scenes[0].stem + '.png')} to see the default scene")
+    return 0

@@ -1,0 +1,299 @@
+"""A scene drawn by VTK with our lighting: offscreen, or in any pyvista plotter.
+
+:class:`SceneView` turns a :class:`~vislight.scene.Scene` into VTK actors and keeps them in
+step with edits: :meth:`SceneView.apply` takes the dotted key that changed and does the
+least work that key needs (a uniform for shading, material, light and transform; new
+geometry only for shape, size, resolution and normals).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pyvista as pv
+import vtk
+
+from vislight.errors import VislightError
+from vislight.geometry import TriMesh, build
+from vislight.meshio import read_mesh, resolve_path
+from vislight.normals import vertex_normals
+from vislight.render.shader import LightingUniforms, ShaderBuildCounter, install_replacements
+from vislight.transforms import check_renderable, object_matrix
+
+#: keys of an object whose change needs new geometry (the rest are uniforms)
+GEOMETRY_KEYS = {"shape", "radius", "height", "tube_radius", "size", "path", "resolution",
+                 "normals", "apex", "feature_angle"}
+
+
+def object_mesh(obj, base_dir: Path | None = None, resolution: int | None = None) -> TriMesh:
+    """Tessellate one scene object (object space) with the normals it asks for."""
+    if obj.shape == "mesh":
+        mesh = read_mesh(resolve_path(obj.path, base_dir))
+        if obj.normals == "file" and mesh.normals is None:
+            raise VislightError(
+                'normals = "file" but the mesh file has no normals; use "computed"', obj.path
+            )
+        if obj.normals != "file" or mesh.normals is None:
+            mesh.normals = vertex_normals(mesh.points, mesh.faces)
+        return mesh
+    if resolution is None:
+        resolution = resolve_resolution(obj)
+    mesh = build(obj, resolution)
+    if obj.normals == "computed":
+        from vislight.normals import vertex_normals as computed
+
+        mesh.normals = computed(mesh.points, mesh.faces)
+    return mesh
+
+
+def resolve_resolution(obj, scene=None, index: int | None = None) -> int:
+    """The object's resolution, choosing one when it says ``"auto"``."""
+    if obj.resolution != "auto":
+        return int(obj.resolution)
+    if scene is None:
+        raise VislightError('resolution = "auto" needs the whole scene to choose from')
+    from vislight.autores import choose_resolution
+
+    return choose_resolution(scene, index).resolution
+
+
+def to_polydata(mesh: TriMesh) -> pv.PolyData:
+    """A pyvista PolyData with the mesh's points, triangles and active point normals."""
+    poly = pv.PolyData.from_regular_faces(np.asarray(mesh.points, float), mesh.faces)
+    if mesh.normals is not None:
+        poly.point_data["Normals"] = np.asarray(mesh.normals, np.float32)
+        poly.point_data.active_normals_name = "Normals"
+    return poly
+
+
+def vtk_matrix(m: np.ndarray) -> vtk.vtkMatrix4x4:
+    """A vtkMatrix4x4 from a numpy 4x4."""
+    out = vtk.vtkMatrix4x4()
+    for i in range(4):
+        for j in range(4):
+            out.SetElement(i, j, float(m[i, j]))
+    return out
+
+
+@dataclass
+class ObjectActor:
+    """One scene object in VTK: its mesh, mapper, actor and uniforms."""
+
+    index: int
+    mesh: TriMesh
+    mapper: vtk.vtkPolyDataMapper
+    actor: vtk.vtkActor
+    uniforms: LightingUniforms
+    resolution: int | None = None
+    world: np.ndarray = field(default_factory=lambda: np.eye(4))
+
+
+class SceneView:
+    """Draws a scene into a pyvista plotter (offscreen or a QtInteractor) with our shaders.
+
+    Parameters
+    ----------
+    scene : Scene
+        The scene to draw.
+    plotter : pyvista.Plotter, optional
+        Where to draw; an offscreen plotter of the scene's window size by default.
+    base_dir : Path, optional
+        The folder mesh paths are relative to (the scene file's).
+    """
+
+    def __init__(self, scene, plotter: pv.Plotter | None = None, base_dir: Path | None = None):
+        self.scene = scene
+        self.base_dir = base_dir
+        if plotter is None:
+            plotter = pv.Plotter(off_screen=True, window_size=list(scene.window.size))
+        self.plotter = plotter
+        self.renderer = plotter.renderer
+        self.builds = ShaderBuildCounter()
+        self.objects: list[ObjectActor] = []
+        self.overlays: list = []  # objects with apply(view, key); e.g. the normals arrows
+        self.frame_ms: list[float] = []
+        self._setup_window()
+        self._setup_light()
+        self.renderer.AddObserver(vtk.vtkCommand.StartEvent, self._on_render_start)
+        self.rebuild()
+
+    # -- building ---------------------------------------------------------------------
+    def _setup_window(self) -> None:
+        w = self.scene.window
+        rw = self.plotter.ren_win
+        rw.SetMultiSamples(int(w.multisamples))
+        self.renderer.SetBackground(*w.background)
+        if self.plotter.off_screen:
+            self.plotter.window_size = list(w.size)
+
+    def _setup_light(self) -> None:
+        # VTK needs one light on to keep the normal and position varyings; its values are
+        # not used by our shader (our light is a uniform), and it never changes, so the
+        # program VTK generates never changes either.
+        self.plotter.remove_all_lights()
+        light = vtk.vtkLight()
+        light.SetLightTypeToHeadlight()
+        self.renderer.AddLight(light)
+        self.renderer.AutomaticLightCreationOff()
+
+    def rebuild(self) -> None:
+        """Rebuild every actor from the scene."""
+        for oa in self.objects:
+            self.renderer.RemoveActor(oa.actor)
+        self.objects = []
+        for i, obj in enumerate(self.scene.objects):
+            self.objects.append(self._make_object(i, obj))
+        self.apply_camera()
+        for ov in self.overlays:
+            ov.apply(self, "")
+
+    def _make_object(self, i: int, obj) -> ObjectActor:
+        world = object_matrix(obj)
+        check_renderable(world)
+        res = resolve_resolution(obj, self.scene, i) if obj.shape != "mesh" else None
+        mesh = object_mesh(obj, self.base_dir, res)
+        mapper = vtk.vtkPolyDataMapper()
+        mapper.SetInputData(to_polydata(mesh))
+        mapper.ScalarVisibilityOff()
+        actor = vtk.vtkActor()
+        actor.SetMapper(mapper)
+        actor.SetUserMatrix(vtk_matrix(world))
+        actor.SetVisibility(bool(obj.visible))
+        install_replacements(actor)
+        uniforms = LightingUniforms(actor)
+        uniforms.set_all(self.scene, i, self.eye(), world)
+        self.builds.watch(mapper)
+        self.renderer.AddActor(actor)
+        return ObjectActor(i, mesh, mapper, actor, uniforms, res, world)
+
+    def _update_geometry(self, i: int) -> None:
+        oa = self.objects[i]
+        obj = self.scene.objects[i]
+        res = resolve_resolution(obj, self.scene, i) if obj.shape != "mesh" else None
+        oa.mesh = object_mesh(obj, self.base_dir, res)
+        oa.resolution = res
+        oa.mapper.SetInputData(to_polydata(oa.mesh))
+
+    def _update_transform(self, i: int) -> None:
+        oa = self.objects[i]
+        obj = self.scene.objects[i]
+        world = object_matrix(obj)
+        check_renderable(world)
+        oa.world = world
+        oa.actor.SetUserMatrix(vtk_matrix(world))
+        oa.uniforms.set_transform(world, self.scene.shading_for(i).normal_matrix)
+
+    # -- following edits ---------------------------------------------------------------
+    def set_scene(self, scene, key: str = "") -> None:
+        """Take a new version of the scene; ``key`` says what changed (``""``: anything)."""
+        self.scene = scene
+        self.apply(key)
+
+    def apply(self, key: str) -> None:
+        """Update VTK for a change of ``key`` (a dotted scene key) with the least work."""
+        parts = key.split(".") if key else []
+        head = parts[0] if parts else ""
+        if not parts or (head == "objects" and len(parts) < 3) or (
+            head == "objects" and len(self.scene.objects) != len(self.objects)
+        ):
+            self._setup_window()
+            self.rebuild()
+        elif head == "window":
+            self._setup_window()
+        elif head == "camera":
+            self.apply_camera()
+        elif head == "light":
+            for oa in self.objects:
+                oa.uniforms.set_light_colors(self.scene.light)
+                oa.uniforms.set_light_geometry(self.scene.light)
+        elif head == "shading":
+            for oa in self.objects:
+                sh = self.scene.shading_for(oa.index)
+                oa.uniforms.set_shading(sh)
+                oa.uniforms.set_transform(oa.world, sh.normal_matrix)
+        elif head == "objects":
+            i, sub = int(parts[1]), parts[2]
+            oa, obj = self.objects[i], self.scene.objects[i]
+            if sub == "material":
+                oa.uniforms.set_material(obj.material)
+            elif sub == "shading":
+                sh = self.scene.shading_for(i)
+                oa.uniforms.set_shading(sh)
+                oa.uniforms.set_transform(oa.world, sh.normal_matrix)
+            elif sub in ("transform", "center"):
+                self._update_transform(i)
+            elif sub == "visible":
+                oa.actor.SetVisibility(bool(obj.visible))
+            elif sub in GEOMETRY_KEYS:
+                self._update_geometry(i)
+        if head in ("objects", "quality") and self.scene.objects:
+            for oa in self.objects:  # "auto" resolutions depend on everything about the object
+                if self.scene.objects[oa.index].resolution == "auto" and head == "quality":
+                    self._update_geometry(oa.index)
+        for ov in self.overlays:
+            ov.apply(self, key)
+
+    def apply_camera(self) -> None:
+        """Set VTK's camera from the scene."""
+        c = self.scene.camera
+        cam = self.renderer.GetActiveCamera()
+        cam.SetPosition(*c.position)
+        cam.SetFocalPoint(*c.focal_point)
+        cam.SetViewUp(*c.view_up)
+        cam.SetViewAngle(c.view_angle)
+        cam.OrthogonalizeViewUp()
+        self.renderer.ResetCameraClippingRange()
+
+    def eye(self) -> np.ndarray:
+        """The camera position VTK is using now."""
+        return np.asarray(self.renderer.GetActiveCamera().GetPosition(), float)
+
+    def _on_render_start(self, *_args) -> None:
+        eye = self.eye()
+        for oa in self.objects:
+            oa.uniforms.set_eye(eye)
+
+    # -- output ---------------------------------------------------------------------------
+    @property
+    def triangles(self) -> int:
+        """Triangles drawn, over all visible objects."""
+        return sum(oa.mesh.n_faces for oa, o in zip(self.objects, self.scene.objects) if o.visible)
+
+    def render(self) -> float:
+        """Render one frame and wait for it; return its wall time in milliseconds."""
+        rw = self.plotter.ren_win
+        self.renderer.ResetCameraClippingRange()
+        t0 = time.perf_counter()
+        rw.Render()
+        rw.WaitForCompletion()
+        ms = (time.perf_counter() - t0) * 1e3
+        self.frame_ms.append(ms)
+        return ms
+
+    def image(self) -> np.ndarray:
+        """Render and return the frame as ``(height, width, 3)`` uint8, row 0 at the top."""
+        self.render()
+        return read_pixels(self.plotter.ren_win)
+
+    def close(self) -> None:
+        """Release the plotter (offscreen views own theirs)."""
+        self.plotter.close()
+
+
+def read_pixels(ren_win: vtk.vtkRenderWindow) -> np.ndarray:
+    """Read the front buffer as ``(height, width, 3)`` uint8 with row 0 at the top."""
+    w2i = vtk.vtkWindowToImageFilter()
+    w2i.SetInput(ren_win)
+    w2i.SetInputBufferTypeToRGB()
+    w2i.ReadFrontBufferOff()
+    w2i.ShouldRerenderOff()
+    w2i.Update()
+    img = w2i.GetOutput()
+    w, h, _ = img.GetDimensions()
+    from vtk.util.numpy_support import vtk_to_numpy
+
+    arr = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, -1)
+    return np.ascontiguousarray(arr[::-1, :, :3])

@@ -1,0 +1,186 @@
+"""Our GLSL lighting as VTK shader replacements, and the uniforms that drive it.
+
+The GLSL lives in ``vislight/shaders/*.glsl``; this module only assembles it into VTK's
+replacement tags and sets uniform values. Every lighting choice (model, interpolation,
+terms, normal matrix, material, light) is a uniform, so switching never rebuilds the
+program: :class:`ShaderBuildCounter` counts the distinct programs a mapper has used.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+
+import numpy as np
+import vtk
+
+from vislight.lighting import INTERPOLATION_CODES, MODEL_CODES
+from vislight.paths import SHADER_DIR
+from vislight.transforms import analyze, normal_matrix
+
+#: (stage, VTK tag, replace_first, file names) in the order they are applied
+REPLACEMENTS = (
+    ("vertex", "//VTK::Normal::Dec", False, ("vertex_dec.glsl", "lighting.glsl")),
+    ("vertex", "//VTK::Light::Impl", False, ("vertex_impl.glsl",)),
+    ("fragment", "//VTK::Normal::Dec", False, ("fragment_dec.glsl", "lighting.glsl")),
+    ("fragment", "//VTK::Light::Impl", True, ("fragment_impl.glsl",)),
+)
+
+
+@functools.lru_cache(maxsize=None)
+def glsl(name: str) -> str:
+    """Return the text of one shipped GLSL file."""
+    return (SHADER_DIR / name).read_text(encoding="utf-8")
+
+
+def replacement_code(files: tuple[str, ...]) -> str:
+    """Concatenate GLSL files into one replacement."""
+    return "\n".join(glsl(f) for f in files)
+
+
+def install_replacements(actor: vtk.vtkActor, extra_fragment: str = "") -> None:
+    """Put our lighting into an actor's shader property.
+
+    Parameters
+    ----------
+    actor : vtk.vtkActor
+        An actor whose mapper is a ``vtkPolyDataMapper`` with point normals.
+    extra_fragment : str
+        GLSL appended after our fragment code (the GUI's snippet editor).
+    """
+    sp = actor.GetShaderProperty()
+    sp.ClearAllShaderReplacements()
+    for stage, tag, first, files in REPLACEMENTS:
+        code = replacement_code(files)
+        if stage == "fragment" and tag == "//VTK::Light::Impl" and extra_fragment:
+            code += "\n  // user snippet\n" + extra_fragment + "\n"
+        if stage == "vertex":
+            sp.AddVertexShaderReplacement(tag, first, code, False)
+        else:
+            sp.AddFragmentShaderReplacement(tag, first, code, False)
+    # VTK keeps lighting (and so the normal attribute) only with a light on and
+    # non-flat interpolation; we choose flat/vertex/fragment ourselves with a uniform.
+    actor.GetProperty().SetInterpolationToPhong()
+    actor.GetProperty().LightingOn()
+
+
+class LightingUniforms:
+    """Sets our uniforms on one actor from a scene object (vertex and fragment stage)."""
+
+    def __init__(self, actor: vtk.vtkActor):
+        self.actor = actor
+        sp = actor.GetShaderProperty()
+        self._stages = (sp.GetVertexCustomUniforms(), sp.GetFragmentCustomUniforms())
+        self.world_matrix = np.eye(4)
+        self.light = np.array([0.0, 0.0, 1.0, 1.0])
+
+    def _vec3(self, name: str, v) -> None:
+        v = [float(x) for x in v]
+        for u in self._stages:
+            u.SetUniform3f(name, v)
+
+    def _int(self, name: str, v: int) -> None:
+        for u in self._stages:
+            u.SetUniformi(name, int(v))
+
+    def _float(self, name: str, v: float) -> None:
+        for u in self._stages:
+            u.SetUniformf(name, float(v))
+
+    def _mat3(self, name: str, m: np.ndarray) -> None:
+        # GLSL is column-major: pass the transpose of the row-major numpy matrix
+        flat = [float(x) for x in np.asarray(m, float).T.ravel()]
+        for u in self._stages:
+            u.SetUniformMatrix3x3(name, flat)
+
+    def _mat4(self, name: str, m: np.ndarray) -> None:
+        flat = [float(x) for x in np.asarray(m, float).T.ravel()]
+        for u in self._stages:
+            u.SetUniformMatrix4x4(name, flat)
+
+    def set_shading(self, shading) -> None:
+        """Model, interpolation and terms."""
+        self._int("vlModel", MODEL_CODES[shading.model])
+        self._int("vlInterp", INTERPOLATION_CODES[shading.interpolation])
+        self._vec3("vlTerms", [float(t in shading.terms) for t in ("ambient", "diffuse", "specular")])
+
+    def set_material(self, material) -> None:
+        """ka, kd, ks and shininess."""
+        self._vec3("vlKa", material.ka)
+        self._vec3("vlKd", material.kd)
+        self._vec3("vlKs", material.ks)
+        self._float("vlShininess", material.shininess)
+
+    def set_light_colors(self, light) -> None:
+        """Ia, Id, Is."""
+        self._vec3("vlIa", light.ambient)
+        self._vec3("vlId", light.diffuse)
+        self._vec3("vlIs", light.specular)
+
+    def set_transform(self, world: np.ndarray, mode: str) -> None:
+        """The model matrix (kept for the per-frame camera-relative update) and normal matrix."""
+        self.world_matrix = np.asarray(world, float)
+        self._mat3("vlNormalMatrix", normal_matrix(self.world_matrix, mode))
+        det = analyze(self.world_matrix).det
+        self._float("vlFrontSign", -1.0 if det < 0 else 1.0)
+
+    def set_light_geometry(self, light) -> None:
+        """Point light position (world) or directional light direction."""
+        if light.type == "point":
+            self.light = np.array([*light.position, 1.0], float)
+        else:
+            d = np.asarray(light.direction, float)
+            self.light = np.array([*(d / np.linalg.norm(d)), 0.0])
+
+    def set_eye(self, eye: np.ndarray) -> None:
+        """Per frame: everything that is relative to the camera position (float64 here)."""
+        eye = np.asarray(eye, float)
+        rel = np.eye(4)
+        rel[:3, 3] = -eye
+        self._mat4("vlModelRel", rel @ self.world_matrix)
+        light = self.light.copy()
+        if light[3] > 0.5:
+            light[:3] -= eye
+        for u in self._stages:
+            u.SetUniform4f("vlLight", [float(x) for x in light])
+
+    def set_all(self, scene, index: int, eye: np.ndarray, world: np.ndarray) -> None:
+        """Set every uniform of object ``index``."""
+        self.set_shading(scene.shading_for(index))
+        self.set_material(scene.objects[index].material)
+        self.set_light_colors(scene.light)
+        self.set_light_geometry(scene.light)
+        self.set_transform(world, scene.shading_for(index).normal_matrix)
+        self.set_eye(eye)
+
+
+class ShaderBuildCounter:
+    """Counts the distinct shader programs (by source) that mappers have rendered with.
+
+    VTK calls ``UpdateShaderEvent`` before each draw with the program in use; a rebuild
+    shows up as a program with new source.
+    """
+
+    def __init__(self):
+        self.sources: set[str] = set()
+        self.last_vertex = ""
+        self.last_fragment = ""
+
+    @property
+    def builds(self) -> int:
+        """Distinct programs seen."""
+        return len(self.sources)
+
+    def watch(self, mapper: vtk.vtkMapper) -> None:
+        """Observe a mapper."""
+
+        @vtk.calldata_type(vtk.VTK_OBJECT)
+        def on_update(_caller, _event, program):
+            if program is None:
+                return
+            vs = program.GetVertexShader().GetSource()
+            fs = program.GetFragmentShader().GetSource()
+            self.last_vertex, self.last_fragment = vs, fs
+            self.sources.add(hashlib.sha1((vs + "\0" + fs).encode()).hexdigest())
+
+        mapper.AddObserver(vtk.vtkCommand.UpdateShaderEvent, on_update)

@@ -1,0 +1,292 @@
+"""Reading, validating, editing and saving scene files.
+
+Every error is a :class:`~vislight.errors.SceneError` whose one line names the file, the
+field (written as in the TOML file: ``[light].position``, ``[[objects]][0].material.kd``)
+and what was expected.
+"""
+
+from __future__ import annotations
+
+import copy
+import difflib
+import os
+import tempfile
+import tomllib
+import typing
+from pathlib import Path
+from typing import Any
+
+import tomli_w
+from pydantic import BaseModel, ValidationError
+
+from vislight.errors import SceneError
+from vislight.scene.materials import load_presets
+from vislight.scene.schema import Scene
+
+__all__ = [
+    "load_scene",
+    "parse_scene",
+    "scene_to_dict",
+    "save_scene",
+    "apply_override",
+    "parse_override",
+    "field_name",
+]
+
+
+def field_name(loc: tuple) -> str:
+    """Write a location tuple the way the TOML file spells it.
+
+    Examples
+    --------
+    >>> field_name(("light", "position"))
+    '[light].position'
+    >>> field_name(("objects", 0, "material", "kd"))
+    '[[objects]][0].material.kd'
+    """
+    if not loc:
+        return "(top level)"
+    head, *rest = loc
+    if head == "objects":
+        out = "[[objects]]"
+    elif rest:
+        out = f"[{head}]"
+    else:
+        return str(head)
+    for part in rest:
+        out += f"[{part}]" if isinstance(part, int) else f".{part}"
+    return out
+
+
+def _model_of(annotation: Any) -> type[BaseModel] | None:
+    """Return the pydantic model inside an annotation (``list[M]``, ``M | None``...)."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return annotation
+    for arg in typing.get_args(annotation):
+        m = _model_of(arg)
+        if m is not None:
+            return m
+    return None
+
+
+def _check_unknown_keys(data: Any, model: type[BaseModel], loc: tuple, file: str) -> None:
+    """Reject keys the schema does not know, suggesting the nearest known one."""
+    if not isinstance(data, dict):
+        return
+    fields = model.model_fields
+    for key, value in data.items():
+        if key not in fields:
+            near = difflib.get_close_matches(str(key), list(fields), n=1, cutoff=0.6)
+            hint = f'; did you mean "{near[0]}"?' if near else f"; known keys: {', '.join(fields)}"
+            raise SceneError(f'unknown key "{key}"{hint}', file, field_name((*loc, key)))
+        sub = _model_of(fields[key].annotation)
+        if sub is None:
+            continue
+        if isinstance(value, list):
+            for i, item in enumerate(value):
+                _check_unknown_keys(item, sub, (*loc, key, i), file)
+        else:
+            _check_unknown_keys(value, sub, (*loc, key), file)
+
+
+def _resolve_presets(data: dict, file: str) -> dict:
+    """Fill each object's material from its preset; explicit keys win."""
+    objects = data.get("objects")
+    if not isinstance(objects, list):
+        return data
+    presets = None
+    for i, obj in enumerate(objects):
+        if not isinstance(obj, dict) or not isinstance(obj.get("material"), dict):
+            continue
+        mat = obj["material"]
+        name = mat.get("preset")
+        if name is None:
+            continue
+        presets = presets or load_presets()
+        if not isinstance(name, str) or name not in presets:
+            near = difflib.get_close_matches(str(name), list(presets), n=1, cutoff=0.5)
+            hint = f'; did you mean "{near[0]}"?' if near else ""
+            raise SceneError(
+                f'unknown preset "{name}"{hint} (presets are in data/materials.toml)',
+                file,
+                field_name(("objects", i, "material", "preset")),
+            )
+        obj["material"] = {**presets[name], **mat}
+    return data
+
+
+def _message(err: dict) -> str:
+    msg = err["msg"]
+    for prefix in ("Value error, ", "Assertion failed, "):
+        if msg.startswith(prefix):
+            msg = msg[len(prefix) :]
+    kind = err.get("type", "")
+    if kind == "literal_error":
+        got = err.get("input")
+        msg = f"{msg}, got {got!r}"
+        near = None
+        expected = err.get("ctx", {}).get("expected", "")
+        options = [o.strip().strip("'") for o in expected.replace(" or ", ",").split(",")]
+        if isinstance(got, str):
+            near = difflib.get_close_matches(got, options, n=1, cutoff=0.5)
+        if near:
+            msg += f'; did you mean "{near[0]}"?'
+    elif kind in ("float_type", "int_type", "float_parsing", "int_parsing", "bool_type"):
+        msg = f"{msg}, got {err.get('input')!r}"
+    elif kind in ("greater_than", "greater_than_equal", "less_than", "less_than_equal"):
+        msg = f"{msg}, got {err.get('input')!r}"
+    return msg
+
+
+def _loc_and_message(err: dict) -> tuple[tuple, str]:
+    """Split a pydantic error into the field location and the message.
+
+    Model validators name their field at the start of the message (``"view_up: ..."``);
+    that field is moved into the location. Union branches (``int``, ``literal[...]``) are
+    dropped from the location.
+    """
+    loc = tuple(
+        p for p in err["loc"] if isinstance(p, int) or not (
+            str(p).startswith(("literal[", "function-", "int", "float", "list[", "str"))
+        )
+    )
+    msg = _message(err)
+    head, sep, tail = msg.partition(": ")
+    if sep and head.isidentifier() and " " not in head:
+        loc = (*loc, head)
+        msg = tail
+    return loc, msg
+
+
+def parse_scene(data: dict, file: str = "<scene>") -> Scene:
+    """Validate a scene given as a dict (as read from TOML).
+
+    Parameters
+    ----------
+    data : dict
+        The parsed TOML document.
+    file : str
+        The file name used in error messages.
+
+    Returns
+    -------
+    Scene
+        The validated scene, presets resolved.
+
+    Raises
+    ------
+    SceneError
+        On the first problem found, naming the field.
+    """
+    if not isinstance(data, dict):
+        raise SceneError("expected a TOML table at the top level", file)
+    data = copy.deepcopy(data)
+    _check_unknown_keys(data, Scene, (), file)
+    data = _resolve_presets(data, file)
+    try:
+        return Scene.model_validate(data)
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        loc, msg = _loc_and_message(err)
+        raise SceneError(msg, file, field_name(loc)) from None
+
+
+def load_scene(path: str | os.PathLike) -> Scene:
+    """Read and validate a scene file.
+
+    Raises
+    ------
+    SceneError
+        If the file cannot be read, is not TOML or does not validate.
+    """
+    file = str(path)
+    try:
+        raw = Path(path).read_bytes()
+    except FileNotFoundError:
+        raise SceneError("no such file", file) from None
+    except IsADirectoryError:
+        raise SceneError("is a directory, expected a scene file (.toml)", file) from None
+    except OSError as exc:
+        raise SceneError(f"cannot read ({exc.strerror})", file) from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError:
+        raise SceneError("not a text file (expected UTF-8 TOML)", file) from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise SceneError(f"not valid TOML: {exc}", file) from None
+    return parse_scene(data, file)
+
+
+def scene_to_dict(scene: Scene) -> dict:
+    """Return the scene as a TOML-ready dict (``None`` values dropped)."""
+    return _drop_none(scene.model_dump(mode="json"))
+
+
+def _drop_none(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {k: _drop_none(v) for k, v in value.items() if v is not None}
+    if isinstance(value, list):
+        return [_drop_none(v) for v in value]
+    return value
+
+
+def save_scene(scene: Scene, path: str | os.PathLike) -> None:
+    """Write the scene atomically (a temporary file in the same folder, then a rename)."""
+    path = Path(path)
+    text = tomli_w.dumps(scene_to_dict(scene))
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write("# vislight scene (format: docs/scene-format.md)\n")
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def parse_override(text: str) -> tuple[str, Any]:
+    """Parse ``section.key=value`` (the value in TOML syntax; bare words are strings)."""
+    key, sep, value = text.partition("=")
+    key = key.strip()
+    if not sep or not key:
+        raise SceneError(f"expected section.key=value, got {text!r}", "--set")
+    try:
+        parsed = tomllib.loads(f"v = {value.strip()}")["v"]
+    except tomllib.TOMLDecodeError:
+        parsed = value.strip()
+    return key, parsed
+
+
+def apply_override(scene: Scene, key: str, value: Any, file: str = "--set") -> Scene:
+    """Return a new scene with ``key`` (dotted, list items by index) set to ``value``.
+
+    ``objects.0.material.shininess``, ``shading.interpolation``, ``light.position`` ...
+    The result is validated like a file.
+    """
+    data = scene_to_dict(scene)
+    parts: list[str | int] = [int(p) if p.isdigit() else p for p in key.split(".")]
+    node: Any = data
+    for i, part in enumerate(parts[:-1]):
+        try:
+            node = node[part]
+        except (KeyError, IndexError, TypeError):
+            raise SceneError(
+                "no such field", file, field_name(tuple(parts[: i + 1]))
+            ) from None
+    last = parts[-1]
+    if isinstance(node, list):
+        if not isinstance(last, int) or last >= len(node):
+            raise SceneError("no such item", file, field_name(tuple(parts)))
+    elif isinstance(node, dict):
+        if last == "preset" and "material" in key:
+            # a preset replaces the coefficients it names
+            presets = load_presets()
+            if value in presets:
+                node.update(presets[value])
+    else:
+        raise SceneError("no such field", file, field_name(tuple(parts)))
+    node[last] = value
+    return parse_scene(data, file)

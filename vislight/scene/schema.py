@@ -1,0 +1,303 @@
+"""The scene model: every key a scene file may hold, with its type, range and default.
+
+The models are plain pydantic models (validated once, on load or on an edit); the file
+format is documented in ``docs/scene-format.md``. Field names are the TOML keys.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
+
+SHAPES = ("sphere", "cylinder", "cone", "torus", "plane", "mesh")
+MODELS = ("lambert", "phong", "blinn-phong", "lecture")
+INTERPOLATIONS = ("flat", "vertex", "fragment")
+TERMS = ("ambient", "diffuse", "specular")
+NORMAL_MATRICES = ("inverse-transpose", "model")
+NORMAL_SOURCES = ("analytic", "computed", "file")
+APEX_MODES = ("shared", "split", "zero")
+
+
+def _number(value: object) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"expected a number, got {_describe(value)}")
+    v = float(value)
+    if not math.isfinite(v):
+        raise ValueError(f"expected a finite number, got {value}")
+    return v
+
+
+def _describe(value: object) -> str:
+    if isinstance(value, str):
+        return f'the string "{value}"'
+    if isinstance(value, bool):
+        return "a boolean"
+    if isinstance(value, dict):
+        return "a table"
+    if isinstance(value, list):
+        return f"a list of {len(value)}"
+    return repr(value)
+
+
+def _vector(n: int):
+    def check(value: object) -> list[float]:
+        if not isinstance(value, (list, tuple)):
+            raise ValueError(f"expected {n} numbers, got {_describe(value)}")
+        if len(value) != n:
+            raise ValueError(f"expected {n} numbers, got {len(value)}")
+        out = []
+        for i, x in enumerate(value):
+            try:
+                out.append(_number(x))
+            except ValueError as exc:
+                raise ValueError(f"item {i}: {exc}") from None
+        return out
+
+    return check
+
+
+def _finite(value: object) -> float:
+    return _number(value)
+
+
+Vec3 = Annotated[list[float], BeforeValidator(_vector(3))]
+Vec2 = Annotated[list[float], BeforeValidator(_vector(2))]
+Finite = Annotated[float, BeforeValidator(_finite)]
+
+
+def _color(value: object) -> list[float]:
+    v = _vector(3)(value)
+    for i, c in enumerate(v):
+        if c < 0:
+            raise ValueError(f"item {i}: expected a value >= 0, got {c}")
+    return v
+
+
+Color = Annotated[list[float], BeforeValidator(_color)]
+
+
+def _matrix4(value: object) -> list[list[float]]:
+    if not isinstance(value, (list, tuple)) or len(value) != 4:
+        n = len(value) if isinstance(value, (list, tuple)) else _describe(value)
+        raise ValueError(f"expected 4 rows of 4 numbers, got {n} rows")
+    rows = []
+    for i, row in enumerate(value):
+        try:
+            rows.append(_vector(4)(row))
+        except ValueError as exc:
+            raise ValueError(f"row {i}: {exc}") from None
+    return rows
+
+
+Matrix4 = Annotated[list[list[float]], BeforeValidator(_matrix4)]
+
+
+def _resolution(value: object) -> int | str:
+    if value == "auto":
+        return "auto"
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or value != int(value):
+        raise ValueError(f'expected a whole number of segments or "auto", got {_describe(value)}')
+    return int(value)
+
+
+def _density(value: object) -> float | str:
+    if value == "all":
+        return "all"
+    v = _number(value)
+    if v <= 0:
+        raise ValueError(f'expected pixels between arrows (> 0) or "all", got {v:g}')
+    return v
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", validate_assignment=True)
+
+
+class Window(_Model):
+    """The render window: size in pixels, background, multisampling."""
+
+    size: Annotated[list[int], BeforeValidator(lambda v: _size(v))] = [800, 600]
+    background: Color = [0.0, 0.0, 0.0]
+    multisamples: int = Field(0, ge=0, le=16)
+
+
+def _size(value: object) -> list[int]:
+    v = _vector(2)(value)
+    for i, x in enumerate(v):
+        if x != int(x) or not (16 <= x <= 8192):
+            raise ValueError(f"item {i}: expected a whole number of pixels in 16..8192, got {x:g}")
+    return [int(x) for x in v]
+
+
+class Camera(_Model):
+    """A perspective pinhole camera, as VTK's (vertical view angle)."""
+
+    position: Vec3 = [0.3, 0.4, 2.5]
+    focal_point: Vec3 = [0.0, 0.0, 0.0]
+    view_up: Vec3 = [0.0, 1.0, 0.0]
+    view_angle: Finite = Field(30.0, gt=0.5, lt=179.0)
+
+    @model_validator(mode="after")
+    def _check_frame(self) -> Camera:
+        d = [f - p for f, p in zip(self.focal_point, self.position)]
+        dn = math.sqrt(sum(x * x for x in d))
+        if dn < 1e-9:
+            raise ValueError("position: the camera sits on its focal point (no view direction)")
+        u = self.view_up
+        un = math.sqrt(sum(x * x for x in u))
+        if un < 1e-12:
+            raise ValueError("view_up: expected a non-zero vector")
+        cross = [d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2], d[0] * u[1] - d[1] * u[0]]
+        if math.sqrt(sum(x * x for x in cross)) < 1e-6 * dn * un:
+            raise ValueError("view_up: parallel to the view direction; pick another up vector")
+        return self
+
+
+class Light(_Model):
+    """One light: a point light (position) or a directional light (direction)."""
+
+    type: Literal["point", "directional"] = "point"
+    position: Vec3 = [1.5, 1.2, 2.0]
+    direction: Vec3 = [-0.5, -0.4, -1.0]
+    ambient: Color = [1.0, 1.0, 1.0]
+    diffuse: Color = [1.0, 1.0, 1.0]
+    specular: Color = [1.0, 1.0, 1.0]
+
+    @model_validator(mode="after")
+    def _check_direction(self) -> Light:
+        if self.type == "directional" and sum(x * x for x in self.direction) < 1e-24:
+            raise ValueError("direction: expected a non-zero vector for a directional light")
+        return self
+
+
+Terms = Annotated[list[str], BeforeValidator(lambda v: _terms(v))]
+
+
+def _terms(value: object) -> list[str]:
+    if not isinstance(value, (list, tuple)):
+        raise ValueError(f"expected a list of terms from {list(TERMS)}, got {_describe(value)}")
+    out = []
+    for t in value:
+        if t not in TERMS:
+            raise ValueError(f"unknown term {t!r}; expected some of {list(TERMS)}")
+        if t not in out:
+            out.append(t)
+    return [t for t in TERMS if t in out]
+
+
+class Shading(_Model):
+    """How objects are lit: model, interpolation, terms and normal matrix."""
+
+    model: Literal["lambert", "phong", "blinn-phong", "lecture"] = "phong"
+    interpolation: Literal["flat", "vertex", "fragment"] = "fragment"
+    terms: Terms = list(TERMS)
+    normal_matrix: Literal["inverse-transpose", "model"] = "inverse-transpose"
+
+
+class ShadingOverride(_Model):
+    """Per-object overrides of ``[shading]``; keys left out use the scene's."""
+
+    model: Literal["lambert", "phong", "blinn-phong", "lecture"] | None = None
+    interpolation: Literal["flat", "vertex", "fragment"] | None = None
+    terms: Terms | None = None
+    normal_matrix: Literal["inverse-transpose", "model"] | None = None
+
+
+class Material(_Model):
+    """Phong material coefficients per RGB channel, and the shininess exponent.
+
+    ``preset`` names a row of ``data/materials.toml``; keys given explicitly override it.
+    The loader resolves the preset, so a validated material always has all four values.
+    """
+
+    preset: str | None = None
+    ka: Color = [0.2, 0.1, 0.1]
+    kd: Color = [0.8, 0.3, 0.2]
+    ks: Color = [0.6, 0.6, 0.6]
+    shininess: Finite = Field(20.0, gt=0.0, le=10000.0)
+
+
+class Transform(_Model):
+    """The object's model matrix ``M = T * R * H * S`` (or a full 4x4 ``matrix``)."""
+
+    scale: Vec3 = [1.0, 1.0, 1.0]
+    shear: Vec3 = [0.0, 0.0, 0.0]
+    rotate: Vec3 = [0.0, 0.0, 0.0]
+    translate: Vec3 = [0.0, 0.0, 0.0]
+    matrix: Matrix4 | None = None
+
+
+class SceneObject(_Model):
+    """One object of the scene: a shape, its material, transform and shading."""
+
+    shape: Literal["sphere", "cylinder", "cone", "torus", "plane", "mesh"] = "sphere"
+    center: Vec3 = [0.0, 0.0, 0.0]
+    radius: Finite = Field(0.5, ge=0.0, le=1e6)
+    height: Finite = Field(1.0, ge=0.0, le=1e6)
+    tube_radius: Finite = Field(0.15, ge=0.0, le=1e6)
+    size: Vec2 = [1.0, 1.0]
+    path: str | None = None
+    resolution: Annotated[int | Literal["auto"], BeforeValidator(lambda v: _resolution(v))] = 64
+    normals: Literal["analytic", "computed", "file"] = "analytic"
+    apex: Literal["shared", "split", "zero"] = "split"
+    feature_angle: Finite = Field(30.0, ge=0.0, le=180.0)
+    visible: bool = True
+    material: Material = Field(default_factory=Material)
+    transform: Transform = Field(default_factory=Transform)
+    shading: ShadingOverride = Field(default_factory=ShadingOverride)
+
+    @model_validator(mode="after")
+    def _check_shape(self) -> SceneObject:
+        if isinstance(self.resolution, int) and not (3 <= self.resolution <= 2048):
+            raise ValueError(
+                f'resolution: expected 3..2048 segments or "auto", got {self.resolution}'
+            )
+        if self.shape == "mesh":
+            if not self.path:
+                raise ValueError('path: a shape = "mesh" object needs a path to a mesh file')
+        elif self.normals == "file":
+            raise ValueError(f'normals: "file" needs shape = "mesh", not "{self.shape}"')
+        if self.shape == "torus" and self.tube_radius > self.radius > 0:
+            raise ValueError(
+                f"tube_radius: {self.tube_radius:g} is larger than radius {self.radius:g}; "
+                "the torus would intersect itself"
+            )
+        return self
+
+
+class Quality(_Model):
+    """Accuracy asked for when ``resolution = "auto"``."""
+
+    tolerance: Finite = Field(1.0, gt=0.0, le=255.0)
+    metric: Literal["mean", "p99"] = "mean"
+
+
+class Arrows(_Model):
+    """How normals are drawn as arrows."""
+
+    show: bool = False
+    which: Literal["model", "inverse-transpose", "both"] = "inverse-transpose"
+    at: Literal["vertices", "faces"] = "vertices"
+    density: Annotated[float | Literal["all"], BeforeValidator(lambda v: _density(v))] = 12.0
+    length: Finite = Field(0.15, gt=0.0, le=10.0)
+    color_by_error: bool = True
+
+
+class Scene(_Model):
+    """A whole scene file."""
+
+    window: Window = Field(default_factory=Window)
+    camera: Camera = Field(default_factory=Camera)
+    light: Light = Field(default_factory=Light)
+    shading: Shading = Field(default_factory=Shading)
+    quality: Quality = Field(default_factory=Quality)
+    arrows: Arrows = Field(default_factory=Arrows)
+    objects: list[SceneObject] = Field(default_factory=lambda: [SceneObject()])
+
+    def shading_for(self, index: int) -> Shading:
+        """Return the effective shading of object ``index`` (scene defaults + overrides)."""
+        base = self.shading.model_dump()
+        over = self.objects[index].shading.model_dump(exclude_none=True)
+        return Shading(**{**base, **over})

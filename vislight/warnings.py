@@ -1,0 +1,59 @@
+"""Warnings for scenes that sit in a known failure regime of a shading method.
+
+The checks are numpy-only estimates from the scene's parameters; see the issue on speed
+against accuracy for the measured regimes behind them.
+"""
+
+from __future__ import annotations
+
+import math
+
+
+def highlight_width_deg(shininess: float, model: str = "phong", level: float = 0.5) -> float:
+    """Angular width (full, in degrees of normal rotation) where the highlight exceeds ``level``.
+
+    For Phong, ``cos(a)^n >= level`` for the reflected-ray angle ``a``; rotating the normal
+    by ``t`` rotates ``r`` by ``2t``, so the width in normal angle is half the lobe width.
+    Blinn-Phong's half vector turns by ``t`` for a normal turn ``t``.
+    """
+    a = math.degrees(math.acos(level ** (1.0 / max(shininess, 1e-9))))
+    return 2.0 * a / (2.0 if model == "phong" else 1.0)
+
+
+def segment_angle_deg(resolution: int) -> float:
+    """Angle between neighbouring vertex normals around a shape of ``resolution`` segments."""
+    return 360.0 / max(3, int(resolution))
+
+
+def regime_warnings(scene) -> list[str]:
+    """Return human-readable warnings for each object in a known failure regime."""
+    out: list[str] = []
+    for i, obj in enumerate(scene.objects):
+        sh = scene.shading_for(i)
+        if obj.shape in ("mesh", "plane") or obj.resolution == "auto":
+            continue
+        res = int(obj.resolution)
+        specular = "specular" in sh.terms and sh.model in ("phong", "blinn-phong")
+        seg = segment_angle_deg(res)
+        width = highlight_width_deg(obj.material.shininess, sh.model)
+        name = f"object {i} ({obj.shape})"
+        if specular and sh.interpolation == "vertex" and width < seg:
+            out.append(
+                f"{name}: vertex interpolation at {res} segments with shininess "
+                f"{obj.material.shininess:g}: the highlight ({width:.1f} deg) is narrower than a "
+                f"triangle ({seg:.1f} deg); expect it missed or smeared"
+            )
+        if specular and sh.interpolation == "flat":
+            out.append(
+                f"{name}: flat shading never converges for a specular highlight; "
+                "each face shows one normal"
+            )
+        t = obj.transform
+        aniso = max(abs(s) for s in t.scale) / max(min(abs(s) for s in t.scale), 1e-300)
+        sheared = any(abs(s) > 1e-9 for s in t.shear)
+        if sh.normal_matrix == "model" and (aniso > 1.0 + 1e-9 or sheared or t.matrix is not None):
+            out.append(
+                f"{name}: normal_matrix = \"model\" with a non-uniform scale or shear: "
+                "the normals lean; the inverse transpose is needed"
+            )
+    return out
