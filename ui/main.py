@@ -1,0 +1,47 @@
+"""The ``vislight`` console script: the core command line plus the Qt commands.
+
+The GUI layer is the outermost one, so the entry point lives here: it adds ``gui`` to the
+core's subcommands, and makes ``run`` open the GUI when there is a display.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+
+from vislight import cli
+
+
+def has_display() -> bool:
+    """True when an X or Wayland display is available for a window."""
+    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+
+
+def add_gui_arguments(p: argparse.ArgumentParser) -> None:
+    """Arguments of ``vislight gui``."""
+    p.add_argument("scene", nargs="?", help="scene file to open (default: the default scene)")
+    p.add_argument("--screenshot", metavar="OUT.png",
+                   help="render the window, save it to OUT.png and exit")
+    p.add_argument("--size", metavar="WxH", default=None, help="window size (default 1400x900)")
+
+
+def run_gui(args: argparse.Namespace) -> int:
+    """Open the main window (imports Qt only now)."""
+    from ui.app import run_app
+
+    return run_app(args)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of the ``vislight`` command."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["run"] and has_display() and "--headless" not in argv:
+        argv = ["gui", *argv[1:2]] if len(argv) > 1 and not argv[1].startswith("-") else ["gui"]
+    elif "--headless" in argv:
+        argv.remove("--headless")
+    return cli.main(argv, extra={"gui": ("ui.main_gui_command", "open the desktop GUI")})
+
+
+if __name__ == "__main__":
+    sys.exit(main())
