@@ -27,7 +27,7 @@ REPLACEMENTS = (
 )
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def glsl(name: str) -> str:
     """Return the text of one shipped GLSL file."""
     return (SHADER_DIR / name).read_text(encoding="utf-8")

@@ -11,12 +11,12 @@ import copy
 import difflib
 import os
 import tempfile
-import tomllib
 import typing
 from pathlib import Path
 from typing import Any
 
 import tomli_w
+import tomllib
 from pydantic import BaseModel, ValidationError
 
 from vislight.errors import SceneError
@@ -145,10 +145,10 @@ def _loc_and_message(err: dict) -> tuple[tuple, str]:
     that field is moved into the location. Union branches (``int``, ``literal[...]``) are
     dropped from the location.
     """
+    branch_tags = {"int", "float", "str", "bool", "list", "dict"}
     loc = tuple(
-        p for p in err["loc"] if isinstance(p, int) or not (
-            str(p).startswith(("literal[", "function-", "int", "float", "list[", "str"))
-        )
+        p for p in err["loc"]
+        if isinstance(p, int) or not (p in branch_tags or "[" in str(p) or "-" in str(p))
     )
     msg = _message(err)
     head, sep, tail = msg.partition(": ")

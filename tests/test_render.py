@@ -1,0 +1,128 @@
+"""Our GLSL lighting rendered offscreen through VTK (EGL): baselines and behaviour."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from vislight.camera import PinholeCamera
+from vislight.geometry import sphere
+from vislight.lighting import LightingParams, shade
+from vislight.paths import SCENES_DIR
+from vislight.scene import apply_override, load_scene, parse_scene
+from vislight.transforms import normal_matrix, object_matrix, transform_points
+
+pytestmark = pytest.mark.render
+
+SMALL = {"window": {"size": [240, 180]}}
+
+
+def small(scene, w=240, h=180):
+    return apply_override(scene, "window.size", [w, h])
+
+
+@pytest.mark.parametrize("name", sorted(p.stem for p in SCENES_DIR.glob("*.toml")))
+def test_shipped_scene_baselines(name, render, image_baseline):
+    scene = load_scene(SCENES_DIR / f"{name}.toml")
+    w, h = scene.window.size
+    k = 300 / max(w, h)
+    img, view = render(small(scene, int(w * k), int(h * k)), base_dir=SCENES_DIR)
+    assert img.max() > 60, "the scene rendered black"
+    image_baseline(f"scene_{name}", img)
+
+
+def test_switching_lighting_choices_never_rebuilds_the_shader(render):
+    scene = parse_scene({**SMALL, "objects": [{"resolution": 24}]})
+    img0, view = render(scene)
+    assert view.builds.builds == 1
+    edits = [
+        ("shading.model", "blinn-phong"), ("shading.model", "lambert"), ("shading.model", "phong"),
+        ("shading.interpolation", "vertex"), ("shading.interpolation", "flat"),
+        ("shading.interpolation", "fragment"), ("shading.terms", ["diffuse", "specular"]),
+        ("objects.0.material.kd", [0.1, 0.9, 0.1]), ("objects.0.material.shininess", 80.0),
+        ("light.position", [-2.0, 1.0, 1.0]), ("light.type", "directional"),
+        ("light.diffuse", [0.5, 0.5, 1.0]), ("objects.0.transform.scale", [1.0, 2.0, 1.0]),
+        ("shading.normal_matrix", "model"), ("shading.model", "lecture"),
+    ]
+    images = [img0]
+    for key, value in edits:
+        scene = apply_override(scene, key, value)
+        view.set_scene(scene, key)
+        images.append(view.image())
+    assert view.builds.builds == 1, "a uniform change rebuilt the shader program"
+    # and each edit changed the picture
+    for (key, _), a, b in zip(edits, images, images[1:]):
+        assert np.abs(a.astype(int) - b.astype(int)).max() > 3, key
+
+
+def test_vertex_interpolation_is_true_gouraud(render):
+    """A coarse sphere with a sharp highlight: Gouraud (lit at vertices) loses the peak."""
+    # camera on +x, light at 30 deg azimuth and elevation: the mirror point is at about
+    # (15, 15) deg, the middle of a 30-degree cell of a 12-segment sphere, far from vertices
+    base = {**SMALL, "light": {"position": [2.25, 1.3, 1.5]},
+            "camera": {"position": [2.5, 0, 0], "view_up": [0, 0, 1]},
+            "objects": [{"resolution": 12, "material": {"shininess": 200.0, "ks": [1, 1, 1]}}]}
+    frag, _ = render(parse_scene({**base, "shading": {"interpolation": "fragment"}}))
+    vert, _ = render(parse_scene({**base, "shading": {"interpolation": "vertex"}}))
+    # the green channel: the material's red saturates from the diffuse term alone
+    assert int(frag[..., 1].max()) >= 250  # the highlight is there per fragment
+    assert int(vert[..., 1].max()) < int(frag[..., 1].max()) - 60  # and interpolated from vertices it is smeared away
+
+
+def test_flat_interpolation_gives_one_colour_per_face(render):
+    base = {**SMALL, "light": {"type": "directional", "direction": [0, 0, -1]},
+            "camera": {"position": [0, 0, 2.5]},
+            "shading": {"interpolation": "flat", "terms": ["diffuse"]},
+            "objects": [{"resolution": 8}]}
+    img, _ = render(parse_scene(base))
+    colours = {tuple(c) for c in img.reshape(-1, 3) if c.any()}
+    assert len(colours) < 60  # a smooth render of the same sphere has thousands
+    smooth, _ = render(parse_scene({**base, "shading": {"interpolation": "fragment",
+                                                       "terms": ["diffuse"]}}))
+    assert len({tuple(c) for c in smooth.reshape(-1, 3) if c.any()}) > 5 * len(colours)
+
+
+def test_lecture_model_matches_numpy_at_the_vertices(render):
+    """The lecture shader (per vertex) against the lecture's formulas evaluated in numpy.
+
+    At the pixel nearest each visible vertex the interpolated colour is within a pixel's
+    gradient of the vertex colour.
+    """
+    data = {"window": {"size": [400, 400]}, "camera": {"position": [0.0, 0.0, 2.2]},
+            "light": {"position": [1.0, 1.5, 2.0]},
+            "shading": {"model": "lecture", "interpolation": "vertex", "normal_matrix": "model"},
+            "objects": [{"resolution": 48, "material": {"kd": [0.9, 0.7, 0.5]},
+                         "transform": {"scale": [1.2, 0.9, 1.0]}}]}
+    scene = parse_scene(data)
+    img, view = render(scene)
+    obj = scene.objects[0]
+    mesh = sphere(obj.radius, 48)
+    m = object_matrix(obj)
+    pts = transform_points(m, mesh.points)
+    nrm = mesh.normals @ normal_matrix(m, "model").T  # the lecture: mat3(M) * n, not normalised
+    expected = np.clip(shade(nrm, pts, LightingParams.from_scene(scene, 0)).unclamped, 0, 1) * 255
+    cam = PinholeCamera.from_scene(scene)
+    px = cam.project(pts)
+    true_n = mesh.normals @ normal_matrix(m).T
+    facing = np.sum(true_n * (cam.position - pts), 1) / np.linalg.norm(cam.position - pts, axis=1)
+    visible = facing / np.linalg.norm(true_n, axis=1) > 0.5  # well inside the silhouette
+    col, row = np.floor(px[visible]).astype(int).T
+    got = img[row, col].astype(float)
+    err = np.abs(got - expected[visible])
+    assert visible.sum() > 200
+    assert np.median(err) <= 1.5 and np.percentile(err, 95) <= 4.0, (np.median(err), err.max())
+
+
+def test_far_translation_keeps_lighting_stable(render):
+    """An object, camera and light 1e6 units from the origin light like the same scene at 0."""
+    base = load_scene(SCENES_DIR / "default.toml")
+    near, _ = render(small(base))
+    far = base
+    t = 1e6
+    far = apply_override(far, "camera.position", [p + t for p in base.camera.position])
+    far = apply_override(far, "camera.focal_point", [p + t for p in base.camera.focal_point])
+    far = apply_override(far, "light.position", [p + t for p in base.light.position])
+    far = apply_override(far, "objects.0.center", [t, t, t])
+    far_img, _ = render(small(far))
+    diff = np.abs(near.astype(int) - far_img.astype(int))
+    assert diff.mean() < 0.5 and np.percentile(diff, 99.9) <= 12

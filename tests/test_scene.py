@@ -1,0 +1,138 @@
+"""The scene model: loading, validation messages, overrides, saving, the document."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from vislight.errors import SceneError
+from vislight.paths import SCENES_DIR
+from vislight.scene import (
+    Scene,
+    SceneDocument,
+    apply_override,
+    load_scene,
+    parse_override,
+    parse_scene,
+    save_scene,
+)
+from vislight.scene.materials import load_presets
+
+SHIPPED = sorted(SCENES_DIR.glob("*.toml"))
+
+
+def test_shipped_scenes_exist_and_load():
+    names = {p.stem for p in SHIPPED}
+    for required in ("default", "three_spheres", "lecture_vs_corrected", "cylinder", "cone", "ellipsoid"):
+        assert required in names
+    for p in SHIPPED:
+        scene = load_scene(p)
+        assert scene.objects, p
+
+
+def test_defaults_match_the_documented_format():
+    s = Scene()
+    assert s.window.size == [800, 600] and s.window.multisamples == 0
+    assert s.camera.view_angle == 30.0
+    assert s.shading.model == "phong" and s.shading.interpolation == "fragment"
+    assert s.shading.terms == ["ambient", "diffuse", "specular"]
+    assert s.shading.normal_matrix == "inverse-transpose"
+    assert s.objects[0].material.shininess == 20.0
+
+
+@pytest.mark.parametrize(
+    ("data", "field", "words"),
+    [
+        ({"light": {"position": [1, 2]}}, "[light].position", "expected 3 numbers, got 2"),
+        ({"ligth": {}}, "ligth", 'did you mean "light"'),
+        ({"objects": [{"radus": 1}]}, "[[objects]][0].radus", 'did you mean "radius"'),
+        ({"shading": {"model": "phongg"}}, "[shading].model", 'did you mean "phong"'),
+        ({"objects": [{"material": {"preset": "gld"}}]}, "[[objects]][0].material.preset", '"gold"'),
+        ({"objects": [{"resolution": 0}]}, "[[objects]][0].resolution", "3..2048"),
+        ({"objects": [{"material": {"shininess": -1}}]}, "[[objects]][0].material.shininess", "greater"),
+        ({"objects": [{"radius": math.nan}]}, "[[objects]][0].radius", "finite"),
+        ({"window": {"size": [0, 0]}}, "[window].size", "pixels"),
+        ({"camera": {"view_up": [0.3, 0.4, 2.5]}}, "[camera].view_up", "parallel"),
+        ({"camera": {"position": [0, 0, 0], "focal_point": [0, 0, 0]}}, "[camera].position", "focal"),
+        ({"objects": [{"shape": "mesh"}]}, "[[objects]][0].path", "path"),
+        ({"objects": [{"material": {"kd": [1, 2, "a"]}}]}, "[[objects]][0].material.kd", "number"),
+        ({"shading": {"terms": ["ambient", "glow"]}}, "[shading].terms", "glow"),
+    ],
+)
+def test_errors_name_the_file_and_field(data, field, words):
+    with pytest.raises(SceneError) as info:
+        parse_scene(data, "scenes/x.toml")
+    line = info.value.one_line()
+    assert line.startswith(f"scenes/x.toml: {field}: "), line
+    assert words in line
+    assert "\n" not in line
+
+
+def test_load_scene_reports_toml_syntax_and_missing_files(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[light\nposition = 1")
+    with pytest.raises(SceneError, match="not valid TOML"):
+        load_scene(bad)
+    with pytest.raises(SceneError, match="no such file"):
+        load_scene(tmp_path / "missing.toml")
+
+
+def test_presets_fill_the_material_and_explicit_keys_win():
+    presets = load_presets()
+    for name in ("brass", "bronze", "chrome", "copper", "gold", "silver", "pewter", "emerald", "jade",
+                 "obsidian", "pearl", "ruby", "turquoise", "red_plastic", "black_rubber"):
+        assert name in presets
+    s = parse_scene({"objects": [{"material": {"preset": "gold", "shininess": 5.0}}]})
+    m = s.objects[0].material
+    assert m.kd == presets["gold"]["kd"]
+    assert m.shininess == 5.0
+
+
+def test_override_parses_toml_values_and_validates():
+    s = Scene()
+    key, value = parse_override("objects.0.resolution=16")
+    assert (key, value) == ("objects.0.resolution", 16)
+    s2 = apply_override(s, key, value)
+    assert s2.objects[0].resolution == 16 and s.objects[0].resolution == 64
+    s3 = apply_override(s, *parse_override("shading.interpolation=vertex"))
+    assert s3.shading.interpolation == "vertex"
+    s4 = apply_override(s, *parse_override("light.position=[0, 1, 2]"))
+    assert s4.light.position == [0.0, 1.0, 2.0]
+    with pytest.raises(SceneError, match="interpolation"):
+        apply_override(s, "shading.interpolation", "gouraud")
+    with pytest.raises(SceneError, match="no such"):
+        apply_override(s, "objects.3.radius", 1.0)
+
+
+def test_save_and_load_round_trip(tmp_path):
+    for p in SHIPPED:
+        s = load_scene(p)
+        out = tmp_path / p.name
+        save_scene(s, out)
+        assert load_scene(out) == s
+
+
+def test_object_shading_overrides_scene_defaults():
+    s = load_scene(SCENES_DIR / "three_spheres.toml")
+    assert [s.shading_for(i).interpolation for i in range(3)] == ["flat", "vertex", "fragment"]
+    assert all(s.shading_for(i).model == "phong" for i in range(3))
+
+
+def test_document_edits_emit_and_undo(tmp_path):
+    doc = SceneDocument(Scene())
+    seen = []
+    doc.changed.connect(seen.append)
+    doc.set("objects.0.material.shininess", 50.0)
+    doc.set("shading.model", "blinn-phong")
+    assert seen == ["objects.0.material.shininess", "shading.model"]
+    assert doc.dirty
+    with pytest.raises(SceneError):
+        doc.set("shading.model", "nope")
+    assert doc.scene.shading.model == "blinn-phong"  # a bad edit leaves the scene as it was
+    assert doc.undo() and doc.scene.shading.model == "phong"
+    assert doc.undo() and doc.scene.objects[0].material.shininess == 20.0
+    assert not doc.undo()
+    assert doc.redo() and doc.scene.objects[0].material.shininess == 50.0
+    path = doc.save(tmp_path / "s.toml")
+    assert load_scene(path) == doc.scene and not doc.dirty
