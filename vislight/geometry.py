@@ -18,6 +18,10 @@ import numpy as np
 
 from vislight.transforms import unit
 
+#: codes of ``TriMesh.info["part"]``: which piece of the analytic surface a vertex is on
+PART_SURFACE, PART_TOP, PART_BOTTOM, PART_APEX = 0, 1, 2, 3
+PART_NAMES = ("surface", "top", "bottom", "apex")
+
 
 @dataclass
 class TriMesh:
@@ -26,7 +30,8 @@ class TriMesh:
     points: np.ndarray
     faces: np.ndarray
     normals: np.ndarray | None = None
-    #: per-vertex surface parameters where the shape has them (for diagnostics)
+    #: what the mesh is; for analytic shapes also per-vertex ``"part"`` (a ``PART_*`` code)
+    #: and ``"uv"`` (the surface parameters of that part, see :mod:`vislight.normals`)
     info: dict = field(default_factory=dict)
 
     @property
@@ -92,7 +97,9 @@ def sphere(radius: float = 0.5, resolution: int = 64) -> TriMesh:
     # outward winding: the grid goes +theta then +phi (down from +z), which is clockwise
     # seen from outside; flip.
     faces = faces[:, [0, 2, 1]]
-    return TriMesh(radius * normals, faces.astype(np.int64), normals.copy(), {"shape": "sphere"})
+    uv = np.stack([th.ravel(), ph.ravel()], -1)
+    info = {"shape": "sphere", "part": np.zeros(len(uv), np.int8), "uv": uv}
+    return TriMesh(radius * normals, faces.astype(np.int64), normals.copy(), info)
 
 
 def _disk(radius: float, z: float, n: int, up: bool, offset: int) -> tuple:
@@ -105,7 +112,8 @@ def _disk(radius: float, z: float, n: int, up: bool, offset: int) -> tuple:
     tri = np.stack([np.zeros(n, int), 1 + i, 1 + (i + 1) % n], 1)
     if not up:
         tri = tri[:, [0, 2, 1]]
-    return pts, tri + offset, normals
+    uv = np.vstack([[0.0, 0.0], np.stack([np.full(n, radius), theta], -1)])  # (rho, theta)
+    return pts, tri + offset, normals, uv
 
 
 def cylinder(radius: float = 0.5, height: float = 1.0, resolution: int = 64,
@@ -124,16 +132,20 @@ def cylinder(radius: float = 0.5, height: float = 1.0, resolution: int = 64,
     side_p = np.stack([radius * np.cos(th), radius * np.sin(th), zz], -1).reshape(-1, 3)
     faces = [_grid_faces(rows, n)]
     pts, nrm = [side_p], [side_n]
+    uvs = [np.stack([th.ravel(), zz.ravel()], -1)]
+    parts = [np.full(len(side_p), PART_SURFACE, np.int8)]
     if caps:
         off = len(side_p)
         for z0, up in ((height / 2, True), (-height / 2, False)):
-            p, f, nn = _disk(radius, z0, n, up, off)
+            p, f, nn, uv = _disk(radius, z0, n, up, off)
             pts.append(p)
             faces.append(f)
             nrm.append(nn)
+            uvs.append(uv)
+            parts.append(np.full(len(p), PART_TOP if up else PART_BOTTOM, np.int8))
             off += len(p)
-    return TriMesh(np.vstack(pts), np.vstack(faces).astype(np.int64), np.vstack(nrm),
-                   {"shape": "cylinder"})
+    info = {"shape": "cylinder", "part": np.concatenate(parts), "uv": np.vstack(uvs)}
+    return TriMesh(np.vstack(pts), np.vstack(faces).astype(np.int64), np.vstack(nrm), info)
 
 
 def cone(radius: float = 0.5, height: float = 1.0, resolution: int = 64,
@@ -179,13 +191,19 @@ def cone(radius: float = 0.5, height: float = 1.0, resolution: int = 64,
         raise ValueError(f"unknown apex mode {apex!r}; expected split, shared or zero")
     faces.append(tri)
     pts, nrm = [side_p, ap_p], [side_n, ap_n]
+    ap_uv = np.stack([mid, np.ones(n)], -1) if apex == "split" else np.array([[0.0, 1.0]])
+    uvs = [np.stack([th.ravel(), tt.ravel()], -1), ap_uv]
+    parts = [np.full(len(side_p), PART_SURFACE, np.int8), np.full(len(ap_p), PART_APEX, np.int8)]
     if base:
-        p, f, nn = _disk(radius, -height / 2, n, False, off + len(ap_p))
+        p, f, nn, uv = _disk(radius, -height / 2, n, False, off + len(ap_p))
         pts.append(p)
         faces.append(f)
         nrm.append(nn)
-    return TriMesh(np.vstack(pts), np.vstack(faces).astype(np.int64), np.vstack(nrm),
-                   {"shape": "cone", "apex": apex, "apex_index": off, "apex_count": len(ap_p)})
+        uvs.append(uv)
+        parts.append(np.full(len(p), PART_BOTTOM, np.int8))
+    info = {"shape": "cone", "apex": apex, "apex_index": off, "apex_count": len(ap_p),
+            "part": np.concatenate(parts), "uv": np.vstack(uvs)}
+    return TriMesh(np.vstack(pts), np.vstack(faces).astype(np.int64), np.vstack(nrm), info)
 
 
 def torus(radius: float = 0.5, tube_radius: float = 0.15, resolution: int = 64) -> TriMesh:
@@ -199,8 +217,9 @@ def torus(radius: float = 0.5, tube_radius: float = 0.15, resolution: int = 64) 
     ring = np.stack([np.cos(uu), np.sin(uu), np.zeros_like(uu)], -1)
     pts = radius * ring + tube_radius * normals
     faces = _grid_faces(m, n)
-    return TriMesh(pts.reshape(-1, 3), faces.astype(np.int64), normals.reshape(-1, 3),
-                   {"shape": "torus"})
+    uv = np.stack([uu.ravel(), vv.ravel()], -1)
+    info = {"shape": "torus", "part": np.zeros(len(uv), np.int8), "uv": uv}
+    return TriMesh(pts.reshape(-1, 3), faces.astype(np.int64), normals.reshape(-1, 3), info)
 
 
 def plane(size=(1.0, 1.0), resolution: int = 16) -> TriMesh:
@@ -214,7 +233,8 @@ def plane(size=(1.0, 1.0), resolution: int = 16) -> TriMesh:
     yy, xx = np.meshgrid(y, x, indexing="ij")
     pts = np.stack([xx, yy, np.zeros_like(xx)], -1).reshape(-1, 3)
     normals = np.tile([0.0, 0.0, 1.0], (len(pts), 1))
-    return TriMesh(pts, _grid_faces(ny, nx).astype(np.int64), normals, {"shape": "plane"})
+    info = {"shape": "plane", "part": np.zeros(len(pts), np.int8), "uv": pts[:, :2].copy()}
+    return TriMesh(pts, _grid_faces(ny, nx).astype(np.int64), normals, info)
 
 
 def build(obj, resolution: int | None = None) -> TriMesh:
