@@ -43,7 +43,7 @@ def compose(
 
     Examples
     --------
-    >>> compose(scale=(1, 1, 3))[2, 2]
+    >>> float(compose(scale=(1, 1, 3))[2, 2])
     3.0
     """
     m = np.eye(4)
@@ -153,31 +153,50 @@ def normal_matrix(m: np.ndarray, mode: str = "inverse-transpose") -> np.ndarray:
         The 4x4 (or 3x3) model matrix.
     mode : {"inverse-transpose", "model", "inverse-transpose-unnormalized"}
         ``"inverse-transpose"``: ``inv(M).T``, computed as ``cof(M) / det(M)``; when M is
-        singular (a flattened object) the cofactor matrix scaled to unit norm, which keeps
-        the directions. ``"model"``: the naive ``mat3(M)``, as the lecture's shader does.
-        ``"inverse-transpose-unnormalized"`` is the same matrix as ``"inverse-transpose"``;
-        the name only says the caller skips re-normalisation.
+        singular or nearly so (``|det| <= 1e-12 * max|M_ij|**3``, a flattened object) the
+        cofactor matrix scaled to unit (Frobenius) norm and to the sign of ``det``, which
+        keeps the directions and their outward orientation (so a mirrored, nearly flat
+        object still has outward normals). ``"model"``: the naive ``mat3(M)``, as the
+        lecture's shader does. ``"inverse-transpose-unnormalized"`` is the same matrix as
+        ``"inverse-transpose"``; the name says the caller skips re-normalisation (the
+        renderer then lights with ``|inv(M).T n| != 1``).
+
+    Raises
+    ------
+    VislightError
+        On NaN or Inf, or when the cofactor matrix is zero (rank < 2).
 
     Examples
     --------
     >>> import numpy as np
-    >>> normal_matrix(np.diag([1.0, 1.0, 3.0]))[2, 2]
-    0.3333333333333333
+    >>> round(float(normal_matrix(np.diag([1.0, 1.0, 3.0]))[2, 2]), 12)
+    0.333333333333
     """
     a = np.asarray(m, dtype=float)[:3, :3]
-    if mode == "model":
-        return a.copy()
     if mode not in NORMAL_MATRIX_MODES:
         raise ValueError(f"unknown normal matrix mode {mode!r}; expected {NORMAL_MATRIX_MODES}")
+    check_finite(a)
+    if mode == "model":
+        return a.copy()
     cof = cofactor(a)
     det = float(np.linalg.det(a))
     scale = float(np.abs(a).max()) or 1.0
     if abs(det) > 1e-12 * scale**3:
         return cof / det
     norm = float(np.linalg.norm(cof))
-    if norm == 0.0:
+    if norm == 0.0 or not np.isfinite(norm):
         raise VislightError("the matrix has rank < 2: no normal direction survives it")
-    return cof / norm
+    return cof * (orientation(a) / norm)
+
+
+def orientation(m: np.ndarray) -> float:
+    """Return -1.0 when the 3x3 part of ``m`` mirrors (``det < 0``), else 1.0.
+
+    The renderer flips its front-face test with this sign (a mirror reverses the triangle
+    winding) and :func:`normal_matrix` keeps it for nearly singular matrices, so both
+    agree on which side is outside.
+    """
+    return -1.0 if float(np.linalg.det(np.asarray(m, dtype=float)[:3, :3])) < 0.0 else 1.0
 
 
 def transform_points(m: np.ndarray, points: np.ndarray) -> np.ndarray:
