@@ -73,8 +73,13 @@ def vertex_normals(points: np.ndarray, faces: np.ndarray, weighting: str = "area
     ndarray
         Unit normals; vertices in no face (or only in degenerate faces) get zero.
     """
-    w = corner_weights(points, faces, weighting)
-    acc = _accumulate(np.asarray(faces).ravel(), w.reshape(-1, 3), len(points))
+    faces = np.asarray(faces)
+    if weighting == "area":  # the same face vector at all three corners: no (M, 3, 3) array
+        fn = face_normals(points, faces, normalize=False)
+        acc = sum(_accumulate(faces[:, k], fn, len(points)) for k in range(3))
+    else:
+        w = corner_weights(points, faces, weighting)
+        acc = _accumulate(faces.ravel(), w.reshape(-1, 3), len(points))
     return unit(acc)
 
 
