@@ -1,0 +1,212 @@
+"""How far a render is from the exact reference, in units of 1/255 (numpy only).
+
+The error is taken per channel on the pixels that both images cover, minus a band of
+``band`` pixels along every silhouette (both coverage masks are eroded), where coverage
+rather than lighting differs: a tessellated sphere's outline is a polygon. Statistics:
+mean, RMSE, 99th percentile and max over those pixel channels, for the total and for each
+lighting term, and where the specular highlight of each object peaks and how bright it is
+in the render against the reference (Gouraud's classic failure is a missed or smeared
+highlight).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+TERMS = ("ambient", "diffuse", "specular")
+
+
+def erode(mask: np.ndarray, pixels: int) -> np.ndarray:
+    """Shrink a boolean mask by ``pixels`` (8-neighbourhood, image borders count as outside).
+
+    Examples
+    --------
+    >>> m = np.zeros((7, 7), bool); m[1:6, 1:6] = True
+    >>> int(erode(m, 1).sum()), int(erode(m, 2).sum())
+    (9, 1)
+    """
+    out = np.asarray(mask, bool).copy()
+    for _ in range(max(0, int(pixels))):
+        p = np.pad(out, 1, constant_values=False)
+        acc = p[1:-1, 1:-1].copy()
+        for dr in (0, 1, 2):
+            for dc in (0, 1, 2):
+                acc &= p[dr : dr + out.shape[0], dc : dc + out.shape[1]]
+        out = acc
+    return out
+
+
+def compared_pixels(render_mask: np.ndarray, reference_mask: np.ndarray,
+                    band: int = 2) -> np.ndarray:
+    """Pixels both images cover, away from either silhouette by more than ``band`` pixels."""
+    return erode(render_mask, band) & erode(reference_mask, band)
+
+
+@dataclass(frozen=True)
+class ErrorStats:
+    """Error statistics in 1/255 units over the compared pixel channels."""
+
+    mean: float
+    rmse: float
+    p99: float
+    max: float
+    pixels: int
+
+    def metric(self, name: str) -> float:
+        """The figure a ``[quality] metric`` names (``mean`` or ``p99``)."""
+        return float(getattr(self, name))
+
+
+def to_255(image: np.ndarray) -> np.ndarray:
+    """An image in 0..255 floats: uint8 as is, floats (0..1) scaled after clamping."""
+    a = np.asarray(image)
+    if a.dtype == np.uint8:
+        return a.astype(float)
+    return np.clip(a.astype(float), 0.0, 1.0) * 255.0
+
+
+def error_map(render: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """Per-pixel error (the worst channel) in 1/255 units, shape ``(H, W)``."""
+    return np.abs(to_255(render) - to_255(reference)).max(axis=-1)
+
+
+def error_stats(render: np.ndarray, reference: np.ndarray, where: np.ndarray) -> ErrorStats:
+    """Statistics of ``|render - reference|`` (1/255) over the channels of pixels ``where``.
+
+    With no pixels to compare every figure is 0 and ``pixels`` says so.
+    """
+    diff = np.abs(to_255(render) - to_255(reference))[where]
+    if diff.size == 0:
+        return ErrorStats(0.0, 0.0, 0.0, 0.0, 0)
+    flat = diff.ravel()
+    return ErrorStats(
+        mean=float(flat.mean()),
+        rmse=float(np.sqrt(np.mean(flat * flat))),
+        p99=float(np.percentile(flat, 99)),
+        max=float(flat.max()),
+        pixels=int(diff.shape[0]),
+    )
+
+
+@dataclass(frozen=True)
+class Highlight:
+    """Where one object's specular highlight peaks, in the render and the reference."""
+
+    object: int
+    reference_peak: tuple[int, int]
+    """(row, col) of the brightest specular pixel of the reference."""
+    reference_value: float
+    """Its brightness, 1/255 (mean of the channels)."""
+    render_peak: tuple[int, int]
+    render_value: float
+    distance_px: float
+    """How far the render's peak is from the reference's, in pixels."""
+    ratio: float
+    """Render peak brightness over the reference's (1 = exact, < 1 = missed or smeared)."""
+
+
+def highlights(render_specular: np.ndarray, reference_specular: np.ndarray,
+               object_id: np.ndarray, where: np.ndarray, min_value: float = 2.0
+               ) -> list[Highlight]:
+    """The specular peak of each object, in the render against the reference.
+
+    Parameters
+    ----------
+    render_specular, reference_specular : ndarray (H, W, 3)
+        The specular term alone (uint8 render, float reference).
+    object_id : ndarray (H, W)
+        The reference's object per pixel.
+    where : ndarray (H, W) bool
+        Pixels to search (the compared pixels).
+    min_value : float
+        Objects whose reference highlight is dimmer than this (1/255) are left out.
+    """
+    ren = to_255(render_specular).mean(axis=-1)
+    ref = to_255(reference_specular).mean(axis=-1)
+    out = []
+    for i in np.unique(object_id[where]):
+        sel = where & (object_id == i)
+        if not sel.any():
+            continue
+        ref_i = np.where(sel, ref, -1.0)
+        ren_i = np.where(sel, ren, -1.0)
+        rp = np.unravel_index(int(np.argmax(ref_i)), ref.shape)
+        if ref_i[rp] < min_value:
+            continue
+        qp = np.unravel_index(int(np.argmax(ren_i)), ren.shape)
+        out.append(Highlight(
+            object=int(i),
+            reference_peak=(int(rp[0]), int(rp[1])),
+            reference_value=float(ref_i[rp]),
+            render_peak=(int(qp[0]), int(qp[1])),
+            render_value=float(ren_i[qp]),
+            distance_px=float(np.hypot(rp[0] - qp[0], rp[1] - qp[1])),
+            ratio=float(ren_i[qp] / ref_i[rp]),
+        ))
+    return out
+
+
+@dataclass
+class Comparison:
+    """A render measured against the reference."""
+
+    error: ErrorStats
+    terms: dict[str, ErrorStats] = field(default_factory=dict)
+    highlights: list[Highlight] = field(default_factory=list)
+    band: int = 2
+    covered_render: int = 0
+    covered_reference: int = 0
+
+    def to_dict(self) -> dict:
+        """Plain numbers, for JSON."""
+        return {
+            "error_mean": self.error.mean,
+            "error_rmse": self.error.rmse,
+            "error_p99": self.error.p99,
+            "error_max": self.error.max,
+            "pixels": self.error.pixels,
+            "band": self.band,
+            "covered_render": self.covered_render,
+            "covered_reference": self.covered_reference,
+            "terms": {k: asdict(v) for k, v in self.terms.items()},
+            "highlights": [asdict(h) for h in self.highlights],
+        }
+
+
+def compare(render: np.ndarray, render_mask: np.ndarray, reference, band: int = 2,
+            term_renders: dict[str, np.ndarray] | None = None) -> Comparison:
+    """Measure a render (uint8) against a :class:`~vislight.reference.ReferenceImage`.
+
+    Parameters
+    ----------
+    render : ndarray (H, W, 3) uint8
+        The render.
+    render_mask : ndarray (H, W) bool
+        Pixels the render covers (from its depth buffer).
+    reference : ReferenceImage
+        The exact image at the same size.
+    band : int
+        Silhouette band left out, in pixels.
+    term_renders : dict, optional
+        ``{"ambient": img, ...}``: renders with one term on each; gives per-term figures and
+        the highlight peaks (without it the peaks come from the total images).
+    """
+    if render.shape[:2] != reference.mask.shape:
+        raise ValueError(f"render {render.shape[:2]} and reference {reference.mask.shape} "
+                         "differ in size")
+    where = compared_pixels(render_mask, reference.mask, band)
+    out = Comparison(
+        error=error_stats(render, reference.image, where),
+        band=band,
+        covered_render=int(np.sum(render_mask)),
+        covered_reference=int(np.sum(reference.mask)),
+    )
+    term_renders = term_renders or {}
+    for name, img in term_renders.items():
+        out.terms[name] = error_stats(img, np.clip(reference.term(name), 0.0, 1.0), where)
+    spec_render = term_renders.get("specular", render)
+    spec_ref = reference.specular if "specular" in term_renders else reference.image
+    out.highlights = highlights(spec_render, spec_ref, reference.object_id, where)
+    return out

@@ -1,0 +1,117 @@
+"""A VTK render measured against the exact reference: coverage, per-term renders, metrics."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import vtk
+from vtk.util.numpy_support import vtk_to_numpy
+
+from vislight.metrics import TERMS, Comparison, compare
+from vislight.reference import ReferenceImage, render_reference
+from vislight.scene import apply_override
+
+
+def read_coverage(ren_win: vtk.vtkRenderWindow) -> np.ndarray:
+    """Pixels something was drawn at (depth below the far plane), ``(H, W)`` bool, row 0 top.
+
+    Call after a render.
+    """
+    w2i = vtk.vtkWindowToImageFilter()
+    w2i.SetInput(ren_win)
+    w2i.SetInputBufferTypeToZBuffer()
+    w2i.ReadFrontBufferOff()
+    w2i.ShouldRerenderOff()
+    w2i.Update()
+    img = w2i.GetOutput()
+    w, h, _ = img.GetDimensions()
+    z = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w)
+    return np.ascontiguousarray(z[::-1] < 1.0)
+
+
+def with_terms(scene, terms: list[str]):
+    """The scene with only ``terms`` on, for every object (object overrides included)."""
+    out = apply_override(scene, "shading.terms", list(terms))
+    for i, obj in enumerate(scene.objects):
+        if obj.shading.terms is not None:
+            out = apply_override(out, f"objects.{i}.shading.terms", list(terms))
+    return out
+
+
+def term_keys(scene) -> list[str]:
+    """The keys to apply to a view after :func:`with_terms` (the least work)."""
+    keys = ["shading.terms"]
+    keys += [f"objects.{i}.shading" for i, o in enumerate(scene.objects)
+             if o.shading.terms is not None]
+    return keys
+
+
+@dataclass
+class Measurement:
+    """A VTK render, its coverage, each term alone, the reference and the comparison."""
+
+    render: np.ndarray
+    mask: np.ndarray
+    terms: dict[str, np.ndarray]
+    reference: ReferenceImage
+    comparison: Comparison
+
+
+def render_terms(view) -> dict[str, np.ndarray]:
+    """Render the view's scene once per term (uniforms only), then restore it."""
+    from vislight.render.scene_view import read_pixels
+
+    scene = view.scene
+    out = {}
+    for t in TERMS:
+        s = with_terms(scene, [t])
+        view.scene = s
+        for k in term_keys(scene):
+            view.apply(k)
+        view.render()
+        out[t] = read_pixels(view.plotter.ren_win)
+    view.scene = scene
+    for k in term_keys(scene):
+        view.apply(k)
+    return out
+
+
+def measure(scene, base_dir: Path | None = None, view=None, terms: bool = True,
+            band: int = 2, file: str | None = None) -> Measurement:
+    """Render a scene through VTK (our shaders) and the reference; compare them.
+
+    Parameters
+    ----------
+    scene : Scene
+        What to draw.
+    base_dir : Path, optional
+        Mesh paths are relative to it.
+    view : SceneView, optional
+        Reuse this view (its scene is replaced by ``scene``); a new offscreen one otherwise.
+    terms : bool
+        Also render each term alone and measure it.
+    band : int
+        Silhouette band left out, pixels.
+    file : str, optional
+        Named in errors.
+    """
+    from vislight.render.scene_view import SceneView, read_pixels
+
+    reference = render_reference(scene, file=file)
+    own = view is None
+    if own:
+        view = SceneView(scene, base_dir=base_dir)
+    else:
+        view.set_scene(scene, "")
+    try:
+        view.render()
+        image = read_pixels(view.plotter.ren_win)
+        mask = read_coverage(view.plotter.ren_win)
+        term_images = render_terms(view) if terms else {}
+    finally:
+        if own:
+            view.close()
+    comp = compare(image, mask, reference, band, term_images)
+    return Measurement(image, mask, term_images, reference, comp)
