@@ -1,21 +1,45 @@
 """Reading users' mesh files (PLY, STL, OBJ, VTK/VTP) into triangle meshes.
 
-Reading goes through pyvista; every failure becomes a one-line
-:class:`~vislight.errors.MeshError` naming the file.
+A file goes through three gates: its header and size are checked by us
+(:mod:`vislight.mesh_headers`), then a VTK reader reads it with VTK's own messages
+silenced and its errors collected, then the triangles are checked and repaired
+(:mod:`vislight.mesh_checks`). Every failure is a one-line
+:class:`~vislight.errors.MeshError` naming the file; repairs (triangulated polygons,
+dropped zero-area faces, flipped inward winding) are listed in ``mesh.info["warnings"]``.
 """
 
 from __future__ import annotations
 
+import contextlib
+import functools
+import os
 from pathlib import Path
 
 import numpy as np
 
 from vislight.errors import MeshError
 from vislight.geometry import TriMesh
+from vislight.mesh_checks import check_mesh
+from vislight.mesh_headers import check_header
 
-#: the most triangles a mesh file may have (a guard against loading a huge file by mistake)
+#: the most triangles a mesh file may have (a guard against loading a huge file by mistake);
+#: the ``VISLIGHT_MAX_TRIANGLES`` environment variable overrides it
 MAX_TRIANGLES = 5_000_000
 SUFFIXES = (".ply", ".stl", ".obj", ".vtk", ".vtp")
+#: the VTK reader class for each suffix
+READERS = {
+    ".ply": "vtkPLYReader",
+    ".stl": "vtkSTLReader",
+    ".obj": "vtkOBJReader",
+    ".vtp": "vtkXMLPolyDataReader",
+    ".vtk": "vtkGenericDataObjectReader",
+}
+
+
+def triangle_limit() -> int:
+    """The configured triangle limit (``VISLIGHT_MAX_TRIANGLES`` or :data:`MAX_TRIANGLES`)."""
+    text = os.environ.get("VISLIGHT_MAX_TRIANGLES", "")
+    return int(text) if text.strip().isdigit() else MAX_TRIANGLES
 
 
 def resolve_path(path: str, base_dir: Path | None) -> Path:
@@ -26,53 +50,139 @@ def resolve_path(path: str, base_dir: Path | None) -> Path:
     return p
 
 
-def read_mesh(path: str | Path, max_triangles: int = MAX_TRIANGLES) -> TriMesh:
+def read_mesh(path: str | Path, max_triangles: int | None = None) -> TriMesh:
     """Read a mesh file and return its triangles, and its normals where the file has them.
+
+    Reads are cached by (path, modification time, size), so checking a scene and then
+    drawing it reads each file once. The returned mesh is a copy: changing it does not
+    change the cache.
+
+    Parameters
+    ----------
+    path : str or Path
+        The mesh file.
+    max_triangles : int, optional
+        The most triangles allowed (default: :func:`triangle_limit`).
 
     Raises
     ------
     MeshError
-        For a missing, unreadable, empty or non-finite mesh, or one over ``max_triangles``.
+        For a missing, unreadable, empty, truncated, non-finite or face-less mesh, or one
+        over the limit.
     """
-    import pyvista as pv  # the only VTK use of this module: reading files
-
     path = Path(path)
     file = str(path)
+    limit = triangle_limit() if max_triangles is None else int(max_triangles)
     if not path.exists():
         raise MeshError("no such file", file)
+    if path.is_dir():
+        raise MeshError("is a directory, expected a mesh file", file)
     if path.suffix.lower() not in SUFFIXES:
         raise MeshError(f"unknown mesh format {path.suffix!r}; expected one of {SUFFIXES}", file)
-    if path.stat().st_size == 0:
+    st = path.stat()
+    if st.st_size == 0:
         raise MeshError("the file is empty", file)
+    mesh = _read_cached(str(path.resolve()), file, st.st_mtime_ns, st.st_size, limit)
+    return TriMesh(
+        mesh.points.copy(),
+        mesh.faces.copy(),
+        None if mesh.normals is None else mesh.normals.copy(),
+        {**mesh.info, "warnings": list(mesh.info["warnings"])},
+    )
+
+
+@functools.lru_cache(maxsize=8)
+def _read_cached(resolved: str, file: str, _mtime: int, _size: int, limit: int) -> TriMesh:
     try:
-        data = pv.read(file)
-    except Exception as exc:  # readers raise many kinds of errors
-        raise MeshError(f"cannot read the mesh ({type(exc).__name__}: {exc})".strip(), file) from None
-    if isinstance(data, pv.MultiBlock):
-        data = data.combine()
+        data = Path(resolved).read_bytes()
+    except OSError as exc:
+        raise MeshError(f"cannot read ({exc.strerror})", file) from None
+    suffix = Path(resolved).suffix.lower()
+    check_header(data, suffix, file, limit)
+    del data
+    poly = _vtk_read(resolved, suffix, file)
+    points, faces, normals, warnings = _triangles(poly, file)
+    points, faces, normals, more = check_mesh(points, faces, normals, file, limit)
+    info = {"shape": "mesh", "path": file, "warnings": warnings + more}
+    return TriMesh(points, faces, normals, info)
+
+
+@contextlib.contextmanager
+def quiet_vtk():
+    """Silence VTK's output window (warnings and errors printed to stderr) for a while."""
+    import vtk
+
+    was = vtk.vtkObject.GetGlobalWarningDisplay()
+    vtk.vtkObject.GlobalWarningDisplayOff()
     try:
-        surf = data.extract_surface() if not isinstance(data, pv.PolyData) else data
-        if surf.n_points == 0:
-            raise MeshError("the mesh has no points", file)
-        if surf.n_cells == 0 or surf.n_faces_strict == 0:
-            raise MeshError("the mesh has no faces (a point cloud cannot be lit)", file)
-        tri = surf.triangulate()
-    except MeshError:
-        raise
-    except Exception as exc:
-        raise MeshError(f"cannot use the mesh ({exc})", file) from None
-    if tri.n_cells > max_triangles:
-        raise MeshError(
-            f"{tri.n_cells:,} triangles is more than the limit of {max_triangles:,}", file
-        )
-    faces = tri.regular_faces if tri.n_cells else np.empty((0, 3), int)
-    points = np.asarray(tri.points, dtype=float)
-    if not np.all(np.isfinite(points)):
-        bad = int(np.sum(~np.all(np.isfinite(points), axis=1)))
-        raise MeshError(f"{bad} vertices hold NaN or Inf coordinates", file)
-    normals = None
-    if "Normals" in tri.point_data:
-        normals = np.asarray(tri.point_data["Normals"], dtype=float)
-    elif tri.point_data.active_normals is not None:
-        normals = np.asarray(tri.point_data.active_normals, dtype=float)
-    return TriMesh(points, np.asarray(faces, dtype=np.int64), normals, {"shape": "mesh", "path": file})
+        yield
+    finally:
+        vtk.vtkObject.SetGlobalWarningDisplay(was)
+
+
+def _vtk_read(resolved: str, suffix: str, file: str):
+    """Read with VTK, silenced; return a ``vtkPolyData`` of the surface."""
+    import vtk
+
+    errors: list[str] = []
+
+    def on_error(_obj, _event, message=""):
+        errors.append(str(message).strip().splitlines()[-1] if message else "read error")
+
+    on_error.CallDataType = vtk.VTK_STRING
+    reader = getattr(vtk, READERS[suffix])()
+    reader.SetFileName(resolved)
+    reader.AddObserver(vtk.vtkCommand.ErrorEvent, on_error)
+    with quiet_vtk():
+        reader.Update()
+        out = reader.GetOutputDataObject(0)
+        if errors or out is None:
+            raise MeshError(f"the reader failed: {errors[0] if errors else 'no output'}", file)
+        if not isinstance(out, vtk.vtkPolyData):
+            if not isinstance(out, vtk.vtkDataSet):
+                raise MeshError(f"holds a {out.GetClassName()}, expected a surface mesh", file)
+            surf = vtk.vtkDataSetSurfaceFilter()
+            surf.SetInputData(out)
+            surf.Update()
+            out = surf.GetOutput()
+    return out
+
+
+def _triangles(poly, file: str):
+    """Triangulate a ``vtkPolyData``; return points, faces, normals and warnings."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+
+    warnings: list[str] = []
+    if poly.GetNumberOfPoints() == 0:
+        raise MeshError("the mesh has no points", file)
+    n_polys, n_strips = poly.GetNumberOfPolys(), poly.GetNumberOfStrips()
+    if n_polys + n_strips == 0:
+        raise MeshError("the mesh has no faces (a point cloud cannot be lit)", file)
+    n = poly.GetNumberOfPoints()
+    for cells in (poly.GetPolys(), poly.GetStrips()):
+        ids = vtk_to_numpy(cells.GetConnectivityArray()) if cells.GetNumberOfCells() else None
+        if ids is not None and len(ids) and (ids.min() < 0 or ids.max() >= n):
+            raise MeshError(f"faces refer to vertices that do not exist (the file has {n})", file)
+    if n_polys:
+        offsets = vtk_to_numpy(poly.GetPolys().GetOffsetsArray())
+        sides = np.diff(offsets)
+        more, less = int(np.sum(sides > 3)), int(np.sum(sides < 3))
+        if more:
+            warnings.append(f"triangulated {more:,} polygons with more than 3 sides")
+        if less:
+            warnings.append(f"dropped {less:,} faces with fewer than 3 corners")
+    tri = vtk.vtkTriangleFilter()
+    tri.SetInputData(poly)
+    tri.PassVertsOff()
+    tri.PassLinesOff()
+    with quiet_vtk():
+        tri.Update()
+    out = tri.GetOutput()
+    if out.GetNumberOfPolys() == 0:
+        raise MeshError("the mesh has no faces with 3 or more corners", file)
+    cells = vtk_to_numpy(out.GetPolys().GetConnectivityArray()).astype(np.int64)
+    points = vtk_to_numpy(out.GetPoints().GetData()).astype(float)
+    normals = out.GetPointData().GetNormals()
+    normals = None if normals is None else vtk_to_numpy(normals).astype(float)
+    return points, cells.reshape(-1, 3), normals, warnings

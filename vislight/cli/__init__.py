@@ -10,7 +10,9 @@ from __future__ import annotations
 import argparse
 import importlib
 import importlib.util
+import os
 import sys
+import warnings
 
 from vislight import __version__
 from vislight.errors import VislightError
@@ -59,10 +61,20 @@ def main(argv: list[str] | None = None, extra: dict[str, tuple[str, str]] | None
         parser.print_help()
         return 0
     try:
-        return int(args._run(args) or 0)
+        with warnings.catch_warnings():
+            # numpy's overflow/invalid warnings: the results are checked for NaN/Inf anyway
+            warnings.filterwarnings("ignore", category=RuntimeWarning, module=r"vislight\.")
+            return int(args._run(args) or 0)
     except VislightError as exc:
-        print(f"error: {exc.one_line()}", file=sys.stderr)
+        print(f"error: {' '.join(exc.one_line().splitlines())}", file=sys.stderr)
         return 2
+    except Exception as exc:  # a bug, not bad input: still one line, unless asked for more
+        if os.environ.get("VISLIGHT_TRACEBACK"):
+            raise
+        what = " ".join(str(exc).splitlines()) or type(exc).__name__
+        print(f"error: internal error ({type(exc).__name__}: {what}); "
+              "rerun with VISLIGHT_TRACEBACK=1 for the traceback", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130

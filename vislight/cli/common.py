@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import os
+import sys
 import tempfile
 from pathlib import Path
 
@@ -27,7 +28,10 @@ def add_scene_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def scene_from_args(args: argparse.Namespace) -> tuple[Scene, Path]:
-    """Load ``args.scene`` and apply ``--size`` and ``--set`` (validated like the file)."""
+    """Load ``args.scene``, apply ``--size`` and ``--set`` (validated like the file), check it.
+
+    Warnings about repaired mesh files go to stderr; every error is a ``VislightError``.
+    """
     path = Path(args.scene)
     scene = load_scene(path)
     for text in args.overrides:
@@ -39,6 +43,11 @@ def scene_from_args(args: argparse.Namespace) -> tuple[Scene, Path]:
         except ValueError:
             raise VislightError(f"expected WIDTHxHEIGHT, got {args.size!r}", "--size") from None
         scene = apply_override(scene, "window.size", [w, h], file="--size")
+    # files the scene names, transforms, the light: all checked before VTK opens a window
+    from vislight.preflight import check_scene
+
+    for warning in check_scene(scene, str(path), path.parent):
+        print(f"warning: {path}: {warning}", file=sys.stderr)
     return scene, path
 
 

@@ -1,0 +1,167 @@
+"""Bad mesh files: each an error or a repair with a warning; valid files still read."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from vislight.errors import MeshError
+from vislight.mesh_checks import check_mesh, is_closed, signed_volume
+from vislight.meshio import read_mesh
+
+MESHES = Path(__file__).parent / "bad_input" / "meshes"
+
+ERRORS = {
+    "empty.ply": "the file is empty",
+    "truncated.ply": "truncated",
+    "truncated_binary.ply": "truncated",
+    "truncated.stl": "truncated or not STL",
+    "truncated_ascii.stl": "truncated ASCII STL",
+    "noise.stl": "not STL",
+    "noise.ply": "not a PLY file",
+    "noise.obj": "binary bytes",
+    "not_a_mesh.ply": "not a PLY file",
+    "nan_vertex.obj": "NaN or Inf",
+    "point_cloud.ply": "no faces",
+    "lines_only.obj": "no faces",
+    "bad_index.obj": "do not exist",
+    "all_zero_area.obj": "zero area",
+    "unknown_format.xyz": "unknown mesh format",
+}
+
+
+@pytest.mark.parametrize("name", list(ERRORS))
+def test_bad_mesh_is_one_clean_error(name, capfd):
+    with pytest.raises(MeshError) as info:
+        read_mesh(MESHES / name)
+    line = info.value.one_line()
+    assert line.startswith(str(MESHES / name)) and ERRORS[name] in line
+    assert "\n" not in line
+    captured = capfd.readouterr()
+    assert captured.err == "" and captured.out == "", "VTK printed something"
+
+
+def test_quads_are_triangulated():
+    mesh = read_mesh(MESHES / "quads.obj")
+    assert mesh.n_faces == 12 and mesh.n_points == 8
+    assert any("triangulated 6 polygons" in w for w in mesh.info["warnings"])
+    assert signed_volume(mesh.points, mesh.faces) == pytest.approx(1.0)
+
+
+def test_zero_area_faces_are_dropped():
+    mesh = read_mesh(MESHES / "zero_area_faces.obj")
+    assert mesh.n_faces == 4
+    p = mesh.points[mesh.faces]
+    assert np.all(np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1) > 0)
+    assert any("dropped 1 of 5" in w for w in mesh.info["warnings"])
+
+
+def test_inward_mesh_is_flipped_outward():
+    mesh = read_mesh(MESHES / "inward.obj")
+    assert is_closed(mesh.faces)
+    assert signed_volume(mesh.points, mesh.faces) == pytest.approx(1 / 6)
+    assert any("wound inward" in w for w in mesh.info["warnings"])
+
+
+def test_inward_file_normals_are_flipped_too():
+    tet = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
+    outward = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    inward = outward[:, [0, 2, 1]]
+    normals = tet - tet.mean(axis=0)  # roughly outward
+    _, faces, n, warnings = check_mesh(tet, inward, -normals, "t.obj", 100)
+    assert signed_volume(tet, faces) > 0
+    assert np.allclose(n, normals) and len(warnings) == 2
+    _, _, n2, _ = check_mesh(tet, inward, normals, "t.obj", 100)  # already outward: kept
+    assert np.allclose(n2, normals)
+
+
+def test_open_mesh_orientation_is_left_alone():
+    pts = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float)
+    _, faces, _, warnings = check_mesh(pts, np.array([[0, 2, 1]]), None, "t.obj", 10)
+    assert faces.tolist() == [[0, 2, 1]] and warnings == []
+
+
+def test_bad_file_normals_are_ignored():
+    pts = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float)
+    bad = np.full((3, 3), np.nan)
+    _, _, n, warnings = check_mesh(pts, np.array([[0, 1, 2]]), bad, "t.obj", 10)
+    assert n is None and "NaN" in warnings[0]
+
+
+def _sphere(tmp_path: Path, name: str, **save):
+    import pyvista as pv
+
+    sphere = pv.Sphere(theta_resolution=24, phi_resolution=16)
+    path = tmp_path / name
+    sphere.save(path, **save)
+    return path, sphere.n_cells
+
+
+@pytest.mark.parametrize(
+    "name,save",
+    [("a.ply", {"binary": True}), ("b.ply", {"binary": False}), ("a.stl", {"binary": True}),
+     ("b.stl", {"binary": False}), ("a.obj", {}), ("a.vtp", {}), ("a.vtk", {})],
+)
+def test_valid_files_still_read(tmp_path, name, save, capfd):
+    path, n = _sphere(tmp_path, name, **save)
+    mesh = read_mesh(path)
+    assert mesh.n_faces == n and mesh.info["warnings"] == []
+    assert signed_volume(mesh.points, mesh.faces) > 0
+    assert capfd.readouterr().err == ""
+
+
+def test_binary_stl_whose_header_says_solid(tmp_path):
+    """Many exporters start a binary STL's header with "solid": the size decides."""
+    path, n = _sphere(tmp_path, "s.stl", binary=True)
+    data = bytearray(path.read_bytes())
+    data[:5] = b"solid"
+    path.write_bytes(bytes(data))
+    assert read_mesh(path).n_faces == n
+
+
+def test_mesh_over_the_limit_from_the_header(tmp_path, monkeypatch):
+    path, n = _sphere(tmp_path, "big.ply", binary=True)
+    monkeypatch.setenv("VISLIGHT_MAX_TRIANGLES", str(n // 4))
+    with pytest.raises(MeshError, match="more than the limit"):
+        read_mesh(path)
+    monkeypatch.setenv("VISLIGHT_MAX_TRIANGLES", str(n))
+    assert read_mesh(path).n_faces == n
+
+
+def test_mesh_over_the_limit_after_triangulation(tmp_path):
+    """An OBJ of quads: the header count (faces) passes, the triangle count does not."""
+    lines = [f"v {x} {y} 0" for y in range(11) for x in range(11)]
+    lines += [f"f {r * 11 + c + 1} {r * 11 + c + 2} {r * 11 + c + 13} {r * 11 + c + 12}"
+              for r in range(10) for c in range(10)]
+    path = tmp_path / "grid.obj"
+    path.write_text("\n".join(lines) + "\n")
+    with pytest.raises(MeshError, match="200 triangles is more than the limit of 150"):
+        read_mesh(path, max_triangles=150)
+    assert read_mesh(path, max_triangles=200).n_faces == 200
+
+
+def test_big_mesh_through_the_cli(tmp_path, monkeypatch, capfd):
+    from ui.main import main
+
+    path, n = _sphere(tmp_path, "big.stl", binary=True)
+    scene = tmp_path / "s.toml"
+    scene.write_text(f'[window]\nsize = [200, 150]\n[[objects]]\nshape = "mesh"\npath = "{path.name}"\n')
+    monkeypatch.setenv("VISLIGHT_MAX_TRIANGLES", "100")
+    rc = main(["render", str(scene), "-o", str(tmp_path / "o.png")])
+    err = capfd.readouterr().err.splitlines()
+    assert rc == 2 and len(err) == 1
+    assert err[0].startswith(f"error: {scene}: [[objects]][0].path: big.stl: ")
+    assert f"{n:,} faces, more than the limit of 100" in err[0]
+    assert not (tmp_path / "o.png").exists()
+
+
+def test_reads_are_cached_and_follow_the_file(tmp_path):
+    path, n = _sphere(tmp_path, "m.ply", binary=False)
+    a = read_mesh(path)
+    a.points[:] = 0.0  # a copy: the cache is not touched
+    assert np.ptp(read_mesh(path).points) > 0
+    path.write_bytes(b"")
+    with pytest.raises(MeshError, match="empty"):
+        read_mesh(path)

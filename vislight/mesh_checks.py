@@ -1,0 +1,118 @@
+"""Checks and repairs of a triangle mesh read from a user's file (numpy only).
+
+Decisions, per problem:
+
+- no points, no faces (a point cloud), NaN/Inf coordinates, face indices out of range,
+  every face of zero area, more triangles than the limit: an error;
+- some faces of zero area: dropped, with a warning;
+- a closed mesh wound inward (negative signed volume): faces flipped, with a warning;
+- normals in the file of the wrong count or holding NaN/Inf: ignored, with a warning.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from vislight.errors import MeshError
+
+#: a face whose area is below this fraction of the squared bounding-box diagonal is zero
+ZERO_AREA = 1e-14
+
+
+def signed_volume(points: np.ndarray, faces: np.ndarray) -> float:
+    """Signed volume enclosed by a closed triangle mesh (positive when wound outward)."""
+    p = points[faces]
+    return float(np.sum(np.einsum("ij,ij->i", p[:, 0], np.cross(p[:, 1], p[:, 2]))) / 6.0)
+
+
+def is_closed(faces: np.ndarray) -> bool:
+    """True when every edge is shared by exactly two faces (a closed surface)."""
+    if len(faces) == 0:
+        return False
+    edges = np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
+    _, counts = np.unique(edges, axis=0, return_counts=True)
+    return bool(np.all(counts == 2))
+
+
+def check_mesh(
+    points: np.ndarray,
+    faces: np.ndarray,
+    normals: np.ndarray | None,
+    file: str,
+    max_triangles: int,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, list[str]]:
+    """Validate and repair a triangle mesh.
+
+    Parameters
+    ----------
+    points : ndarray, shape (N, 3)
+    faces : ndarray, shape (M, 3)
+        Triangles (already triangulated).
+    normals : ndarray or None
+        Point normals from the file.
+    file : str
+        The file name, for errors.
+    max_triangles : int
+        The most triangles allowed.
+
+    Returns
+    -------
+    points, faces, normals, warnings
+        The repaired mesh and what was done to it (one sentence each).
+
+    Raises
+    ------
+    MeshError
+        For problems that cannot be repaired (see the module docstring).
+    """
+    warnings: list[str] = []
+    points = np.asarray(points, dtype=float).reshape(-1, 3)
+    faces = np.asarray(faces, dtype=np.int64).reshape(-1, 3)
+    if len(points) == 0:
+        raise MeshError("the mesh has no points", file)
+    if len(faces) == 0:
+        raise MeshError("the mesh has no faces (a point cloud cannot be lit)", file)
+    if len(faces) > max_triangles:
+        raise MeshError(
+            f"{len(faces):,} triangles is more than the limit of {max_triangles:,} "
+            "(VISLIGHT_MAX_TRIANGLES)",
+            file,
+        )
+    finite = np.all(np.isfinite(points), axis=1)
+    if not np.all(finite):
+        raise MeshError(f"{int(np.sum(~finite))} vertices hold NaN or Inf coordinates", file)
+    if faces.min() < 0 or faces.max() >= len(points):
+        bad = int(np.sum(np.any((faces < 0) | (faces >= len(points)), axis=1)))
+        raise MeshError(
+            f"{bad} faces refer to vertices that do not exist (the file has {len(points)})", file
+        )
+    extent = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
+    p = points[faces]
+    area2 = np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1)
+    zero = area2 <= ZERO_AREA * max(extent, 1e-300) ** 2
+    if np.all(zero):
+        raise MeshError(f"all {len(faces):,} faces have zero area (nothing to light)", file)
+    if np.any(zero):
+        warnings.append(f"dropped {int(zero.sum()):,} of {len(faces):,} faces with zero area")
+        faces = faces[~zero]
+    if normals is not None:
+        normals = np.asarray(normals, dtype=float)
+        if normals.shape != points.shape:
+            warnings.append(
+                f"the file's normals ({len(normals)}) do not match its points ({len(points)}); "
+                "ignored"
+            )
+            normals = None
+        elif not np.all(np.isfinite(normals)):
+            warnings.append("the file's normals hold NaN or Inf; ignored")
+            normals = None
+    if is_closed(faces) and signed_volume(points, faces) < 0:
+        faces = faces[:, [0, 2, 1]]
+        warnings.append("the faces are wound inward (negative signed volume); flipped outward")
+        if normals is not None:
+            fn = np.cross(p[~zero][:, 1] - p[~zero][:, 0], p[~zero][:, 2] - p[~zero][:, 0])
+            corner = normals[faces[:, 0]]
+            if np.sum(np.einsum("ij,ij->i", fn, corner)) > 0:  # they follow the inward winding
+                normals = -normals
+                warnings.append("the file's normals pointed inward too; flipped")
+    return points, faces, normals, warnings
