@@ -114,6 +114,9 @@ class SceneView:
         self.builds = ShaderBuildCounter()
         self.objects: list[ObjectActor] = []
         self.overlays: list = []  # objects with apply(view, key); e.g. the normals arrows
+        from vislight.render.arrows import NormalArrows  # the scene's [arrows] table
+
+        self.overlays.append(NormalArrows())
         self.frame_ms: list[float] = []
         self._setup_window()
         self._setup_light()
@@ -126,7 +129,7 @@ class SceneView:
         rw = self.plotter.ren_win
         rw.SetMultiSamples(int(w.multisamples))
         self.renderer.SetBackground(*w.background)
-        if self.plotter.off_screen:
+        if getattr(self.plotter, "off_screen", False):  # a QtInteractor has none
             self.plotter.window_size = list(w.size)
 
     def _setup_light(self) -> None:
@@ -176,6 +179,7 @@ class SceneView:
         oa.mesh = object_mesh(obj, self.base_dir, res)
         oa.resolution = res
         oa.mapper.SetInputData(to_polydata(oa.mesh))
+        oa.uniforms.set_two_sided(obj.shape)
 
     def _update_transform(self, i: int) -> None:
         oa = self.objects[i]

@@ -16,7 +16,7 @@ import vtk
 
 from vislight.lighting import INTERPOLATION_CODES, MODEL_CODES
 from vislight.paths import SHADER_DIR
-from vislight.transforms import analyze, normal_matrix
+from vislight.transforms import normal_matrix, orientation
 
 #: (stage, VTK tag, replace_first, file names) in the order they are applied
 REPLACEMENTS = (
@@ -120,9 +120,17 @@ class LightingUniforms:
     def set_transform(self, world: np.ndarray, mode: str) -> None:
         """The model matrix (kept for the per-frame camera-relative update) and normal matrix."""
         self.world_matrix = np.asarray(world, float)
+        m3 = self.world_matrix[:3, :3]
         self._mat3("vlNormalMatrix", normal_matrix(self.world_matrix, mode))
-        det = analyze(self.world_matrix).det
-        self._float("vlFrontSign", -1.0 if det < 0 else 1.0)
+        # flat shading starts from the true face normal: it is already right for the
+        # inverse transpose; the naive matrix takes it to object space (M^T) and back by M
+        naive = mode == "model"
+        self._mat3("vlFaceToObject", m3.T if naive else np.eye(3))
+        self._mat3("vlFaceNormalMatrix", m3 if naive else np.eye(3))
+        self._float("vlFrontSign", orientation(self.world_matrix))
+        # "inverse-transpose-unnormalized" (the transform lab's third mode) lights with n as
+        # the matrix leaves it; the scene's modes re-normalise
+        self._float("vlRenormalize", 0.0 if mode == "inverse-transpose-unnormalized" else 1.0)
 
     def set_light_geometry(self, light) -> None:
         """Point light position (world) or directional light direction."""
@@ -144,8 +152,15 @@ class LightingUniforms:
         for u in self._stages:
             u.SetUniform4f("vlLight", [float(x) for x in light])
 
+    def set_two_sided(self, shape: str) -> None:
+        """Open surfaces (a plane, a mesh file) are lit on the side that faces the eye also in
+        Gouraud mode; closed shapes never show their back faces, and a vertex normal near the
+        silhouette must not be flipped."""
+        self._float("vlTwoSided", 1.0 if shape in ("plane", "mesh") else 0.0)
+
     def set_all(self, scene, index: int, eye: np.ndarray, world: np.ndarray) -> None:
         """Set every uniform of object ``index``."""
+        self.set_two_sided(scene.objects[index].shape)
         self.set_shading(scene.shading_for(index))
         self.set_material(scene.objects[index].material)
         self.set_light_colors(scene.light)

@@ -1,30 +1,19 @@
   // vislight fragment stage (replaces VTK's Light::Impl tag).
+  // The three modes are selected, not branched: a software rasteriser runs both sides of a
+  // branch anyway, so the code is kept short for each.
+  vec3 p = vlPosOrColor;
+  // flat: the true normal of the transformed face, facing the eye, then taken to object
+  // space and through the scene's normal matrix: B * normalize(A * face) is the face itself
+  // for "inverse-transpose" (A = B = I) and the naive M * (object-space face normal) for
+  // "model" (A = M^T, B = M).
+  vec3 face = cross(dFdx(p), dFdy(p));
+  face = dot(face, p) > 0.0 ? -face : face;
+  vec3 nFlat = vlFaceNormalMatrix * vlSafeNormalize(vlFaceToObject * face);
+  // fragment (Phong shading): the interpolated normal, two-sided
   bool vlFrontFace = gl_FrontFacing == (vlFrontSign > 0.0);
-  vec3 vlColor;
-  if (vlInterp == 1)
-  {
-    // Gouraud: the colour was lit at the vertices and interpolated
-    vlColor = vlFrontFace ? vlFront : vlBack;
-  }
-  else
-  {
-    vec3 n;
-    if (vlInterp == 0)
-    {
-      // flat: one normal per face: the object-space unit face normal through our normal
-      // matrix, oriented like the transformed face as seen from the eye (two-sided)
-      vec3 faceMC = cross(dFdx(vlPosMC), dFdy(vlPosMC));
-      vec3 faceWC = cross(dFdx(vlPosRel), dFdy(vlPosRel));
-      if (dot(faceWC, vlPosRel) > 0.0) { faceWC = -faceWC; }
-      n = vlNormalMatrix * vlSafeNormalize(faceMC);
-      if (dot(n, faceWC) < 0.0) { n = -n; }
-    }
-    else
-    {
-      // fragment (Phong shading): the interpolated normal, lit here
-      n = vlFrontFace ? vlNormal : -vlNormal;
-    }
-    vec3 a, d, s;
-    vlColor = vlShade(n, vlPosRel, a, d, s);
-  }
+  vec3 nSmooth = vlFrontFace ? vlNormal : -vlNormal;
+  vec3 a, d, s;
+  vec3 vlColor = vlShade(vlInterp == 0 ? nFlat : nSmooth, p, a, d, s);
+  // vertex (Gouraud): the colour was lit at the vertices and interpolated
+  vlColor = vlInterp == 1 ? vlPosOrColor : vlColor;
   fragOutput0 = vec4(clamp(vlColor, 0.0, 1.0), opacity);

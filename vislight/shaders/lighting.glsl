@@ -18,6 +18,8 @@
 //   vec3 vlTerms        1 or 0 for the ambient, diffuse and specular terms
 //   vec4 vlLight        xyz: camera-relative position (w = 1) or unit direction of travel (w = 0)
 //   vec3 vlIa, vlId, vlIs, vlKa, vlKd, vlKs;  float vlShininess
+//   float vlRenormalize  1: re-normalise n (always, but for the transform lab's
+//                        "inverse-transpose-unnormalized" experiment, 0)
 
 vec3 vlSafeNormalize(vec3 v)
 {
@@ -45,7 +47,7 @@ vec3 vlShade(vec3 n, vec3 p, out vec3 amb, out vec3 dif, out vec3 spe)
     spe = vlTerms.z * 0.5 * refl * vlKd;
     return amb + dif + spe;
   }
-  n = vlSafeNormalize(n);
+  if (vlRenormalize > 0.5) { n = vlSafeNormalize(n); }
   float ndl = dot(n, l);
   amb = vlTerms.x * vlIa * vlKa;
   dif = vlTerms.y * vlId * vlKd * max(ndl, 0.0);

@@ -1,19 +1,16 @@
-  // vislight vertex stage (inserted at VTK's Light::Impl tag): world position and normal,
-  // and, for Gouraud shading, the colour lit at this vertex.
-  vlPosRel = (vlModelRel * vertexMC).xyz;
-  vlPosMC = vertexMC.xyz;
-  vlNormal = vlNormalMatrix * normalMC;
-  vlFront = vec3(0.0);
-  vlBack = vec3(0.0);
-  if (vlInterp == 1)
+  // vislight vertex stage (inserted at VTK's Light::Impl tag): the world position and
+  // normal, or, for Gouraud shading, the colour lit at this vertex.
   {
-    vec3 a, d, s;
-    vlFront = vlShade(vlNormal, vlPosRel, a, d, s);
-    vlBack = vlShade(-vlNormal, vlPosRel, a, d, s);
-    if (vlModel != 3)
+    vec3 vlPos = (vlModelRel * vertexMC).xyz;
+    vlNormal = vlNormalMatrix * normalMC;
+    vlPosOrColor = vlPos;
+    if (vlInterp == 1)
     {
+      vec3 n = vlNormal;
+      if (vlTwoSided > 0.5 && dot(n, vlPos) > 0.0) { n = -n; }
+      vec3 a, d, s;
+      vec3 c = vlShade(n, vlPos, a, d, s);
       // fixed-function OpenGL clamps vertex colours; the lecture interpolates raw brightness
-      vlFront = clamp(vlFront, 0.0, 1.0);
-      vlBack = clamp(vlBack, 0.0, 1.0);
+      vlPosOrColor = vlModel == 3 ? c : clamp(c, 0.0, 1.0);
     }
   }
