@@ -91,7 +91,8 @@ def test_code_in_a_scene_is_not_run(tmp_path, capfd):
     marker = tmp_path / "HACKED"
     scene = tmp_path / "evil.toml"
     scene.write_text(
-        f'[window]\nsize = [200, 150]\n[[objects]]\nshape = "__import__(\'os\').system(\'touch {marker}\')"\n'
+        '[window]\nsize = [200, 150]\n[[objects]]\n'
+        f'shape = "__import__(\'os\').system(\'touch {marker}\')"\n'
     )
     rc = main(["render", str(scene), "-o", str(tmp_path / "o.png")])
     err = capfd.readouterr().err

@@ -147,7 +147,9 @@ def test_big_mesh_through_the_cli(tmp_path, monkeypatch, capfd):
 
     path, n = _sphere(tmp_path, "big.stl", binary=True)
     scene = tmp_path / "s.toml"
-    scene.write_text(f'[window]\nsize = [200, 150]\n[[objects]]\nshape = "mesh"\npath = "{path.name}"\n')
+    scene.write_text(
+        f'[window]\nsize = [200, 150]\n[[objects]]\nshape = "mesh"\npath = "{path.name}"\n'
+    )
     monkeypatch.setenv("VISLIGHT_MAX_TRIANGLES", "100")
     rc = main(["render", str(scene), "-o", str(tmp_path / "o.png")])
     err = capfd.readouterr().err.splitlines()

@@ -143,7 +143,8 @@ def _check_stl(data: bytes, file: str) -> HeaderInfo:
         try:
             text = data.decode("ascii")
         except UnicodeDecodeError:
-            raise MeshError("an ASCII STL (it starts with \"solid\") holds binary bytes", file) from None
+            msg = 'an ASCII STL (it starts with "solid") holds binary bytes'
+            raise MeshError(msg, file) from None
         facets = len(re.findall(r"\bfacet\s+normal\b", text))
         ends = len(re.findall(r"\bendfacet\b", text))
         if not re.search(r"\bendsolid\b", text) or ends != facets:
@@ -156,7 +157,7 @@ def _check_stl(data: bytes, file: str) -> HeaderInfo:
             raise MeshError("the STL file has no facets", file)
         return HeaderInfo("stl-ascii", faces=facets)
     if n_binary is None:
-        raise MeshError(f"too short for an STL file ({len(data)} bytes; a binary STL has >= 84)", file)
+        raise MeshError(f"too short for STL ({len(data)} bytes; a binary STL has >= 84)", file)
     need = 84 + 50 * n_binary
     if len(data) < need:
         raise MeshError(
