@@ -1,0 +1,124 @@
+"""resolution = "auto": the choice meets the tolerance with few triangles, for every shipped scene.
+
+The shipped scenes are checked at a window whose longer side is 320 px (the "full size" of
+this test), with the choice probed at half that; ``benchmarks/autores_targets.py`` reports
+the same figures at the scenes' own window sizes.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from vislight.autores import LADDER, ObjectProbe, choose_resolution, probe_size
+from vislight.errors import VislightError
+from vislight.paths import SCENES_DIR
+from vislight.scene import apply_override, load_scene, parse_scene
+
+SCENES = sorted(SCENES_DIR.glob("*.toml"))
+
+
+def _cases():
+    for path in SCENES:
+        scene = load_scene(path)
+        for i, obj in enumerate(scene.objects):
+            if obj.shape != "mesh":
+                yield pytest.param(path, i, id=f"{path.stem}-{i}")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("path", "index"), list(_cases()))
+def test_auto_meets_tolerance_with_at_most_125_percent_of_the_ladder_minimum(path, index):
+    scene = load_scene(path)
+    full = probe_size(scene, 320)
+    scene = apply_override(scene, "window.size", list(full))
+    choice = choose_resolution(scene, index, size=probe_size(scene, 160))
+    tol, metric = scene.quality.tolerance, scene.quality.metric
+    probe = ObjectProbe(scene, index, full)
+    try:
+        stats, tris = probe.error(choice.resolution)
+        ladder_min = None
+        for res in LADDER:  # exhaustive, from the coarsest: the first that meets is smallest
+            s, n = probe.error(res)
+            if s.metric(metric) <= tol:
+                ladder_min = (res, n)
+                break
+    finally:
+        probe.close()
+    assert ladder_min is not None, "no ladder step meets the tolerance at full size"
+    assert choice.met
+    assert stats.metric(metric) <= tol, (choice.summary(), stats)
+    assert tris <= 1.25 * ladder_min[1], (choice.summary(), ladder_min)
+
+
+def test_choice_follows_tolerance_and_shininess():
+    base = {"window": {"size": [200, 150]},
+            "objects": [{"shape": "sphere", "resolution": "auto",
+                         "material": {"shininess": 20.0}}]}
+    s = parse_scene(base)
+    loose = choose_resolution(apply_override(s, "quality.tolerance", 3.0), 0)
+    tight = choose_resolution(apply_override(s, "quality.tolerance", 0.6), 0)
+    assert loose.met and tight.met
+    assert loose.resolution < tight.resolution
+    # Gouraud needs a finer mesh than Phong shading for the same mean error
+    vertex = choose_resolution(apply_override(s, "shading.interpolation", "vertex"), 0)
+    fragment = choose_resolution(s, 0)
+    assert vertex.resolution > fragment.resolution
+    assert [r for r, _ in loose.tried][: len(LADDER[:2])] == list(LADDER[:2])
+
+
+def test_p99_metric_asks_for_more():
+    s = parse_scene({"window": {"size": [200, 150]},
+                     "objects": [{"shape": "sphere", "resolution": "auto"}]})
+    mean = choose_resolution(s, 0)
+    p99 = choose_resolution(apply_override(s, "quality.metric", "p99"), 0)
+    assert p99.metric == "p99" and mean.metric == "mean"
+    assert p99.resolution >= mean.resolution
+    assert p99.error <= s.quality.tolerance
+
+
+def test_unreachable_tolerance_reports_a_miss():
+    s = parse_scene({"window": {"size": [160, 120]}, "quality": {"tolerance": 0.05},
+                     "shading": {"interpolation": "flat"},
+                     "objects": [{"shape": "sphere", "resolution": "auto",
+                                  "material": {"shininess": 100.0}}]})
+    c = choose_resolution(s, 0)
+    assert not c.met
+    assert c.resolution == LADDER[-1]
+    assert c.error > 0.05 and "MISSES" in c.summary()
+
+
+def test_scene_view_uses_the_choice(render):
+    s = parse_scene({"window": {"size": [200, 150]},
+                     "objects": [{"shape": "sphere", "resolution": "auto"}]})
+    _, view = render(s)
+    assert view.objects[0].resolution == choose_resolution(s, 0).resolution
+
+
+def test_choices_are_cached():
+    s = parse_scene({"window": {"size": [160, 120]},
+                     "objects": [{"shape": "cylinder", "resolution": "auto"}]})
+    a = choose_resolution(s, 0)
+    b = choose_resolution(s, 0)
+    assert a is b
+    c = choose_resolution(apply_override(s, "objects.0.material.shininess", 90.0), 0)
+    assert c is not a
+
+
+def test_object_out_of_view_takes_the_coarsest():
+    s = parse_scene({"window": {"size": [160, 120]},
+                     "objects": [{"shape": "sphere", "center": [0, 0, 50.0],
+                                  "resolution": "auto"}]})
+    assert choose_resolution(s, 0).resolution == LADDER[0]
+
+
+def test_mesh_auto_is_an_error(tmp_path):
+    (tmp_path / "t.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    s = parse_scene({"objects": [{"shape": "mesh", "path": str(tmp_path / "t.obj"),
+                                  "resolution": "auto"}]})
+    with pytest.raises(VislightError, match="analytic shape"):
+        choose_resolution(s, 0)
+
+
+def test_shipped_scene_uses_auto():
+    s = load_scene(SCENES_DIR / "auto_resolution.toml")
+    assert all(o.resolution == "auto" for o in s.objects)

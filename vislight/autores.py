@@ -1,0 +1,226 @@
+"""``resolution = "auto"``: the coarsest tessellation that meets the scene's tolerance.
+
+For one object, with its shape, shading, material and view, the error against the exact
+reference is *measured*, not modelled: the object is drawn alone through our shaders at a
+reduced window size (the longer side at most :data:`PROBE_SIZE` pixels, the silhouette
+band scaled with it; the mean and p99 of a per-pixel error are area statistics, so they
+barely depend on the pixel count) and compared with the reference ray-cast once at that
+size. The resolution ladder
+(:data:`LADDER`) is scanned from the coarsest step up until one meets
+``tolerance * margin``; then the segments between that step and the one below are
+bisected, so the choice can fall between ladder steps. When no step meets it (flat
+shading of a highlight never converges), the finest step is chosen and ``met`` is false.
+
+Choices are cached by everything they depend on, so a scene view can call
+:func:`choose_resolution` on every rebuild.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections import OrderedDict
+from dataclasses import dataclass, field
+
+from vislight.errors import VislightError
+
+#: the resolution ladder (segments around), about 4 to 512
+LADDER = (4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512)
+#: the longer side of the probe window, pixels
+PROBE_SIZE = 400
+#: the silhouette band of the metrics at the window's size, pixels
+BAND = 2
+#: aim this far below the tolerance on the probe (the full-size render differs slightly)
+MARGIN = 0.85
+
+_CACHE: OrderedDict[str, Choice] = OrderedDict()
+_CACHE_SIZE = 64
+
+
+@dataclass(frozen=True)
+class Choice:
+    """What ``"auto"`` chose for one object, and why."""
+
+    resolution: int
+    error: float
+    """The error reached on the probe, in 1/255 (the metric the scene asks for)."""
+    metric: str
+    tolerance: float
+    met: bool
+    """False when even the finest ladder step misses the tolerance."""
+    triangles: int
+    probe_size: tuple[int, int]
+    tried: tuple[tuple[int, float], ...] = field(default_factory=tuple)
+    """Every (resolution, error) measured, in order."""
+    ms: float = 0.0
+
+    def summary(self) -> str:
+        """One line: what was chosen and the error reached."""
+        verdict = "meets" if self.met else "MISSES"
+        return (f"resolution {self.resolution} ({self.triangles:,} triangles): {self.metric} "
+                f"error {self.error:.2f}/255 {verdict} the tolerance {self.tolerance:g} "
+                f"({len(self.tried)} probes at {self.probe_size[0]}x{self.probe_size[1]}, "
+                f"{self.ms:.0f} ms)")
+
+
+def probe_size(scene, longest: int = PROBE_SIZE) -> tuple[int, int]:
+    """The window size of the probe: the scene's, scaled down to ``longest`` pixels."""
+    w, h = scene.window.size
+    s = min(1.0, longest / max(w, h))
+    return max(16, int(round(w * s))), max(16, int(round(h * s)))
+
+
+def single_object_scene(scene, index: int, resolution=None, size=None):
+    """The scene with only object ``index`` (visible), optionally re-sized / re-resolved."""
+    from vislight.scene import parse_scene, scene_to_dict
+
+    data = scene_to_dict(scene)
+    obj = data["objects"][index]
+    obj["visible"] = True
+    if resolution is not None:
+        obj["resolution"] = resolution
+    data["objects"] = [obj]
+    if size is not None:
+        data.setdefault("window", {})["size"] = list(size)
+    return parse_scene(data)
+
+
+class ObjectProbe:
+    """Measures one object's error at any resolution, against one reference.
+
+    Parameters
+    ----------
+    scene : Scene
+        The whole scene.
+    index : int
+        The object.
+    size : (width, height), optional
+        The probe window (default :func:`probe_size`; pass the window size for full size).
+    """
+
+    def __init__(self, scene, index: int, size=None, band: int | None = None):
+        from vislight.reference import render_reference
+
+        self.size = tuple(size or probe_size(scene))
+        # the silhouette band scales with the probe, so that it leaves out the same part of
+        # the object as the 2-pixel band does at the window's size
+        scale = self.size[0] / scene.window.size[0]
+        self.band = band if band is not None else max(1, int(round(BAND * scale)))
+        self.metric = scene.quality.metric
+        first = LADDER[0]
+        self.scene = single_object_scene(scene, index, first, self.size)
+        self.reference = render_reference(self.scene)
+        self._view = None
+
+    def _ensure_view(self):
+        if self._view is None:
+            from vislight.render.scene_view import SceneView
+
+            self._view = SceneView(self.scene)
+        return self._view
+
+    def error(self, resolution: int):
+        """The :class:`~vislight.metrics.ErrorStats` and triangles at ``resolution``."""
+        from vislight.metrics import compared_pixels, error_stats
+        from vislight.render.measure import read_coverage
+        from vislight.render.scene_view import read_pixels
+        from vislight.scene import apply_override
+
+        view = self._ensure_view()
+        view.set_scene(apply_override(self.scene, "objects.0.resolution", int(resolution)),
+                       "objects.0.resolution")
+        view.render()
+        img = read_pixels(view.plotter.ren_win)
+        mask = read_coverage(view.plotter.ren_win)
+        where = compared_pixels(mask, self.reference.mask, self.band)
+        return error_stats(img, self.reference.image, where), view.triangles
+
+    def close(self) -> None:
+        """Release the probe's window."""
+        if self._view is not None:
+            self._view.close()
+            self._view = None
+
+
+def _cache_key(scene, index: int, size, margin: float) -> str:
+    from vislight.scene import scene_to_dict
+
+    single = scene_to_dict(single_object_scene(scene, index, "auto", size))
+    return json.dumps([single, margin], sort_keys=True, default=str)
+
+
+def choose_resolution(scene, index: int, size=None, margin: float = MARGIN) -> Choice:
+    """Choose the coarsest resolution of object ``index`` that meets ``[quality]``.
+
+    Parameters
+    ----------
+    scene : Scene
+        The scene (its ``[quality] tolerance`` and ``metric`` are the target).
+    index : int
+        The object; an analytic shape.
+    size : (width, height), optional
+        Probe window size (default: the window scaled to :data:`PROBE_SIZE`).
+    margin : float
+        Aim for ``tolerance * margin`` on the probe.
+
+    Returns
+    -------
+    Choice
+    """
+    obj = scene.objects[index]
+    if obj.shape == "mesh":
+        raise VislightError('resolution = "auto" needs an analytic shape, not a mesh',
+                            None, f"[[objects]][{index}].resolution")
+    size = tuple(size or probe_size(scene))
+    key = _cache_key(scene, index, size, margin)
+    if key in _CACHE:
+        _CACHE.move_to_end(key)
+        return _CACHE[key]
+    t0 = time.perf_counter()
+    tol = float(scene.quality.tolerance)
+    goal = tol * margin
+    probe = ObjectProbe(scene, index, size)
+    tried: list[tuple[int, float]] = []
+    tris: dict[int, int] = {}
+
+    def err(res: int) -> float:
+        stats, n = probe.error(res)
+        e = stats.metric(probe.metric) if stats.pixels else 0.0
+        tried.append((res, e))
+        tris[res] = n
+        return e
+
+    try:
+        if not probe.reference.mask.any():  # nothing of it in view: the coarsest will do
+            chosen, chosen_err, met = LADDER[0], 0.0, True
+            err(chosen)
+        else:
+            chosen, chosen_err, met = LADDER[-1], float("inf"), False
+            below = None
+            for res in LADDER:
+                e = err(res)
+                if e <= goal:
+                    chosen, chosen_err, met = res, e, True
+                    break
+                below = res
+                chosen_err = e
+            if met and below is not None:
+                lo, hi = below, chosen  # lo fails, hi meets
+                while hi - lo > 1 and hi > 1.1 * lo:
+                    mid = (lo + hi) // 2
+                    e = err(mid)
+                    if e <= goal:
+                        hi, chosen, chosen_err = mid, mid, e
+                    else:
+                        lo = mid
+    finally:
+        probe.close()
+    choice = Choice(
+        resolution=int(chosen), error=float(chosen_err), metric=probe.metric, tolerance=tol,
+        met=met, triangles=int(tris.get(chosen, 0)), probe_size=size, tried=tuple(tried),
+        ms=(time.perf_counter() - t0) * 1e3,
+    )
+    _CACHE[key] = choice
+    while len(_CACHE) > _CACHE_SIZE:
+        _CACHE.popitem(last=False)
+    return choice
