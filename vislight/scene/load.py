@@ -232,9 +232,28 @@ def _drop_none(value: Any) -> Any:
     return value
 
 
-def save_scene(scene: Scene, path: str | os.PathLike) -> None:
-    """Write the scene atomically (a temporary file in the same folder, then a rename)."""
+def save_scene(scene: Scene, path: str | os.PathLike, *, overwrite_invalid: bool = False) -> None:
+    """Write the scene atomically (a temporary file in the same folder, then a rename).
+
+    An existing file that does not load as a scene is never overwritten (it may be the
+    user's work with one typo in it) unless ``overwrite_invalid`` is true.
+
+    Raises
+    ------
+    SceneError
+        When ``path`` exists and does not load as a scene.
+    """
     path = Path(path)
+    if not overwrite_invalid and path.exists():
+        try:
+            load_scene(path)
+        except SceneError as exc:
+            raise SceneError(
+                f"not overwritten: the file there does not load as a scene ({exc.message}); "
+                "fix it, or save under another name",
+                str(path),
+                exc.field,
+            ) from None
     text = tomli_w.dumps(scene_to_dict(scene))
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
     try:

@@ -1,0 +1,149 @@
+"""Keeping an unsaved scene when the app exits, and offering it back on the next start.
+
+No Qt here: the GUI calls :func:`keep_document` when it closes and :func:`pending` when
+it starts. A recovery is two files in :func:`recovery_dir`: the scene
+(``<name>-<key>.toml``, written atomically by :func:`~vislight.scene.save_scene`) and a
+small JSON note beside it (where the scene came from, when it was kept). Each source file
+has its own slot (``key`` is a hash of its path; ``untitled`` for a scene never saved), so
+two windows do not overwrite each other's work. A recovery that no longer loads is moved
+aside (``.broken``), never deleted.
+
+The folder is ``$VISLIGHT_RECOVERY_DIR`` when set (tests), else the user cache folder:
+``$XDG_CACHE_HOME/vislight/recovery`` (``~/.cache`` by default), ``~/Library/Caches`` on
+macOS, ``%LOCALAPPDATA%`` on Windows.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from vislight.errors import SceneError
+from vislight.scene import Scene, load_scene, save_scene
+
+ENV = "VISLIGHT_RECOVERY_DIR"
+
+
+def recovery_dir() -> Path:
+    """The folder recoveries live in (created on first use by :func:`keep`)."""
+    if os.environ.get(ENV):
+        return Path(os.environ[ENV])
+    if sys.platform == "darwin":
+        base = Path.home() / "Library" / "Caches"
+    elif os.name == "nt":
+        base = Path(os.environ.get("LOCALAPPDATA", Path.home() / "AppData" / "Local"))
+    else:
+        base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+    return base / "vislight" / "recovery"
+
+
+@dataclass
+class Recovery:
+    """A kept scene: the scene, where it came from, when it was kept, and its file."""
+
+    scene: Scene
+    source: Path | None
+    saved_at: float
+    path: Path
+
+    def describe(self) -> str:
+        """One line for a dialog: ``unsaved changes to FILE from DATE``."""
+        when = time.strftime("%Y-%m-%d %H:%M", time.localtime(self.saved_at))
+        what = str(self.source) if self.source else "an untitled scene"
+        return f"unsaved changes to {what} from {when}"
+
+
+def slot_name(source: str | os.PathLike | None) -> str:
+    """The file stem of a source's recovery slot."""
+    if source is None:
+        return "untitled"
+    p = Path(source).expanduser().absolute()
+    key = hashlib.sha1(str(p).encode("utf-8", "surrogatepass")).hexdigest()[:10]
+    return f"{p.stem}-{key}"
+
+
+def keep(scene: Scene, source: str | os.PathLike | None = None) -> Path:
+    """Keep ``scene`` (unsaved work on ``source``, or an untitled scene); return its file."""
+    folder = recovery_dir()
+    folder.mkdir(parents=True, exist_ok=True)
+    stem = slot_name(source)
+    path = folder / f"{stem}.toml"
+    save_scene(scene, path, overwrite_invalid=True)  # our own file: a broken one is replaced
+    note = {
+        "source": str(Path(source).expanduser().absolute()) if source else None,
+        "saved_at": time.time(),
+    }
+    _write_atomic(folder / f"{stem}.json", json.dumps(note, indent=1))
+    return path
+
+
+def keep_document(doc) -> Path | None:
+    """On exit: keep a document with unsaved changes, forget a saved one's recovery.
+
+    Parameters
+    ----------
+    doc : SceneDocument
+        The open document (``.scene``, ``.path``, ``.dirty``).
+
+    Returns
+    -------
+    Path or None
+        The recovery file written, or None when there was nothing unsaved.
+    """
+    if doc.dirty:
+        return keep(doc.scene, doc.path)
+    discard(doc.path)
+    return None
+
+
+def pending() -> list[Recovery]:
+    """The recoveries to offer, newest first. Broken ones are moved aside, not offered."""
+    folder = recovery_dir()
+    if not folder.is_dir():
+        return []
+    out = []
+    for path in folder.glob("*.toml"):
+        note_path = path.with_suffix(".json")
+        try:
+            note = json.loads(note_path.read_text(encoding="utf-8"))
+            saved_at = float(note.get("saved_at", path.stat().st_mtime))
+            source = Path(note["source"]) if note.get("source") else None
+        except (OSError, ValueError, TypeError, AttributeError):
+            saved_at, source = path.stat().st_mtime, None
+        try:
+            scene = load_scene(path)
+        except SceneError:
+            _move_aside(path)
+            _move_aside(note_path)
+            continue
+        out.append(Recovery(scene, source, saved_at, path))
+    return sorted(out, key=lambda r: r.saved_at, reverse=True)
+
+
+def discard(source: str | os.PathLike | None | Recovery = None) -> None:
+    """Forget the recovery of ``source`` (after it was saved, restored or declined)."""
+    stem = source.path.stem if isinstance(source, Recovery) else slot_name(source)
+    for suffix in (".toml", ".json"):
+        (recovery_dir() / f"{stem}{suffix}").unlink(missing_ok=True)
+
+
+def _move_aside(path: Path) -> None:
+    if path.exists():
+        path.replace(path.with_name(f"{path.name}.{int(time.time())}.broken"))
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
