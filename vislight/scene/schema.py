@@ -228,6 +228,19 @@ class Transform(_Model):
     translate: Vec3 = [0.0, 0.0, 0.0]
     matrix: Matrix4 | None = None
 
+    @model_validator(mode="after")
+    def _check_renderable(self) -> Transform:
+        # rank 1 or 0 (a line or a point: no normal) or a projective row: say so at load
+        from vislight.errors import VislightError
+        from vislight.transforms import check_renderable, transform_matrix
+
+        try:
+            check_renderable(transform_matrix(self))
+        except VislightError as exc:
+            field = "matrix" if self.matrix is not None else "scale"
+            raise ValueError(f"{field}: {exc.message}") from None
+        return self
+
 
 class SceneObject(_Model):
     """One object of the scene: a shape, its material, transform and shading."""
