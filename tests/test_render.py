@@ -49,7 +49,13 @@ def test_switching_lighting_choices_never_rebuilds_the_shader(render):
         scene = apply_override(scene, key, value)
         view.set_scene(scene, key)
         images.append(view.image())
-    assert view.builds.builds == 1, "a uniform change rebuilt the shader program"
+    # one program for Phong shading, one for Gouraud and flat: built once each
+    assert view.builds.builds == 2 and view.builds.programs == 2
+    for key, value in edits:  # a second round: every program is in VTK's cache now
+        scene = apply_override(scene, key, "phong" if value == "lecture" else value)
+        view.set_scene(scene, key)
+        view.image()
+    assert view.builds.builds == 2 and view.builds.programs == 2, "a switch rebuilt a program"
     # and each edit changed the picture
     for (key, _), a, b in zip(edits, images, images[1:]):
         assert np.abs(a.astype(int) - b.astype(int)).max() > 3, key

@@ -1,9 +1,20 @@
 """Our GLSL lighting as VTK shader replacements, and the uniforms that drive it.
 
 The GLSL lives in ``vislight/shaders/*.glsl``; this module only assembles it into VTK's
-replacement tags and sets uniform values. Every lighting choice (model, interpolation,
-terms, normal matrix, material, light) is a uniform, so switching never rebuilds the
-program: :class:`ShaderBuildCounter` counts the distinct programs a mapper has used.
+replacement tags and sets uniform values.
+
+There are two programs, because a software rasteriser (llvmpipe) runs both sides of every
+branch: folding Gouraud lighting (a vertex-stage job) into the per-fragment program made
+every Phong-shaded frame pay for it (measured: 1.44x VTK's own Phong on 1M triangles,
+against 1.13x without it). So:
+
+* ``"phong"`` (interpolation = "fragment"): the normal interpolated and lit per fragment;
+* ``"gouraud_flat"`` (interpolation = "vertex" or "flat"): lit per vertex, or per face.
+
+Everything else (model, terms, normal matrix, material, light, flat vs vertex) is a
+uniform. Going from one program to the other swaps the replacements, and VTK's program
+cache (keyed by source) makes every swap after the first free: :class:`ShaderBuildCounter`
+counts the distinct programs used, which stays at most two per snippet.
 """
 
 from __future__ import annotations
@@ -16,15 +27,29 @@ import vtk
 
 from vislight.lighting import INTERPOLATION_CODES, MODEL_CODES
 from vislight.paths import SHADER_DIR
-from vislight.transforms import normal_matrix, orientation
+from vislight.transforms import analyze, normal_matrix, orientation
 
-#: (stage, VTK tag, replace_first, file names) in the order they are applied
-REPLACEMENTS = (
-    ("vertex", "//VTK::Normal::Dec", False, ("vertex_dec.glsl", "lighting.glsl")),
-    ("vertex", "//VTK::Light::Impl", False, ("vertex_impl.glsl",)),
-    ("fragment", "//VTK::Normal::Dec", False, ("fragment_dec.glsl", "lighting.glsl")),
-    ("fragment", "//VTK::Light::Impl", True, ("fragment_impl.glsl",)),
-)
+LIGHT_IMPL = "//VTK::Light::Impl"
+
+
+def _program(prefix: str) -> tuple:
+    return (
+        ("vertex", "//VTK::Normal::Dec", False, (f"{prefix}_vs_dec.glsl", "lighting.glsl")),
+        ("vertex", LIGHT_IMPL, False, (f"{prefix}_vs_impl.glsl",)),
+        ("fragment", "//VTK::Normal::Dec", False, (f"{prefix}_fs_dec.glsl", "lighting.glsl")),
+        ("fragment", LIGHT_IMPL, True, (f"{prefix}_fs_impl.glsl",)),
+    )
+
+
+#: program name -> (stage, VTK tag, replace_first, GLSL files) in the order they are applied
+PROGRAMS = {"phong": _program("phong"), "gouraud_flat": _program("gouraud_flat")}
+#: the replacements of the Phong shading program (the default)
+REPLACEMENTS = PROGRAMS["phong"]
+
+
+def program_for(interpolation: str) -> str:
+    """The program that draws an interpolation mode."""
+    return "phong" if interpolation == "fragment" else "gouraud_flat"
 
 
 @functools.cache
@@ -38,7 +63,9 @@ def replacement_code(files: tuple[str, ...]) -> str:
     return "\n".join(glsl(f) for f in files)
 
 
-def install_replacements(actor: vtk.vtkActor, extra_fragment: str = "") -> None:
+def install_replacements(
+    actor: vtk.vtkActor, extra_fragment: str = "", program: str | None = None
+) -> None:
     """Put our lighting into an actor's shader property.
 
     Parameters
@@ -47,21 +74,38 @@ def install_replacements(actor: vtk.vtkActor, extra_fragment: str = "") -> None:
         An actor whose mapper is a ``vtkPolyDataMapper`` with point normals.
     extra_fragment : str
         GLSL appended after our fragment code (the GUI's snippet editor).
+    program : {"phong", "gouraud_flat"}, optional
+        Which program; by default the one the actor has (``"phong"`` at first).
     """
+    program = program or getattr(actor, "vislight_program", "phong")
     sp = actor.GetShaderProperty()
     sp.ClearAllShaderReplacements()
-    for stage, tag, first, files in REPLACEMENTS:
+    for stage, tag, first, files in PROGRAMS[program]:
         code = replacement_code(files)
-        if stage == "fragment" and tag == "//VTK::Light::Impl" and extra_fragment:
+        if stage == "fragment" and tag == LIGHT_IMPL and extra_fragment:
             code += "\n  // user snippet\n" + extra_fragment + "\n"
         if stage == "vertex":
             sp.AddVertexShaderReplacement(tag, first, code, False)
         else:
             sp.AddFragmentShaderReplacement(tag, first, code, False)
+    actor.vislight_program = program
+    actor.vislight_snippet = extra_fragment
     # VTK keeps lighting (and so the normal attribute) only with a light on and
-    # non-flat interpolation; we choose flat/vertex/fragment ourselves with a uniform.
+    # non-flat interpolation; we choose flat/vertex/fragment ourselves.
     actor.GetProperty().SetInterpolationToPhong()
     actor.GetProperty().LightingOn()
+
+
+def use_program(actor: vtk.vtkActor, interpolation: str) -> bool:
+    """Switch the actor to the program of ``interpolation``, keeping its snippet.
+
+    Returns True when the program changed.
+    """
+    program = program_for(interpolation)
+    if getattr(actor, "vislight_program", "phong") == program:
+        return False
+    install_replacements(actor, getattr(actor, "vislight_snippet", ""), program)
+    return True
 
 
 class LightingUniforms:
@@ -73,6 +117,7 @@ class LightingUniforms:
         self._stages = (sp.GetVertexCustomUniforms(), sp.GetFragmentCustomUniforms())
         self.world_matrix = np.eye(4)
         self.light = np.array([0.0, 0.0, 1.0, 1.0])
+        self.open_shape = False
 
     def _vec3(self, name: str, v) -> None:
         v = [float(x) for x in v]
@@ -99,7 +144,8 @@ class LightingUniforms:
             u.SetUniformMatrix4x4(name, flat)
 
     def set_shading(self, shading) -> None:
-        """Model, interpolation and terms."""
+        """Model, interpolation and terms (and the program that draws the interpolation)."""
+        use_program(self.actor, shading.interpolation)
         self._int("vlModel", MODEL_CODES[shading.model])
         self._int("vlInterp", INTERPOLATION_CODES[shading.interpolation])
         self._vec3("vlTerms", [float(t in shading.terms) for t in ("ambient", "diffuse", "specular")])
@@ -131,6 +177,7 @@ class LightingUniforms:
         # "inverse-transpose-unnormalized" (the transform lab's third mode) lights with n as
         # the matrix leaves it; the scene's modes re-normalise
         self._float("vlRenormalize", 0.0 if mode == "inverse-transpose-unnormalized" else 1.0)
+        self._update_two_sided()
 
     def set_light_geometry(self, light) -> None:
         """Point light position (world) or directional light direction."""
@@ -156,7 +203,14 @@ class LightingUniforms:
         """Open surfaces (a plane, a mesh file) are lit on the side that faces the eye also in
         Gouraud mode; closed shapes never show their back faces, and a vertex normal near the
         silhouette must not be flipped."""
-        self._float("vlTwoSided", 1.0 if shape in ("plane", "mesh") else 0.0)
+        self.open_shape = shape in ("plane", "mesh")
+        self._update_two_sided()
+
+    def _update_two_sided(self) -> None:
+        # a flattened object (rank 2: scale 0 on an axis) is an open, flat surface too:
+        # its vertex normals point to either side of the plane
+        flat = analyze(self.world_matrix).flattens
+        self._float("vlTwoSided", 1.0 if self.open_shape or flat else 0.0)
 
     def set_all(self, scene, index: int, eye: np.ndarray, world: np.ndarray) -> None:
         """Set every uniform of object ``index``."""
@@ -178,8 +232,14 @@ class ShaderBuildCounter:
 
     def __init__(self):
         self.sources: set[str] = set()
+        self.program_ids: set[str] = set()
         self.last_vertex = ""
         self.last_fragment = ""
+
+    @property
+    def programs(self) -> int:
+        """Distinct program objects seen (a recompile of a known source would add one)."""
+        return len(self.program_ids)
 
     @property
     def builds(self) -> int:
@@ -196,6 +256,7 @@ class ShaderBuildCounter:
             vs = program.GetVertexShader().GetSource()
             fs = program.GetFragmentShader().GetSource()
             self.last_vertex, self.last_fragment = vs, fs
+            self.program_ids.add(program.GetAddressAsString("vtkShaderProgram"))
             self.sources.add(hashlib.sha1((vs + "\0" + fs).encode()).hexdigest())
 
         mapper.AddObserver(vtk.vtkCommand.UpdateShaderEvent, on_update)

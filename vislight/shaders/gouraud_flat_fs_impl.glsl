@@ -1,0 +1,16 @@
+  // vislight, Gouraud and flat program: fragment stage (replaces VTK's Light::Impl tag).
+  // A software rasteriser runs both sides of a branch, so both modes are computed and the
+  // result is selected.
+  //
+  // flat: one normal per face: the true normal of the transformed face, facing the eye,
+  // taken to object space and through the scene's normal matrix: B * normalize(A * face) is
+  // the face itself for "inverse-transpose" (A = B = I) and the naive M * (object-space face
+  // normal) for "model" (A = M^T, B = M).
+  vec3 vlFace = cross(dFdx(vlPosOrColor), dFdy(vlPosOrColor));
+  vlFace = dot(vlFace, vlPosOrColor) > 0.0 ? -vlFace : vlFace;
+  vec3 vlN = vlFaceNormalMatrix * vlSafeNormalize(vlFaceToObject * vlFace);
+  vec3 vlA, vlD, vlS;
+  vec3 vlColor = vlShade(vlN, vlPosOrColor, vlA, vlD, vlS);
+  // vertex (Gouraud): the colour was lit at the vertices and interpolated
+  vlColor = vlInterp == 1 ? vlPosOrColor : vlColor;
+  fragOutput0 = vec4(clamp(vlColor, 0.0, 1.0), opacity);
