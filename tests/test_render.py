@@ -72,7 +72,8 @@ def test_vertex_interpolation_is_true_gouraud(render):
     vert, _ = render(parse_scene({**base, "shading": {"interpolation": "vertex"}}))
     # the green channel: the material's red saturates from the diffuse term alone
     assert int(frag[..., 1].max()) >= 250  # the highlight is there per fragment
-    assert int(vert[..., 1].max()) < int(frag[..., 1].max()) - 60  # and interpolated from vertices it is smeared away
+    # ... and interpolated from the vertices it is smeared away
+    assert int(vert[..., 1].max()) < int(frag[..., 1].max()) - 60
 
 
 def test_flat_interpolation_gives_one_colour_per_face(render):

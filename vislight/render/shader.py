@@ -200,9 +200,12 @@ class LightingUniforms:
             u.SetUniform4f("vlLight", [float(x) for x in light])
 
     def set_two_sided(self, shape: str) -> None:
-        """Open surfaces (a plane, a mesh file) are lit on the side that faces the eye also in
+        """Tell the Gouraud program whether the surface is open.
+
+        Open surfaces (a plane, a mesh file) are lit on the side that faces the eye also in
         Gouraud mode; closed shapes never show their back faces, and a vertex normal near the
-        silhouette must not be flipped."""
+        silhouette must not be flipped.
+        """
         self.open_shape = shape in ("plane", "mesh")
         self._update_two_sided()
 
