@@ -1,0 +1,167 @@
+"""The GUI's tools: files, probe, shader snippets, split view, metrics, screenshot."""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+import pytest
+from gui_support import SMALL_SCENE, covered, gui_window  # noqa: F401 - the fixture
+
+from vislight.lighting import LightingParams, shade
+from vislight.scene import load_scene, scene_to_dict
+
+pytestmark = pytest.mark.gui
+
+
+def test_open_save_round_trip_and_a_bad_file_keeps_the_scene(gui_window, tmp_path):  # noqa: F811
+    win = gui_window()
+    win.material_panel.colors["ks"].channels.boxes[2].setValue(0.25)
+    win.transform_panel.shear.boxes[0].setValue(0.5)
+    out = tmp_path / "edited.toml"
+    assert win.save_file(out)
+    assert not win.doc.dirty and win.windowTitle().startswith("edited.toml")
+    saved = load_scene(out)
+    assert saved.objects[0].material.ks[2] == 0.25
+    assert saved.objects[0].transform.shear == [0.5, 0.0, 0.0]
+    cam = win.viewport.view.renderer.GetActiveCamera()
+    assert saved.camera.position == pytest.approx(cam.GetPosition())
+    # a broken file: a one-line error naming the field; the last good scene stays
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[light]\nposition = [1, 2]\n')
+    before = scene_to_dict(win.doc.scene)
+    assert not win.open_file(bad)
+    assert "bad.toml" in win.last_error and "[light].position" in win.last_error
+    assert scene_to_dict(win.doc.scene) == before
+    # a valid file whose mesh is missing: the view cannot draw it -> back to the last good
+    nomesh = tmp_path / "nomesh.toml"
+    nomesh.write_text('[[objects]]\nshape = "mesh"\npath = "missing.stl"\n')
+    assert not win.open_file(nomesh)
+    assert scene_to_dict(win.doc.scene) == before
+    # reopen what was saved: the same scene, and it is in the recent files
+    win.doc.set("objects.0.radius", 0.2)
+    assert win.open_file(out)
+    assert scene_to_dict(win.doc.scene) == scene_to_dict(saved)
+    assert win.recent_files()[0] == str(out.resolve())
+    assert not win.doc._undo  # a new file starts a new history
+    png = tmp_path / "view.png"
+    win.export_view(png)
+    from PIL import Image
+
+    img = np.asarray(Image.open(png).convert("RGB"))
+    assert img.shape == win.viewport.image().shape and covered(img).mean() > 0.05
+
+
+def test_probe_numbers_are_the_equations_at_that_point(gui_window):  # noqa: F811
+    win = gui_window()
+    probe, vp = win.probe, win.viewport
+    img = vp.image()
+    h, w = img.shape[:2]
+    # click a lit point up and right of the centre (VTK display coords: origin bottom left)
+    x, y = int(w * 0.58), int(h * 0.6)
+    res = probe.pick(x, y)
+    assert res is not None and res.index == 0
+    p = res.point
+    assert np.linalg.norm(p) == pytest.approx(0.5, abs=2e-3)  # on the sphere
+    # the normal of the sphere at p (analytic), to the interpolation's accuracy
+    assert np.degrees(np.arccos(np.clip(res.normal @ (p / np.linalg.norm(p)), -1, 1))) < 0.5
+    params = LightingParams.from_scene(win.doc.scene, 0)
+    exact = shade((p / np.linalg.norm(p))[None], p[None], params)
+    for k in ("ambient", "diffuse", "specular"):
+        assert getattr(res, k) == pytest.approx(getattr(exact, k)[0], abs=4e-3), k
+    # and the numbers are what is on screen at that pixel (the pick is at the pixel's
+    # corner, the fragment at its centre: half a pixel along the highlight's gradient)
+    pixel = img[h - 1 - y, x].astype(float)
+    assert np.abs(pixel - 255 * res.total).max() <= 5.0
+    text = probe.text.text()
+    assert "Id kd(n.l)" in text and "Is ks(r.v)^n" in text
+    assert len(probe._arrows) == 4  # n, l, r, v drawn
+    # a miss clears it
+    assert probe.pick(2, 2) is None and probe._arrows == []
+
+
+def test_a_broken_snippet_keeps_the_last_good_shader(gui_window):  # noqa: F811
+    win = gui_window()
+    ins, vp = win.inspector, win.viewport
+    base = vp.image()
+    assert ins.apply_snippet("fragOutput0.rgb = vec3(1.0) - fragOutput0.rgb;")
+    inverted = vp.image()
+    mask = covered(base)
+    assert np.abs(inverted[mask].astype(int) - (255 - base[mask].astype(int))).max() <= 2
+    assert "fragOutput0" in vp.view.builds.last_fragment and "user snippet" in \
+        vp.view.builds.last_fragment
+    broken = "fragOutput0.rgb = vec3(0.0);\nvec3 oops = undefined_thing * 2.0;"
+    assert not ins.apply_snippet(broken)
+    line, msg = ins.last_error
+    assert line == 2 and "undefined_thing" in msg
+    assert "line 2" in ins.status.text()
+    after = vp.image()
+    assert np.abs(after.astype(int) - inverted.astype(int)).max() <= 1
+    assert ins.apply_snippet("")
+    assert np.abs(vp.image().astype(int) - base.astype(int)).max() <= 1
+    assert "Our GLSL" in [ins.tabs.tabText(i) for i in range(ins.tabs.count())]
+    assert "lighting.glsl" in ins.ours.toPlainText()
+
+
+def test_split_view_cameras_stay_linked(gui_window):  # noqa: F811
+    win = gui_window(size=(1200, 400))
+    win.set_split_mode("flat | Gouraud | Phong")
+    split = win.split
+    assert split is not None and len(split.panes) == 3
+    win.render_all()
+    cams = [p.view.renderer.GetActiveCamera() for p in split.panes]
+    cams[1].Azimuth(40.0)  # as a drag in the middle pane would
+    cams[1].Elevation(10.0)
+    positions = [np.asarray(c.GetPosition()) for c in cams]
+    assert all(np.allclose(positions[0], q) for q in positions[1:])
+    assert not np.allclose(positions[0], win.doc.scene.camera.position)
+    imgs = [p.image() for p in split.panes]
+    # the same silhouette, different shading: flat facets vs smooth
+    m0, m2 = covered(imgs[0]), covered(imgs[2])
+    assert (m0 ^ m2).mean() < 0.02
+    inside = m0 & m2
+    assert np.abs(imgs[0][inside].astype(int) - imgs[2][inside].astype(int)).mean() > 1.0
+    # a model edit reaches every pane
+    win.material_panel.colors["kd"].channels.boxes[1].setValue(0.9)
+    assert all(p.view.scene.objects[0].material.kd[1] == 0.9 for p in split.panes)
+    assert split.panes[0].view.scene.objects[0].shading.interpolation == "flat"
+    win.set_split_mode("single")
+    assert win.split is None
+
+
+def test_metrics_show_frames_builds_warnings_and_the_reference_error(gui_window):  # noqa: F811
+    scene = dict(SMALL_SCENE, objects=[{"shape": "sphere", "resolution": 64}])
+    win = gui_window(scene)
+    mp = win.metrics_panel
+    win.viewport.render_now()
+    assert mp.frames and "triangles" in mp.numbers.text()
+    assert f"{win.viewport.view.triangles:,}" in mp.numbers.text()
+    assert mp.warnings.text() == "none"
+    assert mp.compare_now()
+    assert mp.comparison.error.mean < 2.0  # a fine sphere per fragment is close to exact
+    assert mp.error_map.last is not None
+    # Gouraud at 8 segments with a sharp highlight: warned, and far from the reference
+    win.doc.set("objects.0.resolution", 8)
+    win.doc.set("shading.interpolation", "vertex")
+    win.doc.set("objects.0.material.shininess", 200.0)
+    assert "vertex interpolation" in mp.warnings.text()
+    win.viewport.render_now()
+    assert mp.compare_now()
+    assert mp.comparison.error.mean > 2.0
+
+
+def test_screenshot_command_writes_the_window(qtbot, tmp_path):
+    from PIL import Image
+
+    from ui.app import run_app
+    from vislight.paths import SCENES_DIR
+
+    out = tmp_path / "shot.png"
+    args = argparse.Namespace(scene=str(SCENES_DIR / "default.toml"), screenshot=str(out),
+                              size="900x600")
+    assert run_app(args) == 0
+    img = np.asarray(Image.open(out).convert("RGB"))
+    assert img.shape[:2] == (600, 900)
+    # the lit sphere (red-orange) is in the picture, not a black or empty view
+    r, g, b = (img[..., i].astype(int) for i in range(3))
+    assert np.sum((r > 150) & (r > g + 60) & (g > b - 10)) > 2000

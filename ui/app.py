@@ -1,0 +1,96 @@
+"""Start the GUI: ``vislight gui [SCENE] [--screenshot OUT.png] [--size WxH]``."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+from vislight.errors import VislightError
+
+DEFAULT_SIZE = (1400, 900)
+
+
+def parse_size(text: str | None) -> tuple[int, int]:
+    """``"1400x900"`` -> ``(1400, 900)``; raises VislightError naming ``--size``."""
+    if not text:
+        return DEFAULT_SIZE
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise VislightError(f"expected WIDTHxHEIGHT like 1400x900, got {text!r}",
+                            "--size") from None
+    if not (200 <= w <= 8192 and 150 <= h <= 8192):
+        raise VislightError(f"expected 200..8192 x 150..8192 pixels, got {w}x{h}", "--size")
+    return w, h
+
+
+def application():
+    """The QApplication (created once)."""
+    from PySide6 import QtWidgets
+
+    app = QtWidgets.QApplication.instance()
+    if app is None:
+        app = QtWidgets.QApplication(sys.argv[:1])
+        app.setApplicationName("vislight")
+        app.setOrganizationName("vislight")
+    return app
+
+
+def make_window(scene_path: str | None = None, size=DEFAULT_SIZE, settings=None):
+    """Build the main window on a scene file (the default scene without one)."""
+    from ui.main_window import QtMainWindow
+    from vislight.paths import DEFAULT_SCENE
+    from vislight.scene import SceneDocument
+
+    doc = SceneDocument.open(scene_path or DEFAULT_SCENE)
+    if scene_path is None:
+        doc.path = None  # edits of the default scene are saved somewhere else
+    win = QtMainWindow(doc, settings=settings)
+    win.resize(*size)
+    return win
+
+
+def screenshot(win, out: str | Path) -> None:
+    """Render every view, let Qt paint, and save a grab of the whole window."""
+    from PySide6 import QtCore, QtWidgets
+
+    app = QtWidgets.QApplication.instance()
+    deadline = QtCore.QDeadlineTimer(300)
+    while not deadline.hasExpired():  # let the docks and tab bars settle
+        app.processEvents(QtCore.QEventLoop.ProcessEventsFlag.AllEvents, 50)
+    win.hide_stray_tab_bars()
+    win.render_all()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    if not win.grab().save(str(out), "PNG"):
+        raise VislightError("cannot write the screenshot", str(out))
+
+
+def run_app(args: argparse.Namespace) -> int:
+    """Open the main window; with ``--screenshot`` render, save and exit."""
+    t0 = time.perf_counter()
+    size = parse_size(getattr(args, "size", None))
+    app = application()
+    from PySide6 import QtCore
+
+    settings = None
+    if getattr(args, "screenshot", None):
+        # a screenshot uses the default layout, not the user's remembered one
+        settings = QtCore.QSettings(QtCore.QSettings.Format.IniFormat,
+                                    QtCore.QSettings.Scope.UserScope, "vislight", "screenshot")
+        settings.clear()
+    win = make_window(getattr(args, "scene", None), size, settings)
+    win.show()
+    app.processEvents()
+    win.render_all()
+    win.statusBar().showMessage(f"first frame after {time.perf_counter() - t0:.2f} s", 8000)
+    if getattr(args, "screenshot", None):
+        try:
+            screenshot(win, args.screenshot)
+        finally:
+            win.close()
+        print(f"wrote {args.screenshot}")
+        return 0
+    return int(app.exec())

@@ -1,0 +1,468 @@
+"""The main window: the 3D view in the middle, dock panels around it, menus, status bar.
+
+One :class:`~vislight.scene.SceneDocument` is the model. Panels edit it through
+``doc.set``; the window listens to ``doc.changed`` and hands each change to the viewport(s),
+which render once per event-loop turn however many edits arrive.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from PySide6 import QtCore, QtGui, QtWidgets
+
+from ui.lobe import QtLobePlot
+from ui.panels.base import QtSelection
+from ui.panels.light import QtLightPanel
+from ui.panels.material import QtMaterialPanel
+from ui.panels.metrics import QtMetricsPanel
+from ui.panels.normals import QtNormalsPanel
+from ui.panels.scene import QtScenePanel
+from ui.panels.shading import QtShadingPanel
+from ui.panels.transform import QtTransformPanel
+from ui.probe import QtProbePanel
+from ui.shader_inspector import QtShaderInspector
+from ui.split_view import SPLIT_MODES, QtSplitView
+from ui.viewport import LightHandle, QtViewport
+from vislight.errors import VislightError
+from vislight.scene import SceneDocument, load_scene
+
+SCENE_FILTER = "Scenes (*.toml);;All files (*)"
+PNG_FILTER = "PNG images (*.png)"
+MAX_RECENT = 8
+
+
+def arrows_overlay():
+    """The normals-arrows overlay class, when ``vislight.render.arrows`` is available."""
+    try:
+        from vislight.render import arrows
+    except ImportError:
+        return None
+    return getattr(arrows, "ArrowsOverlay", None)
+
+
+class QtMainWindow(QtWidgets.QMainWindow):
+    """The vislight window.
+
+    Parameters
+    ----------
+    doc : SceneDocument
+        The scene being worked on.
+    settings : QSettings, optional
+        Where the layout and recent files are kept (the user's settings by default).
+    """
+
+    def __init__(self, doc: SceneDocument, settings: QtCore.QSettings | None = None,
+                 parent=None):
+        super().__init__(parent)
+        self.doc = doc
+        self.settings = settings or QtCore.QSettings("vislight", "vislight")
+        self.selection = QtSelection(self)
+        self.setObjectName("vislight-main")
+        self.resize(1400, 900)
+
+        self.stack = QtWidgets.QStackedWidget()
+        self.setCentralWidget(self.stack)
+        self.viewport = QtViewport(doc.scene, doc.base_dir)
+        self.viewport.error.connect(self.show_error)
+        self.stack.addWidget(self.viewport)
+        self.split: QtSplitView | None = None
+        self.split_mode = "single"
+        overlay = arrows_overlay()
+        self.arrows = None
+        if overlay is not None:
+            try:
+                self.arrows = overlay()
+                self.viewport.view.overlays.append(self.arrows)
+                self.arrows.apply(self.viewport.view, "")
+            except Exception as exc:  # noqa: BLE001 - a new overlay must not stop the GUI
+                self.arrows = None
+                self.statusBar().showMessage(f"normals arrows unavailable: {exc}", 8000)
+
+        self._light_drag_start = None
+        self._view_ok = True
+        self.light_handle = LightHandle(self.viewport, self._on_light_handle_move)
+        self.light_handle.place(doc.scene.light)
+
+        self.panels = []
+        self.docks: dict[str, QtWidgets.QDockWidget] = {}
+        self._build_panels()
+        self._build_menus()
+        self._build_status()
+        self.doc.changed.connect(self._on_doc_change)
+        self.viewport.rendered.connect(self._on_frame)
+        self._restore_layout()
+        self._update_title()
+
+    # -- building -----------------------------------------------------------------------
+    def _dock(self, name: str, widget: QtWidgets.QWidget, area) -> QtWidgets.QDockWidget:
+        dock = QtWidgets.QDockWidget(name, self)
+        dock.setObjectName(f"dock-{name.lower().replace(' ', '-')}")
+        scroll = QtWidgets.QScrollArea()
+        scroll.setWidgetResizable(True)
+        scroll.setWidget(widget)
+        dock.setWidget(scroll)
+        self.addDockWidget(area, dock)
+        self.docks[name] = dock
+        return dock
+
+    def _build_panels(self) -> None:
+        left = QtCore.Qt.DockWidgetArea.LeftDockWidgetArea
+        right = QtCore.Qt.DockWidgetArea.RightDockWidgetArea
+        bottom = QtCore.Qt.DockWidgetArea.BottomDockWidgetArea
+        vp = self.viewport
+        self.scene_panel = QtScenePanel(
+            self.doc, self.selection, lambda i: _object_attr(vp, i, "resolution"))
+        self.shading_panel = QtShadingPanel(self.doc, self.selection)
+        self.material_panel = QtMaterialPanel(self.doc, self.selection)
+        self.light_panel = QtLightPanel(self.doc, self.selection)
+        self.transform_panel = QtTransformPanel(
+            self.doc, self.selection, lambda i: _object_attr(vp, i, "mesh"))
+        self.normals_panel = QtNormalsPanel(self.doc, self.selection,
+                                            available=self.arrows is not None)
+        self.metrics_panel = QtMetricsPanel(self.doc, self.selection, self.viewport)
+        self.lobe = QtLobePlot(self.doc, self.selection)
+        self.probe = QtProbePanel(self.doc, self.selection, self.viewport)
+        self.inspector = QtShaderInspector(self.doc, self.selection, self.viewport)
+        for p in (self.scene_panel, self.shading_panel, self.material_panel, self.light_panel,
+                  self.transform_panel, self.normals_panel, self.metrics_panel, self.lobe,
+                  self.probe, self.inspector):
+            p.error.connect(self.show_error)
+            self.panels.append(p)
+        d_scene = self._dock("Scene", self.scene_panel, left)
+        self._dock("Shading", self.shading_panel, left)
+        d_material = self._dock("Material", self.material_panel, left)
+        d_light = self._dock("Light", self.light_panel, left)
+        d_transform = self._dock("Transform", self.transform_panel, right)
+        d_normals = self._dock("Normals", self.normals_panel, right)
+        d_metrics = self._dock("Metrics", self.metrics_panel, right)
+        d_lobe = self._dock("Specular lobe", self.lobe, right)
+        d_probe = self._dock("Probe", self.probe, bottom)
+        d_shader = self._dock("Shader", self.inspector, bottom)
+        for a, b in ((d_material, d_light), (d_transform, d_normals), (d_metrics, d_lobe),
+                     (d_probe, d_shader)):
+            self.tabifyDockWidget(a, b)
+            a.raise_()
+        d_lobe.raise_()
+        self._default_sizes = ([d_probe], [150], [d_scene, d_transform], [330, 330])
+
+    def hide_stray_tab_bars(self) -> None:
+        """Hide dock tab bars Qt left over from layout passes (drawn over the status bar).
+
+        Qt 6 can keep an unused QTabBar of a tabified dock group visible at a stale place;
+        a used tab bar sits right under one of its group's docks.
+        """
+        docks = [d for d in self.docks.values() if d.isVisible() and not d.isFloating()]
+        for tb in self.findChildren(QtWidgets.QTabBar, options=QtCore.Qt.FindChildOption.
+                                    FindDirectChildrenOnly):
+            r = tb.geometry()
+            names = {tb.tabText(i) for i in range(tb.count())}
+            used = any(d.windowTitle() in names and abs(d.geometry().bottom() + 1 - r.top()) <= 3
+                       and d.geometry().left() <= r.center().x() <= d.geometry().right()
+                       for d in docks)
+            tb.setVisible(used)
+
+    def showEvent(self, event) -> None:  # noqa: N802 - Qt's name
+        """Tidy Qt's dock tab bars once the layout has settled."""
+        super().showEvent(event)
+        if self._default_sizes is not None:  # a first start: no remembered layout
+            v, vs, h, hs = self._default_sizes
+            self.resizeDocks(v, vs, QtCore.Qt.Orientation.Vertical)
+            self.resizeDocks(h, hs, QtCore.Qt.Orientation.Horizontal)
+            self._default_sizes = None
+        QtCore.QTimer.singleShot(0, self.hide_stray_tab_bars)
+
+    def _action(self, menu, text: str, slot, shortcut=None, checkable=False) -> QtGui.QAction:
+        act = QtGui.QAction(text, self)
+        if shortcut is not None:
+            act.setShortcut(QtGui.QKeySequence(shortcut))
+        act.setCheckable(checkable)
+        act.triggered.connect(slot)
+        menu.addAction(act)
+        return act
+
+    def _build_menus(self) -> None:
+        bar = self.menuBar()
+        keys = QtGui.QKeySequence.StandardKey
+        m = bar.addMenu("&File")
+        self._action(m, "&Open...", self._on_open_click, keys.Open)
+        self.recent_menu = m.addMenu("Open &recent")
+        self._action(m, "&Save", self._on_save_click, keys.Save)
+        self._action(m, "Save &as...", self._on_save_as_click, keys.SaveAs)
+        m.addSeparator()
+        self._action(m, "Export &view as PNG...", self._on_export_view_click, "Ctrl+E")
+        self._action(m, "Export &window as PNG...", self._on_export_window_click, "Ctrl+Shift+E")
+        self._action(m, "Export the specular lobe &chart...", self._on_export_chart_click)
+        m.addSeparator()
+        self._action(m, "&Quit", self.close, keys.Quit)
+        e = bar.addMenu("&Edit")
+        self.undo_action = self._action(e, "&Undo", self._on_undo_click, keys.Undo)
+        self.redo_action = self._action(e, "&Redo", self._on_redo_click, keys.Redo)
+        v = bar.addMenu("&View")
+        self._action(v, "&Reset camera", self._on_reset_camera_click, "R")
+        self.probe_action = self._action(v, "&Probe a point (click the surface)",
+                                         self._on_probe_toggle, "P", checkable=True)
+        sm = v.addMenu("&Split view")
+        group = QtGui.QActionGroup(self)
+        self.split_actions = {}
+        for i, mode in enumerate(["single", *SPLIT_MODES]):
+            act = self._action(sm, mode, lambda _c=False, md=mode: self.set_split_mode(md),
+                               f"Ctrl+{i + 1}", checkable=True)
+            group.addAction(act)
+            self.split_actions[mode] = act
+        self.split_actions["single"].setChecked(True)
+        v.addSeparator()
+        for dock in self.docks.values():
+            v.addAction(dock.toggleViewAction())
+        h = bar.addMenu("&Help")
+        self._action(h, "&About", self._on_about_click)
+        self._update_recent_menu()
+
+    def _build_status(self) -> None:
+        self.frame_label = QtWidgets.QLabel("")
+        self.statusBar().addPermanentWidget(self.frame_label)
+
+    # -- model -> views -----------------------------------------------------------------
+    def _on_doc_change(self, key: str) -> None:
+        ok = self.viewport.set_scene(self.doc.scene, key, self.doc.base_dir)
+        self._view_ok = ok
+        if self.split is not None:
+            self.split.set_scene(self.doc.scene, key, self.doc.base_dir)
+        if not key or key.startswith("light"):
+            self.light_handle.place(self.doc.scene.light)
+        if ok and not key:
+            self.selection.set(min(self.selection.index, len(self.doc.scene.objects) - 1))
+        self._update_title()
+
+    def _on_frame(self, ms: float) -> None:
+        self.frame_label.setText(
+            f"{ms:6.1f} ms   {self.viewport.view.triangles:,} triangles   "
+            f"{self.viewport.view.builds.builds} shader builds"
+        )
+
+    def _update_title(self) -> None:
+        name = self.doc.path.name if self.doc.path else "untitled"
+        self.setWindowTitle(f"{name}{' *' if self.doc.dirty else ''} - vislight")
+        self.undo_action.setEnabled(bool(self.doc._undo))
+        self.redo_action.setEnabled(bool(self.doc._redo))
+
+    def show_error(self, message: str) -> None:
+        """Show a one-line error in the status bar (kept 10 s) and in the log."""
+        self.statusBar().showMessage(f"error: {message}", 10000)
+        self.last_error = message
+
+    # -- files --------------------------------------------------------------------------
+    def open_file(self, path: str | Path) -> bool:
+        """Open a scene file; on any error the current scene stays and the error is shown."""
+        try:
+            scene = load_scene(path)
+        except (VislightError, OSError) as exc:
+            self.show_error(exc.one_line() if isinstance(exc, VislightError) else str(exc))
+            return False
+        old_scene, old_path = self.doc.scene, self.doc.path
+        self.doc.replace(scene, path)
+        if not self._view_ok:
+            # the view could not draw it (a missing mesh file...): back to the last good one
+            self.doc.replace(old_scene, old_path)
+            return False
+        self._add_recent(path)
+        self.statusBar().showMessage(f"opened {path}", 5000)
+        return True
+
+    def save_file(self, path: str | Path | None = None) -> bool:
+        """Save the scene (with the current camera) to ``path`` or its own file."""
+        target = path or self.doc.path
+        if target is None:
+            return self._on_save_as_click()
+        self._store_camera()
+        try:
+            saved = self.doc.save(target)
+        except (OSError, VislightError) as exc:
+            self.show_error(f"cannot save {target}: {exc}")
+            return False
+        self._add_recent(saved)
+        self._update_title()
+        self.statusBar().showMessage(f"saved {saved}", 5000)
+        return True
+
+    def _store_camera(self) -> None:
+        cam = self.viewport.view.renderer.GetActiveCamera()
+        value = {"position": list(cam.GetPosition()), "focal_point": list(cam.GetFocalPoint()),
+                 "view_up": list(cam.GetViewUp()), "view_angle": cam.GetViewAngle()}
+        try:
+            self.doc.set("camera", value, record=False)
+        except VislightError:
+            pass
+
+    def _add_recent(self, path) -> None:
+        path = str(Path(path).resolve())
+        recent = [p for p in self.recent_files() if p != path]
+        self.settings.setValue("recent", [path, *recent][:MAX_RECENT])
+        self._update_recent_menu()
+
+    def recent_files(self) -> list[str]:
+        """Recently opened or saved scenes, newest first."""
+        value = self.settings.value("recent", [])
+        if isinstance(value, str):
+            value = [value]
+        return [str(v) for v in (value or [])]
+
+    def _update_recent_menu(self) -> None:
+        self.recent_menu.clear()
+        for p in self.recent_files():
+            act = self.recent_menu.addAction(p)
+            act.triggered.connect(lambda _c=False, path=p: self.open_file(path))
+        self.recent_menu.setEnabled(bool(self.recent_files()))
+
+    def _on_open_click(self) -> None:
+        path, _ = QtWidgets.QFileDialog.getOpenFileName(self, "Open a scene", "", SCENE_FILTER)
+        if path:
+            self.open_file(path)
+
+    def _on_save_click(self) -> None:
+        self.save_file()
+
+    def _on_save_as_click(self) -> bool:
+        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Save the scene", "", SCENE_FILTER)
+        return bool(path) and self.save_file(path)
+
+    def export_view(self, path: str | Path) -> None:
+        """Save the 3D view (the split panes side by side in split mode) as a PNG."""
+        from vislight.cli.common import save_png
+
+        img = self.split.image() if self.split is not None else self.viewport.image()
+        save_png(Path(path), img)
+
+    def export_window(self, path: str | Path) -> bool:
+        """Save a picture of the whole window as a PNG."""
+        self.render_all()
+        return self.grab().save(str(path), "PNG")
+
+    def _on_export_view_click(self) -> None:
+        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Export the view", "", PNG_FILTER)
+        if path:
+            self.export_view(path)
+
+    def _on_export_window_click(self) -> None:
+        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Export the window", "",
+                                                        PNG_FILTER)
+        if path:
+            self.export_window(path)
+
+    def _on_export_chart_click(self) -> None:
+        path, _ = QtWidgets.QFileDialog.getSaveFileName(
+            self, "Export the chart", "", "PNG images (*.png);;SVG (*.svg);;PDF (*.pdf)")
+        if path:
+            self.lobe.figure.savefig(path, dpi=150)
+
+    # -- edit / view ----------------------------------------------------------------------
+    def _on_undo_click(self) -> None:
+        if not self.doc.undo():
+            self.statusBar().showMessage("nothing to undo", 2000)
+        self._update_title()
+
+    def _on_redo_click(self) -> None:
+        if not self.doc.redo():
+            self.statusBar().showMessage("nothing to redo", 2000)
+        self._update_title()
+
+    def _on_reset_camera_click(self) -> None:
+        self.viewport.view.apply_camera()
+        self.viewport.request_render()
+        if self.split is not None:
+            self.split.reset_camera()
+
+    def _on_probe_toggle(self, on: bool) -> None:
+        self.probe.set_active(on)
+        self.docks["Probe"].raise_()
+
+    def _on_light_handle_move(self, position: list[float], final: bool) -> None:
+        if self._light_drag_start is None:
+            self._light_drag_start = list(self.doc.scene.light.position)
+        try:
+            if final:
+                start, self._light_drag_start = self._light_drag_start, None
+                self.doc.set("light.position", start, record=False)
+                self.doc.set("light.position", position)
+            else:
+                self.doc.set("light.position", position, record=False)
+        except VislightError as exc:
+            self.show_error(exc.one_line())
+
+    def set_split_mode(self, mode: str) -> None:
+        """Show one view (``"single"``) or a split view of ``SPLIT_MODES``."""
+        if mode == self.split_mode:
+            return
+        if self.split is not None:
+            self.stack.removeWidget(self.split)
+            self.split.close_views()
+            self.split.deleteLater()
+            self.split = None
+        if mode != "single":
+            cam = self.viewport.view.renderer.GetActiveCamera()
+            self.split = QtSplitView(self.doc.scene, mode, self.doc.base_dir, camera=cam)
+            self.split.error.connect(self.show_error)
+            self.stack.addWidget(self.split)
+            self.stack.setCurrentWidget(self.split)
+            self.split.request_render()
+        else:
+            self.stack.setCurrentWidget(self.viewport)
+            self.viewport.request_render()
+        self.split_mode = mode
+        self.split_actions[mode].setChecked(True)
+
+    def render_all(self) -> None:
+        """Render every view now and let Qt paint (before a screenshot)."""
+        self.viewport.render_now()
+        if self.split is not None:
+            self.split.render_now()
+        for p in self.panels:
+            flush = getattr(p, "flush", None)
+            if flush:
+                flush()
+        QtWidgets.QApplication.processEvents()
+
+    def _on_about_click(self) -> None:
+        QtWidgets.QMessageBox.about(
+            self, "vislight",
+            "vislight: a lab for the Phong illumination model.\n"
+            "Our GLSL lighting in VTK, exact reference renders, normals and transforms.")
+
+    # -- layout -----------------------------------------------------------------------------
+    def _restore_layout(self) -> None:
+        geom = self.settings.value("geometry")
+        state = self.settings.value("state")
+        if geom is not None:
+            self.restoreGeometry(geom)
+        if state is not None and self.restoreState(state):
+            self._default_sizes = None
+
+    def save_layout(self) -> None:
+        """Remember the window geometry and dock layout."""
+        self.settings.setValue("geometry", self.saveGeometry())
+        self.settings.setValue("state", self.saveState())
+        self.settings.sync()
+
+    def closeEvent(self, event: QtGui.QCloseEvent) -> None:  # noqa: N802 - Qt's name
+        """Save the layout and release every plotter."""
+        self.save_layout()
+        self.shutdown()
+        super().closeEvent(event)
+
+    def shutdown(self) -> None:
+        """Detach the panels from the document and close the plotters (idempotent)."""
+        if getattr(self, "_shut", False):
+            return
+        self._shut = True
+        self.doc.changed.disconnect(self._on_doc_change)
+        for p in self.panels:
+            p.detach()
+        if self.split is not None:
+            self.split.close_views()
+        self.light_handle.close()
+        self.viewport.close_view()
+
+
+def _object_attr(viewport: QtViewport, index: int, name: str):
+    objs = viewport.view.objects
+    return getattr(objs[index], name) if 0 <= index < len(objs) else None

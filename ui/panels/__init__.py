@@ -1,0 +1,1 @@
+"""Dock panels: each edits the scene document through ``doc.set`` and follows ``doc.changed``."""

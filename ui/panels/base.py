@@ -1,0 +1,118 @@
+"""What every panel shares: the document, the current object, edits with error reporting."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from PySide6 import QtCore, QtWidgets
+
+from vislight.errors import VislightError
+from vislight.scene import SceneDocument
+
+
+class QtSelection(QtCore.QObject):
+    """The object the panels edit (an index into ``scene.objects``)."""
+
+    changed = QtCore.Signal(int)
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.index = 0
+
+    def set(self, index: int) -> None:
+        """Select object ``index``."""
+        if index != self.index:
+            self.index = index
+            self.changed.emit(index)
+
+
+class QtPanel(QtWidgets.QWidget):
+    """A panel: builds its widgets, edits ``doc`` and refreshes when the model changes.
+
+    Subclasses implement :meth:`refresh` (model -> widgets, with signals blocked) and list the
+    key prefixes they show in ``watches``; ``""`` (a new scene) always refreshes.
+
+    Signals
+    -------
+    error(str)
+        A rejected edit, as one line (the main window shows it in the status bar).
+    """
+
+    error = QtCore.Signal(str)
+    title = "Panel"
+    watches: tuple[str, ...] = ()
+
+    def __init__(self, doc: SceneDocument, selection: QtSelection, parent=None):
+        super().__init__(parent)
+        self.doc = doc
+        self.selection = selection
+        self._drag_start: dict[str, Any] = {}
+        doc.changed.connect(self._on_doc_change)
+        selection.changed.connect(self._on_selection_change)
+
+    # -- model -> widgets -------------------------------------------------------------
+    def _on_doc_change(self, key: str) -> None:
+        if not key or any(key.startswith(w) for w in self.watches):
+            self.refresh()
+
+    def detach(self) -> None:
+        """Stop following the document (before the panel is destroyed)."""
+        self.doc.changed.disconnect(self._on_doc_change)
+
+    def _on_selection_change(self, _index: int) -> None:
+        self.refresh()
+
+    def refresh(self) -> None:
+        """Show the model's values (override)."""
+
+    @property
+    def index(self) -> int:
+        """The current object, clamped to the scene."""
+        return max(0, min(self.selection.index, len(self.doc.scene.objects) - 1))
+
+    @property
+    def obj_key(self) -> str:
+        """``objects.<i>`` for the current object."""
+        return f"objects.{self.index}"
+
+    # -- widgets -> model -------------------------------------------------------------
+    def edit(self, key: str, value: Any) -> bool:
+        """Set ``key`` on the document; a rejected value is reported and the panel reset."""
+        try:
+            self.doc.set(key, value, record=key not in self._drag_start)
+        except VislightError as exc:
+            self.error.emit(exc.one_line())
+            self.refresh()
+            return False
+        return True
+
+    def begin_drag(self, key: str) -> None:
+        """A slider drag on ``key`` starts: edits until :meth:`end_drag` are not recorded."""
+        self._drag_start[key] = self.doc.get(key)
+
+    def end_drag(self, key: str) -> None:
+        """The drag ends: record it as one undo step (start value -> final value)."""
+        if key not in self._drag_start:
+            return
+        start = self._drag_start.pop(key)
+        final = self.doc.get(key)
+        if final != start:
+            self.doc.set(key, start, record=False)
+            self.doc.set(key, final)
+
+    def bind_slider(self, slider, key_fn, on_value=None) -> None:
+        """Connect a :class:`~ui.widgets.QtSliderEdit` to the key ``key_fn()`` returns.
+
+        A drag becomes one undo step; ``on_value(v)`` replaces the plain ``edit(key, v)``.
+        """
+        slider.drag_started.connect(lambda: self.begin_drag(key_fn()))
+        slider.drag_finished.connect(lambda: self.end_drag(key_fn()))
+        slider.value_changed.connect(on_value or (lambda v: self.edit(key_fn(), v)))
+
+
+def form(parent: QtWidgets.QWidget) -> QtWidgets.QFormLayout:
+    """A compact form layout on ``parent``."""
+    lay = QtWidgets.QFormLayout(parent)
+    lay.setContentsMargins(6, 6, 6, 6)
+    lay.setFieldGrowthPolicy(QtWidgets.QFormLayout.FieldGrowthPolicy.AllNonFixedFieldsGrow)
+    return lay

@@ -1,0 +1,57 @@
+"""The Material panel: ka, kd, ks per channel, shininess (log slider), presets."""
+
+from __future__ import annotations
+
+from ui.panels.base import QtPanel, form
+from ui.widgets import QtColorEdit, QtSliderEdit, combo, set_combo
+from vislight.scene.materials import load_presets
+
+CUSTOM = "(custom)"
+
+
+class QtMaterialPanel(QtPanel):
+    """The current object's material."""
+
+    title = "Material"
+    watches = ("objects",)
+
+    def __init__(self, doc, selection, parent=None):
+        super().__init__(doc, selection, parent)
+        f = form(self)
+        self.presets = load_presets()
+        self.preset = combo([CUSTOM, *self.presets])
+        self.preset.currentTextChanged.connect(self._on_preset_change)
+        f.addRow("preset", self.preset)
+        self.colors = {}
+        for name, label in (("ka", "ka ambient"), ("kd", "kd diffuse"), ("ks", "ks specular")):
+            edit = QtColorEdit(hi=1.0)
+            edit.value_changed.connect(lambda v, n=name: self._on_coefficient_change(n, v))
+            f.addRow(label, edit)
+            self.colors[name] = edit
+        self.shininess = QtSliderEdit(1.0, 10000.0, log=True, decimals=1)
+        self.bind_slider(self.shininess, lambda: f"{self.obj_key}.material.shininess")
+        f.addRow("shininess n", self.shininess)
+        self.refresh()
+
+    def refresh(self) -> None:
+        """Show the current object's material."""
+        m = self.doc.scene.objects[self.index].material
+        for name, edit in self.colors.items():
+            edit.set_value(getattr(m, name))
+        self.shininess.set_value(m.shininess)
+        set_combo(self.preset, m.preset if m.preset in self.presets and self._is_preset(m)
+                  else CUSTOM)
+
+    def _is_preset(self, m) -> bool:
+        p = self.presets[m.preset]
+        return all(list(getattr(m, k)) == list(p[k]) for k in ("ka", "kd", "ks")) and (
+            m.shininess == p["shininess"]
+        )
+
+    def _on_preset_change(self, name: str) -> None:
+        if name in self.presets:
+            # the whole table, so undo brings the old coefficients back too
+            self.edit(f"{self.obj_key}.material", {**self.presets[name], "preset": name})
+
+    def _on_coefficient_change(self, name: str, v: list) -> None:
+        self.edit(f"{self.obj_key}.material.{name}", v)

@@ -1,0 +1,104 @@
+"""The Metrics panel: frame time, triangles, shader builds, regime warnings, error.
+
+The error is against the exact reference: live for small windows, on demand otherwise.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+
+from PySide6 import QtCore, QtWidgets
+
+from ui.error_map import QtErrorMap, measure_view
+from ui.panels.base import QtPanel
+from ui.widgets import mono_label
+from vislight.errors import VislightError
+from vislight.warnings import regime_warnings
+
+#: the largest view (pixels) for which the error is recomputed after every change
+LIVE_PIXELS = 320 * 240
+
+
+class QtMetricsPanel(QtPanel):
+    """Numbers about the current frame and scene."""
+
+    title = "Metrics"
+    watches = ("",)  # every change
+
+    def __init__(self, doc, selection, viewport, parent=None):
+        super().__init__(doc, selection, parent)
+        self.viewport = viewport
+        self.frames: deque[float] = deque(maxlen=30)
+        lay = QtWidgets.QVBoxLayout(self)
+        lay.setContentsMargins(6, 6, 6, 6)
+        self.numbers = mono_label()
+        lay.addWidget(self.numbers)
+        lay.addWidget(QtWidgets.QLabel("<b>Known failure regimes</b>"))
+        self.warnings = QtWidgets.QLabel("")
+        self.warnings.setWordWrap(True)
+        lay.addWidget(self.warnings)
+        lay.addWidget(QtWidgets.QLabel("<b>Error against the exact reference</b>"))
+        row = QtWidgets.QHBoxLayout()
+        self.compare_button = QtWidgets.QPushButton("Compare now")
+        self.compare_button.clicked.connect(self.compare_now)
+        self.live = QtWidgets.QCheckBox(f"live (views up to {LIVE_PIXELS:,} px)")
+        self.live.toggled.connect(lambda on: on and self._error_timer.start())
+        row.addWidget(self.compare_button)
+        row.addWidget(self.live)
+        lay.addLayout(row)
+        self.error_text = mono_label()
+        lay.addWidget(self.error_text)
+        self.error_map = QtErrorMap()
+        lay.addWidget(self.error_map)
+        lay.addStretch(1)
+        self._error_timer = QtCore.QTimer(self, singleShot=True, interval=300)
+        self._error_timer.timeout.connect(self._on_live_timer)
+        viewport.rendered.connect(self._on_frame)
+        self.comparison = None
+        self.refresh()
+
+    def _on_frame(self, ms: float) -> None:
+        self.frames.append(ms)
+        self._show_numbers()
+
+    def _show_numbers(self) -> None:
+        view = self.viewport.view
+        mean = sum(self.frames) / len(self.frames) if self.frames else 0.0
+        last = self.frames[-1] if self.frames else 0.0
+        self.numbers.setText(
+            f"frame time  {last:7.1f} ms (mean of {len(self.frames)}: {mean:.1f} ms)\n"
+            f"triangles   {view.triangles:>9,}\n"
+            f"shader builds so far  {view.builds.builds}"
+        )
+
+    def refresh(self) -> None:
+        """Recompute the warnings (cheap) and schedule the live error."""
+        warns = regime_warnings(self.doc.scene)
+        self.warnings.setText("\n".join(f"- {w}" for w in warns) if warns else "none")
+        self._show_numbers()
+        if self.live.isChecked():
+            self._error_timer.start()
+
+    def _on_live_timer(self) -> None:
+        w, h = self.viewport.view.plotter.ren_win.GetSize()
+        if w * h <= LIVE_PIXELS:
+            self.compare_now()
+        else:
+            self.error_text.setText(f"view {w}x{h} is large: press Compare now")
+
+    def compare_now(self) -> bool:
+        """Measure the view against the reference and show the heatmap."""
+        try:
+            err, comp = measure_view(self.viewport.view)
+        except (VislightError, ValueError) as exc:
+            msg = exc.one_line() if isinstance(exc, VislightError) else str(exc)
+            self.error_text.setText(f"no reference: {msg}")
+            return False
+        e = comp.error
+        self.comparison = comp
+        self.error_text.setText(
+            f"mean {e.mean:.2f}  rmse {e.rmse:.2f}  p99 {e.p99:.1f}  max {e.max:.0f}"
+            f"  (1/255, {e.pixels:,} px)")
+        self.error_map.show_map(err, "max over channels")
+        self.viewport.request_render()
+        return True

@@ -1,0 +1,78 @@
+"""The Normals panel: arrows on/off, which normals, where, density, length, colour."""
+
+from __future__ import annotations
+
+from PySide6 import QtWidgets
+
+from ui.panels.base import QtPanel, form
+from ui.widgets import QtSliderEdit, combo, set_combo, set_silently
+
+WHICH = ("model", "inverse-transpose", "both")
+AT = ("vertices", "faces")
+
+
+class QtNormalsPanel(QtPanel):
+    """The scene's ``[arrows]`` table (drawn by the arrows overlay when it is available)."""
+
+    title = "Normals"
+    watches = ("arrows",)
+
+    def __init__(self, doc, selection, available: bool = True, parent=None):
+        super().__init__(doc, selection, parent)
+        f = form(self)
+        self.show_arrows = QtWidgets.QCheckBox("show normals as arrows")
+        self.show_arrows.toggled.connect(self._on_show_change)
+        f.addRow(self.show_arrows)
+        self.which = combo(WHICH)
+        self.which.currentTextChanged.connect(self._on_which_change)
+        f.addRow("which", self.which)
+        self.at = combo(AT)
+        self.at.currentTextChanged.connect(self._on_at_change)
+        f.addRow("at", self.at)
+        self.all = QtWidgets.QCheckBox("all (no thinning)")
+        self.all.toggled.connect(self._on_all_change)
+        f.addRow(self.all)
+        self.density = QtSliderEdit(2.0, 200.0, log=True, decimals=1)
+        self.density.setToolTip("pixels between arrows on screen")
+        self.bind_slider(self.density, lambda: "arrows.density")
+        f.addRow("spacing (px)", self.density)
+        self.length = QtSliderEdit(0.01, 2.0, log=True, decimals=3)
+        self.bind_slider(self.length, lambda: "arrows.length")
+        f.addRow("length", self.length)
+        self.color_by_error = QtWidgets.QCheckBox("colour by angle error")
+        self.color_by_error.toggled.connect(self._on_color_by_error_change)
+        f.addRow(self.color_by_error)
+        self.note = QtWidgets.QLabel(
+            "" if available else "(the arrows overlay, vislight/render/arrows.py, is not "
+            "installed yet: these settings are saved with the scene)")
+        self.note.setWordWrap(True)
+        f.addRow(self.note)
+        self.refresh()
+
+    def refresh(self) -> None:
+        """Show the arrows settings."""
+        a = self.doc.scene.arrows
+        set_silently(self.show_arrows, self.show_arrows.setChecked, a.show)
+        set_combo(self.which, a.which)
+        set_combo(self.at, a.at)
+        set_silently(self.all, self.all.setChecked, a.density == "all")
+        self.density.setEnabled(a.density != "all")
+        if a.density != "all":
+            self.density.set_value(a.density)
+        self.length.set_value(a.length)
+        set_silently(self.color_by_error, self.color_by_error.setChecked, a.color_by_error)
+
+    def _on_show_change(self, on: bool) -> None:
+        self.edit("arrows.show", bool(on))
+
+    def _on_which_change(self, v: str) -> None:
+        self.edit("arrows.which", v)
+
+    def _on_at_change(self, v: str) -> None:
+        self.edit("arrows.at", v)
+
+    def _on_all_change(self, on: bool) -> None:
+        self.edit("arrows.density", "all" if on else float(self.density.value()))
+
+    def _on_color_by_error_change(self, on: bool) -> None:
+        self.edit("arrows.color_by_error", bool(on))

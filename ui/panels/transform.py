@@ -1,0 +1,164 @@
+"""The Transform panel: scale, shear, rotation, translation, and what M does to normals.
+
+The readout shows the model matrix M, the normal matrix in use, det(M), and the largest
+angle between each normal matrix's result and the exact normal of the transformed surface
+(the face normals of the transformed triangles, computed from the transformed points).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from PySide6 import QtCore, QtWidgets
+
+from ui.panels.base import QtPanel, form
+from ui.widgets import QtSliderEdit, QtVectorEdit, mono_label
+from vislight.normals import face_normals
+from vislight.transforms import (
+    analyze,
+    angle_between_deg,
+    normal_matrix,
+    object_matrix,
+    transform_points,
+)
+
+
+def max_angle_errors(mesh, world: np.ndarray) -> dict[str, float]:
+    """Largest angle (degrees) of each normal matrix's face normals from the exact ones.
+
+    Parameters
+    ----------
+    mesh : TriMesh
+        The object-space mesh.
+    world : ndarray
+        Its 4x4 model matrix.
+
+    Returns
+    -------
+    dict
+        ``{"model": deg, "inverse-transpose": deg}``.
+    """
+    n_obj = face_normals(mesh.points, mesh.faces)
+    exact = face_normals(transform_points(world, mesh.points), mesh.faces)
+    keep = (np.linalg.norm(n_obj, axis=1) > 0) & (np.linalg.norm(exact, axis=1) > 0)
+    if analyze(world).det < 0:
+        exact = -exact  # a mirror turns the triangles' winding
+    out = {}
+    for mode in ("model", "inverse-transpose"):
+        got = n_obj[keep] @ normal_matrix(world, mode).T
+        out[mode] = float(angle_between_deg(got, exact[keep]).max()) if keep.any() else 0.0
+    return out
+
+
+def matrix_text(name: str, m: np.ndarray) -> str:
+    """A matrix as aligned rows of numbers."""
+    rows = [" ".join(f"{x:8.3f}" for x in r) for r in np.asarray(m)]
+    pad = " " * (len(name) + 3)
+    return "\n".join((f"{name} = " if i == 0 else pad) + r for i, r in enumerate(rows))
+
+
+class QtTransformPanel(QtPanel):
+    """The current object's transform and the normal-matrix readout.
+
+    ``mesh_of`` is a callable ``index -> TriMesh | None`` (the view's object-space mesh),
+    used for the angle errors; these are computed on a short timer, not per slider tick.
+    """
+
+    title = "Transform"
+    watches = ("objects", "shading")
+
+    def __init__(self, doc, selection, mesh_of=None, parent=None):
+        super().__init__(doc, selection, parent)
+        self.mesh_of = mesh_of or (lambda i: None)
+        f = form(self)
+        self.scale = QtVectorEdit(3, -20, 20, 0.1)
+        self.scale.value_changed.connect(self._on_scale_change)
+        f.addRow("scale", self.scale)
+        self.shear = QtVectorEdit(3, -10, 10, 0.1, labels=("xy", "xz", "yz"))
+        self.shear.value_changed.connect(self._on_shear_change)
+        f.addRow("shear", self.shear)
+        self.rotate = []
+        for axis in range(3):
+            s = QtSliderEdit(-180.0, 180.0, decimals=1)
+            self.bind_slider(s, lambda: f"{self.obj_key}.transform.rotate",
+                             lambda v, a=axis: self._on_rotate_change(a, v))
+            f.addRow(f"rotate {'xyz'[axis]}", s)
+            self.rotate.append(s)
+        self.translate = QtVectorEdit(3, -100, 100, 0.05)
+        self.translate.value_changed.connect(self._on_translate_change)
+        f.addRow("translate", self.translate)
+        self.reset_button = QtWidgets.QPushButton("Reset transform")
+        self.reset_button.clicked.connect(self._on_reset_click)
+        f.addRow(self.reset_button)
+        self.readout = mono_label()
+        f.addRow(self.readout)
+        self.errors = mono_label()
+        f.addRow(self.errors)
+        self._error_timer = QtCore.QTimer(self, singleShot=True, interval=150)
+        self._error_timer.timeout.connect(self.update_errors)
+        self.refresh()
+
+    def refresh(self) -> None:
+        """Show the transform, M, the normal matrix and det."""
+        obj = self.doc.scene.objects[self.index]
+        t = obj.transform
+        self.scale.set_value(t.scale)
+        self.shear.set_value(t.shear)
+        for s, v in zip(self.rotate, t.rotate):
+            s.set_value(v)
+        self.translate.set_value(t.translate)
+        for w in (self.scale, self.shear, self.translate, *self.rotate):
+            w.setEnabled(t.matrix is None)
+        m = object_matrix(obj)
+        mode = self.doc.scene.shading_for(self.index).normal_matrix
+        rep = analyze(m)
+        try:
+            nm = normal_matrix(m, mode)
+            nm_text = matrix_text("N", nm)
+        except Exception as exc:  # noqa: BLE001 - a rank < 2 matrix has no normal matrix
+            nm_text = f"N: {exc}"
+        self.readout.setText(
+            f"{matrix_text('M', m)}\n{nm_text}\n    ({mode})\ndet(M) = {rep.det:.4g}\n"
+            f"{rep.summary()}"
+        )
+        self.readout.setWordWrap(True)
+        self._error_timer.start()
+
+    def update_errors(self) -> None:
+        """Compute the max angle errors of both normal matrices (on the view's mesh)."""
+        mesh = self.mesh_of(self.index)
+        if mesh is None:
+            self.errors.setText("")
+            return
+        try:
+            err = max_angle_errors(mesh, object_matrix(self.doc.scene.objects[self.index]))
+        except Exception as exc:  # noqa: BLE001
+            self.errors.setText(f"angle error: {exc}")
+            return
+        self.errors.setText(
+            "max angle error of the normals\n"
+            f"  model matrix M      {err['model']:9.4f} deg\n"
+            f"  inverse transpose   {err['inverse-transpose']:9.4f} deg"
+        )
+        self.last_errors = err
+
+    def _key(self, field: str) -> str:
+        return f"{self.obj_key}.transform.{field}"
+
+    def _on_scale_change(self, v: list) -> None:
+        self.edit(self._key("scale"), v)
+
+    def _on_shear_change(self, v: list) -> None:
+        self.edit(self._key("shear"), v)
+
+    def _on_rotate_change(self, axis: int, v: float) -> None:
+        rot = list(self.doc.scene.objects[self.index].transform.rotate)
+        rot[axis] = v
+        self.edit(self._key("rotate"), rot)
+
+    def _on_translate_change(self, v: list) -> None:
+        self.edit(self._key("translate"), v)
+
+    def _on_reset_click(self) -> None:
+        self.edit(f"{self.obj_key}.transform",
+                  {"scale": [1.0] * 3, "shear": [0.0] * 3, "rotate": [0.0] * 3,
+                   "translate": [0.0] * 3})

@@ -1,0 +1,256 @@
+"""The point probe: click the surface, see n, l, r, v there and each lighting term.
+
+A ``vtkCellPicker`` finds the triangle and the point under the mouse. The normal is the one
+the shader uses there: the mesh's object-space vertex normals interpolated with the pick's
+barycentric weights (or the face normal for flat shading) and taken to world space by the
+scene's normal matrix. The numbers are :func:`vislight.lighting.shade` at that point, the
+numpy twin of the GLSL, per RGB channel, as the lecture writes them::
+
+    I = Ia ka + Id kd (n.l) + Is ks (r.v)^n
+
+For Gouraud (vertex) interpolation the shader lit the triangle's three vertices and
+interpolated the colours, so the probe does the same.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pyvista as pv
+import vtk
+from PySide6 import QtCore, QtWidgets
+
+from ui.panels.base import QtPanel
+from ui.widgets import mono_label
+from vislight.lighting import LightingParams, light_vectors, reflect, shade
+from vislight.transforms import normal_matrix, transform_points, unit
+
+ARROW_COLORS = {"n": (1.0, 1.0, 1.0), "l": (1.0, 0.85, 0.2), "r": (0.3, 0.9, 1.0),
+                "v": (1.0, 0.4, 1.0)}
+
+
+@dataclass
+class ProbeResult:
+    """What the probe found at one point (world space)."""
+
+    index: int
+    point: np.ndarray
+    normal: np.ndarray
+    l: np.ndarray  # noqa: E741 - the lecture's names
+    r: np.ndarray
+    v: np.ndarray
+    ambient: np.ndarray
+    diffuse: np.ndarray
+    specular: np.ndarray
+    interpolation: str
+
+    @property
+    def total(self) -> np.ndarray:
+        """The colour on screen: the sum clamped to [0, 1]."""
+        return np.clip(self.ambient + self.diffuse + self.specular, 0.0, 1.0)
+
+
+def _weights(picker: vtk.vtkCellPicker) -> np.ndarray:
+    r, s, _ = picker.GetPCoords()
+    return np.array([1.0 - r - s, r, s])
+
+
+def probe_point(scene, view, index: int, cell: int, weights: np.ndarray,
+                point: np.ndarray) -> ProbeResult:
+    """Evaluate the lighting of object ``index`` at a point of triangle ``cell``.
+
+    Parameters
+    ----------
+    scene : Scene
+        The scene drawn.
+    view : SceneView
+        Holds the object's mesh and model matrix.
+    index, cell : int
+        The object and the triangle.
+    weights : ndarray (3,)
+        Barycentric weights of the point in the triangle's vertices.
+    point : ndarray (3,)
+        The picked world point.
+    """
+    oa = view.objects[index]
+    sh = scene.shading_for(index)
+    params = LightingParams.from_scene(scene, index)
+    params = _with_camera(params, view.eye())
+    tri = oa.mesh.faces[cell]
+    nm = normal_matrix(oa.world, sh.normal_matrix)
+    if sh.interpolation == "flat":
+        p = oa.mesh.points[tri]
+        n_obj = np.cross(p[1] - p[0], p[2] - p[0])
+        n_obj = n_obj / np.linalg.norm(n_obj)
+        n_w = nm @ n_obj
+        world_face = np.cross(*(transform_points(oa.world, p)[1:] - transform_points(oa.world, p)[0]))
+        if np.dot(n_w, world_face) < 0:
+            n_w = -n_w
+    else:
+        n_obj = weights @ oa.mesh.normals[tri]
+        n_w = nm @ n_obj
+    if sh.model != "lecture":
+        n_w = unit(n_w)
+    true_n = unit(normal_matrix(oa.world, "inverse-transpose") @ (weights @ oa.mesh.normals[tri]))
+    if np.dot(true_n, params.camera_position - point) < 0:  # a back face: two-sided lighting
+        n_w = -n_w
+    if sh.interpolation == "vertex":
+        pts = transform_points(oa.world, oa.mesh.points[tri])
+        normals = oa.mesh.normals[tri] @ nm.T
+        if sh.model != "lecture":
+            normals = unit(normals)
+        if np.dot(true_n, params.camera_position - point) < 0:
+            normals = -normals
+        t = shade(normals, pts, params)
+        terms = [weights @ getattr(t, k) for k in ("ambient", "diffuse", "specular")]
+    else:
+        t = shade(n_w[None], point[None], params)
+        terms = [getattr(t, k)[0] for k in ("ambient", "diffuse", "specular")]
+    l_vec, v = light_vectors(point[None], params)
+    r = reflect(-l_vec, unit(n_w[None]))
+    return ProbeResult(index, point, n_w, l_vec[0], r[0], v[0], *terms, sh.interpolation)
+
+
+def _with_camera(params: LightingParams, eye: np.ndarray) -> LightingParams:
+    from dataclasses import replace
+
+    return replace(params, camera_position=np.asarray(eye, float))
+
+
+def format_result(res: ProbeResult, scene) -> str:
+    """The probe's numbers as the lecture writes the equation, per channel."""
+    obj = scene.objects[res.index]
+    m, li = obj.material, scene.light
+    ndl = float(np.dot(unit(res.normal), res.l))
+    rdv = float(np.dot(res.r, res.v))
+
+    def vec(a) -> str:
+        return "(" + ", ".join(f"{x:6.3f}" for x in np.asarray(a, float)) + ")"
+
+    lines = [
+        f"object {res.index} ({obj.shape}) at p = {vec(res.point)}   [{res.interpolation}]",
+        f"n = {vec(res.normal)}   l = {vec(res.l)}",
+        f"r = {vec(res.r)}   v = {vec(res.v)}",
+        f"n.l = {ndl:.4f}   r.v = {rdv:.4f}   shininess n = {m.shininess:g}",
+        "",
+        "            R        G        B",
+        f"Ia ka     {_row(res.ambient)}    Ia = {vec(li.ambient)} ka = {vec(m.ka)}",
+        f"Id kd(n.l){_row(res.diffuse)}    Id = {vec(li.diffuse)} kd = {vec(m.kd)}",
+        f"Is ks(r.v)^n{_row(res.specular, 2)}  Is = {vec(li.specular)} ks = {vec(m.ks)}",
+        f"sum       {_row(res.ambient + res.diffuse + res.specular)}",
+        f"on screen {_row(res.total)}   = {tuple(int(round(255 * x)) for x in res.total)}/255",
+    ]
+    if res.interpolation == "vertex":
+        lines.append("(Gouraud: lit at the triangle's vertices, the colours interpolated)")
+    return "\n".join(lines)
+
+
+def _row(a, pad: int = 0) -> str:
+    return " " * max(0, -pad) + "".join(f"{x:9.4f}" for x in np.asarray(a, float))[pad:]
+
+
+class QtProbePanel(QtPanel):
+    """Probe mode: a left click on the surface shows the vectors and the numbers."""
+
+    title = "Probe"
+    watches = ("",)
+
+    def __init__(self, doc, selection, viewport, parent=None):
+        super().__init__(doc, selection, parent)
+        self.viewport = viewport
+        lay = QtWidgets.QVBoxLayout(self)
+        lay.setContentsMargins(6, 6, 6, 6)
+        self.active_box = QtWidgets.QCheckBox(
+            "probe mode: click the surface (P); n white, l yellow, r cyan, v magenta")
+        self.active_box.toggled.connect(self.set_active)
+        lay.addWidget(self.active_box)
+        self.text = mono_label("(no point probed)")
+        lay.addWidget(self.text, 1)
+        self.picker = vtk.vtkCellPicker()
+        self.picker.SetTolerance(1e-4)
+        self.result: ProbeResult | None = None
+        self._pick_at: tuple[int, int] | None = None
+        self._arrows: list = []
+        self._observer = None
+        self.active = False
+        self._timer = QtCore.QTimer(self, singleShot=True, interval=80)
+        self._timer.timeout.connect(lambda: self._pick_at and self.pick(*self._pick_at))
+
+    def set_active(self, on: bool) -> None:
+        """Turn probe mode on or off (left clicks pick instead of rotating while on)."""
+        on = bool(on)
+        if on == self.active:
+            return
+        self.active = on
+        self.active_box.blockSignals(True)
+        self.active_box.setChecked(on)
+        self.active_box.blockSignals(False)
+        iren = self.viewport.interactor.iren.interactor
+        if on:
+            self._observer = iren.AddObserver(vtk.vtkCommand.LeftButtonPressEvent,
+                                              self._on_click, 10.0)
+        elif self._observer is not None:
+            iren.RemoveObserver(self._observer)
+            self._observer = None
+
+    def _on_click(self, iren, _event) -> None:
+        x, y = iren.GetEventPosition()
+        self.pick(x, y)
+        cmd = iren.GetCommand(self._observer) if self._observer is not None else None
+        if cmd is not None:
+            cmd.SetAbortFlag(1)  # no camera rotation from a probe click
+
+    def pick(self, x: int, y: int) -> ProbeResult | None:
+        """Probe at display position ``(x, y)`` (VTK's: origin bottom left)."""
+        view = self.viewport.view
+        self._pick_at = (x, y)
+        self.picker.InitializePickList()
+        for oa in view.objects:
+            self.picker.AddPickList(oa.actor)
+        self.picker.PickFromListOn()
+        if not self.picker.Pick(x, y, 0, view.renderer):
+            self.text.setText("(missed: no surface there)")
+            self.result = None
+            self._clear_arrows()
+            return None
+        actor = self.picker.GetActor()
+        index = next((oa.index for oa in view.objects if oa.actor is actor), None)
+        if index is None:
+            return None
+        point = np.asarray(self.picker.GetPickPosition(), float)
+        res = probe_point(view.scene, view, index, self.picker.GetCellId(),
+                          _weights(self.picker), point)
+        self.result = res
+        self.text.setText(format_result(res, view.scene))
+        self._draw_arrows(res)
+        return res
+
+    def refresh(self) -> None:
+        """Re-evaluate the probed point after a change (same screen position)."""
+        if self.result is not None and self._pick_at is not None:
+            self._timer.start()
+
+    def _draw_arrows(self, res: ProbeResult) -> None:
+        self._clear_arrows()
+        plotter = self.viewport.interactor
+        size = 0.3 * max(self.viewport.view.renderer.ComputeVisiblePropBounds()[1::2][0] -
+                         self.viewport.view.renderer.ComputeVisiblePropBounds()[0::2][0], 0.5)
+        for name, vec in (("n", unit(res.normal)), ("l", res.l), ("r", res.r), ("v", res.v)):
+            arrow = pv.Arrow(start=res.point, direction=vec, scale=size, tip_length=0.25,
+                             tip_radius=0.06, shaft_radius=0.02)
+            actor = plotter.add_mesh(arrow, color=ARROW_COLORS[name], reset_camera=False,
+                                     pickable=False, name=f"probe-{name}")
+            self._arrows.append(actor)
+        self.viewport.request_render()
+
+    def _clear_arrows(self) -> None:
+        for a in self._arrows:
+            self.viewport.interactor.remove_actor(a, render=False)
+        self._arrows = []
+
+    def detach(self) -> None:
+        """Stop following the document and drop the arrows."""
+        super().detach()
+        self.set_active(False)
+        self._clear_arrows()

@@ -1,0 +1,126 @@
+"""Two or three viewports side by side, one scene drawn with different methods.
+
+All panes share one ``vtkCamera``, so rotating or zooming any of them moves them all; a
+camera change in one requests a (coalesced) render of the others.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import vtk
+from PySide6 import QtCore, QtWidgets
+
+from ui.viewport import QtViewport
+
+#: mode -> [(pane title, shading fields forced on every object)]
+SPLIT_MODES: dict[str, list[tuple[str, dict]]] = {
+    "flat | Gouraud | Phong": [
+        ("flat", {"interpolation": "flat"}),
+        ("Gouraud (vertex)", {"interpolation": "vertex"}),
+        ("Phong (fragment)", {"interpolation": "fragment"}),
+    ],
+    "lecture | corrected": [
+        ("lecture's shaders", {"model": "lecture", "interpolation": "vertex",
+                               "normal_matrix": "model"}),
+        ("corrected Phong", {"model": "phong", "interpolation": "fragment",
+                             "normal_matrix": "inverse-transpose"}),
+    ],
+    "model | inverse-transpose": [
+        ("normals by M", {"normal_matrix": "model"}),
+        ("normals by inverse transpose", {"normal_matrix": "inverse-transpose"}),
+    ],
+}
+
+
+def shading_variant(fields: dict):
+    """A function ``scene -> scene`` forcing ``fields`` of the shading on every object."""
+
+    def variant(scene):
+        out = scene.model_copy(deep=True)
+        for obj in out.objects:
+            for k, v in fields.items():
+                setattr(obj.shading, k, v)
+        return out
+
+    return variant
+
+
+class QtSplitView(QtWidgets.QWidget):
+    """The panes of one split mode, with linked cameras.
+
+    Signals
+    -------
+    error(str)
+        From any pane.
+    """
+
+    error = QtCore.Signal(str)
+
+    def __init__(self, scene, mode: str, base_dir=None, camera: vtk.vtkCamera | None = None,
+                 parent=None):
+        super().__init__(parent)
+        self.mode = mode
+        lay = QtWidgets.QHBoxLayout(self)
+        lay.setContentsMargins(0, 0, 0, 0)
+        self.splitter = QtWidgets.QSplitter(QtCore.Qt.Orientation.Horizontal)
+        lay.addWidget(self.splitter)
+        self.panes: list[QtViewport] = []
+        for title, fields in SPLIT_MODES[mode]:
+            pane = QtViewport(scene, base_dir, variant=shading_variant(fields), title=title)
+            pane.error.connect(self.error.emit)
+            self.splitter.addWidget(pane)
+            self.panes.append(pane)
+        self.camera = self.panes[0].view.renderer.GetActiveCamera()
+        if camera is not None:
+            self.camera.DeepCopy(camera)
+        for pane in self.panes[1:]:
+            pane.view.renderer.SetActiveCamera(self.camera)
+        self._cam_observer = self.camera.AddObserver(vtk.vtkCommand.ModifiedEvent,
+                                                     self._on_camera_change)
+        self._pose = self._camera_pose()
+
+    def _camera_pose(self) -> tuple:
+        c = self.camera
+        return (*c.GetPosition(), *c.GetFocalPoint(), *c.GetViewUp(), c.GetViewAngle())
+
+    def _on_camera_change(self, *_a) -> None:
+        # a render changes the clipping range (a Modified too): react to real moves only
+        pose = self._camera_pose()
+        if pose != self._pose:
+            self._pose = pose
+            for pane in self.panes:
+                pane.request_render()
+
+    def set_scene(self, scene, key: str = "", base_dir=None) -> None:
+        """Follow a change of the document in every pane."""
+        for pane in self.panes:
+            pane.set_scene(scene, key, base_dir)
+
+    def reset_camera(self) -> None:
+        """Back to the scene's camera."""
+        self.panes[0].view.apply_camera()
+        self.request_render()
+
+    def request_render(self) -> None:
+        """Render every pane at the next event-loop turn."""
+        for pane in self.panes:
+            pane.request_render()
+
+    def render_now(self) -> None:
+        """Render every pane now."""
+        for pane in self.panes:
+            pane.render_now()
+
+    def image(self) -> np.ndarray:
+        """The panes' pictures side by side (cropped to the lowest), ``(H, W, 3)`` uint8."""
+        imgs = [pane.image() for pane in self.panes]
+        h = min(i.shape[0] for i in imgs)
+        return np.concatenate([i[:h] for i in imgs], axis=1)
+
+    def close_views(self) -> None:
+        """Release the panes' plotters."""
+        if self._cam_observer is not None:
+            self.camera.RemoveObserver(self._cam_observer)
+            self._cam_observer = None
+        for pane in self.panes:
+            pane.close_view()

@@ -1,0 +1,174 @@
+"""One 3D view in the window: a pyvistaqt ``QtInteractor`` drawn by a :class:`SceneView`.
+
+The viewport follows the document: on ``doc.changed(key)`` it hands the new scene to the
+view (which does the least work the key needs) and *requests* a render. Requests are
+coalesced by a single-shot timer, so a slider drag that emits many edits per frame renders
+once per event-loop turn, never a queue of stale frames.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+import numpy as np
+import vtk
+from PySide6 import QtCore, QtWidgets
+from pyvistaqt import QtInteractor
+
+from vislight.errors import VislightError
+from vislight.render.scene_view import SceneView, read_pixels
+
+
+class QtViewport(QtWidgets.QWidget):
+    """A QtInteractor with a SceneView on it.
+
+    Parameters
+    ----------
+    scene : Scene
+        The scene to draw first.
+    base_dir : Path, optional
+        Where relative mesh paths are resolved.
+    variant : callable, optional
+        ``scene -> scene`` applied before drawing (the split view's per-pane method).
+    title : str
+        A caption drawn in the corner of the view (split views).
+
+    Signals
+    -------
+    rendered(float)
+        After each frame, with its time in milliseconds.
+    error(str)
+        A change the view could not draw (the last good picture stays).
+    """
+
+    rendered = QtCore.Signal(float)
+    error = QtCore.Signal(str)
+
+    def __init__(self, scene, base_dir=None, variant: Callable | None = None, title: str = "",
+                 parent=None):
+        super().__init__(parent)
+        lay = QtWidgets.QVBoxLayout(self)
+        lay.setContentsMargins(0, 0, 0, 0)
+        self.interactor = QtInteractor(self, auto_update=False, multi_samples=0,
+                                        off_screen=False)  # also under pyvista.OFF_SCREEN
+        lay.addWidget(self.interactor)
+        self.variant = variant or (lambda s: s)
+        self.view = SceneView(self.variant(scene), plotter=self.interactor, base_dir=base_dir)
+        self.interactor.enable_trackball_style()
+        if title:
+            self.interactor.add_text(title, position="upper_left", font_size=9, color="white")
+        self._timer = QtCore.QTimer(self, singleShot=True, interval=0)
+        self._timer.timeout.connect(self.render_now)
+        self.last_ms = 0.0
+        self._render_count = 0
+        # interaction (camera moves) renders through VTK's interactor; time those too
+        self.view.renderer.AddObserver(vtk.vtkCommand.EndEvent, self._on_render_end)
+        self._t_start = 0.0
+        self.view.renderer.AddObserver(vtk.vtkCommand.StartEvent, self._on_render_begin, 1.0)
+
+    # -- following the document ---------------------------------------------------------
+    def set_scene(self, scene, key: str = "", base_dir=None) -> bool:
+        """Show a new version of the scene; ``False`` (and ``error``) if it cannot be drawn."""
+        if base_dir is not None:
+            self.view.base_dir = base_dir
+        try:
+            self.view.set_scene(self.variant(scene), key)
+        except VislightError as exc:
+            self.error.emit(exc.one_line())
+            self.request_render()
+            return False
+        self.request_render()
+        return True
+
+    def request_render(self) -> None:
+        """Render at the next event-loop turn (many requests, one frame)."""
+        if not self._timer.isActive():
+            self._timer.start()
+
+    def render_now(self) -> float:
+        """Render one frame now; return its time in milliseconds."""
+        self._timer.stop()
+        if getattr(self.interactor, "_closed", False):
+            return 0.0
+        ms = self.view.render()
+        self.interactor.update()
+        return ms
+
+    def _on_render_begin(self, *_a) -> None:
+        self._t_start = time.perf_counter()
+
+    def _on_render_end(self, *_a) -> None:
+        self.last_ms = (time.perf_counter() - self._t_start) * 1e3
+        self._render_count += 1
+        self.rendered.emit(self.last_ms)
+
+    @property
+    def render_count(self) -> int:
+        """Frames rendered so far."""
+        return self._render_count
+
+    def image(self) -> np.ndarray:
+        """Render and return the view as ``(H, W, 3)`` uint8, row 0 at the top."""
+        self.render_now()
+        return read_pixels(self.interactor.ren_win)
+
+    def close_view(self) -> None:
+        """Release the plotter and its GL resources (call before the widget goes)."""
+        self._timer.stop()
+        for ov in list(self.view.overlays):
+            close = getattr(ov, "close", None)
+            if close:
+                close()
+        self.interactor.close()
+
+
+class LightHandle:
+    """A draggable sphere in the 3D view at the point light's position.
+
+    Dragging it calls ``on_move(position)``; :meth:`place` moves it when the model changes.
+    """
+
+    def __init__(self, viewport: QtViewport, on_move: Callable[[list[float]], None],
+                 radius: float = 0.06):
+        self.viewport = viewport
+        self.on_move = on_move
+        self._placing = False
+        widget = vtk.vtkSphereWidget()
+        widget.SetInteractor(viewport.interactor.iren.interactor)
+        widget.SetRadius(radius)
+        widget.SetRepresentationToSurface()
+        widget.GetSphereProperty().SetColor(1.0, 0.9, 0.3)
+        widget.GetSelectedSphereProperty().SetColor(1.0, 1.0, 0.6)
+        widget.ScaleOff()
+        widget.AddObserver(vtk.vtkCommand.InteractionEvent, self._on_interaction)
+        widget.AddObserver(vtk.vtkCommand.EndInteractionEvent, self._on_end)
+        self.widget = widget
+        self.dragging = False
+
+    def place(self, light) -> None:
+        """Put the handle at the light (hidden for a directional light)."""
+        if light.type != "point":
+            self.widget.Off()
+            return
+        self._placing = True
+        self.widget.SetCenter(*light.position)
+        self._placing = False
+        if not self.widget.GetEnabled():
+            self.widget.On()
+
+    def _on_interaction(self, *_a) -> None:
+        if self._placing:
+            return
+        self.dragging = True
+        self.on_move([float(x) for x in self.widget.GetCenter()], False)
+
+    def _on_end(self, *_a) -> None:
+        if self.dragging:
+            self.dragging = False
+            self.on_move([float(x) for x in self.widget.GetCenter()], True)
+
+    def close(self) -> None:
+        """Detach from the interactor."""
+        self.widget.Off()
+        self.widget.SetInteractor(None)

@@ -1,0 +1,197 @@
+"""Small editors the panels are built from: vectors, colours and a logarithmic slider.
+
+Each editor emits ``value_changed`` when the *user* edits it, and has ``set_value`` for the
+model to update it without echo (signals blocked), which breaks the panel <-> model loop.
+Sliders also emit ``drag_started`` / ``drag_finished`` so a panel can record one undo step
+per drag instead of one per tick.
+"""
+
+from __future__ import annotations
+
+import math
+
+from PySide6 import QtCore, QtGui, QtWidgets
+from superqt import QDoubleSlider
+
+
+def set_silently(widget: QtWidgets.QWidget, setter, *args) -> None:
+    """Call ``setter(*args)`` with the widget's signals blocked."""
+    blocker = QtCore.QSignalBlocker(widget)
+    try:
+        setter(*args)
+    finally:
+        blocker.unblock()
+
+
+def spin_box(lo: float, hi: float, step: float = 0.05, decimals: int = 3) -> QtWidgets.QDoubleSpinBox:
+    """A compact QDoubleSpinBox with range, step and decimals."""
+    s = QtWidgets.QDoubleSpinBox()
+    s.setRange(lo, hi)
+    s.setSingleStep(step)
+    s.setDecimals(decimals)
+    s.setKeyboardTracking(False)
+    s.setMinimumWidth(60)
+    return s
+
+
+class QtVectorEdit(QtWidgets.QWidget):
+    """``n`` spin boxes side by side editing one vector.
+
+    Signals
+    -------
+    value_changed(list)
+        The whole vector, after the user changed any component.
+    """
+
+    value_changed = QtCore.Signal(list)
+
+    def __init__(self, n: int = 3, lo: float = -100.0, hi: float = 100.0, step: float = 0.05,
+                 decimals: int = 3, labels: str = "xyz", parent=None):
+        super().__init__(parent)
+        lay = QtWidgets.QHBoxLayout(self)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.setSpacing(2)
+        self.boxes = []
+        for i in range(n):
+            s = spin_box(lo, hi, step, decimals)
+            s.setPrefix(f"{labels[i]} " if labels else "")
+            s.valueChanged.connect(self._on_component_change)
+            lay.addWidget(s)
+            self.boxes.append(s)
+
+    def value(self) -> list[float]:
+        """The vector shown."""
+        return [s.value() for s in self.boxes]
+
+    def set_value(self, v) -> None:
+        """Show ``v`` without emitting ``value_changed``."""
+        for s, x in zip(self.boxes, v):
+            set_silently(s, s.setValue, float(x))
+
+    def _on_component_change(self, _v: float) -> None:
+        self.value_changed.emit(self.value())
+
+
+class QtColorEdit(QtWidgets.QWidget):
+    """An RGB coefficient: a swatch that opens a colour picker, and per-channel spin boxes.
+
+    Values may exceed 1 (a light brighter than white); the swatch shows them clamped.
+    """
+
+    value_changed = QtCore.Signal(list)
+
+    def __init__(self, hi: float = 4.0, parent=None):
+        super().__init__(parent)
+        lay = QtWidgets.QHBoxLayout(self)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.setSpacing(2)
+        self.swatch = QtWidgets.QPushButton()
+        self.swatch.setFixedSize(28, 22)
+        self.swatch.setToolTip("pick a colour")
+        self.swatch.clicked.connect(self._on_swatch_click)
+        lay.addWidget(self.swatch)
+        self.channels = QtVectorEdit(3, 0.0, hi, 0.02, 3, labels="RGB")
+        self.channels.value_changed.connect(self._on_channels_change)
+        lay.addWidget(self.channels, 1)
+
+    def value(self) -> list[float]:
+        """The colour shown."""
+        return self.channels.value()
+
+    def set_value(self, v) -> None:
+        """Show ``v`` without emitting ``value_changed``."""
+        self.channels.set_value(v)
+        self._paint(v)
+
+    def _paint(self, v) -> None:
+        r, g, b = (max(0, min(255, round(255 * float(x)))) for x in v)
+        self.swatch.setStyleSheet(f"background-color: rgb({r},{g},{b}); border: 1px solid #888;")
+
+    def _on_channels_change(self, v: list) -> None:
+        self._paint(v)
+        self.value_changed.emit(v)
+
+    def _on_swatch_click(self) -> None:
+        r, g, b = (max(0, min(255, round(255 * x))) for x in self.value())
+        c = QtWidgets.QColorDialog.getColor(QtGui.QColor(r, g, b), self, "Colour")
+        if c.isValid():
+            v = [c.redF(), c.greenF(), c.blueF()]
+            self.set_value(v)
+            self.value_changed.emit(v)
+
+
+class QtSliderEdit(QtWidgets.QWidget):
+    """A slider with a spin box beside it (linear, or logarithmic with ``log=True``).
+
+    Signals
+    -------
+    value_changed(float)
+        While dragging (every tick) and after typing.
+    drag_started(), drag_finished()
+        Around a slider drag, so an owner can make the drag one undo step.
+    """
+
+    value_changed = QtCore.Signal(float)
+    drag_started = QtCore.Signal()
+    drag_finished = QtCore.Signal()
+
+    def __init__(self, lo: float, hi: float, log: bool = False, decimals: int = 2, parent=None):
+        super().__init__(parent)
+        self.log = log
+        self.lo, self.hi = lo, hi
+        lay = QtWidgets.QHBoxLayout(self)
+        lay.setContentsMargins(0, 0, 0, 0)
+        self.slider = QDoubleSlider(QtCore.Qt.Orientation.Horizontal)
+        if log:
+            self.slider.setRange(math.log10(lo), math.log10(hi))
+        else:
+            self.slider.setRange(lo, hi)
+        self.slider.valueChanged.connect(self._on_slider_change)
+        self.slider.sliderPressed.connect(self.drag_started.emit)
+        self.slider.sliderReleased.connect(self.drag_finished.emit)
+        lay.addWidget(self.slider, 1)
+        self.box = spin_box(lo, hi, 1.0 if log else (hi - lo) / 100, decimals)
+        self.box.valueChanged.connect(self._on_box_change)
+        lay.addWidget(self.box)
+
+    def _to_slider(self, v: float) -> float:
+        return math.log10(max(v, self.lo)) if self.log else v
+
+    def value(self) -> float:
+        """The value shown."""
+        return self.box.value()
+
+    def set_value(self, v: float) -> None:
+        """Show ``v`` without emitting ``value_changed``."""
+        set_silently(self.slider, self.slider.setValue, self._to_slider(float(v)))
+        set_silently(self.box, self.box.setValue, float(v))
+
+    def _on_slider_change(self, s: float) -> None:
+        v = 10.0 ** s if self.log else s
+        v = float(f"{v:.{self.box.decimals()}f}")
+        set_silently(self.box, self.box.setValue, v)
+        self.value_changed.emit(v)
+
+    def _on_box_change(self, v: float) -> None:
+        set_silently(self.slider, self.slider.setValue, self._to_slider(v))
+        self.value_changed.emit(v)
+
+
+def combo(items, parent=None) -> QtWidgets.QComboBox:
+    """A QComboBox holding ``items`` (strings)."""
+    c = QtWidgets.QComboBox(parent)
+    c.addItems(list(items))
+    return c
+
+
+def set_combo(c: QtWidgets.QComboBox, text: str) -> None:
+    """Select ``text`` in a combo box without emitting signals."""
+    set_silently(c, c.setCurrentText, str(text))
+
+
+def mono_label(text: str = "") -> QtWidgets.QLabel:
+    """A selectable label in a fixed-width font (matrices, numbers)."""
+    lab = QtWidgets.QLabel(text)
+    lab.setFont(QtGui.QFontDatabase.systemFont(QtGui.QFontDatabase.SystemFont.FixedFont))
+    lab.setTextInteractionFlags(QtCore.Qt.TextInteractionFlag.TextSelectableByMouse)
+    return lab
