@@ -109,10 +109,17 @@ def test_panels_edit_the_model_and_the_picture_follows(gui_window):  # noqa: F81
     win.scene_panel.resolution.setValue(8)
     assert vp.view.triangles < 200 and vp.view.objects[0].resolution == 8
 
-    # Normals panel: the scene's [arrows] table
+    # Normals panel: the scene's [arrows] table drives the arrows overlay
+    before = vp.image()
     win.normals_panel.show_arrows.setChecked(True)
     win.normals_panel.which.setCurrentText("both")
     assert doc.scene.arrows.show and doc.scene.arrows.which == "both"
+    after = vp.image()
+    assert win.arrows is not None and win.arrows.count > 10  # 8 segments: few vertices
+    assert "arrows" in win.normals_panel.count.text()
+    assert np.mean(np.any(after != before, axis=2)) > 0.002  # the arrows are drawn
+    win.normals_panel.show_arrows.setChecked(False)
+    assert np.abs(vp.image().astype(int) - before.astype(int)).max() <= 1
 
 
 def test_a_rejected_edit_is_reported_and_the_model_kept(gui_window):  # noqa: F811

@@ -38,7 +38,7 @@ def arrows_overlay():
         from vislight.render import arrows
     except ImportError:
         return None
-    return getattr(arrows, "ArrowsOverlay", None)
+    return getattr(arrows, "NormalArrows", None)
 
 
 class QtMainWindow(QtWidgets.QMainWindow):
@@ -120,6 +120,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
             self.doc, self.selection, lambda i: _object_attr(vp, i, "mesh"))
         self.normals_panel = QtNormalsPanel(self.doc, self.selection,
                                             available=self.arrows is not None)
+        if self.arrows is not None:
+            vp.rendered.connect(lambda _ms: self.normals_panel.show_count(self.arrows.count))
         self.metrics_panel = QtMetricsPanel(self.doc, self.selection, self.viewport)
         self.lobe = QtLobePlot(self.doc, self.selection)
         self.probe = QtProbePanel(self.doc, self.selection, self.viewport)

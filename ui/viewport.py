@@ -117,7 +117,7 @@ class QtViewport(QtWidgets.QWidget):
         """Release the plotter and its GL resources (call before the widget goes)."""
         self._timer.stop()
         for ov in list(self.view.overlays):
-            close = getattr(ov, "close", None)
+            close = getattr(ov, "detach", None) or getattr(ov, "close", None)
             if close:
                 close()
         self.interactor.close()

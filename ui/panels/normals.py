@@ -47,7 +47,13 @@ class QtNormalsPanel(QtPanel):
             "installed yet: these settings are saved with the scene)")
         self.note.setWordWrap(True)
         f.addRow(self.note)
+        self.count = QtWidgets.QLabel("")
+        f.addRow("drawn", self.count)
         self.refresh()
+
+    def show_count(self, n: int) -> None:
+        """Show how many arrows the overlay drew in the last frame."""
+        self.count.setText(f"{n:,} arrows" if self.doc.scene.arrows.show else "")
 
     def refresh(self) -> None:
         """Show the arrows settings."""
