@@ -242,6 +242,24 @@ def test_inverse_transpose_is_exact_on_every_shape_even_mirrored(shape):
         assert (~e.valid).sum() == 1
 
 
+def test_angle_errors_agree_with_the_normals_diagnostics():
+    """Two independent routes to the exact normal (transformed tangents here, the analytic
+    surface through inv(M)^T in vislight.normal_diagnostics) give the same errors."""
+    from vislight.normal_diagnostics import normal_matrix_errors
+    from vislight.normals import Surface
+
+    t = {"scale": [-1.0, 2.0, 0.5], "shear": [0.3, -0.4, 0.7], "rotate": [10, 20, 30]}
+    for shape in ("sphere", "torus", "cylinder"):
+        obj = parse_scene({"objects": [{"shape": shape, "transform": t}]}).objects[0]
+        mesh = build(obj, 24)
+        theirs = normal_matrix_errors(mesh, Surface.of(obj), object_matrix(obj))
+        for mode in ("model", "inverse-transpose"):
+            ours = normal_error(obj, mesh, mode)
+            both = ours.valid & np.isfinite(theirs[mode])
+            assert both.mean() > 0.95
+            assert np.allclose(ours.angle[both], theirs[mode][both], atol=1e-6), (shape, mode)
+
+
 def test_computed_normals_include_their_own_error():
     obj = parse_scene({"objects": [{"shape": "cylinder", "normals": "computed",
                                     "transform": {"scale": [1, 1, 2]}}]}).objects[0]
