@@ -25,10 +25,21 @@ from vislight.transforms import unit
 WEIGHTINGS = ("area", "angle")
 
 
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise cross product of ``(N, 3)`` arrays (several times faster than ``np.cross``)."""
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out
+
+
 def face_normals(points: np.ndarray, faces: np.ndarray, normalize: bool = True) -> np.ndarray:
     """Face normals ``(e1 x e2)``; un-normalised their length is twice the face area."""
-    p = points[faces]
-    n = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+    points = np.asarray(points, float)
+    faces = np.asarray(faces)
+    p0 = points[faces[:, 0]]
+    n = cross(points[faces[:, 1]] - p0, points[faces[:, 2]] - p0)
     return unit(n) if normalize else n
 
 

@@ -1,0 +1,527 @@
+"""Normals drawn as arrows: an overlay of a :class:`~vislight.render.scene_view.SceneView`.
+
+The scene's ``[arrows]`` table drives it: ``show``; ``which`` normal matrix
+(``"inverse-transpose"``, ``"model"`` or ``"both"`` in two colours, so the naive ones are
+seen to lean); ``at`` vertices (the mesh's normals) or faces (face normals at face
+centres); ``density``, the pixels between arrows (``"all"`` draws every one); ``length``,
+relative to the object's size; ``color_by_error``, the angle to the exact normal of the
+transformed surface in degrees, with a colour bar.
+
+Drawing no more arrows than the view can show
+----------------------------------------------
+Once per geometry, the candidate points get a priority order: a random order weighted by
+the surface area each point stands for (so any prefix is spread evenly over the surface,
+not over the vertices). On a camera change only a prefix is projected (VTK's own camera
+matrix, so the interactive camera counts too), back-facing and off-screen points dropped,
+and the rest binned into ``density`` x ``density`` pixel cells; each cell keeps the point
+nearest its centre. The prefix grows until it holds about four visible points per occupied
+cell, so the work is a few times the number of arrows drawn, not the mesh size, and the
+count follows zoom. The choice is redone at the start of a render whenever the camera or
+the window size changed.
+
+Glyph technique
+---------------
+``TECHNIQUE`` is what ``benchmarks/bench_glyphs.py`` measured fastest here (see
+``docs/normals.md``): ``"lines"`` (a shaft and a two-stroke head per arrow, one line
+polydata), ``"geometry"`` (``vtkGlyph3D`` arrows) or ``"instanced"`` (``vtkGlyph3DMapper``).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import vtk
+from vtk.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+
+from vislight.geometry import TriMesh
+from vislight.normal_diagnostics import normal_matrix_errors
+from vislight.normals import Surface, face_normals, vertex_normals
+from vislight.transforms import angle_between_deg, normal_matrix, unit
+
+TECHNIQUES = ("lines", "geometry", "instanced")
+#: measured fastest on this machine (benchmarks/bench_glyphs.py, docs/normals.md)
+TECHNIQUE = "lines"
+MODES = ("inverse-transpose", "model")
+#: plain colours of the two normal matrices (``which = "both"``)
+COLORS = {"inverse-transpose": (0.2, 0.95, 0.4), "model": (1.0, 0.35, 0.8)}
+#: visible candidates per occupied cell at which the screen counts as covered
+SATURATION = 4
+#: prefix of the priority order used for the colour bar's range
+RANGE_SAMPLE = 65536
+
+
+@dataclass
+class Candidates:
+    """Where arrows may stand on one object (object space), and in which order."""
+
+    points: np.ndarray
+    normals: np.ndarray
+    """The normals the arrows show (the mesh's, or face normals), object space."""
+    facing: np.ndarray
+    """Face-based normals, to drop the points that face away from the camera."""
+    order: np.ndarray
+    """The priority order: any prefix is spread evenly over the surface."""
+    at: str
+    mesh: TriMesh
+    bbox: np.ndarray = field(default_factory=lambda: np.zeros((2, 3)))
+
+
+def priority_order(weights: np.ndarray, seed: int = 0) -> np.ndarray:
+    """A random order where each item comes early in proportion to its weight.
+
+    Efraimidis and Spirakis: sorting ``Exp(1) / weight`` samples without replacement with
+    probabilities proportional to the weights; zero weights come last.
+    """
+    rng = np.random.default_rng(seed)
+    w = np.asarray(weights, float)
+    with np.errstate(divide="ignore"):
+        key = rng.exponential(size=len(w)) / w
+    key[~np.isfinite(key)] = np.inf
+    return np.argsort(key, kind="stable")
+
+
+def candidates(mesh: TriMesh, at: str = "vertices", seed: int = 0) -> Candidates:
+    """The candidate arrow positions of a mesh, with their priority order."""
+    pts = np.asarray(mesh.points, float)
+    faces = np.asarray(mesh.faces, np.int64)
+    fn = face_normals(pts, faces, normalize=False)
+    area = 0.5 * np.linalg.norm(fn, axis=1)
+    if at == "faces":
+        p0 = pts[faces[:, 0]]
+        centres = (p0 + pts[faces[:, 1]] + pts[faces[:, 2]]) / 3.0
+        un = unit(fn)
+        c = Candidates(centres, un, un, priority_order(area, seed), at, mesh)
+    else:
+        w = sum(np.bincount(faces[:, k], area, minlength=len(pts)) for k in range(3)) / 3.0
+        facing = vertex_normals(pts, faces, "area")
+        nrm = mesh.normals if mesh.normals is not None else facing
+        nrm = np.where(np.all(np.isfinite(nrm), axis=1)[:, None], nrm, 0.0)
+        # a mesh whose normals all disagree with its winding: trust the normals
+        if np.sum(np.einsum("ij,ij->i", nrm[: 100000], facing[: 100000])) < 0:
+            facing = -facing
+        c = Candidates(pts, np.asarray(nrm, float), facing, priority_order(w, seed), at, mesh)
+    if len(pts):
+        c.bbox = np.stack([pts.min(0), pts.max(0)])
+    return c
+
+
+def world_size(bbox: np.ndarray, world: np.ndarray) -> float:
+    """The object's size: half the diagonal of the world box around its object box.
+
+    About a sphere's radius; arrows are ``length`` times this.
+    """
+    corners = np.array([[bbox[i, 0], bbox[j, 1], bbox[k, 2]]
+                        for i in (0, 1) for j in (0, 1) for k in (0, 1)])
+    w = corners @ world[:3, :3].T + world[:3, 3]
+    return 0.5 * float(np.linalg.norm(w.max(0) - w.min(0)))
+
+
+def camera_matrix(renderer: vtk.vtkRenderer) -> tuple[np.ndarray, np.ndarray, tuple[int, int]]:
+    """VTK's world-to-clip matrix, the eye position and the renderer's size in pixels."""
+    w, h = renderer.GetSize()
+    w, h = max(int(w), 1), max(int(h), 1)
+    cam = renderer.GetActiveCamera()
+    m = cam.GetCompositeProjectionTransformMatrix(w / h, -1, 1)
+    mat = np.array([[m.GetElement(i, j) for j in range(4)] for i in range(4)])
+    return mat, np.asarray(cam.GetPosition(), float), (w, h)
+
+
+def select_on_screen(cand: Candidates, world: np.ndarray, clip: np.ndarray, eye: np.ndarray,
+                     size: tuple[int, int], density: float | str,
+                     start: int = 4096) -> np.ndarray:
+    """Indices (into the candidates) of the arrows to draw: at most one per pixel cell.
+
+    Parameters
+    ----------
+    world : ndarray
+        The object's 4x4 model matrix.
+    clip, eye, size
+        From :func:`camera_matrix`.
+    density : float or "all"
+        Cell size in pixels; ``"all"`` returns every candidate.
+    """
+    n = len(cand.points)
+    if density == "all" or n == 0:
+        return np.arange(n)
+    d = float(density)
+    w, h = size
+    ncols = int(np.ceil(w / d)) + 1
+    nit = normal_matrix(world, "inverse-transpose")
+    k = min(n, start)
+    while True:
+        idx = cand.order[:k]
+        pw = cand.points[idx] @ world[:3, :3].T + world[:3, 3]
+        hc = pw @ clip[:3, :3].T + clip[:3, 3]
+        ww = pw @ clip[3, :3] + clip[3, 3]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            x = hc[:, 0] / ww
+            y = hc[:, 1] / ww
+        facing = np.einsum("ij,ij->i", cand.facing[idx] @ nit.T, eye - pw) > 0
+        ok = (ww > 0) & (np.abs(x) <= 1) & (np.abs(y) <= 1) & facing
+        px = (x[ok] + 1) * 0.5 * w
+        py = (1 - y[ok]) * 0.5 * h
+        cx, cy = np.floor(px / d), np.floor(py / d)
+        key = (cy * ncols + cx).astype(np.int64)
+        occupied = len(np.unique(key))
+        if k >= n or ok.sum() >= SATURATION * occupied:
+            break
+        k = min(n, k * 4)
+    dist = (px - (cx + 0.5) * d) ** 2 + (py - (cy + 0.5) * d) ** 2
+    o = np.lexsort((dist, key))
+    first = np.ones(len(o), bool)
+    first[1:] = key[o][1:] != key[o][:-1]
+    return idx[np.flatnonzero(ok)[o[first]]]
+
+
+def _nice_ceiling(v: float) -> float:
+    """The next of 1, 2, 5, 10, 20, 50, ... at or above ``v`` (at least 1)."""
+    v = max(float(v), 1.0)
+    e = 10 ** np.floor(np.log10(v))
+    for m in (1, 2, 5, 10):
+        if m * e >= v - 1e-9:
+            return float(m * e)
+    return float(10 * e)
+
+
+def arrow_lines(base: np.ndarray, direction: np.ndarray, view_dir: np.ndarray,
+                head: float = 0.2) -> tuple[np.ndarray, np.ndarray]:
+    """Points and line connectivity of arrows: a shaft and a two-stroke head each.
+
+    The head lies in the plane of the arrow and the screen's side direction, so it is seen.
+    """
+    tip = base + direction
+    side = unit(np.cross(direction, view_dir))
+    back = tip - head * direction
+    wing = head * 0.4 * np.linalg.norm(direction, axis=1, keepdims=True) * side
+    pts = np.stack([base, tip, back + wing, back - wing], 1).reshape(-1, 3)
+    i = np.arange(len(base))[:, None] * 4
+    lines = np.concatenate([i + np.array([[0, 1]]), i + np.array([[1, 2]]), i + np.array([[1, 3]])])
+    return pts, lines
+
+
+class ArrowSet:
+    """One set of arrows (one object, one normal matrix): its VTK pipeline."""
+
+    def __init__(self, technique: str):
+        if technique not in TECHNIQUES:
+            raise ValueError(f"unknown technique {technique!r}; expected one of {TECHNIQUES}")
+        self.technique = technique
+        self.poly = vtk.vtkPolyData()
+        self.actor = vtk.vtkActor()
+        self.count = 0
+        if technique == "lines":
+            self.mapper = vtk.vtkPolyDataMapper()
+            self.mapper.SetInputData(self.poly)
+            prop = self.actor.GetProperty()
+            prop.SetLineWidth(1.5)
+            prop.LightingOff()
+        else:
+            src = vtk.vtkArrowSource()
+            src.SetTipResolution(6)
+            src.SetShaftResolution(6)
+            if technique == "geometry":
+                self.glyph = vtk.vtkGlyph3D()
+                self.glyph.SetInputData(self.poly)
+                self.glyph.SetSourceConnection(src.GetOutputPort())
+                self.glyph.SetVectorModeToUseVector()
+                self.glyph.SetScaleModeToDataScalingOff()
+                self.glyph.OrientOn()
+                self.glyph.SetColorModeToColorByScalar()
+                self.mapper = vtk.vtkPolyDataMapper()
+                self.mapper.SetInputConnection(self.glyph.GetOutputPort())
+            else:
+                self.mapper = vtk.vtkGlyph3DMapper()
+                self.mapper.SetInputData(self.poly)
+                self.mapper.SetSourceConnection(src.GetOutputPort())
+                self.mapper.SetOrientationArray("vectors")
+                self.mapper.OrientOn()
+                self.mapper.ScalingOff()
+        self.actor.SetMapper(self.mapper)
+        self.actor.PickableOff()
+
+    def set_arrows(self, base: np.ndarray, direction: np.ndarray, view_dir: np.ndarray,
+                   length: float, scalars: np.ndarray | None) -> None:
+        """Replace the arrows: bases, unit directions, world length, optional error values."""
+        self.count = len(base)
+        poly = vtk.vtkPolyData()
+        if self.technique == "lines":
+            pts, lines = arrow_lines(base, direction * length, view_dir)
+            cells = vtk.vtkCellArray()
+            offsets = np.arange(0, 2 * len(lines) + 1, 2, dtype=np.int64)
+            cells.SetData(numpy_to_vtkIdTypeArray(offsets, deep=True),
+                          numpy_to_vtkIdTypeArray(lines.ravel().astype(np.int64), deep=True))
+            vp = vtk.vtkPoints()
+            vp.SetData(numpy_to_vtk(np.ascontiguousarray(pts, np.float32), deep=True))
+            poly.SetPoints(vp)
+            poly.SetLines(cells)
+            if scalars is not None:
+                arr = numpy_to_vtk(np.repeat(scalars, 4).astype(np.float32), deep=True)
+                arr.SetName("error_deg")
+                poly.GetPointData().SetScalars(arr)
+        else:
+            vp = vtk.vtkPoints()
+            vp.SetData(numpy_to_vtk(np.ascontiguousarray(base, np.float32), deep=True))
+            poly.SetPoints(vp)
+            vec = numpy_to_vtk(np.ascontiguousarray(direction, np.float32), deep=True)
+            vec.SetName("vectors")
+            poly.GetPointData().SetVectors(vec)
+            if scalars is not None:
+                arr = numpy_to_vtk(scalars.astype(np.float32), deep=True)
+                arr.SetName("error_deg")
+                poly.GetPointData().SetScalars(arr)
+            if self.technique == "geometry":
+                self.glyph.SetScaleFactor(length)
+            else:
+                self.mapper.SetScaleFactor(length)
+        self.poly.ShallowCopy(poly)
+        self.poly.Modified()
+
+    def set_color(self, color: tuple | None, lut: vtk.vtkLookupTable | None = None,
+                  vmax: float = 1.0) -> None:
+        """A plain colour, or colours by the error scalars through ``lut``."""
+        if color is not None:
+            self.mapper.ScalarVisibilityOff()
+            self.actor.GetProperty().SetColor(*color)
+        else:
+            self.mapper.ScalarVisibilityOn()
+            self.mapper.SetLookupTable(lut)
+            self.mapper.SetScalarRange(0.0, vmax)
+            if self.technique == "instanced":
+                self.mapper.SetScalarModeToUsePointData()
+
+
+class NormalArrows:
+    """The overlay that draws a scene's normals as arrows; lives in ``view.overlays``.
+
+    Parameters
+    ----------
+    technique : {"lines", "geometry", "instanced"}, optional
+        The glyph technique (default :data:`TECHNIQUE`).
+    seed : int
+        Seed of the priority order (the choice of arrows is reproducible).
+
+    Notes
+    -----
+    For a GUI panel: :attr:`count` (arrows drawn), :attr:`counts` per ``(object, mode)``,
+    :meth:`error_deg` (per-vertex angle to the exact normals, per normal matrix),
+    :attr:`select_ms` (the last choice's cost) and :meth:`of` to find the overlay of a
+    view. Every setting comes from the scene's ``[arrows]`` table: change it with
+    ``SceneDocument.set("arrows.density", 20)`` and ``view.apply("arrows.density")``.
+    """
+
+    def __init__(self, technique: str | None = None, seed: int = 0):
+        self.technique = technique or TECHNIQUE
+        if self.technique not in TECHNIQUES:
+            raise ValueError(f"unknown technique {self.technique!r}; expected one of {TECHNIQUES}")
+        self.seed = seed
+        self.view = None
+        self.sets: dict[tuple[int, str], ArrowSet] = {}
+        self.counts: dict[tuple[int, str], int] = {}
+        self.select_ms = 0.0
+        self.selections = 0
+        self._cands: dict[int, Candidates] = {}
+        self._errors: dict[tuple, np.ndarray] = {}
+        self._state = None
+        self._dirty = True
+        self._observer = None
+        self.lut = vtk.vtkLookupTable()
+        self.lut.SetHueRange(0.667, 0.0)
+        self.lut.Build()
+        self.vmax = 1.0
+        self.bar = vtk.vtkScalarBarActor()
+        self.bar.SetLookupTable(self.lut)
+        self.bar.SetTitle("normal error (deg)")
+        self.bar.SetNumberOfLabels(3)
+        self.bar.UnconstrainedFontSizeOn()
+        self.bar.GetTitleTextProperty().SetFontSize(12)
+        self.bar.GetLabelTextProperty().SetFontSize(11)
+        self.bar.SetMaximumWidthInPixels(60)
+        self.bar.SetPosition(0.88, 0.1)
+        self.bar.SetWidth(0.1)
+        self.bar.SetHeight(0.8)
+        self.bar.VisibilityOff()
+        self.legend = vtk.vtkTextActor()
+        self.legend.VisibilityOff()
+        self.legend2 = vtk.vtkTextActor()
+        self.legend2.VisibilityOff()
+        for t, mode, y in ((self.legend, "inverse-transpose", 26), (self.legend2, "model", 8)):
+            t.SetInput(mode)
+            t.GetTextProperty().SetColor(*COLORS[mode])
+            t.GetTextProperty().SetFontSize(13)
+            t.SetDisplayPosition(8, y)
+
+    # -- the GUI-facing API -------------------------------------------------------------
+    @classmethod
+    def of(cls, view) -> NormalArrows | None:
+        """The arrows overlay of a SceneView, or None."""
+        return next((ov for ov in view.overlays if isinstance(ov, cls)), None)
+
+    @property
+    def settings(self):
+        """The scene's ``[arrows]`` table."""
+        return self.view.scene.arrows
+
+    @property
+    def count(self) -> int:
+        """Arrows drawn now, over all objects and normal matrices."""
+        return int(sum(self.counts.values()))
+
+    def modes(self) -> tuple[str, ...]:
+        """The normal matrices drawn (``which``)."""
+        w = self.settings.which
+        return MODES if w == "both" else (w,)
+
+    def error_deg(self, index: int, mode: str = "inverse-transpose") -> np.ndarray:
+        """Per-vertex angle (degrees) to the exact normals of the transformed surface.
+
+        Object ``index``'s normals go through the normal matrix ``mode``; NaN where the
+        surface has no normal.
+        """
+        oa = self.view.objects[index]
+        key = (index, mode, id(oa.mesh), oa.world.tobytes())
+        if key not in self._errors:
+            surf = Surface.of(self.view.scene.objects[index])
+            self._errors[key] = normal_matrix_errors(oa.mesh, surf, oa.world, (mode,))[mode]
+        return self._errors[key]
+
+    # -- following the scene ---------------------------------------------------------------
+    def apply(self, view, key: str) -> None:
+        """Follow a change of ``key`` in the view's scene (SceneView calls this)."""
+        if self.view is not view:
+            self.detach()
+            self.view = view
+            self._observer = view.renderer.AddObserver(vtk.vtkCommand.StartEvent, self._on_start)
+        head = key.split(".")[0] if key else ""
+        if head in ("camera",):  # re-chosen at the next render, if the camera moved
+            return
+        if head in ("light", "shading", "quality") or key.endswith(".material") or ".material." in key:
+            return
+        self._sync()
+
+    def _sync(self) -> None:
+        view = self.view
+        s = self.settings
+        wanted = set()
+        if s.show:
+            for oa in view.objects:
+                if view.scene.objects[oa.index].visible:
+                    wanted |= {(oa.index, m) for m in self.modes()}
+        for k in list(self.sets):
+            if k not in wanted:
+                view.renderer.RemoveActor(self.sets.pop(k).actor)
+                self.counts.pop(k, None)
+        for k in sorted(wanted):
+            if k not in self.sets:
+                self.sets[k] = ArrowSet(self.technique)
+                view.renderer.AddActor(self.sets[k].actor)
+        live = {oa.index: oa for oa in view.objects}
+        for i in list(self._cands):
+            oa = live.get(i)
+            c = self._cands[i]
+            if oa is None or c.mesh is not oa.mesh or c.at != s.at:
+                del self._cands[i]
+        self._errors = {k: v for k, v in self._errors.items()
+                        if k[0] in live and k[2] == id(live[k[0]].mesh)}
+        self._show_legends(bool(wanted))
+        self._dirty = True
+        if not wanted:
+            self.counts = {}
+
+    def _show_legends(self, on: bool) -> None:
+        ren = self.view.renderer
+        both = self.settings.which == "both"
+        for actor, vis in ((self.bar, on and self.settings.color_by_error and not both),
+                           (self.legend, on and both), (self.legend2, on and both)):
+            if vis and not ren.HasViewProp(actor):
+                ren.AddViewProp(actor)
+            actor.SetVisibility(bool(vis))
+
+    def _camera_state(self):
+        cam = self.view.renderer.GetActiveCamera()
+        return (cam.GetPosition(), cam.GetFocalPoint(), cam.GetViewUp(), cam.GetViewAngle(),
+                cam.GetParallelScale(), tuple(self.view.renderer.GetSize()))
+
+    def _on_start(self, *_args) -> None:
+        if not self.sets:
+            return
+        state = self._camera_state()
+        if self._dirty or state != self._state:
+            self._state = state
+            self.refresh()
+
+    def refresh(self) -> None:
+        """Choose and build the arrows now, for the current camera and window."""
+        t0 = time.perf_counter()
+        view, s = self.view, self.settings
+        clip, eye, size = camera_matrix(view.renderer)
+        cam = view.renderer.GetActiveCamera()
+        view_dir = unit(np.asarray(cam.GetFocalPoint()) - np.asarray(cam.GetPosition()))[None, :]
+        modes = self.modes()
+        plain = (not s.color_by_error) or len(modes) > 1
+        pending = []
+        vmax = 1.0
+        for oa in view.objects:
+            if (oa.index, modes[0]) not in self.sets:
+                continue
+            cand = self._cands.get(oa.index)
+            if cand is None:
+                cand = self._cands[oa.index] = candidates(oa.mesh, s.at, self.seed)
+            sel = select_on_screen(cand, oa.world, clip, eye, size, s.density)
+            base = cand.points[sel] @ oa.world[:3, :3].T + oa.world[:3, 3]
+            length = s.length * world_size(cand.bbox, oa.world)
+            surf = Surface.of(view.scene.objects[oa.index])
+            for mode in modes:
+                direction = unit(cand.normals[sel] @ normal_matrix(oa.world, mode).T)
+                ok = np.linalg.norm(direction, axis=1) > 0  # no arrow for a zero normal
+                err = None
+                if not plain:
+                    err = self._arrow_error(cand, surf, oa.world, mode, sel)
+                    sample = cand.order[:RANGE_SAMPLE]
+                    e = self._arrow_error(cand, surf, oa.world, mode, sample)
+                    if np.isfinite(e).any():
+                        vmax = max(vmax, float(np.nanmax(e)))
+                    err = np.nan_to_num(err[ok], nan=0.0)
+                pending.append(((oa.index, mode), base[ok], direction[ok], length, err))
+        self.vmax = _nice_ceiling(vmax)
+        self.lut.SetTableRange(0.0, self.vmax)
+        self.counts = {}
+        for key, base, direction, length, err in pending:
+            aset = self.sets[key]
+            aset.set_arrows(base, direction, view_dir, length, err)
+            aset.set_color(COLORS[key[1]] if plain else None, self.lut, self.vmax)
+            self.counts[key] = aset.count
+        self._dirty = False
+        self.selections += 1
+        self.select_ms = (time.perf_counter() - t0) * 1e3
+
+    @staticmethod
+    def _arrow_error(cand: Candidates, surf: Surface | None, world: np.ndarray, mode: str,
+                     idx: np.ndarray) -> np.ndarray:
+        """Angle between the drawn normals and the exact ones at candidates ``idx``."""
+        nrm = cand.normals[idx]
+        if surf is not None:
+            exact, defined = surf.exact_normals(cand.points[idx], near=nrm)
+        else:
+            exact, defined = cand.facing[idx], np.ones(len(idx), bool)
+        ex = unit(exact @ normal_matrix(world, "inverse-transpose").T)
+        wn = unit(nrm @ normal_matrix(world, mode).T)
+        out = np.full(len(idx), np.nan)
+        ok = defined & (np.linalg.norm(wn, axis=1) > 0) & (np.linalg.norm(ex, axis=1) > 0)
+        out[ok] = angle_between_deg(wn[ok], ex[ok])
+        return out
+
+    def detach(self) -> None:
+        """Remove the arrows and the observer from the view."""
+        if self.view is None:
+            return
+        ren = self.view.renderer
+        for aset in self.sets.values():
+            ren.RemoveActor(aset.actor)
+        for a in (self.bar, self.legend, self.legend2):
+            ren.RemoveViewProp(a)
+        if self._observer is not None:
+            ren.RemoveObserver(self._observer)
+        self.sets, self.counts, self._cands, self._errors = {}, {}, {}, {}
+        self.view = None
