@@ -355,8 +355,8 @@ class NormalArrows:
     # -- the GUI-facing API -------------------------------------------------------------
     @classmethod
     def of(cls, view) -> NormalArrows | None:
-        """The arrows overlay of a SceneView, or None."""
-        return next((ov for ov in view.overlays if isinstance(ov, cls)), None)
+        """The arrows overlay that draws in a SceneView (the last one there), or None."""
+        return next((ov for ov in reversed(view.overlays) if isinstance(ov, cls)), None)
 
     @property
     def settings(self):
@@ -388,7 +388,19 @@ class NormalArrows:
 
     # -- following the scene ---------------------------------------------------------------
     def apply(self, view, key: str) -> None:
-        """Follow a change of ``key`` in the view's scene (SceneView calls this)."""
+        """Follow a change of ``key`` in the view's scene (SceneView calls this).
+
+        One overlay draws per view: when several are in ``view.overlays`` (every SceneView
+        brings one; a GUI may append its own), the last one draws and the others stand down.
+        """
+        mine = [ov for ov in view.overlays if isinstance(ov, NormalArrows)]
+        if mine and mine[-1] is not self:
+            if self.view is view:
+                self.detach()
+            return
+        for other in mine[:-1]:
+            if other.view is view:
+                other.detach()
         if self.view is not view:
             self.detach()
             self.view = view
