@@ -8,6 +8,11 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
+from vislight.errors import VislightError
+from vislight.transforms import analyze, object_matrix
+
 
 def highlight_width_deg(shininess: float, model: str = "phong", level: float = 0.5) -> float:
     """Angular width (full, in degrees of normal rotation) where the highlight exceeds ``level``.
@@ -30,6 +35,7 @@ def regime_warnings(scene) -> list[str]:
     out: list[str] = []
     for i, obj in enumerate(scene.objects):
         sh = scene.shading_for(i)
+        out.extend(_model_warnings(i, obj, sh))
         if obj.shape in ("mesh", "plane") or obj.resolution == "auto":
             continue
         res = int(obj.resolution)
@@ -48,12 +54,38 @@ def regime_warnings(scene) -> list[str]:
                 f"{name}: flat shading never converges for a specular highlight; "
                 "each face shows one normal"
             )
-        t = obj.transform
-        aniso = max(abs(s) for s in t.scale) / max(min(abs(s) for s in t.scale), 1e-300)
-        sheared = any(abs(s) > 1e-9 for s in t.shear)
-        if sh.normal_matrix == "model" and (aniso > 1.0 + 1e-9 or sheared or t.matrix is not None):
+    return out
+
+
+def _model_warnings(i: int, obj, sh) -> list[str]:
+    """Warnings that do not depend on the tessellation: normal matrix and lecture model."""
+    out = []
+    name = f"object {i} ({obj.shape})"
+    try:
+        m = object_matrix(obj)
+        rep = analyze(m)
+    except VislightError:  # a bad matrix is reported by the renderer with its field
+        return out
+    a = m[:3, :3]
+    sv = [float(x) for x in np.linalg.svd(a, compute_uv=False)]
+    if sh.normal_matrix == "model" and not rep.orthogonal:
+        out.append(
+            f"{name}: normal_matrix = \"model\" with a non-uniform scale or shear "
+            f"(singular values {sv[0]:.3g} .. {sv[-1]:.3g}): the normals lean; "
+            "the inverse transpose is needed"
+        )
+    if sh.model == "lecture":
+        if "diffuse" in sh.terms:
+            where = (" and Gouraud interpolates the negative brightness into the lit side"
+                     if sh.interpolation == "vertex" else "")
             out.append(
-                f"{name}: normal_matrix = \"model\" with a non-uniform scale or shear: "
-                "the normals lean; the inverse transpose is needed"
+                f"{name}: the lecture model does not clamp its diffuse term: it goes "
+                f"negative on the dark side{where}"
+            )
+        if rep.rank == 3 and abs(sv[0] - 1.0) > 1e-6 and rep.orthogonal:
+            out.append(
+                f"{name}: the lecture model does not re-normalise the normal: a uniform "
+                f"scale of {sv[0]:.3g} scales its brightness by "
+                f"{sv[0] if sh.normal_matrix == 'model' else 1.0 / sv[0]:.3g}"
             )
     return out
