@@ -108,8 +108,8 @@ class Highlight:
 
 
 def highlights(render_specular: np.ndarray, reference_specular: np.ndarray,
-               object_id: np.ndarray, where: np.ndarray, min_value: float = 2.0
-               ) -> list[Highlight]:
+               object_id: np.ndarray, where: np.ndarray, min_value: float = 2.0,
+               search: float = 0.25) -> list[Highlight]:
     """The specular peak of each object, in the render against the reference.
 
     Parameters
@@ -122,6 +122,9 @@ def highlights(render_specular: np.ndarray, reference_specular: np.ndarray,
         Pixels to search (the compared pixels).
     min_value : float
         Objects whose reference highlight is dimmer than this (1/255) are left out.
+    search : float
+        The render's peak is looked for within ``search * sqrt(object pixels)`` pixels of
+        the reference's (at least 4).
     """
     ren = to_255(render_specular).mean(axis=-1)
     ref = to_255(reference_specular).mean(axis=-1)
@@ -135,6 +138,12 @@ def highlights(render_specular: np.ndarray, reference_specular: np.ndarray,
         rp = np.unravel_index(int(np.argmax(ref_i)), ref.shape)
         if ref_i[rp] < min_value:
             continue
+        # the render's peak near the reference's (an object may hold several highlights of
+        # about the same brightness: compare the same one)
+        rows, cols = np.indices(ref.shape)
+        radius = max(4.0, search * np.sqrt(sel.sum()))
+        near = (rows - rp[0]) ** 2 + (cols - rp[1]) ** 2 <= radius * radius
+        ren_i = np.where(near, ren_i, -1.0)
         qp = np.unravel_index(int(np.argmax(ren_i)), ren.shape)
         out.append(Highlight(
             object=int(i),

@@ -55,6 +55,20 @@ def save_heatmap(path, render, reference, error, title: str = "") -> None:
     plt.close(fig)
 
 
+def auto_choices(scene) -> list[dict]:
+    """What ``resolution = "auto"`` chose for each such object (cached by the render)."""
+    from vislight.autores import choose_resolution
+
+    out = []
+    for i, obj in enumerate(scene.objects):
+        if obj.resolution == "auto" and obj.shape != "mesh":
+            ch = choose_resolution(scene, i)
+            out.append({"object": i, "resolution": ch.resolution, "error": round(ch.error, 3),
+                        "metric": ch.metric, "tolerance": ch.tolerance, "met": ch.met,
+                        "triangles": ch.triangles, "summary": ch.summary()})
+    return out
+
+
 def run(args: argparse.Namespace) -> int:
     """Render, ray-cast, compare; print figures and write the picture."""
     scene, path = scene_from_args(args)
@@ -73,7 +87,7 @@ def run(args: argparse.Namespace) -> int:
                 file=str(path))
     c = m.comparison
     out = {"scene": str(path), "size": list(scene.window.size), **c.to_dict(),
-           "reference_ms": round(m.reference.ms, 1)}
+           "reference_ms": round(m.reference.ms, 1), "auto": auto_choices(scene)}
     if args.heatmap:
         where = compared_pixels(m.mask, m.reference.mask, args.band)
         err = np.where(where, error_map(m.render, m.reference.image), np.nan)
@@ -91,6 +105,8 @@ def run(args: argparse.Namespace) -> int:
     for name, t in c.terms.items():
         print(f"  {name:9s} mean {t.mean:6.2f}  rmse {t.rmse:6.2f}  p99 {t.p99:6.2f}  "
               f"max {t.max:6.1f}")
+    for a in out["auto"]:
+        print(f"  auto, object {a['object']}: {a['summary']}")
     for hl in c.highlights:
         print(f"  highlight of object {hl.object}: reference {hl.reference_value:.0f}/255 at "
               f"(row {hl.reference_peak[0]}, col {hl.reference_peak[1]}), render "
