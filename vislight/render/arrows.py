@@ -66,6 +66,14 @@ class Candidates:
     at: str
     mesh: TriMesh
     bbox: np.ndarray = field(default_factory=lambda: np.zeros((2, 3)))
+    _ordered: tuple | None = None
+
+    def ordered(self) -> tuple[np.ndarray, np.ndarray]:
+        """Points and facing normals in priority order (a prefix is a plain slice)."""
+        if self._ordered is None:
+            self._ordered = (np.ascontiguousarray(self.points[self.order]),
+                             np.ascontiguousarray(self.facing[self.order]))
+        return self._ordered
 
 
 def priority_order(weights: np.ndarray, seed: int = 0) -> np.ndarray:
@@ -148,26 +156,40 @@ def select_on_screen(cand: Candidates, world: np.ndarray, clip: np.ndarray, eye:
     d = float(density)
     w, h = size
     ncols = int(np.ceil(w / d)) + 1
-    nit = normal_matrix(world, "inverse-transpose")
+    ncells = ncols * (int(np.ceil(h / d)) + 1)
+    world = np.asarray(world, float)
+    full = clip @ world  # object space straight to clip space
+    a3 = world[:3, :3]
+    invertible = abs(np.linalg.det(a3)) > 1e-12 * max(float(np.abs(a3).max()), 1e-300) ** 3
+    if invertible:  # (M^-T f) . (eye - M p) = f . (M^-1 eye - p): test in object space
+        eye_obj = np.linalg.solve(a3, eye - world[:3, 3])
+    else:
+        nit = normal_matrix(world, "inverse-transpose")
+    pts, fac = cand.ordered()
     k = min(n, start)
     while True:
-        idx = cand.order[:k]
-        pw = cand.points[idx] @ world[:3, :3].T + world[:3, 3]
-        hc = pw @ clip[:3, :3].T + clip[:3, 3]
-        ww = pw @ clip[3, :3] + clip[3, 3]
+        p, f = pts[:k], fac[:k]
+        x0, y0, z0 = p[:, 0], p[:, 1], p[:, 2]
+        ww = full[3, 0] * x0 + full[3, 1] * y0 + full[3, 2] * z0 + full[3, 3]
         with np.errstate(divide="ignore", invalid="ignore"):
-            x = hc[:, 0] / ww
-            y = hc[:, 1] / ww
-        facing = np.einsum("ij,ij->i", cand.facing[idx] @ nit.T, eye - pw) > 0
+            x = (full[0, 0] * x0 + full[0, 1] * y0 + full[0, 2] * z0 + full[0, 3]) / ww
+            y = (full[1, 0] * x0 + full[1, 1] * y0 + full[1, 2] * z0 + full[1, 3]) / ww
+        if invertible:
+            facing = (f[:, 0] * (eye_obj[0] - x0) + f[:, 1] * (eye_obj[1] - y0)
+                      + f[:, 2] * (eye_obj[2] - z0)) > 0
+        else:
+            pw = p @ a3.T + world[:3, 3]
+            facing = np.einsum("ij,ij->i", f @ nit.T, eye - pw) > 0
         ok = (ww > 0) & (np.abs(x) <= 1) & (np.abs(y) <= 1) & facing
         px = (x[ok] + 1) * 0.5 * w
         py = (1 - y[ok]) * 0.5 * h
         cx, cy = np.floor(px / d), np.floor(py / d)
         key = (cy * ncols + cx).astype(np.int64)
-        occupied = len(np.unique(key))
-        if k >= n or ok.sum() >= SATURATION * occupied:
+        occupied = int(np.count_nonzero(np.bincount(key, minlength=ncells)))
+        if k >= n or len(key) >= SATURATION * occupied:
             break
         k = min(n, k * 4)
+    idx = cand.order[:k]
     dist = (px - (cx + 0.5) * d) ** 2 + (py - (cy + 0.5) * d) ** 2
     o = np.lexsort((dist, key))
     first = np.ones(len(o), bool)
@@ -434,8 +456,10 @@ class NormalArrows:
             c = self._cands[i]
             if oa is None or c.mesh is not oa.mesh or c.at != s.at:
                 del self._cands[i]
+        cands = {id(c) for c in self._cands.values()}
         self._errors = {k: v for k, v in self._errors.items()
-                        if k[0] in live and k[2] == id(live[k[0]].mesh)}
+                        if (k[0] == "range" and k[3] in cands)
+                        or (k[0] in live and k[2] == id(live[k[0]].mesh))}
         self._show_legends(bool(wanted))
         self._dirty = True
         if not wanted:
@@ -490,10 +514,7 @@ class NormalArrows:
                 err = None
                 if not plain:
                     err = self._arrow_error(cand, surf, oa.world, mode, sel)
-                    sample = cand.order[:RANGE_SAMPLE]
-                    e = self._arrow_error(cand, surf, oa.world, mode, sample)
-                    if np.isfinite(e).any():
-                        vmax = max(vmax, float(np.nanmax(e)))
+                    vmax = max(vmax, self._range(oa.index, cand, surf, oa.world, mode))
                     err = np.nan_to_num(err[ok], nan=0.0)
                 pending.append(((oa.index, mode), base[ok], direction[ok], length, err))
         self.vmax = _nice_ceiling(vmax)
@@ -507,6 +528,14 @@ class NormalArrows:
         self._dirty = False
         self.selections += 1
         self.select_ms = (time.perf_counter() - t0) * 1e3
+
+    def _range(self, index: int, cand: Candidates, surf, world: np.ndarray, mode: str) -> float:
+        """The largest error over a fixed sample (cached: camera moves do not change it)."""
+        key = ("range", index, mode, id(cand), world.tobytes())
+        if key not in self._errors:
+            e = self._arrow_error(cand, surf, world, mode, cand.order[:RANGE_SAMPLE])
+            self._errors[key] = float(np.nanmax(e)) if np.isfinite(e).any() else 0.0
+        return self._errors[key]
 
     @staticmethod
     def _arrow_error(cand: Candidates, surf: Surface | None, world: np.ndarray, mode: str,
