@@ -483,21 +483,37 @@ def test_ellipsoid_inverse_transpose_matches_the_exact_ellipsoid_and_naive_does_
 
 @pytest.mark.render
 def test_transforms_command_writes_charts_and_numbers(tmp_path, capsys):
-    code, out = _cli(["transforms", "--quick", "-o", str(tmp_path)], capsys)
+    code, out = _cli(["transforms", "--quick", "--no-images", "-o", str(tmp_path)], capsys)
     assert code == 0, out.err
-    for name in ("angle_error_anisotropy", "angle_error_shear", "image_error", "renders"):
-        png = tmp_path / f"{name}.png"
-        assert png.stat().st_size > 10_000
+    for name in ("angle_error_anisotropy", "angle_error_shear"):
+        assert (tmp_path / f"{name}.png").stat().st_size > 10_000
     data = json.loads((tmp_path / "transforms.json").read_text())
     aniso = data["sweeps"]["anisotropy"]
     last = aniso[-1]
     assert last["value"] == 10.0 and last["condition"] == pytest.approx(10.0)
     assert last["angle_max"]["model"] == pytest.approx(last["bound_deg"], abs=0.5)
     assert last["angle_max"]["inverse-transpose"] < 1e-9
-    assert last["image"]["inverse-transpose"]["mean"] <= 1.0
-    assert last["image"]["model"]["mean"] > 10.0
     means = [s["angle_mean"]["model"] for s in aniso]
     assert means == sorted(means) and means[0] < 1e-9  # grows with the anisotropy
     obj = data["objects"][0]
     assert obj["det"] == pytest.approx(3.0) and not obj["orthogonal"]
     assert "object 0 (sphere): det 3" in out.out
+
+
+@pytest.mark.render
+def test_image_error_step_of_the_sweep(tmp_path):
+    """One step of the image sweep (what image_error.png plots): shear k = 2."""
+    from vislight.transform_charts import image_chart
+    from vislight.transform_lab import angle_step, image_step
+
+    base = load_scene(SCENES_DIR / "ellipsoid.toml")
+    step = angle_step(base, "shear", 2.0)
+    view = image_step(step, base, "shear", (160, 160), keep=True)
+    view.close()
+    img = step.image
+    assert img["inverse-transpose"]["pixels"] > 1000
+    assert img["inverse-transpose"]["mean"] <= 1.0
+    assert img["model"]["mean"] > 10.0 and img["inverse-transpose-unnormalized"]["mean"] > 10.0
+    assert set(step.renders) == {"reference", *img}
+    image_chart({"shear": [step]}, {"shear": "k"}, "t", tmp_path / "i.png")
+    assert (tmp_path / "i.png").stat().st_size > 10_000
