@@ -14,7 +14,7 @@ $(STAMP): pyproject.toml scripts/setup.sh
 setup: $(STAMP)
 
 run: $(STAMP)
-	$(PY) -m vislight run
+	$(VENV)/bin/vislight run
 
 test: $(STAMP)
 	$(PY) -m ruff check vislight ui tests benchmarks
@@ -26,7 +26,7 @@ lint: $(STAMP)
 	$(VENV)/bin/lint-imports
 
 bench: $(STAMP)
-	$(PY) -m vislight bench -o out/bench
+	$(VENV)/bin/vislight bench -o out/bench
 
 clean:
 	rm -rf out .pytest_cache
