@@ -1,0 +1,132 @@
+"""GUI speed (issue 7): slider-drag frame rate, and cold start against the import time.
+
+1. Slider drag: the default window (1400x900) on a 100k-triangle sphere; the shininess
+   slider is moved as a user's drag would (one value per mouse event, ``--events`` of them,
+   each followed by one turn of the event loop, where the coalesced render runs). Printed:
+   frames per second of wall time, edits per frame, and the time an edit takes before the
+   render (validation, uniforms, panel refreshes). Target: >= 10 fps.
+2. Cold start: a fresh Python process to the first rendered frame of the main window,
+   against a fresh process that only imports pyvista, PySide6 (QtWidgets) and pyvistaqt;
+   alternating runs, medians. Target: ratio <= 2.
+
+    xvfb-run -a -s "-screen 0 1600x1000x24" .venv/bin/python benchmarks/bench_gui.py \
+        [--events 120] [--resolution 318] [--starts 3]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+IMPORT_ONLY = "import pyvista, pyvistaqt; from PySide6 import QtWidgets; import os; os._exit(0)"
+FIRST_FRAME = (
+    "import os, sys\n"
+    "from ui.app import application, make_window\n"
+    "from PySide6 import QtCore\n"
+    "app = application()\n"
+    "s = QtCore.QSettings(sys.argv[1], QtCore.QSettings.Format.IniFormat)\n"
+    "win = make_window(None, (1400, 900), s)\n"
+    "win.show()\n"
+    "app.processEvents()\n"
+    "win.viewport.render_now()\n"
+    "assert win.viewport.render_count > 0\n"
+    "os._exit(0)\n"
+)
+
+
+def timed_process(code: str, *args: str) -> float:
+    """Wall time of a fresh Python process running ``code``, in seconds."""
+    t0 = time.perf_counter()
+    subprocess.run([sys.executable, "-c", code, *args], check=True, cwd=ROOT,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return time.perf_counter() - t0
+
+
+def cold_start(starts: int, settings: str) -> tuple[float, float]:
+    """Median seconds: (import only, start to first frame), alternating runs."""
+    imp, gui = [], []
+    timed_process(IMPORT_ONLY)  # warm the disk cache for both
+    for _ in range(starts):
+        imp.append(timed_process(IMPORT_ONLY))
+        gui.append(timed_process(FIRST_FRAME, settings))
+    return statistics.median(imp), statistics.median(gui)
+
+
+def slider_drag(events: int, resolution: int) -> dict:
+    """Drag the shininess slider over ``events`` values; frames, wall time, edit cost."""
+    from PySide6 import QtCore
+
+    from ui.app import application
+    from ui.main_window import QtMainWindow
+    from vislight.scene import SceneDocument, parse_scene
+
+    app = application()
+    scene = parse_scene({"objects": [{"shape": "sphere", "resolution": resolution}]})
+    settings = QtCore.QSettings(str(ROOT / ".bench_gui_settings.ini"),
+                                QtCore.QSettings.Format.IniFormat)
+    settings.clear()
+    win = QtMainWindow(SceneDocument(scene), settings=settings)
+    win.resize(1400, 900)
+    win.show()
+    for _ in range(10):
+        app.processEvents()
+    win.render_all()
+    vp = win.viewport
+    slider = win.material_panel.shininess
+    w, h = vp.interactor.ren_win.GetSize()
+    values = [10.0 * (1.02 ** i) for i in range(events)]
+    slider.drag_started.emit()
+    frames0 = vp.render_count
+    edit_s = 0.0
+    t0 = time.perf_counter()
+    for v in values:
+        te = time.perf_counter()
+        slider.box.setValue(v)  # what a drag tick does: spin box + slider + doc.set
+        edit_s += time.perf_counter() - te
+        app.processEvents()  # the event loop turn: the coalesced render runs here
+    wall = time.perf_counter() - t0
+    slider.drag_finished.emit()
+    frames = vp.render_count - frames0
+    out = {
+        "triangles": vp.view.triangles, "view": f"{w}x{h}", "events": events,
+        "frames": frames, "wall_s": wall, "fps": frames / wall,
+        "edit_ms": 1e3 * edit_s / events, "frame_ms": statistics.median(list(
+            win.metrics_panel.frames)), "builds": vp.view.builds.builds,
+        "undo_steps": len(win.doc._undo),
+    }
+    win.close()
+    (ROOT / ".bench_gui_settings.ini").unlink(missing_ok=True)
+    return out
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--events", type=int, default=120)
+    p.add_argument("--resolution", type=int, default=318, help="sphere segments (318: 100k)")
+    p.add_argument("--starts", type=int, default=3)
+    a = p.parse_args()
+    if not os.environ.get("DISPLAY"):
+        print("needs an X display: run under xvfb-run", file=sys.stderr)
+        return 2
+    d = slider_drag(a.events, a.resolution)
+    print(f"slider drag: {d['triangles']:,} triangles, view {d['view']}, {d['events']} events "
+          f"-> {d['frames']} frames in {d['wall_s']:.2f} s = {d['fps']:.1f} fps "
+          f"(target >= 10); median frame {d['frame_ms']:.1f} ms, edit {d['edit_ms']:.2f} ms "
+          f"per event; shader builds {d['builds']}; undo steps after the drag "
+          f"{d['undo_steps']}")
+    imp, gui = cold_start(a.starts, str(ROOT / ".bench_gui_start.ini"))
+    (ROOT / ".bench_gui_start.ini").unlink(missing_ok=True)
+    print(f"cold start: import pyvista+PySide6+pyvistaqt {imp:.2f} s, start to first frame "
+          f"{gui:.2f} s, ratio {gui / imp:.2f} (target <= 2.00; medians of {a.starts})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
