@@ -1,13 +1,13 @@
 """The lecture's "powers of cosine" plot: cos^n against angle, for the current shininess.
 
-Redrawn on a short timer, so dragging the shininess slider costs the 3D view nothing.
+While the shininess slider moves only the red curve and its caption are redrawn, blitted
+over a cached background (a full matplotlib draw costs tens of milliseconds here), and at
+most once per short timer period, so the drag keeps the 3D view's frame rate.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg
-from matplotlib.figure import Figure
 from PySide6 import QtCore, QtWidgets
 
 from ui.panels.base import QtPanel
@@ -28,10 +28,29 @@ class QtLobePlot(QtPanel):
     title = "Specular lobe"
     watches = ("objects",)
 
+    def wants(self, key: str) -> bool:
+        """Material edits and whole objects."""
+        parts = key.split(".")
+        return not key or (parts[0] == "objects" and (len(parts) < 3 or parts[2] == "material"))
+
     def __init__(self, doc, selection, parent=None):
         super().__init__(doc, selection, parent)
-        lay = QtWidgets.QVBoxLayout(self)
-        lay.setContentsMargins(0, 0, 0, 0)
+        self._layout = QtWidgets.QVBoxLayout(self)
+        self._layout.setContentsMargins(0, 0, 0, 0)
+        self.setMinimumHeight(180)
+        self.figure = None
+        self.shininess = None
+        self._timer = QtCore.QTimer(self, singleShot=True, interval=60)
+        self._timer.timeout.connect(self.flush)
+
+    def build(self) -> None:
+        """Make the chart (matplotlib is imported here, after the first 3D frame)."""
+        if self.figure is not None:
+            return
+        from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg
+        from matplotlib.figure import Figure
+
+        lay = self._layout
         self.figure = Figure(figsize=(3.2, 2.4), dpi=90, layout="constrained")
         self.canvas = FigureCanvasQTAgg(self.figure)
         self.canvas.setMinimumHeight(180)
@@ -43,29 +62,62 @@ class QtLobePlot(QtPanel):
             y = 0.9 - 0.17 * j  # labels at different heights, where each curve passes
             a = float(np.degrees(np.arccos(y ** (1.0 / n))))
             self.ax.annotate(f"{n}", (a + 1.5, y), fontsize=7, color="0.45")
-        (self.line,) = self.ax.plot(self.angles, lobe(self.angles, 1), color="C3", lw=2.0)
+        (self.line,) = self.ax.plot(self.angles, lobe(self.angles, 1), color="C3", lw=2.0,
+                                    animated=True)
+        self.label = self.ax.text(0.02, 0.97, "", transform=self.ax.transAxes, fontsize=8,
+                                  va="top", animated=True)
         self.ax.set_xlim(-90, 90)
         self.ax.set_ylim(0, 1.05)
         self.ax.set_xlabel("angle between r and v (degrees)", fontsize=8)
         self.ax.set_ylabel("cos^n", fontsize=8)
         self.ax.tick_params(labelsize=7)
-        self._timer = QtCore.QTimer(self, singleShot=True, interval=60)
-        self._timer.timeout.connect(self.flush)
-        self.shininess = None
+        self.ax.set_title("powers of cosine: the specular lobe", fontsize=8)
+        self._background = None
+        self.canvas.mpl_connect("draw_event", self._on_draw)
         self.flush()
 
+    def _on_draw(self, _event) -> None:
+        # a full draw (first show, resize): cache everything but the animated artists
+        self._background = self.canvas.copy_from_bbox(self.figure.bbox)
+        self._draw_animated()
+
+    def _draw_animated(self) -> None:
+        self.ax.draw_artist(self.line)
+        self.ax.draw_artist(self.label)
+
     def refresh(self) -> None:
-        """Schedule a redraw (coalesced)."""
-        self._timer.start()
+        """Schedule a redraw (at most one per timer period, however many edits)."""
+        if not self._timer.isActive():
+            self._timer.start()
 
     def flush(self) -> None:
         """Redraw now for the current object's shininess."""
         self._timer.stop()
+        if self.figure is None:
+            self.build()
+            return
         n = float(self.doc.scene.objects[self.index].material.shininess)
         if n == self.shininess:
             return
         self.shininess = n
         self.line.set_ydata(lobe(self.angles, n))
         w = highlight_width_deg(n, "phong") * 2.0  # full width in r-v angle
-        self.ax.set_title(f"n = {n:g}   half-maximum width {w:.1f} deg", fontsize=8)
-        self.canvas.draw_idle()
+        self.label.set_text(f"n = {n:g}\nhalf-maximum width {w:.1f} deg")
+        if self._background is None:
+            self.canvas.draw_idle()
+            return
+        self.canvas.restore_region(self._background)
+        self._draw_animated()
+        self.canvas.blit(self.figure.bbox)
+
+    def export(self, path) -> None:
+        """Save the chart (PNG, SVG or PDF by the file name)."""
+        self.build()
+        for a in (self.line, self.label):
+            a.set_animated(False)
+        try:
+            self.figure.savefig(path, dpi=150)
+        finally:
+            for a in (self.line, self.label):
+                a.set_animated(True)
+            self.canvas.draw_idle()

@@ -81,6 +81,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
         self._light_drag_start = None
         self._view_ok = True
+        self._first_frame_done = False
         self.light_handle = LightHandle(self.viewport, self._on_light_handle_move)
         self.light_handle.place(doc.scene.light)
 
@@ -237,6 +238,9 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self._update_title()
 
     def _on_frame(self, ms: float) -> None:
+        if not self._first_frame_done:  # the charts come after the first 3D frame
+            self._first_frame_done = True
+            QtCore.QTimer.singleShot(0, self.lobe.build)
         self.frame_label.setText(
             f"{ms:6.1f} ms   {self.viewport.view.triangles:,} triangles   "
             f"{self.viewport.view.builds.builds} shader builds"
@@ -355,7 +359,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         path, _ = QtWidgets.QFileDialog.getSaveFileName(
             self, "Export the chart", "", "PNG images (*.png);;SVG (*.svg);;PDF (*.pdf)")
         if path:
-            self.lobe.figure.savefig(path, dpi=150)
+            self.lobe.export(path)
 
     # -- edit / view ----------------------------------------------------------------------
     def _on_undo_click(self) -> None:

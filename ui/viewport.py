@@ -91,9 +91,8 @@ class QtViewport(QtWidgets.QWidget):
         self._timer.stop()
         if getattr(self.interactor, "_closed", False):
             return 0.0
-        ms = self.view.render()
-        self.interactor.update()
-        return ms
+        # the render's WindowFrameEvent schedules the widget's repaint (a blit, no re-render)
+        return self.view.render()
 
     def _on_render_begin(self, *_a) -> None:
         self._t_start = time.perf_counter()

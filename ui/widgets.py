@@ -11,7 +11,37 @@ from __future__ import annotations
 import math
 
 from PySide6 import QtCore, QtGui, QtWidgets
-from superqt import QDoubleSlider
+
+#: slider positions between the ends of a QtSliderEdit's range
+SLIDER_STEPS = 1000
+
+
+class QtFloatSlider(QtWidgets.QSlider):
+    """A QSlider over a float range (``SLIDER_STEPS`` positions).
+
+    superqt's QDoubleSlider does the same; importing superqt costs about half a second at
+    start-up here, which counts against the cold-start target of issue 7.
+    """
+
+    float_changed = QtCore.Signal(float)
+
+    def __init__(self, orientation=QtCore.Qt.Orientation.Horizontal, parent=None):
+        super().__init__(orientation, parent)
+        super().setRange(0, SLIDER_STEPS)
+        self._lo, self._hi = 0.0, 1.0
+        self.valueChanged.connect(lambda i: self.float_changed.emit(self._to_float(i)))
+
+    def set_float_range(self, lo: float, hi: float) -> None:
+        """The values at the two ends."""
+        self._lo, self._hi = float(lo), float(hi)
+
+    def _to_float(self, i: int) -> float:
+        return self._lo + (self._hi - self._lo) * i / SLIDER_STEPS
+
+    def set_float(self, v: float) -> None:
+        """Move to the position nearest ``v``."""
+        t = (float(v) - self._lo) / ((self._hi - self._lo) or 1.0)
+        self.setValue(round(min(max(t, 0.0), 1.0) * SLIDER_STEPS))
 
 
 def set_silently(widget: QtWidgets.QWidget, setter, *args) -> None:
@@ -141,12 +171,12 @@ class QtSliderEdit(QtWidgets.QWidget):
         self.lo, self.hi = lo, hi
         lay = QtWidgets.QHBoxLayout(self)
         lay.setContentsMargins(0, 0, 0, 0)
-        self.slider = QDoubleSlider(QtCore.Qt.Orientation.Horizontal)
+        self.slider = QtFloatSlider(QtCore.Qt.Orientation.Horizontal)
         if log:
-            self.slider.setRange(math.log10(lo), math.log10(hi))
+            self.slider.set_float_range(math.log10(lo), math.log10(hi))
         else:
-            self.slider.setRange(lo, hi)
-        self.slider.valueChanged.connect(self._on_slider_change)
+            self.slider.set_float_range(lo, hi)
+        self.slider.float_changed.connect(self._on_slider_change)
         self.slider.sliderPressed.connect(self.drag_started.emit)
         self.slider.sliderReleased.connect(self.drag_finished.emit)
         lay.addWidget(self.slider, 1)
@@ -163,7 +193,7 @@ class QtSliderEdit(QtWidgets.QWidget):
 
     def set_value(self, v: float) -> None:
         """Show ``v`` without emitting ``value_changed``."""
-        set_silently(self.slider, self.slider.setValue, self._to_slider(float(v)))
+        set_silently(self.slider, self.slider.set_float, self._to_slider(float(v)))
         set_silently(self.box, self.box.setValue, float(v))
 
     def _on_slider_change(self, s: float) -> None:
@@ -173,7 +203,7 @@ class QtSliderEdit(QtWidgets.QWidget):
         self.value_changed.emit(v)
 
     def _on_box_change(self, v: float) -> None:
-        set_silently(self.slider, self.slider.setValue, self._to_slider(v))
+        set_silently(self.slider, self.slider.set_float, self._to_slider(v))
         self.value_changed.emit(v)
 
 

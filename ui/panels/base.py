@@ -52,8 +52,12 @@ class QtPanel(QtWidgets.QWidget):
 
     # -- model -> widgets -------------------------------------------------------------
     def _on_doc_change(self, key: str) -> None:
-        if not key or any(key.startswith(w) for w in self.watches):
+        if self.wants(key):
             self.refresh()
+
+    def wants(self, key: str) -> bool:
+        """Whether a change of ``key`` can change what the panel shows."""
+        return not key or any(key.startswith(w) for w in self.watches)
 
     def detach(self) -> None:
         """Stop following the document (before the panel is destroyed)."""

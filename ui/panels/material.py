@@ -15,6 +15,11 @@ class QtMaterialPanel(QtPanel):
     title = "Material"
     watches = ("objects",)
 
+    def wants(self, key: str) -> bool:
+        """Material edits, and whole objects (add, remove, open)."""
+        parts = key.split(".")
+        return not key or (parts[0] == "objects" and (len(parts) < 3 or parts[2] == "material"))
+
     def __init__(self, doc, selection, parent=None):
         super().__init__(doc, selection, parent)
         f = form(self)

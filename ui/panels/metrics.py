@@ -9,7 +9,6 @@ from collections import deque
 
 from PySide6 import QtCore, QtWidgets
 
-from ui.error_map import QtErrorMap, measure_view
 from ui.panels.base import QtPanel
 from ui.widgets import mono_label
 from vislight.errors import VislightError
@@ -48,8 +47,8 @@ class QtMetricsPanel(QtPanel):
         lay.addLayout(row)
         self.error_text = mono_label()
         lay.addWidget(self.error_text)
-        self.error_map = QtErrorMap()
-        lay.addWidget(self.error_map)
+        self.error_map = None  # made on the first comparison (it imports matplotlib)
+        self._layout = lay
         lay.addStretch(1)
         self._error_timer = QtCore.QTimer(self, singleShot=True, interval=300)
         self._error_timer.timeout.connect(self._on_live_timer)
@@ -88,6 +87,11 @@ class QtMetricsPanel(QtPanel):
 
     def compare_now(self) -> bool:
         """Measure the view against the reference and show the heatmap."""
+        from ui.error_map import QtErrorMap, measure_view
+
+        if self.error_map is None:
+            self.error_map = QtErrorMap()
+            self._layout.insertWidget(self._layout.count() - 1, self.error_map)
         try:
             err, comp = measure_view(self.viewport.view)
         except (VislightError, ValueError) as exc:

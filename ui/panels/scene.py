@@ -22,6 +22,12 @@ class QtScenePanel(QtPanel):
     title = "Scene"
     watches = ("objects",)
 
+    def wants(self, key: str) -> bool:
+        """Object edits other than material, transform and shading."""
+        parts = key.split(".")
+        return not key or (parts[0] == "objects" and (
+            len(parts) < 3 or parts[2] not in ("material", "transform", "shading")))
+
     def __init__(self, doc, selection, resolution_of=None, parent=None):
         super().__init__(doc, selection, parent)
         self.resolution_of = resolution_of or (lambda i: None)

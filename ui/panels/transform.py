@@ -66,6 +66,13 @@ class QtTransformPanel(QtPanel):
     title = "Transform"
     watches = ("objects", "shading")
 
+    def wants(self, key: str) -> bool:
+        """Transform, centre, shading and geometry edits; not material or light."""
+        parts = key.split(".")
+        if not key or parts[0] == "shading" or (parts[0] == "objects" and len(parts) < 3):
+            return True
+        return parts[0] == "objects" and parts[2] not in ("material", "visible")
+
     def __init__(self, doc, selection, mesh_of=None, parent=None):
         super().__init__(doc, selection, parent)
         self.mesh_of = mesh_of or (lambda i: None)
@@ -93,7 +100,7 @@ class QtTransformPanel(QtPanel):
         f.addRow(self.readout)
         self.errors = mono_label()
         f.addRow(self.errors)
-        self._error_timer = QtCore.QTimer(self, singleShot=True, interval=150)
+        self._error_timer = QtCore.QTimer(self, singleShot=True, interval=300)
         self._error_timer.timeout.connect(self.update_errors)
         self.refresh()
 
