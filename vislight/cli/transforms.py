@@ -1,0 +1,157 @@
+"""``vislight transforms``: the transform lab's charts, and a report of a scene's matrices.
+
+Prints, for every object of the scene, what its model matrix does (det, condition number,
+orthogonal / mirrors / flattens) and the angle error of each normal matrix on it; then
+sweeps anisotropy (scale 1..10 on z) and shear (0..3) on the scene's first object and
+writes, to ``DIR``:
+
+- ``angle_error_anisotropy.png``, ``angle_error_shear.png``: max and mean angle error of
+  each normal matrix, and the length error of the unnormalised inverse transpose;
+- ``image_error.png``: the image error against the exact reference on both axes;
+- ``renders.png``: the reference and each mode at the end of both sweeps;
+- ``transforms.json``: every number in the charts.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+
+from vislight.paths import SCENES_DIR
+
+SHORT = {"model": "model", "inverse-transpose": "inv-T",
+         "inverse-transpose-unnormalized": "inv-T unnorm."}
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    """Arguments of ``vislight transforms``."""
+    p.add_argument("scene", nargs="?", default=str(SCENES_DIR / "ellipsoid.toml"),
+                   help="scene whose matrices are reported and whose first object is swept "
+                        "(default: data/scenes/ellipsoid.toml)")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a scene key, e.g. objects.0.transform.shear=[0,1,0]")
+    p.add_argument("-o", "--output", metavar="DIR", default="out/transforms",
+                   help="folder for the charts and transforms.json (default out/transforms)")
+    p.add_argument("--quick", action="store_true",
+                   help="5 steps per sweep and 200x200 renders instead of 19/13 and 320x320")
+    p.add_argument("--no-images", action="store_true",
+                   help="angle errors only (numpy, no renders, no image-error chart)")
+    p.add_argument("--json", action="store_true", help="print transforms.json to stdout")
+
+
+def object_reports(scene, file: str) -> list[dict]:
+    """Matrix report and per-mode angle errors for every object of ``scene``."""
+    from vislight.normal_error import normal_error
+    from vislight.render.scene_view import object_mesh, resolve_resolution
+    from vislight.transforms import NORMAL_MATRIX_MODES, analyze, object_matrix
+
+    out = []
+    for i, obj in enumerate(scene.objects):
+        m = object_matrix(obj)
+        rep = analyze(m)
+        res = resolve_resolution(obj, scene, i) if obj.shape != "mesh" else None
+        mesh = object_mesh(obj, Path(file).parent, res)
+        errors = {}
+        for mode in NORMAL_MATRIX_MODES:
+            e = normal_error(obj, mesh, mode, resolution=res)
+            errors[mode] = {"mean_deg": e.mean, "max_deg": e.max,
+                            "max_intensity_error": e.max_intensity}
+        out.append({"object": i, "shape": obj.shape, "det": rep.det,
+                    "condition": rep.condition, "rank": rep.rank,
+                    "orthogonal": rep.orthogonal, "mirrors": rep.mirrors,
+                    "flattens": rep.flattens, "summary": rep.summary(), "errors": errors})
+    return out
+
+
+def _print_reports(reports: list[dict], file: str) -> None:
+    for r in reports:
+        print(f"{file}: object {r['object']} ({r['shape']}): {r['summary']}")
+        for mode, e in r["errors"].items():
+            extra = (f", n.l off by up to {e['max_intensity_error']:.1%} from the length"
+                     if mode.endswith("unnormalized") else "")
+            print(f"  {SHORT[mode]:13s} angle error mean {e['mean_deg']:7.3f} deg, "
+                  f"max {e['max_deg']:7.3f} deg{extra}")
+
+
+def _print_sweep(name: str, steps) -> None:
+    from vislight.transforms import NORMAL_MATRIX_MODES
+
+    head = f"  {name:>10s} {'cond':>6s} " + " ".join(
+        f"{SHORT[m] + ' max/mean':>22s}" for m in NORMAL_MATRIX_MODES)
+    if steps and steps[0].image:
+        head += "  image mean 1/255 (" + ", ".join(SHORT[m] for m in NORMAL_MATRIX_MODES) + ")"
+    print(head)
+    for s in steps:
+        line = f"  {s.value:10.2f} {s.condition:6.2f} " + " ".join(
+            f"{s.angle_max[m]:10.3f} /{s.angle_mean[m]:9.3f}" for m in NORMAL_MATRIX_MODES)
+        if s.image:
+            line += "  " + " ".join(f"{s.image[m]['mean']:7.2f}" for m in NORMAL_MATRIX_MODES)
+        print(line)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Report the scene's matrices, run both sweeps, write charts and numbers."""
+    from vislight.cli.common import atomic_output
+    from vislight.scene import apply_override, load_scene, parse_override
+    from vislight.transform_charts import angle_chart, gallery, image_chart
+    from vislight.transform_lab import SWEEPS, run_sweep
+
+    path = Path(args.scene)
+    scene = load_scene(path)
+    for text in args.overrides:
+        key, value = parse_override(text)
+        scene = apply_override(scene, key, value, file=f"--set {key}")
+    if scene.objects and scene.objects[0].shape == "mesh":
+        from vislight.errors import VislightError
+
+        raise VislightError("the sweeps need an analytic shape as the first object, not a mesh",
+                            str(path), "[[objects]][0].shape")
+    out_dir = Path(args.output)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    reports = object_reports(scene, str(path))
+    _print_reports(reports, str(path))
+    size = (200, 200) if args.quick else (320, 320)
+    images = not args.no_images
+    sweeps = {}
+    for name in SWEEPS:
+        sweeps[name] = run_sweep(scene, name, quick=args.quick, images=images, size=size,
+                                 keep_last=images)
+        print(f"sweep {name} ({SWEEPS[name][0]}), angle error in degrees:")
+        _print_sweep(name, sweeps[name])
+    labels = {name: SWEEPS[name][0] for name in SWEEPS}
+    written = []
+    for name, steps in sweeps.items():
+        p = out_dir / f"angle_error_{name}.png"
+        angle_chart(steps, labels[name], f"{path.name}, first object ({scene.objects[0].shape}): "
+                    f"normal matrix angle error against {name}", p)
+        written.append(p)
+    if images:
+        p = out_dir / "image_error.png"
+        image_chart(sweeps, labels, f"{path.name}: VTK render with each normal matrix against "
+                    f"the exact reference ({size[0]}x{size[1]}, silhouette band 2 px left out)",
+                    p)
+        written.append(p)
+        rows = []
+        for name, steps in sweeps.items():
+            last = steps[-1]
+            imgs = [("exact reference", last.renders["reference"])]
+            imgs += [(f"{SHORT[m]}: {last.image[m]['mean']:.1f}/255", last.renders[m])
+                     for m in ("inverse-transpose", "inverse-transpose-unnormalized", "model")]
+            rows.append((f"{name} = {last.value:g}", imgs))
+        p = out_dir / "renders.png"
+        gallery(rows, p)
+        written.append(p)
+    result = {"scene": str(path), "objects": reports, "size": list(size),
+              "sweeps": {name: [s.to_dict() for s in steps] for name, steps in sweeps.items()},
+              "seconds": round(time.perf_counter() - t0, 2)}
+    p = out_dir / "transforms.json"
+    with atomic_output(p) as tmp:
+        tmp.write_text(json.dumps(result, indent=1), encoding="utf-8")
+    written.append(p)
+    if args.json:
+        print(json.dumps(result))
+    print(f"wrote {', '.join(str(w) for w in written)} in {result['seconds']:.1f} s")
+    return 0
