@@ -14,10 +14,12 @@ the surface area each point stands for (so any prefix is spread evenly over the 
 not over the vertices). On a camera change only a prefix is projected (VTK's own camera
 matrix, so the interactive camera counts too), back-facing and off-screen points dropped,
 and the rest binned into ``density`` x ``density`` pixel cells; each cell keeps the point
-nearest its centre. The prefix grows until it holds about four visible points per occupied
-cell, so the work is a few times the number of arrows drawn, not the mesh size, and the
-count follows zoom. The choice is redone at the start of a render whenever the camera or
-the window size changed.
+nearest its centre, if that is near enough (most cells the silhouette merely clips stay
+empty; the count comes out within about 1.1x of the projected area over ``density``
+squared). The prefix grows until it holds about four visible points per occupied cell,
+so the work is a few times the number of arrows drawn, not the mesh size, and the count
+follows zoom. The choice is redone at the start of a render whenever the camera or the
+window size changed.
 
 Glyph technique
 ---------------
@@ -37,7 +39,7 @@ from vtk.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
 
 from vislight.geometry import TriMesh
 from vislight.normal_diagnostics import normal_matrix_errors
-from vislight.normals import Surface, face_normals, vertex_normals
+from vislight.normals import Surface, cross
 from vislight.transforms import angle_between_deg, normal_matrix, unit
 
 TECHNIQUES = ("lines", "geometry", "instanced")
@@ -48,8 +50,52 @@ MODES = ("inverse-transpose", "model")
 COLORS = {"inverse-transpose": (0.2, 0.95, 0.4), "model": (1.0, 0.35, 0.8)}
 #: visible candidates per occupied cell at which the screen counts as covered
 SATURATION = 4
+#: half-width, in cells, of the square around a cell's centre where its arrow must stand
+CENTRE = 0.375
 #: prefix of the priority order used for the colour bar's range
-RANGE_SAMPLE = 65536
+RANGE_SAMPLE = 16384
+
+
+class PriorityOrder:
+    """A random order where each item comes early in proportion to its weight, sorted lazily.
+
+    Efraimidis and Spirakis: sorting ``Exp(1) / weight`` samples without replacement with
+    probabilities proportional to the weights; zero weights come last. Only the prefix
+    asked for is sorted (a partition, then a sort of the head), growing fourfold when a
+    longer one is asked for, so a big mesh pays O(n), not O(n log n), up front.
+    """
+
+    def __init__(self, weights: np.ndarray, seed: int = 0):
+        rng = np.random.default_rng(seed)
+        w = np.asarray(weights, float)
+        with np.errstate(divide="ignore"):
+            key = rng.exponential(size=len(w)) / w
+        key[~np.isfinite(key)] = np.inf
+        self.key = key
+        self.n = len(key)
+        self._head = np.zeros(0, np.int64)
+
+    def __len__(self) -> int:
+        return self.n
+
+    def prefix(self, k: int) -> np.ndarray:
+        """The first ``k`` items of the order."""
+        k = min(int(k), self.n)
+        if k > len(self._head):
+            m = min(self.n, max(k, 4 * len(self._head), 16384))
+            if m >= self.n:
+                head = np.argsort(self.key, kind="stable")
+            else:
+                head = np.argpartition(self.key, m - 1)[:m]
+                head = head[np.argsort(self.key[head], kind="stable")]
+            self._head = head
+        return self._head[:k]
+
+
+def priority_order(weights: np.ndarray, seed: int = 0) -> np.ndarray:
+    """The whole weighted random order of :class:`PriorityOrder` as an index array."""
+    o = PriorityOrder(weights, seed)
+    return o.prefix(len(o))
 
 
 @dataclass
@@ -61,55 +107,51 @@ class Candidates:
     """The normals the arrows show (the mesh's, or face normals), object space."""
     facing: np.ndarray
     """Face-based normals, to drop the points that face away from the camera."""
-    order: np.ndarray
+    order: PriorityOrder
     """The priority order: any prefix is spread evenly over the surface."""
     at: str
     mesh: TriMesh
     bbox: np.ndarray = field(default_factory=lambda: np.zeros((2, 3)))
-    _ordered: tuple | None = None
+    _ordered: tuple = (0, None, None)
 
-    def ordered(self) -> tuple[np.ndarray, np.ndarray]:
-        """Points and facing normals in priority order (a prefix is a plain slice)."""
-        if self._ordered is None:
-            self._ordered = (np.ascontiguousarray(self.points[self.order]),
-                             np.ascontiguousarray(self.facing[self.order]))
-        return self._ordered
-
-
-def priority_order(weights: np.ndarray, seed: int = 0) -> np.ndarray:
-    """A random order where each item comes early in proportion to its weight.
-
-    Efraimidis and Spirakis: sorting ``Exp(1) / weight`` samples without replacement with
-    probabilities proportional to the weights; zero weights come last.
-    """
-    rng = np.random.default_rng(seed)
-    w = np.asarray(weights, float)
-    with np.errstate(divide="ignore"):
-        key = rng.exponential(size=len(w)) / w
-    key[~np.isfinite(key)] = np.inf
-    return np.argsort(key, kind="stable")
+    def ordered(self, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """Points and facing normals of the first ``k`` in priority order (cached)."""
+        n, pts, fac = self._ordered
+        if k > n or pts is None:
+            idx = self.order.prefix(max(k, min(len(self.order), 4 * n)))
+            self._ordered = (len(idx), self.points[idx], self.facing[idx].astype(np.float32))
+            n, pts, fac = self._ordered
+        return pts[:k], fac[:k]
 
 
 def candidates(mesh: TriMesh, at: str = "vertices", seed: int = 0) -> Candidates:
-    """The candidate arrow positions of a mesh, with their priority order."""
+    """The candidate arrow positions of a mesh, with their priority order.
+
+    The weights and facing normals need only be rough, so they are computed in float32
+    (half the memory traffic on a big mesh); the arrows themselves use the mesh's normals.
+    """
     pts = np.asarray(mesh.points, float)
     faces = np.asarray(mesh.faces, np.int64)
-    fn = face_normals(pts, faces, normalize=False)
-    area = 0.5 * np.linalg.norm(fn, axis=1)
+    p32 = pts.astype(np.float32)
+    p0 = p32[faces[:, 0]]
+    fn = cross(p32[faces[:, 1]] - p0, p32[faces[:, 2]] - p0)
+    area = 0.5 * np.sqrt(np.einsum("ij,ij->i", fn, fn))
     if at == "faces":
-        p0 = pts[faces[:, 0]]
-        centres = (p0 + pts[faces[:, 1]] + pts[faces[:, 2]]) / 3.0
-        un = unit(fn)
-        c = Candidates(centres, un, un, priority_order(area, seed), at, mesh)
+        centres = (pts[faces[:, 0]] + pts[faces[:, 1]] + pts[faces[:, 2]]) / 3.0
+        un = unit(fn.astype(float))
+        c = Candidates(centres, un, un, PriorityOrder(area, seed), at, mesh)
     else:
         w = sum(np.bincount(faces[:, k], area, minlength=len(pts)) for k in range(3)) / 3.0
-        facing = vertex_normals(pts, faces, "area")
-        nrm = mesh.normals if mesh.normals is not None else facing
-        nrm = np.where(np.all(np.isfinite(nrm), axis=1)[:, None], nrm, 0.0)
+        facing = np.stack([sum(np.bincount(faces[:, k], fn[:, j], minlength=len(pts))
+                               for k in range(3)) for j in range(3)], -1)
+        facing = unit(facing)
+        nrm = np.asarray(mesh.normals if mesh.normals is not None else facing, float)
+        if not np.isfinite(nrm).all():
+            nrm = np.where(np.all(np.isfinite(nrm), axis=1)[:, None], nrm, 0.0)
         # a mesh whose normals all disagree with its winding: trust the normals
         if np.sum(np.einsum("ij,ij->i", nrm[: 100000], facing[: 100000])) < 0:
             facing = -facing
-        c = Candidates(pts, np.asarray(nrm, float), facing, priority_order(w, seed), at, mesh)
+        c = Candidates(pts, nrm, facing, PriorityOrder(w, seed), at, mesh)
     if len(pts):
         c.bbox = np.stack([pts.min(0), pts.max(0)])
     return c
@@ -165,10 +207,9 @@ def select_on_screen(cand: Candidates, world: np.ndarray, clip: np.ndarray, eye:
         eye_obj = np.linalg.solve(a3, eye - world[:3, 3])
     else:
         nit = normal_matrix(world, "inverse-transpose")
-    pts, fac = cand.ordered()
     k = min(n, start)
     while True:
-        p, f = pts[:k], fac[:k]
+        p, f = cand.ordered(k)
         x0, y0, z0 = p[:, 0], p[:, 1], p[:, 2]
         ww = full[3, 0] * x0 + full[3, 1] * y0 + full[3, 2] * z0 + full[3, 3]
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -189,22 +230,24 @@ def select_on_screen(cand: Candidates, world: np.ndarray, clip: np.ndarray, eye:
         if k >= n or len(key) >= SATURATION * occupied:
             break
         k = min(n, k * 4)
-    idx = cand.order[:k]
-    dist = (px - (cx + 0.5) * d) ** 2 + (py - (cy + 0.5) * d) ** 2
-    o = np.lexsort((dist, key))
+    idx = cand.order.prefix(k)
+    ox, oy = px - (cx + 0.5) * d, py - (cy + 0.5) * d
+    o = np.lexsort((ox * ox + oy * oy, key))
     first = np.ones(len(o), bool)
     first[1:] = key[o][1:] != key[o][:-1]
-    return idx[np.flatnonzero(ok)[o[first]]]
+    best = o[first]
+    # a cell gets its arrow only if the surface reaches near its centre: cells that the
+    # silhouette merely clips stay empty, so the count stays within area / density^2
+    central = np.maximum(np.abs(ox[best]), np.abs(oy[best])) <= CENTRE * d
+    return idx[np.flatnonzero(ok)[best[central]]]
 
 
 def _nice_ceiling(v: float) -> float:
-    """The next of 1, 2, 5, 10, 20, 50, ... at or above ``v`` (at least 1)."""
-    v = max(float(v), 1.0)
-    e = 10 ** np.floor(np.log10(v))
-    for m in (1, 2, 5, 10):
-        if m * e >= v - 1e-9:
-            return float(m * e)
-    return float(10 * e)
+    """The colour bar's top: the first of 1, 2, 5, 10, 15, 20, 30, 45, 60, 90, 180 >= ``v``."""
+    for top in (1.0, 2.0, 5.0, 10.0, 15.0, 20.0, 30.0, 45.0, 60.0, 90.0):
+        if v <= top + 1e-9:
+            return top
+    return 180.0
 
 
 def arrow_lines(base: np.ndarray, direction: np.ndarray, view_dir: np.ndarray,
@@ -368,10 +411,10 @@ class NormalArrows:
         self.legend.VisibilityOff()
         self.legend2 = vtk.vtkTextActor()
         self.legend2.VisibilityOff()
-        for t, mode, y in ((self.legend, "inverse-transpose", 26), (self.legend2, "model", 8)):
+        for t, mode, y in ((self.legend, "inverse-transpose", 20), (self.legend2, "model", 6)):
             t.SetInput(mode)
             t.GetTextProperty().SetColor(*COLORS[mode])
-            t.GetTextProperty().SetFontSize(13)
+            t.GetTextProperty().SetFontSize(11)
             t.SetDisplayPosition(8, y)
 
     # -- the GUI-facing API -------------------------------------------------------------
@@ -533,7 +576,7 @@ class NormalArrows:
         """The largest error over a fixed sample (cached: camera moves do not change it)."""
         key = ("range", index, mode, id(cand), world.tobytes())
         if key not in self._errors:
-            e = self._arrow_error(cand, surf, world, mode, cand.order[:RANGE_SAMPLE])
+            e = self._arrow_error(cand, surf, world, mode, cand.order.prefix(RANGE_SAMPLE))
             self._errors[key] = float(np.nanmax(e)) if np.isfinite(e).any() else 0.0
         return self._errors[key]
 
