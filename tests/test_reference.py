@@ -348,3 +348,43 @@ def test_fragment_beats_vertex_beats_flat_on_a_specular_scene():
     finally:
         view.close()
     assert e["fragment"] < e["vertex"] < e["flat"], e
+
+
+@pytest.mark.parametrize("shape", ["cylinder", "cone", "torus", "plane"])
+def test_fine_tessellations_converge_to_each_exact_shape(render, shape):
+    """The mesh builders and the ray-caster are independent: a fine fragment-shaded mesh
+    must match the exact shape within 1/255 mean (away from silhouettes)."""
+    from vislight.render.measure import read_coverage
+
+    s = parse_scene({
+        "window": {"size": [200, 150]},
+        "camera": {"position": [1.6, 1.1, 1.7], "view_up": [0, 0, 1]},
+        "light": {"position": [2.0, 0.5, 3.0]},
+        "objects": [{"shape": shape, "radius": 0.45, "height": 0.8, "tube_radius": 0.15,
+                     "size": [1.0, 0.8], "resolution": 256,
+                     "transform": {"rotate": [10.0, -15.0, 20.0]}}],
+    })
+    img, view = render(s)
+    ref = render_reference(s)
+    where = _interior(read_coverage(view.plotter.ren_win), ref.mask)
+    st = metrics.error_stats(img, ref.image, where)
+    assert st.pixels > 2000
+    assert st.mean < 1.0, st
+
+
+def test_mirrored_objects_keep_outward_normals(render):
+    from vislight.render.measure import read_coverage
+
+    def scene(sx):
+        return parse_scene({"window": {"size": [200, 150]},
+                            "objects": [{"shape": "cone", "resolution": 128,
+                                         "transform": {"scale": [sx, 1.0, 1.0],
+                                                       "rotate": [-60.0, 0.0, 0.0]}}]})
+
+    plain, mirrored = render_reference(scene(1.0)), render_reference(scene(-1.0))
+    # a cone is symmetric under x -> -x: the mirror changes nothing, normals stay outward
+    assert np.array_equal(plain.mask, mirrored.mask)
+    assert np.allclose(plain.image, mirrored.image, atol=1e-12)
+    img, view = render(scene(-1.0))
+    where = _interior(read_coverage(view.plotter.ren_win), mirrored.mask)
+    assert metrics.error_stats(img, mirrored.image, where).mean < 1.0
