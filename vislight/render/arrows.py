@@ -226,7 +226,8 @@ def select_on_screen(cand: Candidates, world: np.ndarray, clip: np.ndarray, eye:
         py = (1 - y[ok]) * 0.5 * h
         cx, cy = np.floor(px / d), np.floor(py / d)
         key = (cy * ncols + cx).astype(np.int64)
-        occupied = int(np.count_nonzero(np.bincount(key, minlength=ncells)))
+        per_cell = np.bincount(key, minlength=ncells)
+        occupied = int(np.count_nonzero(per_cell))
         if k >= n or len(key) >= SATURATION * occupied:
             break
         k = min(n, k * 4)
@@ -236,10 +237,12 @@ def select_on_screen(cand: Candidates, world: np.ndarray, clip: np.ndarray, eye:
     first = np.ones(len(o), bool)
     first[1:] = key[o][1:] != key[o][:-1]
     best = o[first]
-    # a cell gets its arrow only if the surface reaches near its centre: cells that the
-    # silhouette merely clips stay empty, so the count stays within area / density^2
+    # a well-sampled cell gets its arrow only if the surface reaches near its centre: cells
+    # that the silhouette merely clips stay empty, so the count stays near area / density^2;
+    # a cell with few points (a coarse mesh: vertices sparser than cells) keeps its nearest
     central = np.maximum(np.abs(ox[best]), np.abs(oy[best])) <= CENTRE * d
-    return idx[np.flatnonzero(ok)[best[central]]]
+    keep = central | (per_cell[key[best]] < SATURATION)
+    return idx[np.flatnonzero(ok)[best[keep]]]
 
 
 def _nice_ceiling(v: float) -> float:
@@ -397,25 +400,25 @@ class NormalArrows:
         self.vmax = 1.0
         self.bar = vtk.vtkScalarBarActor()
         self.bar.SetLookupTable(self.lut)
-        self.bar.SetTitle("normal error (deg)")
+        self.bar.SetTitle("error (deg)")
+        self.bar.SetLabelFormat("%.3g")
         self.bar.SetNumberOfLabels(3)
         self.bar.UnconstrainedFontSizeOn()
         self.bar.GetTitleTextProperty().SetFontSize(12)
         self.bar.GetLabelTextProperty().SetFontSize(11)
         self.bar.SetMaximumWidthInPixels(60)
-        self.bar.SetPosition(0.88, 0.1)
-        self.bar.SetWidth(0.1)
+        self.bar.SetPosition(0.82, 0.1)
+        self.bar.SetWidth(0.16)
         self.bar.SetHeight(0.8)
         self.bar.VisibilityOff()
         self.legend = vtk.vtkTextActor()
         self.legend.VisibilityOff()
         self.legend2 = vtk.vtkTextActor()
         self.legend2.VisibilityOff()
-        for t, mode, y in ((self.legend, "inverse-transpose", 20), (self.legend2, "model", 6)):
+        for t, mode in ((self.legend, "inverse-transpose"), (self.legend2, "model")):
             t.SetInput(mode)
             t.GetTextProperty().SetColor(*COLORS[mode])
             t.GetTextProperty().SetFontSize(11)
-            t.SetDisplayPosition(8, y)
 
     # -- the GUI-facing API -------------------------------------------------------------
     @classmethod
@@ -535,6 +538,8 @@ class NormalArrows:
         t0 = time.perf_counter()
         view, s = self.view, self.settings
         clip, eye, size = camera_matrix(view.renderer)
+        self.legend.SetDisplayPosition(6, size[1] - 16)  # top left
+        self.legend2.SetDisplayPosition(6, size[1] - 30)
         cam = view.renderer.GetActiveCamera()
         view_dir = unit(np.asarray(cam.GetFocalPoint()) - np.asarray(cam.GetPosition()))[None, :]
         modes = self.modes()
