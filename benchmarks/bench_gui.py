@@ -59,7 +59,24 @@ def cold_start(starts: int, settings: str) -> tuple[float, float]:
     return statistics.median(imp), statistics.median(gui)
 
 
-def slider_drag(events: int, resolution: int) -> dict:
+def bare_render(size: tuple[int, int], resolution: int, frames: int = 10) -> float:
+    """Median ms of a bare offscreen SceneView frame (no Qt) after a uniform change."""
+    from vislight.render.scene_view import SceneView
+    from vislight.scene import parse_scene
+
+    view = SceneView(parse_scene({"window": {"size": list(size)},
+                                  "objects": [{"shape": "sphere", "resolution": resolution}]}))
+    view.render()
+    times = []
+    for i in range(frames):
+        view.scene.objects[0].material.shininess = 10.0 + i
+        view.apply("objects.0.material")
+        times.append(view.render())
+    view.close()
+    return statistics.median(times)
+
+
+def slider_drag(events: int, resolution: int, size=(1400, 900)) -> dict:
     """Drag the shininess slider over ``events`` values; frames, wall time, edit cost."""
     from PySide6 import QtCore
 
@@ -73,7 +90,7 @@ def slider_drag(events: int, resolution: int) -> dict:
                                 QtCore.QSettings.Format.IniFormat)
     settings.clear()
     win = QtMainWindow(SceneDocument(scene), settings=settings)
-    win.resize(1400, 900)
+    win.resize(*size)
     win.show()
     for _ in range(10):
         app.processEvents()
@@ -95,6 +112,7 @@ def slider_drag(events: int, resolution: int) -> dict:
     slider.drag_finished.emit()
     frames = vp.render_count - frames0
     out = {
+        "size": size, "view_size": (w, h),
         "triangles": vp.view.triangles, "view": f"{w}x{h}", "events": events,
         "frames": frames, "wall_s": wall, "fps": frames / wall,
         "edit_ms": 1e3 * edit_s / events, "frame_ms": statistics.median(list(
@@ -111,16 +129,22 @@ def main() -> int:
     p.add_argument("--events", type=int, default=120)
     p.add_argument("--resolution", type=int, default=318, help="sphere segments (318: 100k)")
     p.add_argument("--starts", type=int, default=3)
+    p.add_argument("--sizes", default="1400x900,1000x600",
+                   help="main window sizes to drag in (the first is the default window)")
     a = p.parse_args()
     if not os.environ.get("DISPLAY"):
         print("needs an X display: run under xvfb-run", file=sys.stderr)
         return 2
-    d = slider_drag(a.events, a.resolution)
-    print(f"slider drag: {d['triangles']:,} triangles, view {d['view']}, {d['events']} events "
-          f"-> {d['frames']} frames in {d['wall_s']:.2f} s = {d['fps']:.1f} fps "
-          f"(target >= 10); median frame {d['frame_ms']:.1f} ms, edit {d['edit_ms']:.2f} ms "
-          f"per event; shader builds {d['builds']}; undo steps after the drag "
-          f"{d['undo_steps']}")
+    for text in a.sizes.split(","):
+        size = tuple(int(v) for v in text.split("x"))
+        d = slider_drag(a.events, a.resolution, size)
+        bare = bare_render(d["view_size"], a.resolution)
+        print(f"slider drag, window {text}: {d['triangles']:,} triangles, view {d['view']}, "
+              f"{d['events']} events -> {d['frames']} frames in {d['wall_s']:.2f} s = "
+              f"{d['fps']:.1f} fps (target >= 10); per frame {1e3 / d['fps']:.0f} ms, of it "
+              f"render {d['frame_ms']:.0f} ms and edit {d['edit_ms']:.1f} ms; the same frame "
+              f"offscreen without Qt {bare:.0f} ms (= {1e3 / bare:.1f} fps at best); "
+              f"shader builds {d['builds']}; undo steps after the drag {d['undo_steps']}")
     imp, gui = cold_start(a.starts, str(ROOT / ".bench_gui_start.ini"))
     (ROOT / ".bench_gui_start.ini").unlink(missing_ok=True)
     print(f"cold start: import pyvista+PySide6+pyvistaqt {imp:.2f} s, start to first frame "

@@ -40,7 +40,7 @@ class QtLobePlot(QtPanel):
         self.setMinimumHeight(180)
         self.figure = None
         self.shininess = None
-        self._timer = QtCore.QTimer(self, singleShot=True, interval=60)
+        self._timer = QtCore.QTimer(self, singleShot=True, interval=200)
         self._timer.timeout.connect(self.flush)
 
     def build(self) -> None:

@@ -62,10 +62,13 @@ class QtViewport(QtWidgets.QWidget):
         self._timer.timeout.connect(self.render_now)
         self.last_ms = 0.0
         self._render_count = 0
-        # interaction (camera moves) renders through VTK's interactor; time those too
-        self.view.renderer.AddObserver(vtk.vtkCommand.EndEvent, self._on_render_end)
+        # time every frame, also those VTK's interactor renders for a camera drag: the
+        # window's Start/End bracket the whole frame (llvmpipe rasterises at the swap,
+        # after the renderer's own EndEvent)
+        rw = self.interactor.ren_win
         self._t_start = 0.0
-        self.view.renderer.AddObserver(vtk.vtkCommand.StartEvent, self._on_render_begin, 1.0)
+        rw.AddObserver(vtk.vtkCommand.StartEvent, self._on_render_begin)
+        rw.AddObserver(vtk.vtkCommand.EndEvent, self._on_render_end)
 
     # -- following the document ---------------------------------------------------------
     def set_scene(self, scene, key: str = "", base_dir=None) -> bool:
