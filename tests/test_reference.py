@@ -246,10 +246,23 @@ def test_mesh_has_no_reference():
     assert e.value.one_line().startswith("x.toml: [[objects]][0].shape:")
 
 
-def test_flattened_object_is_a_clear_error():
-    s = scene_of({"shape": "sphere", "transform": {"scale": [1.0, 1.0, 0.0]}})
-    with pytest.raises(VislightError, match="rank"):
-        render_reference(s)
+@pytest.mark.parametrize("scale", [[1.0, 1.0, 0.0], [1.0, 0.0, 1.0]])
+@pytest.mark.parametrize("shape", ["sphere", "torus", "cylinder"])
+def test_flattened_objects_are_the_flat_shape_they_become(render, shape, scale):
+    """A rank-2 matrix flattens the shape into a plane: the reference draws that flat
+    shape (lit with the plane's normal), and agrees with the flattened mesh's render."""
+    from vislight.render.measure import read_coverage
+
+    s = parse_scene({"window": {"size": [200, 150]}, "camera": {"position": [0.8, 0.6, 2.0]},
+                     "objects": [{"shape": shape, "resolution": 64,
+                                  "transform": {"scale": scale}}]})
+    ref = render_reference(s)
+    _finite(ref)
+    img, view = render(s)
+    mask = read_coverage(view.plotter.ren_win)
+    assert abs(int(mask.sum()) - int(ref.mask.sum())) <= 0.01 * ref.mask.sum() + 10
+    st = metrics.error_stats(img, ref.image, _interior(mask, ref.mask))
+    assert st.pixels > 500 and st.max <= 1.0
 
 
 def test_invisible_objects_are_not_drawn():

@@ -354,6 +354,32 @@ def _bounding_candidates(obj, m, eye, rays) -> np.ndarray:
     return np.nonzero((b < 0.0) & (b * b >= c))[0]
 
 
+def hit_flattened(obj, m, eye, rays):
+    """World rays against an object flattened by a rank-2 matrix (it lies in a plane).
+
+    The ray meets the plane the matrix maps onto at ``w``; the points of the object that
+    land on ``w`` form a line in object space (``w``'s least-norm pre-image plus the null
+    direction). The object covers ``w`` when the shape meets that line; its normal is the
+    one at the first meeting along the null direction (the normal matrix of a rank-2 matrix
+    maps every normal onto the plane's normal, up to sign and length).
+    """
+    a = m[:3, :3]
+    u, _sv, vt = np.linalg.svd(a)
+    plane_n, null = u[:, 2], vt[2]
+    c = m[:3, 3]
+    denom = rays @ plane_n
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.where(np.abs(denom) > 1e-15, ((c - eye) @ plane_n) / denom, _INF)
+    t = np.where(t > T_MIN, t, _INF)
+    w = eye + np.where(np.isfinite(t), t, 0.0)[:, None] * rays
+    p0 = (w - c) @ np.linalg.pinv(a).T
+    reach = bounding_radius(obj) + 1.0
+    start = p0 - (np.linalg.norm(p0, axis=1) + reach)[:, None] * null
+    s, n_obj = hit_object(obj, start, np.broadcast_to(null, start.shape).copy())
+    hit = np.isfinite(t) & np.isfinite(s)
+    return np.where(hit, t, _INF), np.where(hit[:, None], n_obj, 0.0)
+
+
 def check_reference_object(obj, index: int, file: str | None = None) -> None:
     """Raise a one-line error when an object has no exact reference (a triangle mesh)."""
     if obj.shape == "mesh":
@@ -384,7 +410,8 @@ def render_reference(scene, size: tuple[int, int] | None = None,
     Raises
     ------
     VislightError
-        For a triangle mesh, or a flattened (rank < 3) model matrix.
+        For a triangle mesh, or a model matrix of rank < 2 (a line or a point). A rank-2
+        matrix (a flattened object) is drawn as the flat shape it becomes.
 
     Examples
     --------
@@ -406,18 +433,22 @@ def render_reference(scene, size: tuple[int, int] | None = None,
         if not obj.visible:
             continue
         m = object_matrix(obj)
-        if analyze(m).rank < 3:
+        rank = analyze(m).rank
+        if rank < 2:
             raise VislightError(
-                "the model matrix flattens the object (rank < 3); the exact reference needs "
-                "an invertible matrix", file, f"[[objects]][{i}].transform",
+                f"the model matrix has rank {rank}: the object is a line or a point, with no "
+                "normal to light", file, f"[[objects]][{i}].transform",
             )
         cand = _bounding_candidates(obj, m, cam.position, rays)
         if cand.size == 0:
             continue
-        a_inv = np.linalg.inv(m[:3, :3])
-        o = np.broadcast_to((cam.position - m[:3, 3]) @ a_inv.T, (cand.size, 3))
-        d = rays[cand] @ a_inv.T
-        t, n_obj = hit_object(obj, np.ascontiguousarray(o), d)
+        if rank == 2:
+            t, n_obj = hit_flattened(obj, m, cam.position, rays[cand])
+        else:
+            a_inv = np.linalg.inv(m[:3, :3])
+            o = np.broadcast_to((cam.position - m[:3, 3]) @ a_inv.T, (cand.size, 3))
+            d = rays[cand] @ a_inv.T
+            t, n_obj = hit_object(obj, np.ascontiguousarray(o), d)
         nearer = t < best[cand]
         sel = cand[nearer]
         best[sel] = t[nearer]
