@@ -4,13 +4,13 @@ Measured in one run on this machine:
 
 1. Frame time of the scene without arrows and with the default-density arrows
    (``[arrows] show = true``), the camera turning one degree every frame so the arrows
-   are chosen again each frame (target: at most 1.5x).
+   are chosen again each frame, in three interleaved rounds (target: at most 1.5x).
 2. Build time and memory of our arrows (candidates, priority order, first choice and the
    line polydata) against pyvista's ``mesh.glyph()`` over all points (target: at least
    10x lower). Each build runs in a fresh process; memory is the peak resident size
    sampled every millisecond, minus the size just before the build.
 
-    .venv/bin/python benchmarks/bench_arrows.py [--resolution 1414] [--frames 8]
+    .venv/bin/python benchmarks/bench_arrows.py [--resolution 1414] [--frames 4]
 
 Resolution 1414 gives a UV sphere of 1,001,820 vertices and 1,996,568 triangles.
 """
@@ -68,31 +68,37 @@ def scene(resolution: int, show: bool):
     })
 
 
-def frames(resolution: int, n: int) -> dict:
-    """Median frame times without and with arrows (same process, same mesh)."""
+def frames(resolution: int, n: int, rounds: int = 3) -> dict:
+    """Median frame times without and with arrows (same process, same mesh, interleaved).
+
+    The rounds alternate without/with so that a load change on a shared machine hits both.
+    """
     from vislight.render.arrows import NormalArrows
     from vislight.render.scene_view import SceneView
 
-    view = SceneView(scene(resolution, False))
+    off, on = scene(resolution, False), scene(resolution, True)
+    view = SceneView(off)
     cam = view.renderer.GetActiveCamera()
     out = {"n_points": view.objects[0].mesh.n_points, "n_faces": view.objects[0].mesh.n_faces}
-    view.render()
-    for label in ("without", "with", "without_again"):
-        if label == "with":
-            view.set_scene(scene(resolution, True), "arrows.show")
-            view.render()  # candidates are built on the first frame with arrows
-        if label == "without_again":
-            view.set_scene(scene(resolution, False), "arrows.show")
+    view.set_scene(on, "arrows.show")
+    view.render()  # candidates are built on the first frame with arrows, then kept
+    times = {"without": [], "with": []}
+    counts, choice = [], []
+    for _ in range(rounds):
+        for label, sc in (("without", off), ("with", on)):
+            view.set_scene(sc, "arrows.show")
             view.render()
-        times = []
-        for _ in range(n):
-            cam.Azimuth(1.0)
-            times.append(view.render())
-        out[label] = statistics.median(times)
-        if label == "with":
-            ov = NormalArrows.of(view)
-            out["arrows"] = ov.count
-            out["select_ms"] = ov.select_ms
+            for _ in range(n):
+                cam.Azimuth(1.0)
+                times[label].append(view.render())
+                if label == "with":
+                    ov = NormalArrows.of(view)
+                    counts.append(ov.count)
+                    choice.append(ov.select_ms)
+    out["without"] = statistics.median(times["without"])
+    out["with"] = statistics.median(times["with"])
+    out["arrows"] = int(statistics.median(counts))
+    out["select_ms"] = statistics.median(choice)
     view.close()
     return out
 
@@ -141,15 +147,14 @@ def in_process(fn, resolution: int) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--resolution", type=int, default=1414)
-    ap.add_argument("--frames", type=int, default=8)
+    ap.add_argument("--frames", type=int, default=4, help="frames per round (3 rounds)")
     args = ap.parse_args()
     f = frames(args.resolution, args.frames)
     print(f"mesh: {f['n_points']:,} vertices, {f['n_faces']:,} triangles; 800x600, MSAA 0")
-    base = 0.5 * (f["without"] + f["without_again"])
-    print(f"frame without arrows  {f['without']:8.1f} ms (again after: {f['without_again']:.1f} ms)")
+    print(f"frame without arrows  {f['without']:8.1f} ms (median, camera turning 1 deg a frame)")
     print(f"frame with arrows     {f['with']:8.1f} ms  ({f['arrows']:,} arrows, choice "
           f"{f['select_ms']:.1f} ms per camera move)")
-    print(f"frame ratio with/without: {f['with'] / base:.2f}x  (target <= 1.5x)")
+    print(f"frame ratio with/without: {f['with'] / f['without']:.2f}x  (target <= 1.5x)")
     ours = in_process(build_ours, args.resolution)
     glyph = in_process(build_glyph, args.resolution)
     print(f"build ours            {ours['build_ms']:8.1f} ms, {ours['mem_mb']:8.1f} MB "
