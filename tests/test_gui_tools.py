@@ -74,7 +74,7 @@ def test_probe_numbers_are_the_equations_at_that_point(gui_window):  # noqa: F81
     pixel = img[h - 1 - y, x].astype(float)
     assert np.abs(pixel - 255 * res.total).max() <= 5.0
     text = probe.text.text()
-    assert "Id kd(n.l)" in text and "Is ks(r.v)^n" in text
+    assert "Id kd (n.l)" in text and "Is ks (r.v)^n" in text
     assert len(probe._arrows) == 4  # n, l, r, v drawn
     # a miss clears it
     assert probe.pick(2, 2) is None and probe._arrows == []

@@ -64,14 +64,14 @@ class QtLobePlot(QtPanel):
             self.ax.annotate(f"{n}", (a + 1.5, y), fontsize=7, color="0.45")
         (self.line,) = self.ax.plot(self.angles, lobe(self.angles, 1), color="C3", lw=2.0,
                                     animated=True)
-        self.label = self.ax.text(0.02, 0.97, "", transform=self.ax.transAxes, fontsize=8,
-                                  va="top", animated=True)
+        self.label = self.ax.text(0.5, 1.02, "", transform=self.ax.transAxes, fontsize=8,
+                                  ha="center", va="bottom", clip_on=False, animated=True)
         self.ax.set_xlim(-90, 90)
         self.ax.set_ylim(0, 1.05)
         self.ax.set_xlabel("angle between r and v (degrees)", fontsize=8)
         self.ax.set_ylabel("cos^n", fontsize=8)
         self.ax.tick_params(labelsize=7)
-        self.ax.set_title("powers of cosine: the specular lobe", fontsize=8)
+        self.ax.set_title(" ", fontsize=8)  # room for the caption (drawn with the curve)
         self._background = None
         self.canvas.mpl_connect("draw_event", self._on_draw)
         self.flush()
@@ -102,7 +102,7 @@ class QtLobePlot(QtPanel):
         self.shininess = n
         self.line.set_ydata(lobe(self.angles, n))
         w = highlight_width_deg(n, "phong") * 2.0  # full width in r-v angle
-        self.label.set_text(f"n = {n:g}\nhalf-maximum width {w:.1f} deg")
+        self.label.set_text(f"cos^n for n = {n:g}: half-maximum width {w:.1f} deg")
         if self._background is None:
             self.canvas.draw_idle()
             return

@@ -147,7 +147,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
             self.tabifyDockWidget(a, b)
             a.raise_()
         d_lobe.raise_()
-        self._default_sizes = ([d_probe], [150], [d_scene, d_transform], [330, 330])
+        self._default_sizes = ([d_probe], [235], [d_scene, d_transform], [360, 330])
 
     def hide_stray_tab_bars(self) -> None:
         """Hide dock tab bars Qt left over from layout passes (drawn over the status bar).

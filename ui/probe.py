@@ -134,20 +134,21 @@ def format_result(res: ProbeResult, scene) -> str:
         f"r = {vec(res.r)}   v = {vec(res.v)}",
         f"n.l = {ndl:.4f}   r.v = {rdv:.4f}   shininess n = {m.shininess:g}",
         "",
-        "            R        G        B",
-        f"Ia ka     {_row(res.ambient)}    Ia = {vec(li.ambient)} ka = {vec(m.ka)}",
-        f"Id kd(n.l){_row(res.diffuse)}    Id = {vec(li.diffuse)} kd = {vec(m.kd)}",
-        f"Is ks(r.v)^n{_row(res.specular, 2)}  Is = {vec(li.specular)} ks = {vec(m.ks)}",
-        f"sum       {_row(res.ambient + res.diffuse + res.specular)}",
-        f"on screen {_row(res.total)}   = {tuple(int(round(255 * x)) for x in res.total)}/255",
+        f"{'':14}{'R':>9}{'G':>9}{'B':>9}",
+        f"{'Ia ka':14}{_row(res.ambient)}    Ia = {vec(li.ambient)}  ka = {vec(m.ka)}",
+        f"{'Id kd (n.l)':14}{_row(res.diffuse)}    Id = {vec(li.diffuse)}  kd = {vec(m.kd)}",
+        f"{'Is ks (r.v)^n':14}{_row(res.specular)}    Is = {vec(li.specular)}  ks = {vec(m.ks)}",
+        f"{'sum':14}{_row(res.ambient + res.diffuse + res.specular)}",
+        f"{'on screen':14}{_row(res.total)}    = "
+        f"{tuple(int(round(255 * x)) for x in res.total)} / 255",
     ]
     if res.interpolation == "vertex":
         lines.append("(Gouraud: lit at the triangle's vertices, the colours interpolated)")
     return "\n".join(lines)
 
 
-def _row(a, pad: int = 0) -> str:
-    return " " * max(0, -pad) + "".join(f"{x:9.4f}" for x in np.asarray(a, float))[pad:]
+def _row(a) -> str:
+    return "".join(f"{x:9.4f}" for x in np.asarray(a, float))
 
 
 class QtProbePanel(QtPanel):
@@ -166,6 +167,7 @@ class QtProbePanel(QtPanel):
         self.active_box.toggled.connect(self.set_active)
         lay.addWidget(self.active_box)
         self.text = mono_label("(no point probed)")
+        self.text.setAlignment(QtCore.Qt.AlignmentFlag.AlignLeft | QtCore.Qt.AlignmentFlag.AlignTop)
         lay.addWidget(self.text, 1)
         self.picker = vtk.vtkCellPicker()
         self.picker.SetTolerance(1e-4)
@@ -240,7 +242,7 @@ class QtProbePanel(QtPanel):
             arrow = pv.Arrow(start=res.point, direction=vec, scale=size, tip_length=0.25,
                              tip_radius=0.06, shaft_radius=0.02)
             actor = plotter.add_mesh(arrow, color=ARROW_COLORS[name], reset_camera=False,
-                                     pickable=False, name=f"probe-{name}")
+                                     pickable=False, name=f"probe-{name}", lighting=False)
             self._arrows.append(actor)
         self.viewport.request_render()
 

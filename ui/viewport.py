@@ -57,7 +57,13 @@ class QtViewport(QtWidgets.QWidget):
         self.view = SceneView(self.variant(scene), plotter=self.interactor, base_dir=base_dir)
         self.interactor.enable_trackball_style()
         if title:
-            self.interactor.add_text(title, position="upper_left", font_size=9, color="white")
+            caption = vtk.vtkTextActor()
+            caption.SetInput(title)
+            caption.GetTextProperty().SetFontSize(15)
+            caption.GetTextProperty().SetColor(1.0, 1.0, 1.0)
+            caption.GetPositionCoordinate().SetCoordinateSystemToNormalizedViewport()
+            caption.GetPositionCoordinate().SetValue(0.02, 0.95)
+            self.view.renderer.AddViewProp(caption)
         self._timer = QtCore.QTimer(self, singleShot=True, interval=0)
         self._timer.timeout.connect(self.render_now)
         self.last_ms = 0.0
@@ -140,8 +146,12 @@ class LightHandle:
         widget.SetInteractor(viewport.interactor.iren.interactor)
         widget.SetRadius(radius)
         widget.SetRepresentationToSurface()
-        widget.GetSphereProperty().SetColor(1.0, 0.9, 0.3)
-        widget.GetSelectedSphereProperty().SetColor(1.0, 1.0, 0.6)
+        for prop, color in ((widget.GetSphereProperty(), (1.0, 0.9, 0.3)),
+                            (widget.GetSelectedSphereProperty(), (1.0, 1.0, 0.7))):
+            prop.SetColor(*color)
+            prop.SetAmbient(1.0)  # a flat, bright marker whatever the lighting
+            prop.SetDiffuse(0.0)
+            prop.SetSpecular(0.0)
         widget.ScaleOff()
         widget.AddObserver(vtk.vtkCommand.InteractionEvent, self._on_interaction)
         widget.AddObserver(vtk.vtkCommand.EndInteractionEvent, self._on_end)

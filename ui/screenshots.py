@@ -1,0 +1,75 @@
+"""The GUI pictures of the docs, made the way ``vislight gui --screenshot`` makes one.
+
+    xvfb-run -a -s "-screen 0 1600x1000x24" .venv/bin/python -m ui.screenshots docs/images
+
+Writes ``gui_split.png`` (flat | Gouraud | Phong, linked cameras) and ``gui_probe.png`` (the
+ellipsoid with both normal matrices' arrows, a probed point and the shader inspector). The
+plain window is ``vislight gui SCENE --screenshot docs/images/gui_main.png``.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from PySide6 import QtCore
+
+from ui.app import application, make_window, screenshot
+from vislight.paths import SCENES_DIR
+
+
+def _window(scene: Path, size=(1400, 900)):
+    settings = QtCore.QSettings(QtCore.QSettings.Format.IniFormat,
+                                QtCore.QSettings.Scope.UserScope, "vislight", "screenshot")
+    settings.clear()
+    win = make_window(str(scene), size, settings)
+    win.show()
+    application().processEvents()
+    win.render_all()
+    return win
+
+
+def split_picture(out: Path) -> None:
+    """A coarse shiny sphere in the three interpolations, side by side."""
+    win = _window(SCENES_DIR / "default.toml", (1500, 800))
+    win.doc.set("objects.0.resolution", 16)
+    win.doc.set("objects.0.material.shininess", 60.0)
+    win.set_split_mode("flat | Gouraud | Phong")
+    win.split.camera.Zoom(0.5)  # narrow panes: step back (the cameras are one)
+    win.docks["Probe"].hide()
+    win.docks["Shader"].hide()
+    screenshot(win, out)
+    win.close()
+
+
+def probe_picture(out: Path) -> None:
+    """The ellipsoid with model vs inverse-transpose arrows and a probed point."""
+    win = _window(SCENES_DIR / "ellipsoid.toml")
+    win.doc.set("arrows.show", True)
+    win.doc.set("arrows.which", "both")
+    win.doc.set("arrows.density", 26.0)
+    win.docks["Normals"].raise_()
+    win.render_all()
+    w, h = win.viewport.interactor.ren_win.GetSize()
+    win.probe.set_active(True)
+    win.probe.pick(int(w * 0.47), int(h * 0.62))
+    win.docks["Probe"].raise_()
+    screenshot(win, out)
+    win.close()
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Write the pictures into the folder given (``docs/images`` by default)."""
+    argv = sys.argv[1:] if argv is None else argv
+    folder = Path(argv[0] if argv else "docs/images")
+    folder.mkdir(parents=True, exist_ok=True)
+    application()
+    split_picture(folder / "gui_split.png")
+    probe_picture(folder / "gui_probe.png")
+    for name in ("gui_split.png", "gui_probe.png"):
+        print(f"wrote {folder / name}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
