@@ -165,3 +165,42 @@ def test_screenshot_command_writes_the_window(qtbot, tmp_path):
     # the lit sphere (red-orange) is in the picture, not a black or empty view
     r, g, b = (img[..., i].astype(int) for i in range(3))
     assert np.sum((r > 150) & (r > g + 60) & (g > b - 10)) > 2000
+
+
+def test_light_handle_drag_moves_the_light_in_one_undo_step(gui_window):  # noqa: F811
+    import vtk
+
+    win = gui_window()
+    handle = win.light_handle
+    assert handle.widget.GetEnabled()
+    assert np.allclose(handle.widget.GetCenter(), win.doc.scene.light.position)
+    before = win.viewport.image()
+    n_undo = len(win.doc._undo)
+    for x in (1.0, 0.0, -1.5):  # a drag: the widget moves, VTK reports each step
+        handle.widget.SetCenter(x, 1.2, 2.0)
+        handle.widget.InvokeEvent(vtk.vtkCommand.InteractionEvent)
+    handle.widget.InvokeEvent(vtk.vtkCommand.EndInteractionEvent)
+    assert win.doc.scene.light.position == [-1.5, 1.2, 2.0]
+    assert len(win.doc._undo) == n_undo + 1
+    after = win.viewport.image()
+    # the lit side moved from the right half to the left half
+    half = before.shape[1] // 2
+    assert before[:, half:].mean() > before[:, :half].mean()
+    assert after[:, :half].mean() > after[:, half:].mean()
+    win.undo_action.trigger()
+    assert win.doc.scene.light.position == [1.5, 1.2, 2.0]
+    assert np.allclose(handle.widget.GetCenter(), [1.5, 1.2, 2.0])
+
+
+def test_the_layout_is_remembered(gui_window, tmp_path):  # noqa: F811
+    from PySide6 import QtCore
+
+    win = gui_window()
+    win.docks["Metrics"].raise_()
+    win.docks["Normals"].hide()
+    win.close()
+    settings = QtCore.QSettings(str(tmp_path / "settings.ini"), QtCore.QSettings.Format.IniFormat)
+    assert settings.value("state") is not None
+    again = gui_window()
+    assert again._default_sizes is None  # the saved layout was used, not the default one
+    assert again.docks["Normals"].isHidden()

@@ -2,7 +2,7 @@
 
 While the shininess slider moves only the red curve and its caption are redrawn, blitted
 over a cached background (a full matplotlib draw costs tens of milliseconds here), and at
-most once per short timer period, so the drag keeps the 3D view's frame rate.
+most four times a second, so the drag keeps the 3D view's frame rate.
 """
 
 from __future__ import annotations
@@ -40,7 +40,7 @@ class QtLobePlot(QtPanel):
         self.setMinimumHeight(180)
         self.figure = None
         self.shininess = None
-        self._timer = QtCore.QTimer(self, singleShot=True, interval=200)
+        self._timer = QtCore.QTimer(self, singleShot=True, interval=250)
         self._timer.timeout.connect(self.flush)
 
     def build(self) -> None:
@@ -108,7 +108,9 @@ class QtLobePlot(QtPanel):
             return
         self.canvas.restore_region(self._background)
         self._draw_animated()
-        self.canvas.blit(self.figure.bbox)
+        # update(), not canvas.blit(): blit repaints at once, and with an OpenGL widget in
+        # the window each immediate repaint composites the whole window again
+        self.canvas.update()
 
     def export(self, path) -> None:
         """Save the chart (PNG, SVG or PDF by the file name)."""
