@@ -167,12 +167,15 @@ class LightingUniforms:
         """The model matrix (kept for the per-frame camera-relative update) and normal matrix."""
         self.world_matrix = np.asarray(world, float)
         m3 = self.world_matrix[:3, :3]
-        self._mat3("vlNormalMatrix", normal_matrix(self.world_matrix, mode))
-        # flat shading starts from the true face normal: it is already right for the
-        # inverse transpose; the naive matrix takes it to object space (M^T) and back by M
-        naive = mode == "model"
-        self._mat3("vlFaceToObject", m3.T if naive else np.eye(3))
-        self._mat3("vlFaceNormalMatrix", m3 if naive else np.eye(3))
+        nm = normal_matrix(self.world_matrix, mode)
+        self._mat3("vlNormalMatrix", nm)
+        # flat shading starts from the true face normal f of the transformed face: M^T f is
+        # the object-space face normal, and the scene's normal matrix takes it back, as it
+        # does the vertex normals (so the lecture model sees the same normal length). A
+        # flattened M has M^T f = 0: there f itself is the answer.
+        flat_object = analyze(self.world_matrix).flattens
+        self._mat3("vlFaceToObject", np.eye(3) if flat_object else m3.T)
+        self._mat3("vlFaceNormalMatrix", np.eye(3) if flat_object else nm)
         self._float("vlFrontSign", orientation(self.world_matrix))
         # "inverse-transpose-unnormalized" (the transform lab's third mode) lights with n as
         # the matrix leaves it; the scene's modes re-normalise

@@ -3,9 +3,9 @@
   // result is selected.
   //
   // flat: one normal per face: the true normal of the transformed face, facing the eye,
-  // taken to object space and through the scene's normal matrix: B * normalize(A * face) is
-  // the face itself for "inverse-transpose" (A = B = I) and the naive M * (object-space face
-  // normal) for "model" (A = M^T, B = M).
+  // taken to object space (A = M^T) and back through the scene's normal matrix (B), as the
+  // vertex normals are: B * normalize(A * face) has the face's direction for
+  // "inverse-transpose" and is the naive M * (object-space face normal) for "model".
   vec3 vlFace = cross(dFdx(vlPosOrColor), dFdy(vlPosOrColor));
   vlFace = dot(vlFace, vlPosOrColor) > 0.0 ? -vlFace : vlFace;
   vec3 vlN = vlFaceNormalMatrix * vlSafeNormalize(vlFaceToObject * vlFace);
