@@ -169,3 +169,18 @@ def test_normals_command_renders_arrows(tmp_path, capsys):
     assert "arrows (both" in text
     img = np.asarray(Image.open(out).convert("RGB"))
     assert img.shape == (150, 200, 3) and _near(img, COLORS["model"]).sum() > 30
+
+
+def test_transform_edit_updates_arrows_and_errors(render):
+    _img, view = render(ellipsoid(which="model", color_by_error=True))
+    ov = NormalArrows.of(view)
+    assert np.nanmax(ov.error_deg(0, "model")) > 50 and ov.vmax == 60.0
+    before = ov.selections
+    for sz in (2.0, 1.5, 1.0):  # a dragged slider: the cache keeps only the current matrix
+        view.set_scene(apply_override(view.scene, "objects.0.transform.scale", [1.0, 1.0, sz]),
+                       "objects.0.transform.scale")
+        view.render()
+        ov.error_deg(0, "model")
+    assert ov.selections == before + 3
+    assert np.nanmax(ov.error_deg(0, "model")) < 1e-6 and ov.vmax == 1.0  # a sphere again
+    assert sum(1 for k in ov._errors if k[0] == 0) == 1

@@ -502,10 +502,16 @@ class NormalArrows:
             c = self._cands[i]
             if oa is None or c.mesh is not oa.mesh or c.at != s.at:
                 del self._cands[i]
-        cands = {id(c) for c in self._cands.values()}
-        self._errors = {k: v for k, v in self._errors.items()
-                        if (k[0] == "range" and k[3] in cands)
-                        or (k[0] in live and k[2] == id(live[k[0]].mesh))}
+        # keep cached errors only for today's meshes and matrices (a dragged transform
+        # slider would otherwise pile up one per-vertex array per step)
+        cands = {id(c): i for i, c in self._cands.items()}
+        self._errors = {
+            k: v for k, v in self._errors.items()
+            if (k[0] == "range" and k[3] in cands and k[1] in live
+                and k[4] == live[k[1]].world.tobytes())
+            or (k[0] in live and k[2] == id(live[k[0]].mesh)
+                and k[3] == live[k[0]].world.tobytes())
+        }
         self._show_legends(bool(wanted))
         self._dirty = True
         if not wanted:
