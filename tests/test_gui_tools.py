@@ -50,11 +50,21 @@ def test_open_save_round_trip_and_a_bad_file_keeps_the_scene(gui_window, tmp_pat
 
     img = np.asarray(Image.open(png).convert("RGB"))
     assert img.shape == win.viewport.image().shape and covered(img).mean() > 0.05
+    assert win.export_window(tmp_path / "window.png")
+    shot = Image.open(tmp_path / "window.png")
+    assert shot.size == (win.width(), win.height())
+    win.lobe.export(tmp_path / "lobe.svg")
+    assert "<svg" in (tmp_path / "lobe.svg").read_text()[:500]
 
 
-def test_probe_numbers_are_the_equations_at_that_point(gui_window):  # noqa: F811
+@pytest.mark.parametrize("interpolation", ["fragment", "vertex", "flat"])
+def test_probe_numbers_are_the_equations_at_that_point(gui_window, interpolation):  # noqa: F811
     win = gui_window()
     probe, vp = win.probe, win.viewport
+    if interpolation != "fragment":
+        win.doc.set("shading.interpolation", interpolation)
+        win.doc.set("objects.0.resolution", 12)
+    assert probe.pick(5, 5) is None  # the background
     img = vp.image()
     h, w = img.shape[:2]
     # click a lit point up and right of the centre (VTK display coords: origin bottom left)
@@ -62,6 +72,13 @@ def test_probe_numbers_are_the_equations_at_that_point(gui_window):  # noqa: F81
     res = probe.pick(x, y)
     assert res is not None and res.index == 0
     p = res.point
+    pixel = img[h - 1 - y, x].astype(float)
+    if interpolation != "fragment":
+        # a coarse sphere: the numbers are the screen's (Gouraud: the vertices' colours
+        # interpolated; flat: the face normal), not the analytic sphere's
+        assert res.interpolation == interpolation
+        assert np.abs(pixel - 255 * res.total).max() <= 5.0
+        return
     assert np.linalg.norm(p) == pytest.approx(0.5, abs=2e-3)  # on the sphere
     # the normal of the sphere at p (analytic), to the interpolation's accuracy
     assert np.degrees(np.arccos(np.clip(res.normal @ (p / np.linalg.norm(p)), -1, 1))) < 0.5
@@ -71,7 +88,6 @@ def test_probe_numbers_are_the_equations_at_that_point(gui_window):  # noqa: F81
         assert getattr(res, k) == pytest.approx(getattr(exact, k)[0], abs=4e-3), k
     # and the numbers are what is on screen at that pixel (the pick is at the pixel's
     # corner, the fragment at its centre: half a pixel along the highlight's gradient)
-    pixel = img[h - 1 - y, x].astype(float)
     assert np.abs(pixel - 255 * res.total).max() <= 5.0
     text = probe.text.text()
     assert "Id kd (n.l)" in text and "Is ks (r.v)^n" in text
@@ -90,6 +106,8 @@ def test_a_broken_snippet_keeps_the_last_good_shader(gui_window):  # noqa: F811
     assert np.abs(inverted[mask].astype(int) - (255 - base[mask].astype(int))).max() <= 2
     assert "fragOutput0" in vp.view.builds.last_fragment and "user snippet" in \
         vp.view.builds.last_fragment
+    assert "user snippet" in ins.vtk_fragment.toPlainText()  # the assembled source tab
+    assert "main()" in ins.vtk_vertex.toPlainText()
     broken = "fragOutput0.rgb = vec3(0.0);\nvec3 oops = undefined_thing * 2.0;"
     assert not ins.apply_snippet(broken)
     line, msg = ins.last_error
@@ -125,6 +143,13 @@ def test_split_view_cameras_stay_linked(gui_window):  # noqa: F811
     win.material_panel.colors["kd"].channels.boxes[1].setValue(0.9)
     assert all(p.view.scene.objects[0].material.kd[1] == 0.9 for p in split.panes)
     assert split.panes[0].view.scene.objects[0].shading.interpolation == "flat"
+    # the other modes: two panes each, showing different pictures of a stretched sphere
+    win.doc.set("objects.0.transform.scale", [1.0, 1.6, 1.0])
+    for mode in ("lecture | corrected", "model | inverse-transpose"):
+        win.set_split_mode(mode)
+        a, b = (p.image() for p in win.split.panes)
+        assert len(win.split.panes) == 2
+        assert np.abs(a.astype(int) - b.astype(int)).mean() > 1.0, mode
     win.set_split_mode("single")
     assert win.split is None
 
