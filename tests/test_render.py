@@ -133,3 +133,18 @@ def test_far_translation_keeps_lighting_stable(render):
     far_img, _ = render(small(far))
     diff = np.abs(near.astype(int) - far_img.astype(int))
     assert diff.mean() < 0.5 and np.percentile(diff, 99.9) <= 12
+
+
+def test_auto_resolution_is_marked_stale_and_rechosen(render):
+    """An edit that changes what "auto" needs (another highlight) re-chooses on refresh."""
+    data = {**SMALL, "shading": {"interpolation": "vertex"},
+            "objects": [{"resolution": "auto", "material": {"shininess": 5.0}}]}
+    scene = parse_scene(data)
+    _, view = render(scene)
+    before = view.objects[0].resolution
+    scene = apply_override(scene, "objects.0.material.shininess", 300.0)
+    view.set_scene(scene, "objects.0.material.shininess")
+    assert view.auto_stale == {0} and view.objects[0].resolution == before  # not yet
+    assert view.refresh_auto() == [0]
+    assert view.objects[0].resolution != before
+    assert not view.auto_stale

@@ -118,6 +118,8 @@ class SceneView:
 
         self.overlays.append(NormalArrows())
         self.frame_ms: list[float] = []
+        #: objects with resolution = "auto" whose choice may be out of date (see refresh_auto)
+        self.auto_stale: set[int] = set()
         self._setup_window()
         self._setup_light()
         self.renderer.AddObserver(vtk.vtkCommand.StartEvent, self._on_render_start)
@@ -233,12 +235,33 @@ class SceneView:
                 oa.actor.SetVisibility(bool(obj.visible))
             elif sub in GEOMETRY_KEYS:
                 self._update_geometry(i)
-        if head in ("objects", "quality") and self.scene.objects:
-            for oa in self.objects:  # "auto" resolutions depend on everything about the object
-                if self.scene.objects[oa.index].resolution == "auto" and head == "quality":
-                    self._update_geometry(oa.index)
+        if head == "quality":
+            self.refresh_auto(all_auto=True)
+        elif head in ("objects", "shading", "light", "camera", "window"):
+            # an "auto" resolution depends on the object's shape, shading, material and view:
+            # mark it stale; refresh_auto() re-chooses (the CLI builds after all edits; the
+            # GUI calls it when the user pauses, as choosing takes a few tenths of a second)
+            for oa in self.objects:
+                if self.scene.objects[oa.index].resolution == "auto" and (
+                    head != "objects" or int(parts[1]) == oa.index
+                ):
+                    self.auto_stale.add(oa.index)
         for ov in self.overlays:
             ov.apply(self, key)
+
+    def refresh_auto(self, all_auto: bool = False) -> list[int]:
+        """Re-choose the stale ``"auto"`` resolutions; return the objects re-tessellated."""
+        todo = {
+            oa.index for oa in self.objects if self.scene.objects[oa.index].resolution == "auto"
+        } if all_auto else set(self.auto_stale)
+        self.auto_stale.clear()
+        changed = []
+        for i in sorted(todo):
+            before = self.objects[i].resolution
+            self._update_geometry(i)
+            if self.objects[i].resolution != before:
+                changed.append(i)
+        return changed
 
     def apply_camera(self) -> None:
         """Set VTK's camera from the scene."""
