@@ -108,6 +108,12 @@ def test_panels_edit_the_model_and_the_picture_follows(gui_window):  # noqa: F81
     assert covered(vp.image()).sum() < 0.5 * covered(img).sum()
     win.scene_panel.resolution.setValue(8)
     assert vp.view.triangles < 200 and vp.view.objects[0].resolution == 8
+    win.scene_panel.auto.setChecked(True)  # "auto": the panel shows what the view chose
+    assert doc.scene.objects[0].resolution == "auto"
+    chosen = vp.view.objects[0].resolution
+    assert chosen >= 3 and win.scene_panel.chosen.text() == f"(chose {chosen})"
+    win.scene_panel.auto.setChecked(False)
+    assert doc.scene.objects[0].resolution == chosen
 
     # Normals panel: the scene's [arrows] table drives the arrows overlay
     before = vp.image()

@@ -87,10 +87,12 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
         self.panels = []
         self.docks: dict[str, QtWidgets.QDockWidget] = {}
+        # the views follow the document before the panels do (a panel may show what the
+        # view chose, e.g. an "auto" resolution)
+        self.doc.changed.connect(self._on_doc_change)
         self._build_panels()
         self._build_menus()
         self._build_status()
-        self.doc.changed.connect(self._on_doc_change)
         self.viewport.rendered.connect(self._on_frame)
         self._restore_layout()
         self._update_title()
