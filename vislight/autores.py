@@ -224,3 +224,15 @@ def choose_resolution(scene, index: int, size=None, margin: float = MARGIN) -> C
     while len(_CACHE) > _CACHE_SIZE:
         _CACHE.popitem(last=False)
     return choice
+
+
+def auto_choices(scene) -> list[dict]:
+    """What ``resolution = "auto"`` chose for each such object (cached by the render)."""
+    out = []
+    for i, obj in enumerate(scene.objects):
+        if obj.resolution == "auto" and obj.shape != "mesh":
+            ch = choose_resolution(scene, i)
+            out.append({"object": i, "resolution": ch.resolution, "error": round(ch.error, 3),
+                        "metric": ch.metric, "tolerance": ch.tolerance, "met": ch.met,
+                        "triangles": ch.triangles, "summary": ch.summary()})
+    return out

@@ -54,25 +54,12 @@ def save_heatmap(path, render, reference, error, title: str = "") -> None:
     plt.close(fig)
 
 
-def auto_choices(scene) -> list[dict]:
-    """What ``resolution = "auto"`` chose for each such object (cached by the render)."""
-    from vislight.autores import choose_resolution
-
-    out = []
-    for i, obj in enumerate(scene.objects):
-        if obj.resolution == "auto" and obj.shape != "mesh":
-            ch = choose_resolution(scene, i)
-            out.append({"object": i, "resolution": ch.resolution, "error": round(ch.error, 3),
-                        "metric": ch.metric, "tolerance": ch.tolerance, "met": ch.met,
-                        "triangles": ch.triangles, "summary": ch.summary()})
-    return out
-
-
 def run(args: argparse.Namespace) -> int:
     """Render, ray-cast, compare; print figures and write the picture."""
     scene, path = scene_from_args(args)
     import numpy as np
 
+    from vislight.autores import auto_choices
     from vislight.metrics import compared_pixels, error_map
     from vislight.reference import check_reference_object
     from vislight.render.measure import measure

@@ -50,6 +50,10 @@ def run(args: argparse.Namespace) -> int:
     if args.output:
         save_png(args.output, image)
         stats["output"] = str(args.output)
+    if any(o.resolution == "auto" for o in scene.objects):
+        from vislight.autores import auto_choices  # cached: the render chose them already
+
+        stats["auto"] = auto_choices(scene)
     if args.json:
         print(json.dumps(stats))
     else:
@@ -59,4 +63,6 @@ def run(args: argparse.Namespace) -> int:
             f"{scene.window.size[1]}, first frame {stats['first_frame_ms']:.1f} ms, "
             f"median {stats['median_frame_ms']:.1f} ms{where}"
         )
+        for choice in stats.get("auto", []):
+            print(f"  object {choice['object']}: {choice['summary']}")
     return 0
