@@ -151,3 +151,30 @@ def test_repairable_mesh_warns_and_renders(path, tmp_path, capfd):
     assert img.shape == (150, 200, 3)
     lit = img.max(axis=2) > 40
     assert lit.mean() > 0.05, "the mesh did not show up lit"
+
+
+BAD_ARGUMENTS = [
+    (["--set", "objects.0.radius=abc"], "--set objects.0.radius: [[objects]][0].radius"),
+    (["--set", "objects.5.radius=1"], "--set objects.5.radius: [[objects]][5]"),
+    (["--set", "nosuch.key=1"], "--set nosuch.key: nosuch"),
+    (["--set", "light.position=[nan,0,0]"], "--set light.position: [light].position"),
+    (["--set", "objects.0.transform.scale=[0,0,1]"],
+     "--set objects.0.transform.scale: [[objects]][0].transform.scale"),
+    (["--set", "=3"], "--set: expected section.key=value"),
+    (["--size", "0x0"], "--size: [window].size"),
+    (["--size", "abc"], "--size: expected WIDTHxHEIGHT"),
+]
+
+
+@pytest.mark.parametrize("extra,start", BAD_ARGUMENTS, ids=[" ".join(a) for a, _ in BAD_ARGUMENTS])
+def test_bad_arguments_are_one_line(extra, start, tmp_path, capfd):
+    from ui.main import main
+
+    scene = tmp_path / "s.toml"
+    scene.write_text('[window]\nsize = [200, 150]\n[[objects]]\nresolution = 16\n')
+    out_dir = tmp_path / "out"
+    out_dir.mkdir()
+    rc = main(["render", str(scene), *extra, "-o", str(out_dir / "o.png")])
+    err = capfd.readouterr().err
+    assert rc == 2 and err.count("\n") == 1 and err.startswith(f"error: {start}"), err
+    assert list(out_dir.iterdir()) == []
