@@ -295,8 +295,10 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
     def _store_camera(self) -> None:
         cam = self.viewport.view.renderer.GetActiveCamera()
+        # the view angle stays the scene's: the view only widens it to fit its own shape
         value = {"position": list(cam.GetPosition()), "focal_point": list(cam.GetFocalPoint()),
-                 "view_up": list(cam.GetViewUp()), "view_angle": cam.GetViewAngle()}
+                 "view_up": list(cam.GetViewUp()),
+                 "view_angle": self.doc.scene.camera.view_angle}
         try:
             self.doc.set("camera", value, record=False)
         except VislightError:

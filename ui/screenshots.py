@@ -35,7 +35,7 @@ def split_picture(out: Path) -> None:
     win.doc.set("objects.0.resolution", 16)
     win.doc.set("objects.0.material.shininess", 60.0)
     win.set_split_mode("flat | Gouraud | Phong")
-    win.split.camera.Zoom(0.5)  # narrow panes: step back (the cameras are one)
+    win.split.camera.Dolly(1.55)  # the panes are narrow: step closer (one camera for all)
     win.docks["Probe"].hide()
     win.docks["Shader"].hide()
     screenshot(win, out)

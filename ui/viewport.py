@@ -8,6 +8,7 @@ once per event-loop turn, never a queue of stale frames.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 
@@ -73,6 +74,7 @@ class QtViewport(QtWidgets.QWidget):
         # after the renderer's own EndEvent)
         rw = self.interactor.ren_win
         self._t_start = 0.0
+        self.fit_camera()
         rw.AddObserver(vtk.vtkCommand.StartEvent, self._on_render_begin)
         rw.AddObserver(vtk.vtkCommand.EndEvent, self._on_render_end)
 
@@ -87,8 +89,32 @@ class QtViewport(QtWidgets.QWidget):
             self.error.emit(exc.one_line())
             self.request_render()
             return False
+        if not key or key.startswith(("camera", "window")):
+            self.fit_camera()
         self.request_render()
         return True
+
+    def fit_camera(self) -> None:
+        """Keep the scene window's horizontal field of view in a narrower view.
+
+        VTK's view angle is vertical: a view narrower than the scene's ``[window]`` would
+        crop the sides of what the scene frames, so the angle is widened to match (a wider
+        view keeps the scene's vertical angle, as the headless render does).
+        """
+        sw, sh = self.view.scene.window.size
+        w, h = self.width(), self.height()
+        if w < 2 or h < 2:
+            return
+        va = float(self.view.scene.camera.view_angle)
+        aspect, want = w / h, sw / sh
+        if aspect < want:
+            va = math.degrees(2.0 * math.atan(math.tan(math.radians(va) / 2.0) * want / aspect))
+        self.view.renderer.GetActiveCamera().SetViewAngle(min(va, 170.0))
+
+    def resizeEvent(self, event) -> None:  # noqa: N802 - Qt's name
+        """Refit the view angle to the new shape."""
+        super().resizeEvent(event)
+        self.fit_camera()
 
     def request_render(self) -> None:
         """Render at the next event-loop turn (many requests, one frame)."""
