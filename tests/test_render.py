@@ -148,3 +148,15 @@ def test_auto_resolution_is_marked_stale_and_rechosen(render):
     assert view.refresh_auto() == [0]
     assert view.objects[0].resolution != before
     assert not view.auto_stale
+
+
+def test_computed_normals_have_no_seam(render):
+    """Computed normals (welded, angle-weighted) light a sphere like its analytic normals:
+    the tessellation's seam (theta = 0 = 2 pi) and poles must not show."""
+    base = {**SMALL, "camera": {"position": [2.5, 0.0, 0.3], "view_up": [0, 0, 1]},
+            "light": {"position": [2.0, 0.5, 1.0]}, "objects": [{"resolution": 48}]}
+    analytic, _ = render(parse_scene(base))
+    data = {**base, "objects": [{"resolution": 48, "normals": "computed"}]}
+    computed, _ = render(parse_scene(data))
+    diff = np.abs(analytic.astype(int) - computed.astype(int))
+    assert diff.mean() < 0.5 and np.percentile(diff, 99.9) < 12, (diff.mean(), diff.max())

@@ -19,7 +19,7 @@ import vtk
 from vislight.errors import VislightError
 from vislight.geometry import TriMesh, build
 from vislight.meshio import read_mesh, resolve_path
-from vislight.normals import vertex_normals
+from vislight.normals import compute_normals
 from vislight.render.shader import LightingUniforms, ShaderBuildCounter, install_replacements
 from vislight.transforms import check_renderable, object_matrix
 
@@ -29,23 +29,26 @@ GEOMETRY_KEYS = {"shape", "radius", "height", "tube_radius", "size", "path", "re
 
 
 def object_mesh(obj, base_dir: Path | None = None, resolution: int | None = None) -> TriMesh:
-    """Tessellate one scene object (object space) with the normals it asks for."""
+    """Tessellate one scene object (object space) with the normals it asks for.
+
+    ``normals = "computed"`` (and a mesh file without normals) gets angle-weighted normals
+    from the faces, coincident vertices welded first and split again at edges sharper than
+    ``feature_angle``, so a tessellation's seams do not show.
+    """
     if obj.shape == "mesh":
         mesh = read_mesh(resolve_path(obj.path, base_dir))
         if obj.normals == "file" and mesh.normals is None:
             raise VislightError(
                 'normals = "file" but the mesh file has no normals; use "computed"', obj.path
             )
-        if obj.normals != "file" or mesh.normals is None:
-            mesh.normals = vertex_normals(mesh.points, mesh.faces)
+        if obj.normals != "file":
+            mesh = compute_normals(mesh, "angle", obj.feature_angle)
         return mesh
     if resolution is None:
         resolution = resolve_resolution(obj)
     mesh = build(obj, resolution)
     if obj.normals == "computed":
-        from vislight.normals import vertex_normals as computed
-
-        mesh.normals = computed(mesh.points, mesh.faces)
+        mesh = compute_normals(mesh, "angle", obj.feature_angle)
     return mesh
 
 
