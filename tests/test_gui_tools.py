@@ -165,6 +165,16 @@ def test_metrics_show_frames_builds_warnings_and_the_reference_error(gui_window)
     assert mp.compare_now()
     assert mp.comparison.error.mean < 2.0  # a fine sphere per fragment is close to exact
     assert mp.error_map.last is not None
+    # the heatmap over the view: the picture changes; a camera move hides the stale map
+    plain = win.viewport.image()
+    mp.overlay_box.setChecked(True)
+    heat = win.viewport.image()
+    assert np.mean(np.any(heat != plain, axis=2)) > 0.2
+    win.viewport.view.renderer.GetActiveCamera().Azimuth(5.0)
+    assert not mp.overlay.visible
+    win._on_reset_camera_click()  # View > Reset camera (R)
+    assert np.abs(win.viewport.image().astype(int) - plain.astype(int)).max() <= 1
+    mp.overlay_box.setChecked(False)
     # Gouraud at 8 segments with a sharp highlight: warned, and far from the reference
     win.doc.set("objects.0.resolution", 8)
     win.doc.set("shading.interpolation", "vertex")

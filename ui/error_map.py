@@ -90,3 +90,91 @@ class QtErrorMap(QtWidgets.QWidget):
 
 
 __all__ = ["QtErrorMap", "VislightError", "measure_view", "view_camera_scene"]
+
+
+class ViewHeatmapOverlay:
+    """The error map drawn over the 3D view itself, with a colour bar.
+
+    It shows one measured frame: any change of the scene or the camera hides it (the Metrics
+    panel measures again when live).
+    """
+
+    def __init__(self, viewport, cmap: str = "inferno"):
+        import vtk
+        from matplotlib import colormaps
+
+        self.viewport = viewport
+        self.cmap = colormaps[cmap]
+        self.image = vtk.vtkImageData()
+        mapper = vtk.vtkImageMapper()
+        mapper.SetInputData(self.image)
+        mapper.SetColorWindow(255.0)
+        mapper.SetColorLevel(127.5)
+        self.actor = vtk.vtkActor2D()
+        self.actor.SetMapper(mapper)
+        self.actor.VisibilityOff()
+        self.lut = vtk.vtkLookupTable()
+        self.lut.SetNumberOfTableValues(256)
+        for i in range(256):
+            self.lut.SetTableValue(i, *self.cmap(i / 255.0))
+        self.lut.Build()
+        self.bar = vtk.vtkScalarBarActor()
+        self.bar.SetLookupTable(self.lut)
+        self.bar.SetTitle("error (1/255)")
+        self.bar.SetNumberOfLabels(4)
+        self.bar.SetPosition(0.9, 0.1)
+        self.bar.SetWidth(0.08)
+        self.bar.SetHeight(0.8)
+        self.bar.VisibilityOff()
+        ren = viewport.view.renderer
+        ren.AddViewProp(self.actor)
+        ren.AddViewProp(self.bar)
+        self.visible = False
+        self._pose = None
+        self._observer = ren.GetActiveCamera().AddObserver("ModifiedEvent", self._on_camera)
+
+    def _camera_pose(self):
+        c = self.viewport.view.renderer.GetActiveCamera()
+        return (*c.GetPosition(), *c.GetFocalPoint(), *c.GetViewUp(), c.GetViewAngle())
+
+    def show(self, err: np.ndarray, vmax: float) -> None:
+        """Draw ``err`` ((H, W) in 1/255, NaN = not compared) over the view."""
+        from vtk.util.numpy_support import numpy_to_vtk
+
+        h, w = err.shape
+        rgba = (self.cmap(np.clip(np.nan_to_num(err, nan=0.0) / vmax, 0, 1)) * 255).astype(
+            np.uint8)
+        rgba[..., 3] = np.where(np.isfinite(err), 255, 0)
+        self.image.SetDimensions(w, h, 1)
+        arr = numpy_to_vtk(np.ascontiguousarray(rgba[::-1]).reshape(-1, 4), deep=True)
+        self.image.GetPointData().SetScalars(arr)
+        self.image.Modified()
+        self.lut.SetTableRange(0.0, vmax)
+        self.actor.VisibilityOn()
+        self.bar.VisibilityOn()
+        self.visible = True
+        self._pose = self._camera_pose()
+        self.viewport.request_render()
+
+    def hide(self) -> None:
+        """Back to the plain view."""
+        if self.visible:
+            self.actor.VisibilityOff()
+            self.bar.VisibilityOff()
+            self.visible = False
+            self.viewport.request_render()
+
+    def _on_camera(self, *_a) -> None:
+        if self.visible and self._camera_pose() != self._pose:
+            self.hide()
+
+    def apply(self, view, key: str) -> None:
+        """An overlay of the view: a scene change makes the measured map stale."""
+        self.hide()
+
+    def detach(self) -> None:
+        """Remove the actors and the camera observer."""
+        ren = self.viewport.view.renderer
+        ren.GetActiveCamera().RemoveObserver(self._observer)
+        ren.RemoveViewProp(self.actor)
+        ren.RemoveViewProp(self.bar)

@@ -378,6 +378,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
     def _on_reset_camera_click(self) -> None:
         self.viewport.view.apply_camera()
+        self.viewport.fit_camera()
         self.viewport.request_render()
         if self.split is not None:
             self.split.reset_camera()

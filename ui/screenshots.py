@@ -2,8 +2,10 @@
 
     xvfb-run -a -s "-screen 0 1600x1000x24" .venv/bin/python -m ui.screenshots docs/images
 
-Writes ``gui_split.png`` (flat | Gouraud | Phong, linked cameras) and ``gui_probe.png`` (the
-ellipsoid with both normal matrices' arrows, a probed point and the shader inspector). The
+Writes ``gui_split.png`` (flat | Gouraud | Phong, linked cameras), ``gui_probe.png`` (the
+ellipsoid with both normal matrices' arrows and a probed point) and ``gui_error.png`` (a coarse
+Gouraud sphere, its error against the exact reference over the view).
+The
 plain window is ``vislight gui SCENE --screenshot docs/images/gui_main.png``.
 """
 
@@ -58,6 +60,20 @@ def probe_picture(out: Path) -> None:
     win.close()
 
 
+def error_picture(out: Path) -> None:
+    """A coarse Gouraud sphere, with the error against the reference over the view."""
+    win = _window(SCENES_DIR / "default.toml")
+    win.doc.set("objects.0.resolution", 12)
+    win.doc.set("shading.interpolation", "vertex")
+    win.doc.set("objects.0.material.shininess", 50.0)
+    win.docks["Metrics"].raise_()
+    win.metrics_panel.overlay_box.setChecked(True)
+    win.render_all()
+    win.metrics_panel.compare_now()
+    screenshot(win, out)
+    win.close()
+
+
 def main(argv: list[str] | None = None) -> int:
     """Write the pictures into the folder given (``docs/images`` by default)."""
     argv = sys.argv[1:] if argv is None else argv
@@ -66,7 +82,8 @@ def main(argv: list[str] | None = None) -> int:
     application()
     split_picture(folder / "gui_split.png")
     probe_picture(folder / "gui_probe.png")
-    for name in ("gui_split.png", "gui_probe.png"):
+    error_picture(folder / "gui_error.png")
+    for name in ("gui_split.png", "gui_probe.png", "gui_error.png"):
         print(f"wrote {folder / name}")
     return 0
 

@@ -99,6 +99,7 @@ class QtSplitView(QtWidgets.QWidget):
     def reset_camera(self) -> None:
         """Back to the scene's camera."""
         self.panes[0].view.apply_camera()
+        self.panes[0].fit_camera()
         self.request_render()
 
     def request_render(self) -> None:

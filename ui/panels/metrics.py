@@ -40,11 +40,15 @@ class QtMetricsPanel(QtPanel):
         row = QtWidgets.QHBoxLayout()
         self.compare_button = QtWidgets.QPushButton("Compare now")
         self.compare_button.clicked.connect(self.compare_now)
-        self.live = QtWidgets.QCheckBox(f"live (views up to {LIVE_PIXELS:,} px)")
+        self.live = QtWidgets.QCheckBox(f"live (views up to {LIVE_PIXELS // 1000}k px)")
         self.live.toggled.connect(lambda on: on and self._error_timer.start())
+        self.overlay_box = QtWidgets.QCheckBox("over the view")
+        self.overlay_box.setToolTip("draw the heatmap over the 3D view (until it changes)")
+        self.overlay_box.toggled.connect(self._on_overlay_change)
         row.addWidget(self.compare_button)
-        row.addWidget(self.live)
+        row.addWidget(self.overlay_box)
         lay.addLayout(row)
+        lay.addWidget(self.live)
         self.error_text = mono_label()
         lay.addWidget(self.error_text)
         self.error_map = None  # made on the first comparison (it imports matplotlib)
@@ -54,6 +58,7 @@ class QtMetricsPanel(QtPanel):
         self._error_timer.timeout.connect(self._on_live_timer)
         viewport.rendered.connect(self._on_frame)
         self.comparison = None
+        self.overlay = None
         self.refresh()
 
     def _on_frame(self, ms: float) -> None:
@@ -65,9 +70,10 @@ class QtMetricsPanel(QtPanel):
         mean = sum(self.frames) / len(self.frames) if self.frames else 0.0
         last = self.frames[-1] if self.frames else 0.0
         self.numbers.setText(
-            f"frame time  {last:7.1f} ms (mean of {len(self.frames)}: {mean:.1f} ms)\n"
-            f"triangles   {view.triangles:>9,}\n"
-            f"shader builds so far  {view.builds.builds}"
+            f"frame time     {last:7.1f} ms\n"
+            f"  mean of {len(self.frames):2d}   {mean:7.1f} ms\n"
+            f"triangles      {view.triangles:>10,}\n"
+            f"shader builds  {view.builds.builds:>10}"
         )
 
     def refresh(self) -> None:
@@ -92,6 +98,8 @@ class QtMetricsPanel(QtPanel):
         if self.error_map is None:
             self.error_map = QtErrorMap()
             self._layout.insertWidget(self._layout.count() - 1, self.error_map)
+        if self.overlay is not None:
+            self.overlay.hide()  # measure the scene, not the heatmap
         try:
             err, comp = measure_view(self.viewport.view)
         except (VislightError, ValueError) as exc:
@@ -101,8 +109,25 @@ class QtMetricsPanel(QtPanel):
         e = comp.error
         self.comparison = comp
         self.error_text.setText(
-            f"mean {e.mean:.2f}  rmse {e.rmse:.2f}  p99 {e.p99:.1f}  max {e.max:.0f}"
-            f"  (1/255, {e.pixels:,} px)")
+            f"mean {e.mean:.2f}  rmse {e.rmse:.2f}\np99  {e.p99:.1f}   max {e.max:.0f}"
+            f"   (1/255, {e.pixels:,} px)")
         self.error_map.show_map(err, "max over channels")
+        if self.overlay_box.isChecked():
+            self._show_overlay(err)
         self.viewport.request_render()
         return True
+
+    def _show_overlay(self, err) -> None:
+        from ui.error_map import ViewHeatmapOverlay
+
+        if self.overlay is None:
+            self.overlay = ViewHeatmapOverlay(self.viewport)
+            self.viewport.view.overlays.append(self.overlay)
+        vmax = self.error_map._image.get_clim()[1] if self.error_map._image else 1.0
+        self.overlay.show(err, float(vmax))
+
+    def _on_overlay_change(self, on: bool) -> None:
+        if on and self.error_map is not None and self.error_map.last is not None:
+            self._show_overlay(self.error_map.last)
+        elif not on and self.overlay is not None:
+            self.overlay.hide()
