@@ -152,3 +152,16 @@ def test_shading_scope_edits_the_object_override(gui_window):  # noqa: F811
     inside = img[covered(img)]
     assert len(np.unique(inside, axis=0)) < 0.5 * inside.shape[0]
     assert any("flat shading" in w for w in win.metrics_panel.warnings.text().split("\n"))
+
+
+def test_keys_in_the_view_do_not_close_or_restyle_it(gui_window, qtbot):  # noqa: F811
+    from PySide6 import QtCore
+
+    win = gui_window()
+    vp = win.viewport
+    before = vp.image()
+    for key in (QtCore.Qt.Key.Key_Q, QtCore.Qt.Key.Key_W, QtCore.Qt.Key.Key_E):
+        qtbot.keyClick(vp.interactor, key)
+    assert not getattr(vp.interactor, "_closed", False)
+    assert vp.view.objects[0].actor.GetProperty().GetRepresentation() == 2  # surface
+    assert np.abs(vp.image().astype(int) - before.astype(int)).max() <= 1

@@ -57,6 +57,10 @@ class QtViewport(QtWidgets.QWidget):
         self.variant = variant or (lambda s: s)
         self.view = SceneView(self.variant(scene), plotter=self.interactor, base_dir=base_dir)
         self.interactor.enable_trackball_style()
+        # the window's menus own the keyboard: no pyvista keys ("q" closes the plotter) and
+        # no VTK style keys ("w" wireframe, "e"/"q" exit, "r" fit bounds)
+        self.interactor.iren.clear_key_event_callbacks()
+        self.interactor.iren.interactor.RemoveObservers("CharEvent")
         if title:
             caption = vtk.vtkTextActor()
             caption.SetInput(title)
