@@ -1,9 +1,10 @@
 """A long GUI session under Xvfb: many random actions, no exception, bounded memory and shaders.
 
 Actions go through the real widgets (spin boxes, combo boxes, check boxes, slider drags),
-the Edit menu (undo, redo) and the File functions (open good and bad scene files, save,
-save over a broken file), with a render of the 3D view after each; Qt's events run every
-5 actions and every view and panel catches up every 25. pytest-qt fails the test on any
+the normals arrows, the shader snippet editor, the Edit menu (undo, redo) and the File
+functions (open good and bad scene files, save, save over a broken file), with a render of
+the 3D view after each; Qt's events run every 5 actions and every view and panel catches
+up every 25. pytest-qt fails the test on any
 exception raised inside a Qt slot. Checked at the end:
 
 - the resident memory grew by at most 100 MB after a warm-up;
@@ -13,11 +14,10 @@ exception raised inside a Qt slot. Checked at the end:
   overwritten by a save; every saved file loads back as the scene that was saved.
 
 ``VISLIGHT_SOAK_ACTIONS`` sets the number of actions (2000 by default).
-``VISLIGHT_SOAK_ARROWS=1`` adds toggling the normals arrows to the mix; it is off by default
-because it fails the memory bound today: measured here, about 200 toggles in 2000 actions
-grew the resident memory by 99 to 110 MB (the same mix without them: under 2 MB; toggling
-the arrows 500 times on an offscreen SceneView: 0.1 MB), so the growth is somewhere
-between the arrows overlay and the Qt window.
+Memory is read after ``malloc_trim(0)``: without it, glibc keeps the pages of a large
+temporary allocation (measured here: a 263k-triangle shape with its normals arrows took
+121 MB once), and the figure showed that one peak (+93 to +125 MB whether the session had
+1,000 or 3,000 actions), not a leak; trimmed, the same sessions grew by 6 and 9 MB.
 """
 
 from __future__ import annotations
@@ -52,7 +52,6 @@ def _fails_to_load(path: Path) -> bool:
 #: (the scene-level checks of ``vislight.preflight`` are not called by the GUI yet)
 BAD_FOR_GUI = [p for p in BAD_SCENES if p.name.startswith("mesh_") or _fails_to_load(p)]
 ACTIONS = int(os.environ.get("VISLIGHT_SOAK_ACTIONS", "2000"))
-ARROWS = os.environ.get("VISLIGHT_SOAK_ARROWS", "") == "1"
 WARMUP = min(200, ACTIONS // 4)
 SOAK_SCENE = {
     "window": {"size": [320, 240]},
@@ -62,7 +61,18 @@ SOAK_SCENE = {
 
 
 def rss_mb() -> float:
-    """Resident memory of this process in MB (Linux)."""
+    """Resident memory of this process in MB (Linux), after returning freed heap to the OS.
+
+    ``malloc_trim`` makes glibc give back the free pages it keeps after a large temporary
+    allocation (a 260k-triangle mesh with its arrows is about 120 MB once), so the figure
+    measures memory still in use, which is what a leak grows.
+    """
+    import ctypes
+
+    try:
+        ctypes.CDLL("libc.so.6").malloc_trim(0)
+    except (OSError, AttributeError):
+        pass
     with open("/proc/self/statm") as f:
         pages = int(f.read().split()[1])
     return pages * os.sysconf("SC_PAGE_SIZE") / 2**20
@@ -217,7 +227,7 @@ class Session:
         "material_color": 12, "shininess_drag": 8, "preset": 6, "shading_combo": 12,
         "term_toggle": 8, "light_position": 10, "light_type": 3, "scale": 6, "rotate": 6,
         "resolution": 5, "shape": 3, "undo": 8, "redo": 4, "open_bad": 3, "open_good": 2,
-        "save": 2, "save_over_broken": 1, "snippet": 2, **({"arrows": 2} if ARROWS else {}),
+        "save": 2, "save_over_broken": 1, "snippet": 2, "arrows": 2,
     }
 
     def step(self):
