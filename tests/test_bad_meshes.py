@@ -29,6 +29,9 @@ ERRORS = {
     "bad_index.obj": "do not exist",
     "all_zero_area.obj": "zero area",
     "unknown_format.xyz": "unknown mesh format",
+    "noise.vtp": "no points",
+    "truncated.vtp": "no points",
+    "truncated.vtk": "no points",
 }
 
 

@@ -62,6 +62,12 @@ def main() -> None:
         "noise.stl": bytes(rnd.randrange(256) for _ in range(300)),
         "noise.ply": bytes(rnd.randrange(256) for _ in range(300)),
         "noise.obj": bytes(rnd.randrange(256) for _ in range(300)),
+        "noise.vtp": bytes(rnd.randrange(256) for _ in range(300)),
+        "truncated.vtp": '<?xml version="1.0"?>\n<VTKFile type="PolyData" version="1.0">\n'
+        '<PolyData><Piece NumberOfPoints="3" NumberOfPolys="1">\n<Points>'
+        '<DataArray type="Float32" NumberOfComponents="3" format="ascii">0 0 0 1 0',
+        "truncated.vtk": "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\n"
+        "POINTS 3 float\n0 0 0 1 0 0\n",
         "not_a_mesh.ply": "hello, this is a text file and not a mesh\n",
         "nan_vertex.obj": obj([*TET_V[:3], ("nan", 0, 1)], TET_F),
         "point_cloud.ply": PLY_HEAD.format(fmt="ascii", nv=4, face="")
