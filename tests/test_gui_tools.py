@@ -58,7 +58,8 @@ def test_open_save_round_trip_and_a_bad_file_keeps_the_scene(gui_window, tmp_pat
 
 
 @pytest.mark.parametrize("interpolation", ["fragment", "vertex", "flat"])
-def test_probe_numbers_are_the_equations_at_that_point(gui_window, interpolation):  # noqa: F811
+def test_probe_numbers_are_the_equations_at_that_point(gui_window, qtbot,  # noqa: F811
+                                                      interpolation):
     win = gui_window()
     probe, vp = win.probe, win.viewport
     if interpolation != "fragment":
@@ -94,6 +95,19 @@ def test_probe_numbers_are_the_equations_at_that_point(gui_window, interpolation
     assert len(probe._arrows) == 4  # n, l, r, v drawn
     # a miss clears it
     assert probe.pick(2, 2) is None and probe._arrows == []
+    # probe mode: a real click on the view probes there, and does not turn the camera
+    from PySide6 import QtCore
+
+    win.probe_action.trigger()
+    assert probe.active
+    cam = vp.view.renderer.GetActiveCamera()
+    pose = cam.GetPosition()
+    qtbot.mouseClick(vp.interactor, QtCore.Qt.MouseButton.LeftButton,
+                     pos=vp.interactor.rect().center())
+    assert probe.result is not None and probe.result.index == 0
+    assert cam.GetPosition() == pytest.approx(pose)
+    win.probe_action.trigger()
+    assert not probe.active
 
 
 def test_a_broken_snippet_keeps_the_last_good_shader(gui_window):  # noqa: F811
@@ -121,15 +135,33 @@ def test_a_broken_snippet_keeps_the_last_good_shader(gui_window):  # noqa: F811
     assert "lighting.glsl" in ins.ours.toPlainText()
 
 
-def test_split_view_cameras_stay_linked(gui_window):  # noqa: F811
+def _drag(qtbot, widget, dx: int) -> None:
+    """A left-button mouse drag across ``widget``, as Qt delivers it."""
+    from PySide6 import QtCore, QtGui, QtWidgets
+
+    c = widget.rect().center()
+    left, none = QtCore.Qt.MouseButton.LeftButton, QtCore.Qt.KeyboardModifier.NoModifier
+    qtbot.mousePress(widget, left, none, c)
+    for x in range(5, dx, 5):
+        pos = QtCore.QPointF(c.x() + x, c.y())
+        ev = QtGui.QMouseEvent(QtCore.QEvent.Type.MouseMove, pos, widget.mapToGlobal(pos),
+                               QtCore.Qt.MouseButton.NoButton, left, none)
+        QtWidgets.QApplication.sendEvent(widget, ev)
+        QtWidgets.QApplication.processEvents()
+    qtbot.mouseRelease(widget, left, none, QtCore.QPoint(c.x() + dx, c.y()))
+    QtWidgets.QApplication.processEvents()
+
+
+def test_split_view_cameras_stay_linked(gui_window, qtbot):  # noqa: F811
     win = gui_window(size=(1200, 400))
     win.set_split_mode("flat | Gouraud | Phong")
     split = win.split
     assert split is not None and len(split.panes) == 3
     win.render_all()
     cams = [p.view.renderer.GetActiveCamera() for p in split.panes]
-    cams[1].Azimuth(40.0)  # as a drag in the middle pane would
-    cams[1].Elevation(10.0)
+    counts = [p.render_count for p in split.panes]
+    _drag(qtbot, split.panes[1].interactor, 60)  # rotate with the mouse in the middle pane
+    assert all(p.render_count > n for p, n in zip(split.panes, counts))  # all redrawn
     positions = [np.asarray(c.GetPosition()) for c in cams]
     assert all(np.allclose(positions[0], q) for q in positions[1:])
     assert not np.allclose(positions[0], win.doc.scene.camera.position)
