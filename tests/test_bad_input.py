@@ -178,3 +178,16 @@ def test_bad_arguments_are_one_line(extra, start, tmp_path, capfd):
     err = capfd.readouterr().err
     assert rc == 2 and err.count("\n") == 1 and err.startswith(f"error: {start}"), err
     assert list(out_dir.iterdir()) == []
+
+
+@pytest.mark.render
+def test_a_good_render_without_a_display_prints_nothing_on_stderr(tmp_path):
+    """No "bad X server connection" line: stderr is kept for errors and warnings."""
+    scene = tmp_path / "s.toml"
+    scene.write_text('[window]\nsize = [200, 150]\n[[objects]]\nresolution = 16\n')
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("DISPLAY", "WAYLAND_DISPLAY", "VTK_DEFAULT_OPENGL_WINDOW")}
+    proc = subprocess.run([str(VISLIGHT), "render", str(scene), "-o", str(tmp_path / "o.png")],
+                          capture_output=True, text=True, timeout=120, env=env)
+    assert proc.returncode == 0 and proc.stderr == "", proc.stderr
+    assert (tmp_path / "o.png").stat().st_size > 0
