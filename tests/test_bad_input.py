@@ -191,3 +191,24 @@ def test_a_good_render_without_a_display_prints_nothing_on_stderr(tmp_path):
                           capture_output=True, text=True, timeout=120, env=env)
     assert proc.returncode == 0 and proc.stderr == "", proc.stderr
     assert (tmp_path / "o.png").stat().st_size > 0
+
+
+@pytest.mark.parametrize("name", ["light_on_surface", "sphere_radius_zero", "mesh_noise_stl",
+                                  "not_toml"])
+def test_load_checked_refuses_what_the_cli_refuses(name):
+    from vislight.errors import SceneError
+    from vislight.preflight import load_checked
+
+    path = CORPUS / "scenes" / f"{name}.toml"
+    field, _ = expectations(path)
+    with pytest.raises(SceneError) as info:
+        load_checked(path)
+    assert info.value.one_line().startswith(f"{path}: {field}")
+
+
+def test_load_checked_returns_the_warnings():
+    from vislight.preflight import load_checked
+
+    scene, warnings = load_checked(CORPUS / "warn_scenes" / "quads.toml")
+    assert scene.objects[0].shape == "mesh"
+    assert len(warnings) == 1 and "triangulated 6 polygons" in warnings[0]

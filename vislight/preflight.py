@@ -147,3 +147,25 @@ def _check_light_on_surface(scene, obj, i: int, world: np.ndarray, file: str) ->
             file,
             "[light].position",
         )
+
+
+def load_checked(path) -> tuple:
+    """Load a scene file and run :func:`check_scene` on it: what the CLI accepts, and no more.
+
+    For a GUI's File > Open, so it refuses what ``vislight render`` refuses.
+
+    Returns
+    -------
+    (Scene, list of str)
+        The scene and the warnings about repaired mesh files.
+
+    Raises
+    ------
+    SceneError
+        As :func:`~vislight.scene.load_scene` or :func:`check_scene`.
+    """
+    from vislight.scene import load_scene
+
+    path = Path(path)
+    scene = load_scene(path)
+    return scene, check_scene(scene, str(path), path.parent)
