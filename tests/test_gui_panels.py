@@ -99,6 +99,15 @@ def test_panels_edit_the_model_and_the_picture_follows(gui_window):  # noqa: F81
     assert "det(M) = 1.2" in win.transform_panel.readout.text()
     err = win.transform_panel.last_errors
     assert err["model"] > 5.0 and err["inverse-transpose"] < 1e-6
+    # the same numbers as `vislight normals` reports for this object
+    from vislight.normal_diagnostics import object_report
+    from vislight.normals import Surface
+    from vislight.transforms import object_matrix
+
+    obj = doc.scene.objects[0]
+    rep = object_report(vp.view.objects[0].mesh, Surface.of(obj), object_matrix(obj))
+    for mode in ("model", "inverse-transpose"):
+        assert err[mode] == pytest.approx(rep["normal_matrix"][mode]["angle_error_deg"]["max"])
     win.transform_panel.reset_button.click()
     assert doc.scene.objects[0].transform.scale == [1.0, 1.0, 1.0]
 

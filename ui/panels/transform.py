@@ -1,8 +1,8 @@
 """The Transform panel: scale, shear, rotation, translation, and what M does to normals.
 
 The readout shows the model matrix M, the normal matrix in use, det(M), and the largest
-angle between each normal matrix's result and the exact normal of the transformed surface
-(the face normals of the transformed triangles, computed from the transformed points).
+angle between each normal matrix's result and the exact normal of the transformed surface,
+as ``vislight normals`` reports it.
 """
 
 from __future__ import annotations
@@ -12,41 +12,38 @@ from PySide6 import QtCore, QtWidgets
 
 from ui.panels.base import QtPanel, form
 from ui.widgets import QtSliderEdit, QtVectorEdit, mono_label
-from vislight.normals import face_normals
-from vislight.transforms import (
-    analyze,
-    angle_between_deg,
-    normal_matrix,
-    object_matrix,
-    transform_points,
-)
+from vislight.transforms import analyze, normal_matrix, object_matrix
 
 
-def max_angle_errors(mesh, world: np.ndarray) -> dict[str, float]:
-    """Largest angle (degrees) of each normal matrix's face normals from the exact ones.
+def max_angle_errors(mesh, world: np.ndarray, obj=None) -> dict[str, float]:
+    """Largest angle (degrees) of each normal matrix's normals from the exact ones.
+
+    The numbers of ``vislight normals`` (:func:`vislight.normal_diagnostics.
+    normal_matrix_errors`): the mesh's vertex normals through each normal matrix against
+    the exact normals of the transformed surface (the analytic surface's, or the
+    transformed triangles' for a mesh file).
 
     Parameters
     ----------
     mesh : TriMesh
-        The object-space mesh.
+        The object-space mesh with its normals.
     world : ndarray
         Its 4x4 model matrix.
+    obj : SceneObject, optional
+        The scene object (its analytic surface); None compares with the faces.
 
     Returns
     -------
     dict
-        ``{"model": deg, "inverse-transpose": deg}``.
+        ``{"model": deg, "inverse-transpose": deg}`` (NaN where nothing is defined).
     """
-    n_obj = face_normals(mesh.points, mesh.faces)
-    exact = face_normals(transform_points(world, mesh.points), mesh.faces)
-    keep = (np.linalg.norm(n_obj, axis=1) > 0) & (np.linalg.norm(exact, axis=1) > 0)
-    if analyze(world).det < 0:
-        exact = -exact  # a mirror turns the triangles' winding
-    out = {}
-    for mode in ("model", "inverse-transpose"):
-        got = n_obj[keep] @ normal_matrix(world, mode).T
-        out[mode] = float(angle_between_deg(got, exact[keep]).max()) if keep.any() else 0.0
-    return out
+    from vislight.normal_diagnostics import normal_matrix_errors
+    from vislight.normals import Surface
+
+    surface = Surface.of(obj) if obj is not None else None
+    errs = normal_matrix_errors(mesh, surface, world, ("model", "inverse-transpose"))
+    return {m: float(np.nanmax(e)) if np.isfinite(e).any() else float("nan")
+            for m, e in errs.items()}
 
 
 def matrix_text(name: str, m: np.ndarray) -> str:
@@ -137,12 +134,13 @@ class QtTransformPanel(QtPanel):
             self.errors.setText("")
             return
         try:
-            err = max_angle_errors(mesh, object_matrix(self.doc.scene.objects[self.index]))
+            obj = self.doc.scene.objects[self.index]
+            err = max_angle_errors(mesh, object_matrix(obj), obj)
         except Exception as exc:  # noqa: BLE001
             self.errors.setText(f"angle error: {exc}")
             return
         self.errors.setText(
-            "max angle error of the normals\n"
+            "max angle error of the normals\n(vs the exact surface; vislight normals)\n"
             f"  model matrix M      {err['model']:9.4f} deg\n"
             f"  inverse transpose   {err['inverse-transpose']:9.4f} deg"
         )
