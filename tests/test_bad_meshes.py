@@ -170,3 +170,17 @@ def test_reads_are_cached_and_follow_the_file(tmp_path):
     path.write_bytes(b"")
     with pytest.raises(MeshError, match="empty"):
         read_mesh(path)
+
+
+def test_the_cache_is_bounded_in_bytes(tmp_path, monkeypatch):
+    from vislight import meshio
+
+    monkeypatch.setattr(meshio, "CACHE_BYTES", 60_000)
+    monkeypatch.setattr(meshio, "_CACHE", type(meshio._CACHE)())
+    paths = [_sphere(tmp_path, f"m{i}.ply", binary=True)[0] for i in range(4)]
+    for p in paths:
+        read_mesh(p)
+    cached = list(meshio._CACHE.values())
+    assert 1 <= len(cached) < 4
+    assert sum(meshio._nbytes(m) for m in cached) <= 60_000
+    assert cached[-1].info["path"] == str(paths[-1])  # the newest is kept

@@ -11,8 +11,8 @@ dropped zero-area faces, flipped inward winding) are listed in ``mesh.info["warn
 from __future__ import annotations
 
 import contextlib
-import functools
 import os
+from collections import OrderedDict
 from pathlib import Path
 
 import numpy as np
@@ -82,7 +82,11 @@ def read_mesh(path: str | Path, max_triangles: int | None = None) -> TriMesh:
     st = path.stat()
     if st.st_size == 0:
         raise MeshError("the file is empty", file)
-    mesh = _read_cached(str(path.resolve()), file, st.st_mtime_ns, st.st_size, limit)
+    key = (str(path.resolve()), file, st.st_mtime_ns, st.st_size, limit)
+    mesh = _CACHE.get(key)
+    if mesh is None:
+        mesh = _read(*key)
+        _remember(key, mesh)
     return TriMesh(
         mesh.points.copy(),
         mesh.faces.copy(),
@@ -91,8 +95,25 @@ def read_mesh(path: str | Path, max_triangles: int | None = None) -> TriMesh:
     )
 
 
-@functools.lru_cache(maxsize=8)
-def _read_cached(resolved: str, file: str, _mtime: int, _size: int, limit: int) -> TriMesh:
+#: meshes read, newest last, kept while their arrays total at most CACHE_BYTES
+_CACHE: OrderedDict[tuple, TriMesh] = OrderedDict()
+CACHE_BYTES = 256 * 2**20
+
+
+def _nbytes(mesh: TriMesh) -> int:
+    n = mesh.points.nbytes + mesh.faces.nbytes
+    return n + (0 if mesh.normals is None else mesh.normals.nbytes)
+
+
+def _remember(key: tuple, mesh: TriMesh) -> None:
+    _CACHE[key] = mesh
+    while len(_CACHE) > 1 and sum(_nbytes(m) for m in _CACHE.values()) > CACHE_BYTES:
+        _CACHE.popitem(last=False)
+    if _nbytes(mesh) > CACHE_BYTES:
+        _CACHE.pop(key)
+
+
+def _read(resolved: str, file: str, _mtime: int, _size: int, limit: int) -> TriMesh:
     try:
         data = Path(resolved).read_bytes()
     except OSError as exc:
