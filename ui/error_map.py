@@ -100,25 +100,28 @@ class ViewHeatmapOverlay:
     """
 
     def __init__(self, viewport, cmap: str = "inferno"):
-        import vtk
         from matplotlib import colormaps
+        from vtkmodules.vtkCommonCore import vtkLookupTable
+        from vtkmodules.vtkCommonDataModel import vtkImageData
+        from vtkmodules.vtkRenderingAnnotation import vtkScalarBarActor
+        from vtkmodules.vtkRenderingCore import vtkActor2D, vtkImageMapper
 
         self.viewport = viewport
         self.cmap = colormaps[cmap]
-        self.image = vtk.vtkImageData()
-        mapper = vtk.vtkImageMapper()
+        self.image = vtkImageData()
+        mapper = vtkImageMapper()
         mapper.SetInputData(self.image)
         mapper.SetColorWindow(255.0)
         mapper.SetColorLevel(127.5)
-        self.actor = vtk.vtkActor2D()
+        self.actor = vtkActor2D()
         self.actor.SetMapper(mapper)
         self.actor.VisibilityOff()
-        self.lut = vtk.vtkLookupTable()
+        self.lut = vtkLookupTable()
         self.lut.SetNumberOfTableValues(256)
         for i in range(256):
             self.lut.SetTableValue(i, *self.cmap(i / 255.0))
         self.lut.Build()
-        self.bar = vtk.vtkScalarBarActor()
+        self.bar = vtkScalarBarActor()
         self.bar.SetLookupTable(self.lut)
         self.bar.SetTitle("error (1/255)")
         self.bar.SetNumberOfLabels(4)
@@ -139,7 +142,7 @@ class ViewHeatmapOverlay:
 
     def show(self, err: np.ndarray, vmax: float) -> None:
         """Draw ``err`` ((H, W) in 1/255, NaN = not compared) over the view."""
-        from vtk.util.numpy_support import numpy_to_vtk
+        from vtkmodules.util.numpy_support import numpy_to_vtk
 
         h, w = err.shape
         rgba = (self.cmap(np.clip(np.nan_to_num(err, nan=0.0) / vmax, 0, 1)) * 255).astype(

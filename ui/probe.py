@@ -18,8 +18,9 @@ from dataclasses import dataclass
 
 import numpy as np
 import pyvista as pv
-import vtk
 from PySide6 import QtCore, QtWidgets
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkRenderingCore import vtkCellPicker
 
 from ui.panels.base import QtPanel
 from ui.widgets import mono_label
@@ -51,7 +52,7 @@ class ProbeResult:
         return np.clip(self.ambient + self.diffuse + self.specular, 0.0, 1.0)
 
 
-def _weights(picker: vtk.vtkCellPicker) -> np.ndarray:
+def _weights(picker: vtkCellPicker) -> np.ndarray:
     r, s, _ = picker.GetPCoords()
     return np.array([1.0 - r - s, r, s])
 
@@ -169,7 +170,7 @@ class QtProbePanel(QtPanel):
         self.text = mono_label("(no point probed)")
         self.text.setAlignment(QtCore.Qt.AlignmentFlag.AlignLeft | QtCore.Qt.AlignmentFlag.AlignTop)
         lay.addWidget(self.text, 1)
-        self.picker = vtk.vtkCellPicker()
+        self.picker = vtkCellPicker()
         self.picker.SetTolerance(1e-4)
         self.result: ProbeResult | None = None
         self._pick_at: tuple[int, int] | None = None
@@ -190,7 +191,7 @@ class QtProbePanel(QtPanel):
         self.active_box.blockSignals(False)
         iren = self.viewport.interactor.iren.interactor
         if on:
-            self._observer = iren.AddObserver(vtk.vtkCommand.LeftButtonPressEvent,
+            self._observer = iren.AddObserver(vtkCommand.LeftButtonPressEvent,
                                               self._on_click, 10.0)
         elif self._observer is not None:
             iren.RemoveObserver(self._observer)

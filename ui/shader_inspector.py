@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import re
 
-import vtk
 from PySide6 import QtGui, QtWidgets
+from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
 
 from ui.panels.base import QtPanel
 from vislight.paths import SHADER_DIR
@@ -113,14 +113,14 @@ class QtShaderInspector(QtPanel):
 
     def apply_snippet(self, snippet: str) -> bool:
         """Install ``snippet`` on every object; on a compile error keep the last good one."""
-        log = vtk.vtkStringOutputWindow()
-        previous = vtk.vtkOutputWindow.GetInstance()
-        vtk.vtkOutputWindow.SetInstance(log)
+        log = vtkStringOutputWindow()
+        previous = vtkOutputWindow.GetInstance()
+        vtkOutputWindow.SetInstance(log)
         try:
             self._install(snippet)
             self.viewport.render_now()
         finally:
-            vtk.vtkOutputWindow.SetInstance(previous)
+            vtkOutputWindow.SetInstance(previous)
         text = log.GetOutput()
         if "error" in text.lower():
             line, msg = parse_compile_error(text)

@@ -7,8 +7,9 @@ camera change in one requests a (coalesced) render of the others.
 from __future__ import annotations
 
 import numpy as np
-import vtk
 from PySide6 import QtCore, QtWidgets
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkRenderingCore import vtkCamera
 
 from ui.viewport import QtViewport
 
@@ -56,7 +57,7 @@ class QtSplitView(QtWidgets.QWidget):
 
     error = QtCore.Signal(str)
 
-    def __init__(self, scene, mode: str, base_dir=None, camera: vtk.vtkCamera | None = None,
+    def __init__(self, scene, mode: str, base_dir=None, camera: vtkCamera | None = None,
                  parent=None):
         super().__init__(parent)
         self.mode = mode
@@ -75,7 +76,7 @@ class QtSplitView(QtWidgets.QWidget):
             self.camera.DeepCopy(camera)
         for pane in self.panes[1:]:
             pane.view.renderer.SetActiveCamera(self.camera)
-        self._cam_observer = self.camera.AddObserver(vtk.vtkCommand.ModifiedEvent,
+        self._cam_observer = self.camera.AddObserver(vtkCommand.ModifiedEvent,
                                                      self._on_camera_change)
         self._pose = self._camera_pose()
 

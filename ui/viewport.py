@@ -13,9 +13,11 @@ import time
 from collections.abc import Callable
 
 import numpy as np
-import vtk
 from PySide6 import QtCore, QtWidgets
 from pyvistaqt import QtInteractor
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkInteractionWidgets import vtkSphereWidget
+from vtkmodules.vtkRenderingCore import vtkTextActor
 
 from vislight.errors import VislightError
 from vislight.render.scene_view import SceneView, read_pixels
@@ -62,7 +64,7 @@ class QtViewport(QtWidgets.QWidget):
         self.interactor.iren.clear_key_event_callbacks()
         self.interactor.iren.interactor.RemoveObservers("CharEvent")
         if title:
-            caption = vtk.vtkTextActor()
+            caption = vtkTextActor()
             caption.SetInput(title)
             caption.GetTextProperty().SetFontSize(15)
             caption.GetTextProperty().SetColor(1.0, 1.0, 1.0)
@@ -79,8 +81,8 @@ class QtViewport(QtWidgets.QWidget):
         rw = self.interactor.ren_win
         self._t_start = 0.0
         self.fit_camera()
-        rw.AddObserver(vtk.vtkCommand.StartEvent, self._on_render_begin)
-        rw.AddObserver(vtk.vtkCommand.EndEvent, self._on_render_end)
+        rw.AddObserver(vtkCommand.StartEvent, self._on_render_begin)
+        rw.AddObserver(vtkCommand.EndEvent, self._on_render_end)
 
     # -- following the document ---------------------------------------------------------
     def set_scene(self, scene, key: str = "", base_dir=None) -> bool:
@@ -172,7 +174,7 @@ class LightHandle:
         self.viewport = viewport
         self.on_move = on_move
         self._placing = False
-        widget = vtk.vtkSphereWidget()
+        widget = vtkSphereWidget()
         widget.SetInteractor(viewport.interactor.iren.interactor)
         widget.SetRadius(radius)
         widget.SetRepresentationToSurface()
@@ -183,8 +185,8 @@ class LightHandle:
             prop.SetDiffuse(0.0)
             prop.SetSpecular(0.0)
         widget.ScaleOff()
-        widget.AddObserver(vtk.vtkCommand.InteractionEvent, self._on_interaction)
-        widget.AddObserver(vtk.vtkCommand.EndInteractionEvent, self._on_end)
+        widget.AddObserver(vtkCommand.InteractionEvent, self._on_interaction)
+        widget.AddObserver(vtkCommand.EndInteractionEvent, self._on_end)
         self.widget = widget
         self.dragging = False
 
