@@ -186,8 +186,11 @@ class Session:
     def open_bad(self):
         before = self.doc.scene
         path = self.rng.choice(BAD_FOR_GUI)
+        self.win.statusBar().clearMessage()
         assert self.win.open_file(path) is False, path
         assert self.doc.scene is before, f"{path.name} replaced the last good scene"
+        message = self.win.statusBar().currentMessage()
+        assert message.startswith("error: ") and "\n" not in message, message
 
     def open_good(self):
         path = self.rng.choice([*GOOD_SCENES, self.base])
