@@ -47,7 +47,8 @@ def compose(
     3.0
     """
     m = np.eye(4)
-    m[:3, :3] = rotation_xyz(rotate) @ shear_matrix(shear) @ np.diag(np.asarray(scale, float))
+    with np.errstate(over="ignore", invalid="ignore"):  # absurd values: checked by the caller
+        m[:3, :3] = rotation_xyz(rotate) @ shear_matrix(shear) @ np.diag(np.asarray(scale, float))
     m[:3, 3] = np.asarray(translate, dtype=float)
     return m
 

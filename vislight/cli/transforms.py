@@ -93,16 +93,12 @@ def _print_sweep(name: str, steps) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Report the scene's matrices, run both sweeps, write charts and numbers."""
-    from vislight.cli.common import atomic_output
-    from vislight.scene import apply_override, load_scene, parse_override
+    from vislight.cli.common import atomic_output, scene_from_args
     from vislight.transform_charts import angle_chart, gallery, image_chart
     from vislight.transform_lab import SWEEPS, run_sweep
 
-    path = Path(args.scene)
-    scene = load_scene(path)
-    for text in args.overrides:
-        key, value = parse_override(text)
-        scene = apply_override(scene, key, value, file=f"--set {key}")
+    args.size = getattr(args, "size", None)
+    scene, path = scene_from_args(args)  # validated and checked like every other command
     if scene.objects and scene.objects[0].shape == "mesh":
         from vislight.errors import VislightError
 
