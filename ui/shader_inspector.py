@@ -2,9 +2,10 @@
 
 The snippet is GLSL appended to our fragment lighting code (``install_replacements(actor,
 extra_fragment=...)``), after ``fragOutput0`` is written, so it can post-process the colour
-(``fragOutput0.rgb = vec3(1.0) - fragOutput0.rgb;``). Applying it renders once with VTK's
-error output captured: a compile error is shown with its line in the snippet, and the last
-good shader goes back on screen.
+(``fragOutput0.rgb = vec3(1.0) - fragOutput0.rgb;``). The compiling is
+:class:`vislight.render.snippets.SnippetSlot`'s: it renders once with VTK's output captured,
+and on a compile error puts the last good snippet back (so the picture stays) and raises a
+ShaderError naming the snippet line, which the inspector shows.
 """
 
 from __future__ import annotations
@@ -12,17 +13,15 @@ from __future__ import annotations
 import re
 
 from PySide6 import QtGui, QtWidgets
-from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
 
 from ui.panels.base import QtPanel
+from vislight.errors import ShaderError
 from vislight.paths import SHADER_DIR
-from vislight.render.shader import install_replacements
+from vislight.render.snippets import SnippetSlot
 
-SNIPPET_MARK = "// user snippet"
 EXAMPLE = ("// e.g. show the lighting as a negative:\n"
            "// fragOutput0.rgb = vec3(1.0) - fragOutput0.rgb;\n")
-_ERROR_LINE = re.compile(r"(?:^|\s)\d+:(\d+)\(\d+\):\s*(error[^\n]*)", re.M)
-_NUMBERED = re.compile(r"^\s*(\d+):\s*" + re.escape(SNIPPET_MARK), re.M)
+_LINE = re.compile(r"line (\d+)")
 
 
 def our_source() -> str:
@@ -34,20 +33,6 @@ def our_source() -> str:
     return "\n".join(parts)
 
 
-def parse_compile_error(log: str) -> tuple[int | None, str]:
-    """Find the first GLSL error in VTK's log; return (line in the snippet or None, text)."""
-    found = _ERROR_LINE.findall(log)
-    if not found:
-        lines = [ln for ln in log.splitlines() if "error" in ln.lower()]
-        return None, lines[0].strip() if lines else log.strip()[:200]
-    src_line = int(found[0][0])
-    msg = "; ".join(dict.fromkeys(m for n, m in found if int(n) == src_line))
-    mark = _NUMBERED.search(log)
-    if mark:
-        return src_line - int(mark.group(1)), msg
-    return None, f"source line {src_line}: {msg}"
-
-
 class QtShaderInspector(QtPanel):
     """Tabs: our GLSL, VTK's vertex and fragment source, and the snippet editor."""
 
@@ -57,8 +42,7 @@ class QtShaderInspector(QtPanel):
     def __init__(self, doc, selection, viewport, parent=None):
         super().__init__(doc, selection, parent)
         self.viewport = viewport
-        self.good_snippet = ""
-        self._snippet_actors: set[int] = set()
+        self.slot = SnippetSlot(viewport.view)  # also in view.overlays
         lay = QtWidgets.QVBoxLayout(self)
         lay.setContentsMargins(2, 2, 2, 2)
         self.tabs = QtWidgets.QTabWidget()
@@ -105,43 +89,32 @@ class QtShaderInspector(QtPanel):
         self.vtk_vertex.setPlainText(b.last_vertex or "(not rendered yet)")
         self.vtk_fragment.setPlainText(b.last_fragment or "(not rendered yet)")
 
-    def _install(self, snippet: str) -> None:
-        self._snippet_actors = set()
-        for oa in self.viewport.view.objects:
-            install_replacements(oa.actor, extra_fragment=snippet)
-            self._snippet_actors.add(id(oa.actor))
+    @property
+    def good_snippet(self) -> str:
+        """The snippet on screen (the last that compiled)."""
+        return self.slot.good
 
     def apply_snippet(self, snippet: str) -> bool:
-        """Install ``snippet`` on every object; on a compile error keep the last good one."""
-        log = vtkStringOutputWindow()
-        previous = vtkOutputWindow.GetInstance()
-        vtkOutputWindow.SetInstance(log)
+        """Compile ``snippet`` into every object; on an error the last good one stays."""
         try:
-            self._install(snippet)
-            self.viewport.render_now()
-        finally:
-            vtkOutputWindow.SetInstance(previous)
-        text = log.GetOutput()
-        if "error" in text.lower():
-            line, msg = parse_compile_error(text)
-            self.last_error = (line, msg)
+            self.slot.set(snippet)
+        except ShaderError as exc:
+            m = _LINE.search(exc.field or "")
+            line = int(m.group(1)) if m else None
+            self.last_error = (line, exc.message)
             where = f"line {line} of the snippet" if line is not None else "the shader"
-            self.status.setText(f"compile error at {where}: {msg}\n(the last good shader stays)")
+            self.status.setText(f"compile error at {where}: {exc.message}\n"
+                                "(the last good shader stays)")
             self.status.setStyleSheet("color: #c33;")
-            self.error.emit(f"shader snippet: {where}: {msg}")
-            self._install(self.good_snippet)
-            self.viewport.render_now()
+            self.error.emit(exc.one_line())
+            self.viewport.request_render()
             return False
         self.last_error = None
-        self.good_snippet = snippet
         self.status.setText("compiled and applied" if snippet.strip() else "no snippet")
         self.status.setStyleSheet("")
+        self.viewport.request_render()
         self.show_assembled()
         return True
 
     def refresh(self) -> None:
-        """After a rebuild the actors are new: put the snippet back on them."""
-        if self.good_snippet.strip():
-            if any(id(oa.actor) not in self._snippet_actors for oa in self.viewport.view.objects):
-                self._install(self.good_snippet)
-                self.viewport.request_render()
+        """Nothing to do: the slot, a view overlay, re-installs the snippet after rebuilds."""

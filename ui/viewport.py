@@ -95,8 +95,7 @@ class QtViewport(QtWidgets.QWidget):
             self.error.emit(exc.one_line())
             self.request_render()
             return False
-        if not key or key.startswith(("camera", "window")):
-            self.fit_camera()
+        self.fit_camera()  # a rebuild (and a camera edit) puts the scene's angle back
         self.request_render()
         return True
 
