@@ -129,13 +129,19 @@ def test_a_broken_snippet_keeps_the_last_good_shader(gui_window):  # noqa: F811
     assert "line 2" in ins.status.text()
     after = vp.image()
     assert np.abs(after.astype(int) - inverted.astype(int)).max() <= 1
-    # a rebuild (another object: new actors) keeps the good snippet on every actor
+    # a rebuild (another object: new actors) keeps the good snippet on every actor, and
+    # the camera where the user left it
+    cam = vp.view.renderer.GetActiveCamera()
+    cam.Azimuth(10.0)
+    pose = cam.GetPosition()
     win.scene_panel.add_button.click()
+    assert cam.GetPosition() == pytest.approx(pose)
     assert len(vp.view.objects) == 2
     vp.render_now()
     good = "fragOutput0.rgb = vec3(1.0) - fragOutput0.rgb;"
     assert all(oa.actor.vislight_snippet == good for oa in vp.view.objects)
     win.undo_action.trigger()
+    win._on_reset_camera_click()
     assert ins.apply_snippet("")
     assert np.abs(vp.image().astype(int) - base.astype(int)).max() <= 1
     assert "Our GLSL" in [ins.tabs.tabText(i) for i in range(ins.tabs.count())]

@@ -89,8 +89,15 @@ class QtViewport(QtWidgets.QWidget):
         """Show a new version of the scene; ``False`` (and ``error``) if it cannot be drawn."""
         if base_dir is not None:
             self.view.base_dir = base_dir
+        cam = self.view.renderer.GetActiveCamera()
+        keep = bool(key) and not key.startswith("camera")  # an edit, not a new scene
+        pose = (cam.GetPosition(), cam.GetFocalPoint(), cam.GetViewUp())
         try:
             self.view.set_scene(self.variant(scene), key)
+            if keep:  # a rebuild (another object, a new shape) leaves the user's camera
+                cam.SetPosition(*pose[0])
+                cam.SetFocalPoint(*pose[1])
+                cam.SetViewUp(*pose[2])
         except VislightError as exc:
             self.error.emit(exc.one_line())
             self.request_render()
