@@ -237,6 +237,19 @@ def plane(size=(1.0, 1.0), resolution: int = 16) -> TriMesh:
     return TriMesh(pts, _grid_faces(ny, nx).astype(np.int64), normals, info)
 
 
+def bounding_radius(obj) -> float:
+    """Radius of a sphere about the object-space origin that holds the whole shape."""
+    if obj.shape == "sphere":
+        return float(obj.radius)
+    if obj.shape in ("cylinder", "cone"):
+        return float(np.hypot(obj.radius, obj.height / 2.0))
+    if obj.shape == "torus":
+        return float(obj.radius + obj.tube_radius)
+    if obj.shape == "plane":
+        return float(np.hypot(obj.size[0], obj.size[1]) / 2.0)
+    raise ValueError(f"shape {obj.shape!r} has no analytic extent")
+
+
 def build(obj, resolution: int | None = None) -> TriMesh:
     """Tessellate a scene object's analytic shape (not ``mesh``) in object space."""
     res = int(resolution if resolution is not None else obj.resolution)

@@ -34,6 +34,7 @@ import numpy as np
 
 from vislight.camera import PinholeCamera
 from vislight.errors import VislightError
+from vislight.geometry import bounding_radius
 from vislight.lighting import LightingParams, shade
 from vislight.transforms import analyze, normal_matrix, object_matrix, unit
 
@@ -326,19 +327,6 @@ def hit_object(obj, o, d):
         return hit_torus(o, d, obj.radius, obj.tube_radius)
     if obj.shape == "plane":
         return hit_plane(o, d, obj.size)
-    raise VislightError(f"no analytic reference for shape {obj.shape!r}")
-
-
-def bounding_radius(obj) -> float:
-    """Radius of a sphere about the object-space origin that holds the whole shape."""
-    if obj.shape == "sphere":
-        return float(obj.radius)
-    if obj.shape in ("cylinder", "cone"):
-        return float(np.hypot(obj.radius, obj.height / 2.0))
-    if obj.shape == "torus":
-        return float(obj.radius + obj.tube_radius)
-    if obj.shape == "plane":
-        return float(np.hypot(obj.size[0], obj.size[1]) / 2.0)
     raise VislightError(f"no analytic reference for shape {obj.shape!r}")
 
 

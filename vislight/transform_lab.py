@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from vislight.errors import VislightError
-from vislight.geometry import build
+from vislight.geometry import bounding_radius, build
 from vislight.normal_error import naive_error_bound_deg, normal_error
 from vislight.scene import Scene, parse_scene
 from vislight.transforms import NORMAL_MATRIX_MODES, analyze, object_matrix
@@ -71,19 +71,6 @@ def lab_scene(base: Scene, transform: dict, size: tuple[int, int] = (320, 320)) 
                       "view_up": [0.0, 0.0, 1.0], "view_angle": view_angle}
     data["light"] = {**data["light"], "type": "point", "position": light.tolist()}
     return parse_scene(data, "<transform lab>")
-
-
-def bounding_radius(obj) -> float:
-    """Radius of a sphere about the origin holding the untransformed shape."""
-    if obj.shape == "sphere":
-        return float(obj.radius)
-    if obj.shape in ("cylinder", "cone"):
-        return float(np.hypot(obj.radius, obj.height / 2.0))
-    if obj.shape == "torus":
-        return float(obj.radius + obj.tube_radius)
-    if obj.shape == "plane":
-        return float(np.hypot(*obj.size) / 2.0)
-    raise ValueError(f"the transform lab needs an analytic shape, not {obj.shape!r}")
 
 
 @dataclass
