@@ -174,3 +174,32 @@ def test_keys_in_the_view_do_not_close_or_restyle_it(gui_window, qtbot):  # noqa
     assert not getattr(vp.interactor, "_closed", False)
     assert vp.view.objects[0].actor.GetProperty().GetRepresentation() == 2  # surface
     assert np.abs(vp.image().astype(int) - before.astype(int)).max() <= 1
+
+
+def test_load_a_mesh_file_into_the_current_object(gui_window, tmp_path):  # noqa: F811
+    import pyvista as pv
+
+    path = tmp_path / "bunny.stl"
+    pv.Icosphere(radius=0.45, nsub=3).save(path)
+    win = gui_window()
+    assert win.scene_panel.load_mesh(str(path))
+    obj = win.doc.scene.objects[0]
+    assert obj.shape == "mesh" and obj.path == str(path) and obj.normals == "computed"
+    assert win.viewport.view.triangles == pv.read(path).n_cells
+    assert win.scene_panel.path.text() == str(path)
+    assert not win.scene_panel.resolution.isEnabled()
+    assert covered(win.viewport.image()).mean() > 0.1
+    # a file that is not a mesh: one line naming it; the model and the view keep the last
+    # good object
+    bad = tmp_path / "bad.stl"
+    bad.write_text("not a mesh")
+    win.scene_panel.load_mesh(str(bad))
+    assert "bad.stl" in win.last_error
+    assert win.doc.scene.objects[0].path == str(path)
+    assert win.viewport.view.triangles == pv.read(path).n_cells
+    # a matrix that flattens the object to a line cannot be lit: the edit is refused
+    win.transform_panel.scale.boxes[1].setValue(0.0)  # flat (rank 2) is allowed
+    win.transform_panel.scale.boxes[2].setValue(0.0)  # a line (rank 1) is not
+    assert "rank 1" in win.last_error
+    assert win.doc.scene.objects[0].transform.scale == [1.0, 0.0, 1.0]
+    assert win.transform_panel.scale.value() == [1.0, 0.0, 1.0]  # the panel went back

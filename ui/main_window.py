@@ -25,7 +25,7 @@ from ui.shader_inspector import QtShaderInspector
 from ui.split_view import SPLIT_MODES, QtSplitView
 from ui.viewport import LightHandle, QtViewport
 from vislight.errors import VislightError
-from vislight.scene import SceneDocument, load_scene
+from vislight.scene import SceneDocument, get_value, load_scene
 
 SCENE_FILTER = "Scenes (*.toml);;All files (*)"
 PNG_FILTER = "PNG images (*.png)"
@@ -81,6 +81,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
         self._light_drag_start = None
         self._view_ok = True
+        self._good_scene = doc.scene
         self._first_frame_done = False
         self.light_handle = LightHandle(self.viewport, self._on_light_handle_move)
         self.light_handle.place(doc.scene.light)
@@ -231,6 +232,13 @@ class QtMainWindow(QtWidgets.QMainWindow):
     def _on_doc_change(self, key: str) -> None:
         ok = self.viewport.set_scene(self.doc.scene, key, self.doc.base_dir)
         self._view_ok = ok
+        if ok:
+            self._good_scene = self.doc.scene
+        elif key and self._good_scene is not None:
+            # valid as data but not drawable (a mesh file that does not read, a matrix
+            # that flattens the object to a line): the last good value comes back
+            self.doc.set(key, get_value(self._good_scene, key), record=False)
+            return
         if self.split is not None:
             self.split.set_scene(self.doc.scene, key, self.doc.base_dir)
         if not key or key.startswith("light"):
