@@ -139,7 +139,10 @@ class QtViewport(QtWidgets.QWidget):
         if getattr(self.interactor, "_closed", False):
             return 0.0
         # the render's WindowFrameEvent schedules the widget's repaint (a blit, no re-render)
-        return self.view.render()
+        ms = self.view.render()
+        if len(self.view.frame_ms) > 2000:  # a long session: keep the recent frames only
+            del self.view.frame_ms[:-200]
+        return ms
 
     def _on_render_begin(self, *_a) -> None:
         self._t_start = time.perf_counter()
