@@ -38,6 +38,14 @@ def _offscreen():
     yield
 
 
+@pytest.fixture(autouse=True)
+def _recovery_dir(tmp_path_factory, monkeypatch):
+    """Recovery copies of unsaved scenes go to a temporary folder, never the user's cache."""
+    if "VISLIGHT_RECOVERY_DIR" not in os.environ:
+        monkeypatch.setenv("VISLIGHT_RECOVERY_DIR", str(tmp_path_factory.mktemp("recovery")))
+    yield
+
+
 @pytest.fixture
 def scene_dict():
     """A small valid scene as a dict (a sphere, 200x150, fast to render)."""

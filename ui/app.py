@@ -84,6 +84,8 @@ def run_app(args: argparse.Namespace) -> int:
     win = make_window(getattr(args, "scene", None), size, settings)
     win.show()
     app.processEvents()
+    if not getattr(args, "screenshot", None):
+        win.offer_recovery()  # unsaved work a previous session kept on exit
     win.render_all()
     win.statusBar().showMessage(f"first frame after {time.perf_counter() - t0:.2f} s", 8000)
     if getattr(args, "screenshot", None):

@@ -24,21 +24,15 @@ from ui.probe import QtProbePanel
 from ui.shader_inspector import QtShaderInspector
 from ui.split_view import SPLIT_MODES, QtSplitView
 from ui.viewport import LightHandle, QtViewport
+from vislight import autosave
 from vislight.errors import VislightError
-from vislight.scene import SceneDocument, get_value, load_scene
+from vislight.preflight import load_checked
+from vislight.render.arrows import NormalArrows
+from vislight.scene import SceneDocument, get_value
 
 SCENE_FILTER = "Scenes (*.toml);;All files (*)"
 PNG_FILTER = "PNG images (*.png)"
 MAX_RECENT = 8
-
-
-def arrows_overlay():
-    """The normals-arrows overlay class, when ``vislight.render.arrows`` is available."""
-    try:
-        from vislight.render import arrows
-    except ImportError:
-        return None
-    return getattr(arrows, "NormalArrows", None)
 
 
 class QtMainWindow(QtWidgets.QMainWindow):
@@ -68,16 +62,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.stack.addWidget(self.viewport)
         self.split: QtSplitView | None = None
         self.split_mode = "single"
-        overlay = arrows_overlay()
-        self.arrows = None
-        if overlay is not None:
-            try:
-                self.arrows = overlay()
-                self.viewport.view.overlays.append(self.arrows)
-                self.arrows.apply(self.viewport.view, "")
-            except Exception as exc:  # noqa: BLE001 - a new overlay must not stop the GUI
-                self.arrows = None
-                self.statusBar().showMessage(f"normals arrows unavailable: {exc}", 8000)
+        # every SceneView carries its normals overlay, driven by the scene's [arrows] table
+        self.arrows = NormalArrows.of(self.viewport.view)
 
         self._light_drag_start = None
         self._view_ok = True
@@ -97,6 +83,10 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.viewport.rendered.connect(self._on_frame)
         self._restore_layout()
         self._update_title()
+        self._keep_timer = QtCore.QTimer(self)  # a crash loses at most a minute of edits
+        self._keep_timer.setInterval(60_000)
+        self._keep_timer.timeout.connect(lambda: self.doc.dirty and self.keep_unsaved())
+        self._keep_timer.start()
 
     # -- building -----------------------------------------------------------------------
     def _dock(self, name: str, widget: QtWidgets.QWidget, area) -> QtWidgets.QDockWidget:
@@ -271,7 +261,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
     def open_file(self, path: str | Path) -> bool:
         """Open a scene file; on any error the current scene stays and the error is shown."""
         try:
-            scene = load_scene(path)
+            scene, warnings = load_checked(path)  # what the CLI accepts, and no more
         except (VislightError, OSError) as exc:
             self.show_error(exc.one_line() if isinstance(exc, VislightError) else str(exc))
             return False
@@ -282,7 +272,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
             self.doc.replace(old_scene, old_path)
             return False
         self._add_recent(path)
-        self.statusBar().showMessage(f"opened {path}", 5000)
+        note = f" ({'; '.join(warnings)})" if warnings else ""
+        self.statusBar().showMessage(f"opened {path}{note}", 8000)
         return True
 
     def save_file(self, path: str | Path | None = None) -> bool:
@@ -462,8 +453,42 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.settings.setValue("state", self.saveState())
         self.settings.sync()
 
+    # -- nothing lost ------------------------------------------------------------------------
+    def keep_unsaved(self) -> Path | None:
+        """Keep unsaved edits in the recovery folder (on exit, and every minute)."""
+        try:
+            return autosave.keep_document(self.doc)
+        except (OSError, VislightError) as exc:
+            self.show_error(f"cannot keep a recovery copy: {exc}")
+            return None
+
+    def offer_recovery(self, ask=None) -> bool:
+        """Offer back the newest unsaved scene a previous session kept.
+
+        ``ask(recovery) -> bool`` decides (a dialog by default); restored or declined, the
+        recovery is forgotten. Returns True when a scene was restored.
+        """
+        kept = autosave.pending()
+        if not kept:
+            return False
+        rec = kept[0]
+        if ask is None:
+            def ask(r):
+                answer = QtWidgets.QMessageBox.question(
+                    self, "vislight", f"Restore {r.describe()}?")
+                return answer == QtWidgets.QMessageBox.StandardButton.Yes
+        restore = bool(ask(rec))
+        if restore:
+            self.doc.replace(rec.scene, rec.source)
+            self.doc.dirty = True
+            self._update_title()
+            self.statusBar().showMessage(f"restored {rec.describe()}", 8000)
+        autosave.discard(rec)
+        return restore
+
     def closeEvent(self, event: QtGui.QCloseEvent) -> None:  # noqa: N802 - Qt's name
-        """Save the layout and release every plotter."""
+        """Keep unsaved work, save the layout and release every plotter."""
+        self.keep_unsaved()
         self.save_layout()
         self.shutdown()
         super().closeEvent(event)
@@ -473,6 +498,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         if getattr(self, "_shut", False):
             return
         self._shut = True
+        self._keep_timer.stop()
         self.doc.changed.disconnect(self._on_doc_change)
         for p in self.panels:
             p.detach()
