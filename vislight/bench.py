@@ -99,9 +99,9 @@ def versions(ren_win=None) -> dict[str, str]:
     """Software versions, and the OpenGL renderer string VTK reports."""
     import numpy
     import pyvista
-    import vtk
 
     from vislight import __version__
+    from vislight.render import _vtk as vtk
 
     out = {
         "vislight": __version__,

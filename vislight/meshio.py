@@ -131,7 +131,7 @@ def _read(resolved: str, file: str, _mtime: int, _size: int, limit: int) -> TriM
 @contextlib.contextmanager
 def quiet_vtk():
     """Silence VTK's output window (warnings and errors printed to stderr) for a while."""
-    import vtk
+    from vislight.render import _vtk as vtk
 
     was = vtk.vtkObject.GetGlobalWarningDisplay()
     vtk.vtkObject.GlobalWarningDisplayOff()
@@ -143,7 +143,7 @@ def quiet_vtk():
 
 def _vtk_read(resolved: str, suffix: str, file: str):
     """Read with VTK, silenced; return a ``vtkPolyData`` of the surface."""
-    import vtk
+    from vislight.render import _vtk as vtk
 
     errors: list[str] = []
 
@@ -171,8 +171,9 @@ def _vtk_read(resolved: str, suffix: str, file: str):
 
 def _triangles(poly, file: str):
     """Triangulate a ``vtkPolyData``; return points, faces, normals and warnings."""
-    import vtk
-    from vtk.util.numpy_support import vtk_to_numpy
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    from vislight.render import _vtk as vtk
 
     warnings: list[str] = []
     if poly.GetNumberOfPoints() == 0:

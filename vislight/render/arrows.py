@@ -34,12 +34,12 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-import vtk
-from vtk.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
 
 from vislight.geometry import TriMesh
 from vislight.normal_diagnostics import normal_matrix_errors
 from vislight.normals import Surface, cross
+from vislight.render import _vtk as vtk
 from vislight.transforms import angle_between_deg, normal_matrix, unit
 
 TECHNIQUES = ("lines", "geometry", "instanced")

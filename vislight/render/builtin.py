@@ -21,9 +21,9 @@ from pathlib import Path
 
 import numpy as np
 import pyvista as pv
-import vtk
 
 from vislight.errors import VislightError
+from vislight.render import _vtk as vtk
 from vislight.render.scene_view import object_mesh, read_pixels, to_polydata, vtk_matrix
 from vislight.transforms import object_matrix
 

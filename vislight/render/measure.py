@@ -6,11 +6,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import vtk
-from vtk.util.numpy_support import vtk_to_numpy
+from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from vislight.metrics import TERMS, Comparison, compare
 from vislight.reference import ReferenceImage, render_reference
+from vislight.render import _vtk as vtk
 from vislight.scene import apply_override
 
 

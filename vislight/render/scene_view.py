@@ -14,12 +14,12 @@ from pathlib import Path
 
 import numpy as np
 import pyvista as pv
-import vtk
 
 from vislight.errors import VislightError
 from vislight.geometry import TriMesh, build
 from vislight.meshio import read_mesh, resolve_path
 from vislight.normals import compute_normals
+from vislight.render import _vtk as vtk
 from vislight.render.shader import LightingUniforms, ShaderBuildCounter, install_replacements
 from vislight.transforms import check_renderable, object_matrix
 
@@ -323,7 +323,7 @@ def read_pixels(ren_win: vtk.vtkRenderWindow) -> np.ndarray:
     w2i.Update()
     img = w2i.GetOutput()
     w, h, _ = img.GetDimensions()
-    from vtk.util.numpy_support import vtk_to_numpy
+    from vtkmodules.util.numpy_support import vtk_to_numpy
 
     arr = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, -1)
     return np.ascontiguousarray(arr[::-1, :, :3])

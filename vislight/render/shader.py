@@ -23,10 +23,10 @@ import functools
 import hashlib
 
 import numpy as np
-import vtk
 
 from vislight.lighting import INTERPOLATION_CODES, MODEL_CODES
 from vislight.paths import SHADER_DIR
+from vislight.render import _vtk as vtk
 from vislight.transforms import analyze, normal_matrix, orientation
 
 LIGHT_IMPL = "//VTK::Light::Impl"

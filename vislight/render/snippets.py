@@ -23,9 +23,8 @@ import contextlib
 import re
 from dataclasses import dataclass
 
-import vtk
-
 from vislight.errors import ShaderError
+from vislight.render import _vtk as vtk
 from vislight.render.shader import install_replacements
 
 #: the comment :func:`install_replacements` puts before the snippet

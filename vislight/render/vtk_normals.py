@@ -8,11 +8,11 @@ code lives here, under ``vislight.render``, never in the numpy modules.
 from __future__ import annotations
 
 import numpy as np
-import vtk
-from vtk.util.numpy_support import vtk_to_numpy
+from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from vislight.geometry import TriMesh
 from vislight.normals import weld
+from vislight.render import _vtk as vtk
 
 
 def vtk_normals(mesh: TriMesh, feature_angle: float | None = 30.0, consistency: bool = True,
@@ -45,7 +45,7 @@ def vtk_normals(mesh: TriMesh, feature_angle: float | None = 30.0, consistency: 
     poly = vtk.vtkPolyData()
     vpts = vtk.vtkPoints()
     vpts.SetDataTypeToDouble()
-    from vtk.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+    from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
 
     vpts.SetData(numpy_to_vtk(np.ascontiguousarray(points), deep=True))
     poly.SetPoints(vpts)
