@@ -34,29 +34,32 @@ vec3 vlToLight(vec3 p)
 
 // n: the normal (as given), p: the camera-relative position. Returns the unclamped sum;
 // the three terms are written to amb, dif and spe.
+//
+// Written without branches: a software rasteriser (llvmpipe) runs both sides of a branch,
+// so the models share one reflect and one pow, and the results are selected.
 vec3 vlShade(vec3 n, vec3 p, out vec3 amb, out vec3 dif, out vec3 spe)
 {
+  bool lecture = vlModel == 3;
   vec3 l = vlToLight(p);
   vec3 v = vlSafeNormalize(-p);
-  if (vlModel == 3)
-  {
-    float b = dot(l, n);
-    float refl = pow(max(dot(reflect(-l, n), v), 0.0), 8.0);
-    amb = vec3(0.0);
-    dif = vlTerms.y * 0.5 * b * vlKd;
-    spe = vlTerms.z * 0.5 * refl * vlKd;
-    return amb + dif + spe;
-  }
-  if (vlRenormalize > 0.5) { n = vlSafeNormalize(n); }
+  // the lecture uses n with the length the matrix gave it, and so does the transform
+  // lab's "inverse transpose without re-normalisation" (vlRenormalize = 0)
+  n = (lecture || vlRenormalize < 0.5) ? n : vlSafeNormalize(n);
   float ndl = dot(n, l);
-  amb = vlTerms.x * vlIa * vlKa;
-  dif = vlTerms.y * vlId * vlKd * max(ndl, 0.0);
-  float s = 0.0;
-  if (vlModel > 0 && ndl > 0.0)
+  float rv = dot(reflect(-l, n), v);
+  float c = vlModel == 2 ? dot(n, vlSafeNormalize(l + v)) : rv;
+  float s = pow(max(c, 0.0), lecture ? 8.0 : vlShininess);
+  if (lecture)
   {
-    float c = vlModel == 2 ? dot(n, vlSafeNormalize(l + v)) : dot(reflect(-l, n), v);
-    s = pow(max(c, 0.0), vlShininess);
+    amb = vec3(0.0);
+    dif = vlTerms.y * 0.5 * ndl * vlKd;   // not clamped: negative on the dark side
+    spe = vlTerms.z * 0.5 * s * vlKd;
   }
-  spe = vlTerms.z * vlIs * vlKs * s;
+  else
+  {
+    amb = vlTerms.x * vlIa * vlKa;
+    dif = vlTerms.y * vlId * vlKd * max(ndl, 0.0);
+    spe = vlTerms.z * vlIs * vlKs * ((vlModel > 0 && ndl > 0.0) ? s : 0.0);
+  }
   return amb + dif + spe;
 }
