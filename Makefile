@@ -5,7 +5,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.vislight-installed
 
-.PHONY: run test lint bench clean setup
+.PHONY: run test lint bench bench-quick screenshots clean setup
 
 $(STAMP): pyproject.toml scripts/setup.sh
 	bash scripts/setup.sh
@@ -27,6 +27,12 @@ lint: $(STAMP)
 
 bench: $(STAMP)
 	$(VENV)/bin/vislight bench -o out/bench
+
+bench-quick: $(STAMP)
+	$(VENV)/bin/vislight bench --quick -o out/bench-quick
+
+screenshots: $(STAMP)
+	xvfb-run -a -s "-screen 0 1600x1000x24" $(PY) -m ui.screenshots docs/images
 
 clean:
 	rm -rf out .pytest_cache
