@@ -58,6 +58,8 @@ def test_defaults_match_the_documented_format():
         ({"objects": [{"shape": "mesh"}]}, "[[objects]][0].path", "path"),
         ({"objects": [{"material": {"kd": [1, 2, "a"]}}]}, "[[objects]][0].material.kd", "number"),
         ({"shading": {"terms": ["ambient", "glow"]}}, "[shading].terms", "glow"),
+        ({"shading": {"interpolation": "gouraud"}}, "[shading].interpolation", '"vertex"'),
+        ({"shading": {"normal_matrix": "naive"}}, "[shading].normal_matrix", '"model"'),
     ],
 )
 def test_errors_name_the_file_and_field(data, field, words):

@@ -34,6 +34,15 @@ __all__ = [
 ]
 
 
+#: words users write for a value the format spells otherwise
+SYNONYMS = {
+    "gouraud": "vertex", "per-vertex": "vertex", "smooth": "fragment", "phong-shading": "fragment",
+    "per-fragment": "fragment", "pixel": "fragment", "per-pixel": "fragment", "faceted": "flat",
+    "naive": "model", "inverse": "inverse-transpose", "blinn": "blinn-phong",
+    "diffuse": "lambert", "directional-light": "directional", "positional": "point",
+}
+
+
 def field_name(loc: tuple) -> str:
     """Write a location tuple the way the TOML file spells it.
 
@@ -128,7 +137,9 @@ def _message(err: dict) -> str:
         expected = err.get("ctx", {}).get("expected", "")
         options = [o.strip().strip("'") for o in expected.replace(" or ", ",").split(",")]
         if isinstance(got, str):
-            near = difflib.get_close_matches(got, options, n=1, cutoff=0.5)
+            synonym = SYNONYMS.get(got.lower().replace("_", "-"))
+            near = [synonym] if synonym in options else None
+            near = near or difflib.get_close_matches(got, options, n=1, cutoff=0.5)
         if near:
             msg += f'; did you mean "{near[0]}"?'
     elif kind in ("float_type", "int_type", "float_parsing", "int_parsing", "bool_type"):
