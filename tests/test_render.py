@@ -34,7 +34,8 @@ def test_shipped_scene_baselines(name, render, image_baseline):
 def test_switching_lighting_choices_never_rebuilds_the_shader(render):
     scene = parse_scene({**SMALL, "objects": [{"resolution": 24}]})
     img0, view = render(scene)
-    assert view.builds.builds == 1
+    # both programs (Phong shading; Gouraud and flat) are built in the first frame
+    assert view.builds.builds == 2 and view.builds.programs == 2
     edits = [
         ("shading.model", "blinn-phong"), ("shading.model", "lambert"), ("shading.model", "phong"),
         ("shading.interpolation", "vertex"), ("shading.interpolation", "flat"),
@@ -49,8 +50,7 @@ def test_switching_lighting_choices_never_rebuilds_the_shader(render):
         scene = apply_override(scene, key, value)
         view.set_scene(scene, key)
         images.append(view.image())
-    # one program for Phong shading, one for Gouraud and flat: built once each
-    assert view.builds.builds == 2 and view.builds.programs == 2
+    assert view.builds.builds == 2 and view.builds.programs == 2, "a switch built a program"
     for key, value in edits:  # a second round: every program is in VTK's cache now
         scene = apply_override(scene, key, "phong" if value == "lecture" else value)
         view.set_scene(scene, key)

@@ -20,7 +20,13 @@ from vislight.geometry import TriMesh, build
 from vislight.meshio import read_mesh, resolve_path
 from vislight.normals import compute_normals
 from vislight.render import _vtk as vtk
-from vislight.render.shader import LightingUniforms, ShaderBuildCounter, install_replacements
+from vislight.render.shader import (
+    PROGRAMS,
+    LightingUniforms,
+    ShaderBuildCounter,
+    install_replacements,
+)
+from vislight.scene import Scene
 from vislight.transforms import check_renderable, object_matrix
 
 #: keys of an object whose change needs new geometry (the rest are uniforms)
@@ -127,6 +133,8 @@ class SceneView:
         self._setup_light()
         self.renderer.AddObserver(vtk.vtkCommand.StartEvent, self._on_render_start)
         self.rebuild()
+        self._warmers = self._warm_programs()
+        self.renderer.AddObserver(vtk.vtkCommand.EndEvent, self._on_render_end)
 
     # -- building ---------------------------------------------------------------------
     def _setup_window(self) -> None:
@@ -280,6 +288,37 @@ class SceneView:
     def eye(self) -> np.ndarray:
         """The camera position VTK is using now."""
         return np.asarray(self.renderer.GetActiveCamera().GetPosition(), float)
+
+    def _warm_programs(self) -> list:
+        """Have VTK build both lighting programs in the first frame.
+
+        One zero-area triangle per program draws no pixel but makes VTK compile and cache
+        the program, so the first switch of interpolation (fragment <-> vertex or flat) finds
+        it ready: no click ever compiles a shader. They are removed after that frame.
+        """
+        scene = self.scene if self.scene.objects else Scene()
+        tri = TriMesh(np.tile(self.renderer.GetActiveCamera().GetFocalPoint(), (3, 1)),
+                      np.array([[0, 1, 2]]), np.tile([0.0, 0.0, 1.0], (3, 1)))
+        warmers = []
+        for program in PROGRAMS:
+            mapper = vtk.vtkPolyDataMapper()
+            mapper.SetInputData(to_polydata(tri))
+            mapper.ScalarVisibilityOff()
+            actor = vtk.vtkActor()
+            actor.SetMapper(mapper)
+            actor.PickableOff()
+            LightingUniforms(actor).set_all(scene, 0, self.eye(), np.eye(4))
+            install_replacements(actor, program=program)  # after set_all, which picks one
+            self.builds.watch(mapper)
+            self.renderer.AddActor(actor)
+            warmers.append(actor)
+        return warmers
+
+    def _on_render_end(self, *_args) -> None:
+        if self._warmers:
+            for actor in self._warmers:
+                self.renderer.RemoveActor(actor)
+            self._warmers = []
 
     def _on_render_start(self, *_args) -> None:
         eye = self.eye()
