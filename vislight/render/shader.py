@@ -12,9 +12,9 @@ against 1.13x without it). So:
 * ``"gouraud_flat"`` (interpolation = "vertex" or "flat"): lit per vertex, or per face.
 
 Everything else (model, terms, normal matrix, material, light, flat vs vertex) is a
-uniform. Going from one program to the other swaps the replacements, and VTK's program
-cache (keyed by source) makes every swap after the first free: :class:`ShaderBuildCounter`
-counts the distinct programs used, which stays at most two per snippet.
+uniform. Going from one program to the other swaps the replacements; the scene view has
+VTK build both in its first frame, and VTK's program cache (keyed by source) makes every
+swap free: :class:`ShaderBuildCounter` counts the distinct programs used, two per snippet.
 """
 
 from __future__ import annotations
