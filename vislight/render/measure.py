@@ -6,29 +6,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from vislight.metrics import TERMS, Comparison, compare
 from vislight.reference import ReferenceImage, render_reference
-from vislight.render import _vtk as vtk
+from vislight.render.readback import read_coverage, read_pixels
 from vislight.scene import apply_override
-
-
-def read_coverage(ren_win: vtk.vtkRenderWindow) -> np.ndarray:
-    """Pixels something was drawn at (depth below the far plane), ``(H, W)`` bool, row 0 top.
-
-    Call after a render.
-    """
-    w2i = vtk.vtkWindowToImageFilter()
-    w2i.SetInput(ren_win)
-    w2i.SetInputBufferTypeToZBuffer()
-    w2i.ReadFrontBufferOff()
-    w2i.ShouldRerenderOff()
-    w2i.Update()
-    img = w2i.GetOutput()
-    w, h, _ = img.GetDimensions()
-    z = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w)
-    return np.ascontiguousarray(z[::-1] < 1.0)
 
 
 def with_terms(scene, terms: list[str]):
@@ -61,8 +43,6 @@ class Measurement:
 
 def render_terms(view) -> dict[str, np.ndarray]:
     """Render the view's scene once per term (uniforms only), then restore it."""
-    from vislight.render.scene_view import read_pixels
-
     scene = view.scene
     out = {}
     for t in TERMS:
@@ -97,7 +77,7 @@ def measure(scene, base_dir: Path | None = None, view=None, terms: bool = True,
     file : str, optional
         Named in errors.
     """
-    from vislight.render.scene_view import SceneView, read_pixels
+    from vislight.render.scene_view import SceneView
 
     reference = render_reference(scene, file=file)
     own = view is None

@@ -20,6 +20,7 @@ from vislight.geometry import TriMesh, build
 from vislight.meshio import read_mesh, resolve_path
 from vislight.normals import compute_normals
 from vislight.render import _vtk as vtk
+from vislight.render.readback import read_pixels
 from vislight.render.shader import (
     PROGRAMS,
     LightingUniforms,
@@ -351,18 +352,3 @@ class SceneView:
         """Release the plotter (offscreen views own theirs)."""
         self.plotter.close()
 
-
-def read_pixels(ren_win: vtk.vtkRenderWindow) -> np.ndarray:
-    """Read the front buffer as ``(height, width, 3)`` uint8 with row 0 at the top."""
-    w2i = vtk.vtkWindowToImageFilter()
-    w2i.SetInput(ren_win)
-    w2i.SetInputBufferTypeToRGB()
-    w2i.ReadFrontBufferOff()
-    w2i.ShouldRerenderOff()
-    w2i.Update()
-    img = w2i.GetOutput()
-    w, h, _ = img.GetDimensions()
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-
-    arr = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, -1)
-    return np.ascontiguousarray(arr[::-1, :, :3])

@@ -1,0 +1,56 @@
+"""Reading a rendered frame back from a VTK render window into numpy."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from vislight.render import _vtk as vtk
+
+
+def _read_buffer(ren_win: vtk.vtkRenderWindow, zbuffer: bool) -> np.ndarray:
+    """The back buffer's colour (or depth) as ``(H, W, C)``, row 0 at the top; no re-render."""
+    w2i = vtk.vtkWindowToImageFilter()
+    w2i.SetInput(ren_win)
+    if zbuffer:
+        w2i.SetInputBufferTypeToZBuffer()
+    else:
+        w2i.SetInputBufferTypeToRGB()
+    w2i.ReadFrontBufferOff()
+    w2i.ShouldRerenderOff()
+    w2i.Update()
+    img = w2i.GetOutput()
+    w, h, _ = img.GetDimensions()
+    arr = vtk.vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, -1)
+    return arr[::-1]
+
+
+def read_pixels(ren_win: vtk.vtkRenderWindow) -> np.ndarray:
+    """Read the last frame as ``(height, width, 3)`` uint8 with row 0 at the top.
+
+    Parameters
+    ----------
+    ren_win : vtk.vtkRenderWindow
+        A window that has rendered (the frame is not re-rendered).
+
+    Returns
+    -------
+    ndarray
+        The RGB pixels, C-contiguous.
+    """
+    return np.ascontiguousarray(_read_buffer(ren_win, zbuffer=False)[:, :, :3])
+
+
+def read_coverage(ren_win: vtk.vtkRenderWindow) -> np.ndarray:
+    """Pixels something was drawn at (depth below the far plane), row 0 at the top.
+
+    Parameters
+    ----------
+    ren_win : vtk.vtkRenderWindow
+        A window that has rendered (the frame is not re-rendered).
+
+    Returns
+    -------
+    ndarray
+        ``(height, width)`` bool.
+    """
+    return np.ascontiguousarray(_read_buffer(ren_win, zbuffer=True)[:, :, 0] < 1.0)
