@@ -24,7 +24,14 @@ import pyvista as pv
 
 from vislight.errors import VislightError
 from vislight.render import _vtk as vtk
-from vislight.render.scene_view import object_mesh, read_pixels, to_polydata, vtk_matrix
+from vislight.render.scene_view import (
+    object_mesh,
+    read_pixels,
+    resolve_resolution,
+    set_camera,
+    to_polydata,
+    vtk_matrix,
+)
 from vislight.transforms import object_matrix
 
 
@@ -103,8 +110,6 @@ class BuiltinView:
                 continue
             res = resolution if obj.shape != "mesh" else None
             if res is None and obj.shape != "mesh":
-                from vislight.render.scene_view import resolve_resolution
-
                 res = resolve_resolution(obj, scene, i)
             mesh = object_mesh(obj, base_dir, res)
             self.triangles += mesh.n_faces
@@ -128,14 +133,7 @@ class BuiltinView:
             else:
                 prop.SetInterpolationToPhong()
             ren.AddActor(actor)
-        c = scene.camera
-        cam = ren.GetActiveCamera()
-        cam.SetPosition(*c.position)
-        cam.SetFocalPoint(*c.focal_point)
-        cam.SetViewUp(*c.view_up)
-        cam.SetViewAngle(c.view_angle)
-        cam.OrthogonalizeViewUp()
-        ren.ResetCameraClippingRange()
+        set_camera(ren, scene.camera)
 
     def image(self) -> np.ndarray:
         """Render; return ``(H, W, 3)`` uint8, row 0 at the top."""

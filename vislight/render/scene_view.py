@@ -88,6 +88,25 @@ def vtk_matrix(m: np.ndarray) -> vtk.vtkMatrix4x4:
     return out
 
 
+def set_camera(renderer: vtk.vtkRenderer, camera) -> None:
+    """Point a renderer's active camera as the scene's ``[camera]`` table says.
+
+    Parameters
+    ----------
+    renderer : vtk.vtkRenderer
+        Its active camera is set and its clipping range reset.
+    camera : vislight.scene.schema.Camera
+        Position, focal point, view up (orthogonalised) and vertical view angle.
+    """
+    cam = renderer.GetActiveCamera()
+    cam.SetPosition(*camera.position)
+    cam.SetFocalPoint(*camera.focal_point)
+    cam.SetViewUp(*camera.view_up)
+    cam.SetViewAngle(camera.view_angle)
+    cam.OrthogonalizeViewUp()
+    renderer.ResetCameraClippingRange()
+
+
 @dataclass
 class ObjectActor:
     """One scene object in VTK: its mesh, mapper, actor and uniforms."""
@@ -277,14 +296,7 @@ class SceneView:
 
     def apply_camera(self) -> None:
         """Set VTK's camera from the scene."""
-        c = self.scene.camera
-        cam = self.renderer.GetActiveCamera()
-        cam.SetPosition(*c.position)
-        cam.SetFocalPoint(*c.focal_point)
-        cam.SetViewUp(*c.view_up)
-        cam.SetViewAngle(c.view_angle)
-        cam.OrthogonalizeViewUp()
-        self.renderer.ResetCameraClippingRange()
+        set_camera(self.renderer, self.scene.camera)
 
     def eye(self) -> np.ndarray:
         """The camera position VTK is using now."""
