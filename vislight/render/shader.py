@@ -233,7 +233,9 @@ class ShaderBuildCounter:
     """Counts the distinct shader programs (by source) that mappers have rendered with.
 
     VTK calls ``UpdateShaderEvent`` before each draw with the program in use; a rebuild
-    shows up as a program with new source.
+    shows up as a program with new source. VTK's shader cache keeps a program object for
+    every source it has built, so the source is read and hashed only the first time a
+    program object is seen (not on every draw).
     """
 
     def __init__(self):
@@ -241,6 +243,7 @@ class ShaderBuildCounter:
         self.program_ids: set[str] = set()
         self.last_vertex = ""
         self.last_fragment = ""
+        self._source_of: dict[str, tuple[str, str]] = {}  # program address -> (vs, fs)
 
     @property
     def programs(self) -> int:
@@ -259,10 +262,14 @@ class ShaderBuildCounter:
         def on_update(_caller, _event, program):
             if program is None:
                 return
-            vs = program.GetVertexShader().GetSource()
-            fs = program.GetFragmentShader().GetSource()
-            self.last_vertex, self.last_fragment = vs, fs
-            self.program_ids.add(program.GetAddressAsString("vtkShaderProgram"))
-            self.sources.add(hashlib.sha1((vs + "\0" + fs).encode()).hexdigest())
+            pid = program.GetAddressAsString("vtkShaderProgram")
+            known = self._source_of.get(pid)
+            if known is None:  # a program object not seen before: read and hash it once
+                vs = program.GetVertexShader().GetSource()
+                fs = program.GetFragmentShader().GetSource()
+                known = self._source_of[pid] = (vs, fs)
+                self.program_ids.add(pid)
+                self.sources.add(hashlib.sha1((vs + "\0" + fs).encode()).hexdigest())
+            self.last_vertex, self.last_fragment = known
 
         mapper.AddObserver(vtk.vtkCommand.UpdateShaderEvent, on_update)
