@@ -518,3 +518,12 @@ def test_image_error_step_of_the_sweep(tmp_path):
     assert set(step.renders) == {"reference", *img}
     image_chart({"shear": [step]}, {"shear": "k"}, "t", tmp_path / "i.png")
     assert (tmp_path / "i.png").stat().st_size > 10_000
+
+
+def test_transforms_json_prints_only_the_json_object(tmp_path, capsys):
+    code, out = _cli(["transforms", "--quick", "--no-images", "--json", "-o", str(tmp_path)],
+                     capsys)
+    assert code == 0, out.err
+    data = json.loads(out.out)  # the whole of stdout: no report lines around it
+    assert data["objects"][0]["det"] == pytest.approx(3.0)
+    assert set(data["sweeps"]) == {"anisotropy", "shear"}

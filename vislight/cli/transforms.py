@@ -108,15 +108,18 @@ def run(args: argparse.Namespace) -> int:
     out_dir.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     reports = object_reports(scene, str(path))
-    _print_reports(reports, str(path))
+    text = not args.json  # with --json, stdout holds the JSON object only
+    if text:
+        _print_reports(reports, str(path))
     size = (200, 200) if args.quick else (320, 320)
     images = not args.no_images
     sweeps = {}
     for name in SWEEPS:
         sweeps[name] = run_sweep(scene, name, quick=args.quick, images=images, size=size,
                                  keep_last=images)
-        print(f"sweep {name} ({SWEEPS[name][0]}), angle error in degrees:")
-        _print_sweep(name, sweeps[name])
+        if text:
+            print(f"sweep {name} ({SWEEPS[name][0]}), angle error in degrees:")
+            _print_sweep(name, sweeps[name])
     labels = {name: SWEEPS[name][0] for name in SWEEPS}
     written = []
     for name, steps in sweeps.items():
@@ -149,5 +152,6 @@ def run(args: argparse.Namespace) -> int:
     written.append(p)
     if args.json:
         print(json.dumps(result))
+        return 0
     print(f"wrote {', '.join(str(w) for w in written)} in {result['seconds']:.1f} s")
     return 0
