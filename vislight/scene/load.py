@@ -290,6 +290,22 @@ def parse_override(text: str) -> tuple[str, Any]:
     return key, parsed
 
 
+def _missing(node: Any, part: str | int) -> str:
+    """Why ``node[part]`` does not exist, with the items or keys there are."""
+    if isinstance(node, list):
+        if not node:
+            return "no such item; the list is empty"
+        if len(node) == 1:
+            return "no such item; there is one, index 0"
+        return f"no such item; there are {len(node)}, indices 0..{len(node) - 1}"
+    if isinstance(node, dict):
+        keys = [str(k) for k in node]
+        near = difflib.get_close_matches(str(part), keys, n=1, cutoff=0.6)
+        return "no such field" + (f'; did you mean "{near[0]}"?' if near
+                                  else f"; known keys: {', '.join(keys)}")
+    return "no such field"
+
+
 def apply_override(scene: Scene, key: str, value: Any, file: str = "--set") -> Scene:
     """Return a new scene with ``key`` (dotted, list items by index) set to ``value``.
 
@@ -304,12 +320,12 @@ def apply_override(scene: Scene, key: str, value: Any, file: str = "--set") -> S
             node = node[part]
         except (KeyError, IndexError, TypeError):
             raise SceneError(
-                "no such field", file, field_name(tuple(parts[: i + 1]))
+                _missing(node, part), file, field_name(tuple(parts[: i + 1]))
             ) from None
     last = parts[-1]
     if isinstance(node, list):
         if not isinstance(last, int) or last >= len(node):
-            raise SceneError("no such item", file, field_name(tuple(parts)))
+            raise SceneError(_missing(node, last), file, field_name(tuple(parts)))
     elif isinstance(node, dict):
         if last == "preset" and "material" in key:
             # a preset replaces the coefficients it names
