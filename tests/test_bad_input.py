@@ -163,6 +163,7 @@ BAD_ARGUMENTS = [
     (["--set", "=3"], "--set: expected section.key=value"),
     (["--size", "0x0"], "--size: [window].size"),
     (["--size", "abc"], "--size: expected WIDTHxHEIGHT"),
+    (["--frames", "0"], "--frames: expected at least 1 frame"),
 ]
 
 

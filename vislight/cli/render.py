@@ -35,6 +35,10 @@ def render_stats(view, frames: int) -> dict:
 
 def run(args: argparse.Namespace) -> int:
     """Render; write the PNG (atomically) and print figures."""
+    if args.frames < 1:
+        from vislight.errors import VislightError
+
+        raise VislightError(f"expected at least 1 frame, got {args.frames}", "--frames")
     scene, path = scene_from_args(args)
     from vislight.render.scene_view import SceneView, read_pixels
     from vislight.warnings import regime_warnings
