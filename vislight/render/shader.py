@@ -118,6 +118,7 @@ class LightingUniforms:
         self.world_matrix = np.eye(4)
         self.light = np.array([0.0, 0.0, 1.0, 1.0])
         self.open_shape = False
+        self._eye_key: bytes | None = None  # the eye set_eye last set for (None: stale)
 
     def _vec3(self, name: str, v) -> None:
         v = [float(x) for x in v]
@@ -166,6 +167,7 @@ class LightingUniforms:
     def set_transform(self, world: np.ndarray, mode: str) -> None:
         """The model matrix (kept for the per-frame camera-relative update) and normal matrix."""
         self.world_matrix = np.asarray(world, float)
+        self._eye_key = None
         m3 = self.world_matrix[:3, :3]
         nm = normal_matrix(self.world_matrix, mode)
         self._mat3("vlNormalMatrix", nm)
@@ -189,10 +191,19 @@ class LightingUniforms:
         else:
             d = np.asarray(light.direction, float)
             self.light = np.array([*(d / np.linalg.norm(d)), 0.0])
+        self._eye_key = None
 
     def set_eye(self, eye: np.ndarray) -> None:
-        """Per frame: everything that is relative to the camera position (float64 here)."""
+        """Per frame: everything that is relative to the camera position (float64 here).
+
+        Does nothing when neither the eye nor the model matrix or light changed since the
+        last call (a still camera costs no uniform update).
+        """
         eye = np.asarray(eye, float)
+        key = eye.tobytes()
+        if key == self._eye_key:
+            return
+        self._eye_key = key
         rel = np.eye(4)
         rel[:3, 3] = -eye
         self._mat4("vlModelRel", rel @ self.world_matrix)
