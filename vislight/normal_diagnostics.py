@@ -22,7 +22,7 @@ import numpy as np
 
 from vislight.geometry import TriMesh
 from vislight.normals import Surface, edge_pairs, face_normals, vertex_normals, weld
-from vislight.transforms import angle_between_deg, normal_matrix, unit
+from vislight.transforms import angle_between_deg, transform_normals, unit
 
 NORMAL_MATRIX_MODES = ("inverse-transpose", "model")
 #: normals of one position that differ by more than this (degrees) make a seam
@@ -267,15 +267,9 @@ def exact_world_normals(mesh: TriMesh, surface: Surface | None, world: np.ndarra
     if surface is not None:
         hint = near if near is not None else mesh.normals
         exact, defined = surface.exact_normals(mesh.points, near=hint)
-        return unit(exact @ normal_matrix(world, "inverse-transpose").T), defined
-    wn = world_normals(vertex_normals(np.asarray(mesh.points, float), mesh.faces, "area"),
-                       world, "inverse-transpose")
+        return transform_normals(world, exact), defined
+    wn = transform_normals(world, vertex_normals(np.asarray(mesh.points, float), mesh.faces, "area"))
     return wn, np.linalg.norm(wn, axis=1) > 0
-
-
-def world_normals(normals: np.ndarray, world: np.ndarray, mode: str) -> np.ndarray:
-    """Object-space normals through the normal matrix of ``mode``, re-normalised."""
-    return unit(np.asarray(normals, float) @ normal_matrix(world, mode).T)
 
 
 def normal_matrix_errors(mesh: TriMesh, surface: Surface | None, world: np.ndarray,
@@ -291,7 +285,7 @@ def normal_matrix_errors(mesh: TriMesh, surface: Surface | None, world: np.ndarr
     exact, defined = exact_world_normals(mesh, surface, world, near=nrm)
     out = {}
     for mode in modes:
-        wn = world_normals(nrm, world, mode)
+        wn = transform_normals(world, nrm, mode)
         ok = defined & finite & (np.linalg.norm(wn, axis=1) > 0)
         err = np.full(len(nrm), np.nan)
         err[ok] = angle_between_deg(wn[ok], exact[ok])

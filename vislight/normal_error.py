@@ -46,9 +46,6 @@ from vislight.transforms import (
     unit,
 )
 
-#: shapes whose exact normal follows from the vertex position alone
-_FROM_POSITION = ("sphere", "torus", "plane")
-
 
 def tangents(normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Two unit tangents per normal, with ``t1 x t2 = n`` for unit ``n``.
