@@ -1,8 +1,9 @@
 """A user's GLSL snippet in the fragment shader: try it, report errors, keep the last good one.
 
 The snippet runs at the end of our fragment lighting (after ``fragOutput0`` is written;
-see ``shaders/fragment_impl.glsl``), so it may read ``vlColor``, ``vlPosRel`` and the
-``vl*`` uniforms and change ``fragOutput0``. VTK compiles shaders only when it draws, and
+see ``shaders/phong_fs_impl.glsl`` and ``shaders/gouraud_flat_fs_impl.glsl``), so it may
+read ``vlColor`` and the ``vl*`` uniforms (and, in the per-fragment program, ``vlPos``,
+the camera-relative position) and change ``fragOutput0``. VTK compiles shaders only when it draws, and
 prints a failure (with the whole numbered source) to its output window; here that output
 is captured instead, the error line is mapped back to the snippet's own line numbers and
 raised as one :class:`~vislight.errors.ShaderError`, and the last snippet that compiled is
