@@ -161,3 +161,21 @@ def test_cli_compare_mesh_exits_2(tmp_path, capsys):
     assert main(["compare", str(s)]) == 2
     err = capsys.readouterr().err
     assert "no analytic reference for meshes" in err and "[[objects]][0].shape" in err
+
+
+def test_cli_compare_negative_band_exits_2(tmp_path, capsys):
+    scene = tmp_path / "s.toml"
+    scene.write_text(SCENE_TOML)
+    assert main(["compare", str(scene), "--band", "-1"]) == 2
+    err = capsys.readouterr().err
+    assert err == "error: --band: expected a band of 0 or more pixels, got -1\n"
+
+
+def test_cli_compare_warns_when_no_pixel_is_compared(tmp_path, capsys):
+    scene = tmp_path / "s.toml"
+    scene.write_text(SCENE_TOML)
+    rc = main(["compare", str(scene), "--no-terms", "--size", "160x120", "--band", "500"])
+    assert rc == 0
+    out = capsys.readouterr()
+    assert "on 0 pixels" in out.out
+    assert "warning:" in out.err and "no pixel is covered" in out.err

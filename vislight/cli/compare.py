@@ -56,6 +56,10 @@ def save_heatmap(path, render, reference, error, title: str = "") -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Render, ray-cast, compare; print figures and write the picture."""
+    if args.band < 0:
+        from vislight.errors import VislightError
+
+        raise VislightError(f"expected a band of 0 or more pixels, got {args.band}", "--band")
     scene, path = scene_from_args(args)
     import numpy as np
 
@@ -72,6 +76,9 @@ def run(args: argparse.Namespace) -> int:
     m = measure(scene, base_dir=path.parent, terms=not args.no_terms, band=args.band,
                 file=str(path))
     c = m.comparison
+    if c.error.pixels == 0:
+        print(f"warning: {path}: no pixel is covered by both render and reference outside the "
+              f"{c.band} px silhouette band: the figures below say nothing", file=sys.stderr)
     out = {"scene": str(path), "size": list(scene.window.size), **c.to_dict(),
            "reference_ms": round(m.reference.ms, 1), "auto": auto_choices(scene)}
     if args.heatmap:
