@@ -22,9 +22,8 @@ import numpy as np
 
 from vislight.geometry import TriMesh
 from vislight.normals import Surface, edge_pairs, face_normals, vertex_normals, weld
-from vislight.transforms import angle_between_deg, transform_normals, unit
+from vislight.transforms import SCENE_NORMAL_MATRIX_MODES, angle_between_deg, transform_normals, unit
 
-NORMAL_MATRIX_MODES = ("inverse-transpose", "model")
 #: normals of one position that differ by more than this (degrees) make a seam
 SEAM_ANGLE_DEG = 1.0
 #: a normal whose length differs from 1 by more than this is reported as not unit
@@ -273,7 +272,7 @@ def exact_world_normals(mesh: TriMesh, surface: Surface | None, world: np.ndarra
 
 
 def normal_matrix_errors(mesh: TriMesh, surface: Surface | None, world: np.ndarray,
-                         modes=NORMAL_MATRIX_MODES) -> dict[str, np.ndarray]:
+                         modes=SCENE_NORMAL_MATRIX_MODES) -> dict[str, np.ndarray]:
     """Per-vertex angle (degrees) between each mode's normals and the exact ones.
 
     NaN where the surface has no normal (a cone's apex) or the mesh's normal is zero/NaN

@@ -14,7 +14,10 @@ import numpy as np
 
 from vislight.errors import VislightError
 
+#: every normal matrix :func:`normal_matrix` builds (the third is the transform lab's)
 NORMAL_MATRIX_MODES = ("inverse-transpose", "model", "inverse-transpose-unnormalized")
+#: the ones a scene can choose (``[shading].normal_matrix``)
+SCENE_NORMAL_MATRIX_MODES = NORMAL_MATRIX_MODES[:2]
 
 
 def rotation_xyz(degrees: np.ndarray | list[float]) -> np.ndarray:

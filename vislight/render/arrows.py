@@ -40,12 +40,12 @@ from vislight.geometry import TriMesh
 from vislight.normal_diagnostics import normal_matrix_errors
 from vislight.normals import Surface, cross
 from vislight.render import _vtk as vtk
-from vislight.transforms import angle_between_deg, normal_matrix, unit
+from vislight.transforms import SCENE_NORMAL_MATRIX_MODES, angle_between_deg, normal_matrix, unit
 
 TECHNIQUES = ("lines", "geometry", "instanced")
 #: measured fastest on this machine (benchmarks/bench_glyphs.py, docs/normals.md)
 TECHNIQUE = "lines"
-MODES = ("inverse-transpose", "model")
+MODES = SCENE_NORMAL_MATRIX_MODES
 #: plain colours of the two normal matrices (``which = "both"``)
 COLORS = {"inverse-transpose": (0.2, 0.95, 0.4), "model": (1.0, 0.35, 0.8)}
 #: visible candidates per occupied cell at which the screen counts as covered
