@@ -118,6 +118,7 @@ class LightingUniforms:
         self.world_matrix = np.eye(4)
         self.light = np.array([0.0, 0.0, 1.0, 1.0])
         self.open_shape = False
+        self.flattens = False  # the model matrix has rank 2 (set_transform)
         self._eye_key: bytes | None = None  # the eye set_eye last set for (None: stale)
 
     def _vec3(self, name: str, v) -> None:
@@ -175,7 +176,7 @@ class LightingUniforms:
         # the object-space face normal, and the scene's normal matrix takes it back, as it
         # does the vertex normals (so the lecture model sees the same normal length). A
         # flattened M has M^T f = 0: there f itself is the answer.
-        flat_object = analyze(self.world_matrix).flattens
+        self.flattens = flat_object = analyze(self.world_matrix).flattens
         self._mat3("vlFaceToObject", np.eye(3) if flat_object else m3.T)
         self._mat3("vlFaceNormalMatrix", np.eye(3) if flat_object else nm)
         self._float("vlFrontSign", orientation(self.world_matrix))
@@ -226,8 +227,7 @@ class LightingUniforms:
     def _update_two_sided(self) -> None:
         # a flattened object (rank 2: scale 0 on an axis) is an open, flat surface too:
         # its vertex normals point to either side of the plane
-        flat = analyze(self.world_matrix).flattens
-        self._float("vlTwoSided", 1.0 if self.open_shape or flat else 0.0)
+        self._float("vlTwoSided", 1.0 if self.open_shape or self.flattens else 0.0)
 
     def set_all(self, scene, index: int, eye: np.ndarray, world: np.ndarray) -> None:
         """Set every uniform of object ``index``."""
