@@ -19,11 +19,11 @@ import hashlib
 import json
 import os
 import sys
-import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from vislight.atomic_write import write_text_atomic
 from vislight.errors import SceneError
 from vislight.scene import Scene, load_scene, save_scene
 
@@ -79,7 +79,7 @@ def keep(scene: Scene, source: str | os.PathLike | None = None) -> Path:
         "source": str(Path(source).expanduser().absolute()) if source else None,
         "saved_at": time.time(),
     }
-    _write_atomic(folder / f"{stem}.json", json.dumps(note, indent=1))
+    write_text_atomic(folder / f"{stem}.json", json.dumps(note, indent=1))
     return path
 
 
@@ -136,14 +136,3 @@ def discard(source: str | os.PathLike | None | Recovery = None) -> None:
 def _move_aside(path: Path) -> None:
     if path.exists():
         path.replace(path.with_name(f"{path.name}.{int(time.time())}.broken"))
-
-
-def _write_atomic(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise

@@ -10,7 +10,6 @@ from __future__ import annotations
 import copy
 import difflib
 import os
-import tempfile
 import typing
 from pathlib import Path
 from typing import Any
@@ -19,6 +18,7 @@ import tomli_w
 import tomllib
 from pydantic import BaseModel, ValidationError
 
+from vislight.atomic_write import write_text_atomic
 from vislight.errors import SceneError
 from vislight.scene.materials import load_presets
 from vislight.scene.schema import Scene
@@ -266,15 +266,7 @@ def save_scene(scene: Scene, path: str | os.PathLike, *, overwrite_invalid: bool
                 exc.field,
             ) from None
     text = tomli_w.dumps(scene_to_dict(scene))
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write("# vislight scene (format: docs/scene-format.md)\n")
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_text_atomic(path, "# vislight scene (format: docs/scene-format.md)\n" + text)
 
 
 def parse_override(text: str) -> tuple[str, Any]:
