@@ -149,3 +149,22 @@ def test_document_edits_emit_and_undo(tmp_path):
     assert doc.redo() and doc.scene.objects[0].material.shininess == 50.0
     path = doc.save(tmp_path / "s.toml")
     assert load_scene(path) == doc.scene and not doc.dirty
+
+
+def test_set_overrides_need_not_come_in_a_valid_order():
+    from vislight.cli.common import apply_overrides
+
+    s = Scene()
+    # shape = "mesh" alone is invalid (no path); with the path given after it, both go in
+    s2 = apply_overrides(s, [("objects.0.shape", "mesh"), ("objects.0.path", "m.ply")])
+    assert (s2.objects[0].shape, s2.objects[0].path) == ("mesh", "m.ply")
+    # a later override of the same key wins over an earlier one that failed
+    s3 = apply_overrides(s, [("objects.0.shape", "mesh"), ("objects.0.path", "m.ply"),
+                             ("objects.0.shape", "cone")])
+    assert s3.objects[0].shape == "cone"
+    # what stays invalid is the first error, named by its own --set
+    with pytest.raises(SceneError) as exc:
+        apply_overrides(s, [("objects.0.radius", "abc"), ("objects.0.shape", "cone")])
+    assert exc.value.one_line().startswith("--set objects.0.radius: [[objects]][0].radius")
+    with pytest.raises(SceneError, match="needs a path"):
+        apply_overrides(s, [("objects.0.shape", "mesh")])

@@ -27,6 +27,33 @@ def add_scene_arguments(p: argparse.ArgumentParser) -> None:
     )
 
 
+def apply_overrides(scene: Scene, overrides: list[tuple[str, object]]) -> Scene:
+    """Apply ``--set`` overrides in order, each validated like the file.
+
+    One that is invalid on its own but valid once a later one is in (``shape=mesh`` before
+    ``path=...``) is retried after the others, unless a later one set the same key; the
+    first error that remains is raised.
+    """
+    pending = list(enumerate(overrides))
+    while pending:
+        failed: list[tuple[int, tuple[str, object]]] = []
+        error: VislightError | None = None
+        for i, (key, value) in pending:
+            try:
+                scene = apply_override(scene, key, value, file=f"--set {key}")
+            except VislightError as exc:
+                failed.append((i, (key, value)))
+                error = error or exc
+        if len(failed) == len(pending):
+            raise error
+        failed_at = {i for i, _ in failed}
+        went_in = [(j, key) for j, (key, _) in pending if j not in failed_at]
+        # a later override of the same key that went in wins over a failed earlier one
+        pending = [(i, (key, value)) for i, (key, value) in failed
+                   if not any(k == key and j > i for j, k in went_in)]
+    return scene
+
+
 def scene_from_args(args: argparse.Namespace) -> tuple[Scene, Path]:
     """Load ``args.scene``, apply ``--size`` and ``--set`` (validated like the file), check it.
 
@@ -34,9 +61,7 @@ def scene_from_args(args: argparse.Namespace) -> tuple[Scene, Path]:
     """
     path = Path(args.scene)
     scene = load_scene(path)
-    for text in args.overrides:
-        key, value = parse_override(text)
-        scene = apply_override(scene, key, value, file=f"--set {key}")
+    scene = apply_overrides(scene, [parse_override(text) for text in args.overrides])
     if args.size:
         try:
             w, h = (int(x) for x in args.size.lower().split("x"))
