@@ -25,12 +25,11 @@ import pyvista as pv
 from vislight.errors import VislightError
 from vislight.render import _vtk as vtk
 from vislight.render.scene_view import (
+    mesh_actor,
     object_mesh,
     read_pixels,
     resolve_resolution,
     set_camera,
-    to_polydata,
-    vtk_matrix,
 )
 from vislight.transforms import object_matrix
 
@@ -113,12 +112,7 @@ class BuiltinView:
                 res = resolve_resolution(obj, scene, i)
             mesh = object_mesh(obj, base_dir, res)
             self.triangles += mesh.n_faces
-            mapper = vtk.vtkPolyDataMapper()
-            mapper.SetInputData(to_polydata(mesh))
-            mapper.ScalarVisibilityOff()
-            actor = vtk.vtkActor()
-            actor.SetMapper(mapper)
-            actor.SetUserMatrix(vtk_matrix(object_matrix(obj)))
+            _mapper, actor = mesh_actor(mesh, object_matrix(obj))
             prop = actor.GetProperty()
             colors = material_colors(scene, i)
             prop.SetAmbient(1.0)

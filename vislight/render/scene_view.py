@@ -79,6 +79,27 @@ def to_polydata(mesh: TriMesh) -> pv.PolyData:
     return poly
 
 
+def mesh_actor(mesh: TriMesh, world: np.ndarray | None = None
+               ) -> tuple[vtk.vtkPolyDataMapper, vtk.vtkActor]:
+    """A mapper (no scalar colouring) and an actor that draw ``mesh``.
+
+    Parameters
+    ----------
+    mesh : TriMesh
+        Object-space triangles (and normals, if any).
+    world : ndarray, optional
+        The 4x4 model matrix, set as the actor's user matrix.
+    """
+    mapper = vtk.vtkPolyDataMapper()
+    mapper.SetInputData(to_polydata(mesh))
+    mapper.ScalarVisibilityOff()
+    actor = vtk.vtkActor()
+    actor.SetMapper(mapper)
+    if world is not None:
+        actor.SetUserMatrix(vtk_matrix(world))
+    return mapper, actor
+
+
 def vtk_matrix(m: np.ndarray) -> vtk.vtkMatrix4x4:
     """A vtkMatrix4x4 from a numpy 4x4."""
     out = vtk.vtkMatrix4x4()
@@ -191,12 +212,7 @@ class SceneView:
         check_renderable(world)
         res = resolve_resolution(obj, self.scene, i) if obj.shape != "mesh" else None
         mesh = object_mesh(obj, self.base_dir, res)
-        mapper = vtk.vtkPolyDataMapper()
-        mapper.SetInputData(to_polydata(mesh))
-        mapper.ScalarVisibilityOff()
-        actor = vtk.vtkActor()
-        actor.SetMapper(mapper)
-        actor.SetUserMatrix(vtk_matrix(world))
+        mapper, actor = mesh_actor(mesh, world)
         actor.SetVisibility(bool(obj.visible))
         install_replacements(actor)
         uniforms = LightingUniforms(actor)
@@ -314,11 +330,7 @@ class SceneView:
                       np.array([[0, 1, 2]]), np.tile([0.0, 0.0, 1.0], (3, 1)))
         warmers = []
         for program in PROGRAMS:
-            mapper = vtk.vtkPolyDataMapper()
-            mapper.SetInputData(to_polydata(tri))
-            mapper.ScalarVisibilityOff()
-            actor = vtk.vtkActor()
-            actor.SetMapper(mapper)
+            mapper, actor = mesh_actor(tri)
             actor.PickableOff()
             LightingUniforms(actor).set_all(scene, 0, self.eye(), np.eye(4))
             install_replacements(actor, program=program)  # after set_all, which picks one
