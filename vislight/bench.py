@@ -268,7 +268,7 @@ def write_results(result: BenchResult, out_dir) -> dict[str, str]:
     import json
     from pathlib import Path
 
-    from vislight.cli.common import atomic_output
+    from vislight.atomic_write import atomic_output
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)

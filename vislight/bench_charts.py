@@ -36,7 +36,7 @@ def pareto_front(points: list[tuple[float, float]]) -> list[tuple[float, float]]
 
 
 def _save(fig, path: Path) -> str:
-    from vislight.cli.common import atomic_output
+    from vislight.atomic_write import atomic_output
 
     with atomic_output(path) as tmp:
         fig.savefig(tmp, format="png", dpi=110)

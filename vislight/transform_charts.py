@@ -28,7 +28,7 @@ def _plt():
 
 
 def _save(fig, path: Path) -> None:
-    from vislight.cli.common import atomic_output
+    from vislight.atomic_write import atomic_output
 
     with atomic_output(path) as tmp:
         fig.savefig(tmp, format="png", dpi=110)

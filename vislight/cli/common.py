@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 import argparse
-import contextlib
 import os
 import sys
-import tempfile
 from pathlib import Path
 
+from vislight.atomic_write import atomic_output
 from vislight.errors import VislightError
 from vislight.scene import Scene, apply_override, load_scene, parse_override
 
@@ -74,20 +73,6 @@ def scene_from_args(args: argparse.Namespace) -> tuple[Scene, Path]:
     for warning in check_scene(scene, str(path), path.parent):
         print(f"warning: {path}: {warning}", file=sys.stderr)
     return scene, path
-
-
-@contextlib.contextmanager
-def atomic_output(path: str | os.PathLike):
-    """Yield a temporary path beside ``path``; move it into place only on success."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=path.suffix, dir=path.parent)
-    os.close(fd)
-    try:
-        yield Path(tmp)
-        os.replace(tmp, path)
-    finally:
-        Path(tmp).unlink(missing_ok=True)
 
 
 def save_png(path: str | os.PathLike, image) -> None:
