@@ -29,14 +29,12 @@ def run(args: argparse.Namespace) -> int:
 
     from vislight.bench import BenchConfig, run_bench, write_results
     from vislight.bench_charts import write_charts
+    from vislight.cli.common import parse_size
     from vislight.errors import VislightError
 
     cfg = BenchConfig.quick() if args.quick else BenchConfig()
     if args.size:
-        try:
-            w, h = (int(x) for x in args.size.lower().split("x"))
-        except ValueError:
-            raise VislightError(f"expected WIDTHxHEIGHT, got {args.size!r}", "--size") from None
+        w, h = parse_size(args.size)
         if not (16 <= w <= 8192 and 16 <= h <= 8192):
             raise VislightError("expected 16..8192 pixels a side", "--size")
         cfg.size = (w, h)

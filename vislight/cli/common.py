@@ -53,6 +53,21 @@ def apply_overrides(scene: Scene, overrides: list[tuple[str, object]]) -> Scene:
     return scene
 
 
+def parse_size(text: str) -> tuple[int, int]:
+    """Parse ``--size WIDTHxHEIGHT`` (``640x480``).
+
+    Raises
+    ------
+    VislightError
+        When ``text`` is not two integers joined by ``x``.
+    """
+    try:
+        w, h = (int(x) for x in text.lower().split("x"))
+    except ValueError:
+        raise VislightError(f"expected WIDTHxHEIGHT, got {text!r}", "--size") from None
+    return w, h
+
+
 def scene_from_args(args: argparse.Namespace) -> tuple[Scene, Path]:
     """Load ``args.scene``, apply ``--size`` and ``--set`` (validated like the file), check it.
 
@@ -62,11 +77,7 @@ def scene_from_args(args: argparse.Namespace) -> tuple[Scene, Path]:
     scene = load_scene(path)
     scene = apply_overrides(scene, [parse_override(text) for text in args.overrides])
     if args.size:
-        try:
-            w, h = (int(x) for x in args.size.lower().split("x"))
-        except ValueError:
-            raise VislightError(f"expected WIDTHxHEIGHT, got {args.size!r}", "--size") from None
-        scene = apply_override(scene, "window.size", [w, h], file="--size")
+        scene = apply_override(scene, "window.size", list(parse_size(args.size)), file="--size")
     # files the scene names, transforms, the light: all checked before VTK opens a window
     from vislight.preflight import check_scene
 
