@@ -122,16 +122,14 @@ class ObjectProbe:
     def error(self, resolution: int):
         """The :class:`~vislight.metrics.ErrorStats` and triangles at ``resolution``."""
         from vislight.metrics import compared_pixels, error_stats
-        from vislight.render.measure import read_coverage
-        from vislight.render.scene_view import read_pixels
+        from vislight.render.readback import read_frame
         from vislight.scene import apply_override
 
         view = self._ensure_view()
         view.set_scene(apply_override(self.scene, "objects.0.resolution", int(resolution)),
                        "objects.0.resolution")
         view.render()
-        img = read_pixels(view.plotter.ren_win)
-        mask = read_coverage(view.plotter.ren_win)
+        img, mask = read_frame(view.plotter.ren_win)
         where = compared_pixels(mask, self.reference.mask, self.band)
         return error_stats(img, self.reference.image, where), view.triangles
 

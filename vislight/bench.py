@@ -144,8 +144,7 @@ class _Runner:
     def measure_point(self, view, scene, key_changes, sweep: str, shape: str) -> dict:
         from vislight.metrics import compare
         from vislight.reference import render_reference
-        from vislight.render.measure import read_coverage
-        from vislight.render.scene_view import read_pixels
+        from vislight.render.readback import read_frame
 
         obj = scene.objects[0]
         sh = scene.shading_for(0)
@@ -154,8 +153,7 @@ class _Runner:
             view.apply(k)
         view.apply("objects.0.resolution")  # fresh geometry: first frame includes the upload
         times = [view.render() for _ in range(max(2, self.config.frames))]
-        img = read_pixels(view.plotter.ren_win)
-        mask = read_coverage(view.plotter.ren_win)
+        img, mask = read_frame(view.plotter.ren_win)
         rkey = (shape, sh.model, obj.material.shininess)
         if rkey not in self.refs:
             self.refs[rkey] = render_reference(scene)

@@ -127,8 +127,8 @@ def image_step(step: Step, base: Scene, sweep: str, size: tuple[int, int], view=
     """
     from vislight.metrics import compare
     from vislight.reference import render_reference
-    from vislight.render.measure import read_coverage
-    from vislight.render.scene_view import SceneView, read_pixels
+    from vislight.render.readback import read_frame
+    from vislight.render.scene_view import SceneView
 
     scene = lab_scene(base, sweep_transform(sweep, step.value), size)
     exact = scene if scene.shading.normal_matrix == "inverse-transpose" else parse_scene(
@@ -143,8 +143,7 @@ def image_step(step: Step, base: Scene, sweep: str, size: tuple[int, int], view=
         for oa in view.objects:
             oa.uniforms.set_transform(oa.world, mode)
         view.render()
-        img = read_pixels(view.plotter.ren_win)
-        mask = read_coverage(view.plotter.ren_win)
+        img, mask = read_frame(view.plotter.ren_win)
         c = compare(img, mask, reference, band).error
         if c.pixels == 0:
             raise VislightError(

@@ -9,7 +9,11 @@ import numpy as np
 
 from vislight.metrics import TERMS, Comparison, compare
 from vislight.reference import ReferenceImage, render_reference
-from vislight.render.readback import read_coverage, read_pixels
+from vislight.render.readback import (
+    read_coverage,  # noqa: F401  (imported from here too)
+    read_frame,
+    read_pixels,
+)
 from vislight.scene import apply_override
 
 
@@ -87,8 +91,7 @@ def measure(scene, base_dir: Path | None = None, view=None, terms: bool = True,
         view.set_scene(scene, "")
     try:
         view.render()
-        image = read_pixels(view.plotter.ren_win)
-        mask = read_coverage(view.plotter.ren_win)
+        image, mask = read_frame(view.plotter.ren_win)
         term_images = render_terms(view) if terms else {}
     finally:
         if own:

@@ -54,3 +54,19 @@ def read_coverage(ren_win: vtk.vtkRenderWindow) -> np.ndarray:
         ``(height, width)`` bool.
     """
     return np.ascontiguousarray(_read_buffer(ren_win, zbuffer=True)[:, :, 0] < 1.0)
+
+
+def read_frame(ren_win: vtk.vtkRenderWindow) -> tuple[np.ndarray, np.ndarray]:
+    """The last frame's pixels and coverage: ``(read_pixels(w), read_coverage(w))``.
+
+    Parameters
+    ----------
+    ren_win : vtk.vtkRenderWindow
+        A window that has rendered (the frame is not re-rendered).
+
+    Returns
+    -------
+    image, mask : ndarray
+        ``(H, W, 3)`` uint8 and ``(H, W)`` bool, row 0 at the top.
+    """
+    return read_pixels(ren_win), read_coverage(ren_win)
