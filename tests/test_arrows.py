@@ -56,6 +56,17 @@ def test_arrows_coloured_by_error_with_a_colour_bar(render):
     assert len(np.unique(colours // 32, axis=0)) > 8  # a range of colours, not one
 
 
+def test_colour_bar_title_stays_inside_a_narrow_window(render):
+    scene = apply_override(ellipsoid(which="model", color_by_error=True), "window.size",
+                           [200, 150])
+    img, view = render(scene)
+    assert NormalArrows.of(view).bar.GetVisibility()
+    # the white title "error (deg)" at the top right: none of it runs into the right edge
+    top_right = img[:40, -4:].astype(int)
+    assert (top_right.min(axis=2) > 150).sum() == 0
+    assert (img[:40, 100:].min(axis=2) > 150).sum() > 20  # and it is drawn
+
+
 def test_density_follows_the_projected_area_and_zoom(render):
     bare = parse_scene({"window": {"size": [300, 240]},
                         "objects": [{"shape": "sphere", "resolution": 96}]})

@@ -54,6 +54,8 @@ SATURATION = 4
 CENTRE = 0.375
 #: prefix of the priority order used for the colour bar's range
 RANGE_SAMPLE = 16384
+#: pixels from the bar's left edge to the window's right edge that its title needs
+BAR_TITLE_PX = 72.0
 
 
 class PriorityOrder:
@@ -546,6 +548,8 @@ class NormalArrows:
         clip, eye, size = camera_matrix(view.renderer)
         self.legend.SetDisplayPosition(6, size[1] - 16)  # top left
         self.legend2.SetDisplayPosition(6, size[1] - 30)
+        # the bar's title ("error (deg)", 12 px) needs ~72 px: keep it inside narrow windows
+        self.bar.SetPosition(min(0.82, 1.0 - BAR_TITLE_PX / max(size[0], 1)), 0.1)
         cam = view.renderer.GetActiveCamera()
         view_dir = unit(np.asarray(cam.GetFocalPoint()) - np.asarray(cam.GetPosition()))[None, :]
         modes = self.modes()
