@@ -213,3 +213,33 @@ def test_load_checked_returns_the_warnings():
     scene, warnings = load_checked(CORPUS / "warn_scenes" / "quads.toml")
     assert scene.objects[0].shape == "mesh"
     assert len(warnings) == 1 and "triangulated 6 polygons" in warnings[0]
+
+
+OUTPUT_MISTAKES = [
+    (["render", "{scene}", "-o", "{dir}"], "error: -o: {dir} is a folder; expected a file name"),
+    (["render", "{scene}", "-o", "{file}/x.png"], "error: -o: {file} is a file, not a folder"),
+    (["compare", "{scene}", "--heatmap", "{dir}"], "error: --heatmap: {dir} is a folder"),
+    (["normals", "{scene}", "-o", "{dir}"], "error: -o: {dir} is a folder"),
+    (["transforms", "{scene}", "-o", "{file}"], "error: -o: {file} is a file; expected a folder"),
+    (["bench", "--quick", "-o", "{file}"], "error: -o: {file} is a file; expected a folder"),
+    # --headless: under pytest-xvfb there is a display, where `run` would open the GUI
+    (["run", "--headless", "{scene}", "-o", "{file}"],
+     "error: -o: {file} is a file; expected a folder"),
+]
+
+
+@pytest.mark.parametrize("argv,start", OUTPUT_MISTAKES, ids=[a[0] + " " + a[-1] for a, _ in
+                                                             OUTPUT_MISTAKES])
+def test_an_output_path_that_cannot_be_written_is_one_line_before_any_work(argv, start,
+                                                                           tmp_path, capfd):
+    from ui.main import main
+
+    scene = tmp_path / "s.toml"
+    scene.write_text('[window]\nsize = [200, 150]\n[[objects]]\nresolution = 16\n')
+    folder = tmp_path / "a_folder"
+    folder.mkdir()
+    names = {"scene": str(scene), "dir": str(folder), "file": str(scene)}
+    rc = main([a.format(**names) for a in argv])
+    err = capfd.readouterr().err
+    assert rc == 2 and err.count("\n") == 1 and err.startswith(start.format(**names)), err
+    assert list(folder.iterdir()) == [] and scene.is_file()

@@ -30,8 +30,10 @@ def run(args: argparse.Namespace) -> int:
     from vislight.bench import BenchConfig, run_bench, write_results
     from vislight.bench_charts import write_charts
     from vislight.cli.common import parse_size
+    from vislight.cli.outputs import check_output_dir
     from vislight.errors import VislightError
 
+    check_output_dir(args.out, "-o")
     cfg = BenchConfig.quick() if args.quick else BenchConfig()
     if args.size:
         w, h = parse_size(args.size)

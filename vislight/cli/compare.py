@@ -60,6 +60,9 @@ def run(args: argparse.Namespace) -> int:
         from vislight.errors import VislightError
 
         raise VislightError(f"expected a band of 0 or more pixels, got {args.band}", "--band")
+    from vislight.cli.outputs import check_output_file
+
+    check_output_file(args.heatmap, "--heatmap")
     scene, path = scene_from_args(args)
     import numpy as np
 

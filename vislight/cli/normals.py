@@ -73,6 +73,9 @@ def _fmt(stats: dict) -> str:
 
 def run(args: argparse.Namespace) -> int:
     """Diagnose every object; print text or JSON; render with the arrows if asked."""
+    from vislight.cli.outputs import check_output_file
+
+    check_output_file(args.output, "-o")
     scene, path = scene_from_args(args)
     base = path.parent
     result = {"scene": str(path),

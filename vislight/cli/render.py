@@ -39,6 +39,9 @@ def run(args: argparse.Namespace) -> int:
         from vislight.errors import VislightError
 
         raise VislightError(f"expected at least 1 frame, got {args.frames}", "--frames")
+    from vislight.cli.outputs import check_output_file
+
+    check_output_file(args.output, "-o")
     scene, path = scene_from_args(args)
     from vislight.render.scene_view import SceneView, read_pixels
     from vislight.warnings import regime_warnings

@@ -17,9 +17,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Render the default scene (and the other shipped scenes) headless into ``out/``."""
+    from vislight.cli.outputs import check_output_dir
     from vislight.render.scene_view import SceneView
     from vislight.scene import load_scene
 
+    check_output_dir(args.out, "-o")
     if args.scene:
         scenes = [Path(args.scene)]
     else:

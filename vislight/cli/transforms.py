@@ -94,9 +94,11 @@ def _print_sweep(name: str, steps) -> None:
 def run(args: argparse.Namespace) -> int:
     """Report the scene's matrices, run both sweeps, write charts and numbers."""
     from vislight.cli.common import atomic_output, scene_from_args
+    from vislight.cli.outputs import check_output_dir
     from vislight.transform_charts import angle_chart, gallery, image_chart
     from vislight.transform_lab import SWEEPS, run_sweep
 
+    check_output_dir(args.output, "-o")
     args.size = getattr(args, "size", None)
     scene, path = scene_from_args(args)  # validated and checked like every other command
     if scene.objects and scene.objects[0].shape == "mesh":
