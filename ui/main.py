@@ -28,17 +28,34 @@ def add_gui_arguments(p: argparse.ArgumentParser) -> None:
 
 def run_gui(args: argparse.Namespace) -> int:
     """Open the main window (imports Qt only now)."""
+    if not has_display():
+        from vislight.errors import VislightError
+
+        raise VislightError(
+            "no display (DISPLAY is not set): run it on a desktop, under xvfb-run, or use "
+            "`vislight run` to render headless", "gui"
+        )
     from ui.app import run_app
 
     return run_app(args)
 
 
+def wants_gui(argv: list[str]) -> bool:
+    """``vislight run`` opens the GUI when there is a display, unless told otherwise.
+
+    ``--headless`` or an output folder (``-o``/``--out``) asks for the headless renders.
+    """
+    asked_files = any(a in ("-o", "--out", "--output") or a.startswith(("--out=", "--output="))
+                      for a in argv)
+    return argv[:1] == ["run"] and has_display() and "--headless" not in argv and not asked_files
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``vislight`` command."""
     argv = list(sys.argv[1:] if argv is None else argv)
-    if argv[:1] == ["run"] and has_display() and "--headless" not in argv:
+    if wants_gui(argv):
         argv = ["gui", *argv[1:2]] if len(argv) > 1 and not argv[1].startswith("-") else ["gui"]
-    elif "--headless" in argv:
+    elif argv[:1] == ["run"] and "--headless" in argv:
         argv.remove("--headless")
     return cli.main(argv, extra={"gui": ("ui.main_gui_command", "open the desktop GUI")})
 

@@ -10,7 +10,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     """Arguments of ``vislight bench``."""
     p.add_argument("--quick", action="store_true",
                    help="a small sweep (under two minutes): 4 resolutions, 240x180")
-    p.add_argument("-o", "--out", default="out/bench", metavar="DIR",
+    p.add_argument("-o", "--out", "--output", dest="out", default="out/bench", metavar="DIR",
                    help="output folder (default out/bench)")
     p.add_argument("--size", metavar="WxH", help="window size (default 400x300, quick 240x180)")
     p.add_argument("--frames", type=int, help="frames per point (first + median of the rest)")

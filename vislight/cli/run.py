@@ -12,7 +12,10 @@ from vislight.paths import DEFAULT_SCENE, SCENES_DIR
 def add_arguments(p: argparse.ArgumentParser) -> None:
     """Arguments of ``vislight run``."""
     p.add_argument("scene", nargs="?", help="a scene file (default: the shipped scenes)")
-    p.add_argument("-o", "--out", default="out", help="output folder (default: out/)")
+    p.add_argument("--headless", action="store_true",
+                   help="render to files even with a display (where run opens the GUI)")
+    p.add_argument("-o", "--out", "--output", dest="out", default="out",
+                   help="output folder (default: out/)")
 
 
 def run(args: argparse.Namespace) -> int:
