@@ -55,8 +55,6 @@ def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if wants_gui(argv):
         argv = ["gui", *argv[1:2]] if len(argv) > 1 and not argv[1].startswith("-") else ["gui"]
-    elif argv[:1] == ["run"] and "--headless" in argv:
-        argv.remove("--headless")
     return cli.main(argv, extra={"gui": ("ui.main_gui_command", "open the desktop GUI")})
 
 
