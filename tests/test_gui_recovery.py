@@ -49,3 +49,4 @@ def test_open_refuses_what_the_cli_refuses(gui_window, tmp_path):  # noqa: F811
     assert not win.open_file(bad)
     assert win.doc.scene is before
     assert "light" in win.last_error
+

@@ -284,3 +284,17 @@ def test_the_layout_is_remembered(gui_window, tmp_path):  # noqa: F811
     again = gui_window()
     assert again._default_sizes is None  # the saved layout was used, not the default one
     assert again.docks["Normals"].isHidden()
+
+
+def test_auto_resolution_is_rechosen_when_the_edits_pause(gui_window, qtbot):  # noqa: F811
+    """An edit that changes what "auto" needs re-chooses it after a pause, and the Scene
+    panel shows the new choice."""
+    scene = {"window": {"size": [320, 240]}, "shading": {"interpolation": "vertex"},
+             "objects": [{"resolution": "auto", "material": {"shininess": 5.0}}]}
+    win = gui_window(scene)
+    before = win.viewport.view.objects[0].resolution
+    assert f"chose {before}" in win.scene_panel.chosen.text()
+    with qtbot.waitSignal(win.viewport.auto_changed, timeout=10_000):
+        win.doc.set("objects.0.material.shininess", 300.0)
+    after = win.viewport.view.objects[0].resolution
+    assert after != before and f"chose {after}" in win.scene_panel.chosen.text()

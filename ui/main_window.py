@@ -107,6 +107,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         vp = self.viewport
         self.scene_panel = QtScenePanel(
             self.doc, self.selection, lambda i: _object_attr(vp, i, "resolution"))
+        vp.auto_changed.connect(lambda _objects: self.scene_panel.refresh())
         self.shading_panel = QtShadingPanel(self.doc, self.selection)
         self.material_panel = QtMaterialPanel(self.doc, self.selection)
         self.light_panel = QtLightPanel(self.doc, self.selection)

@@ -22,6 +22,9 @@ from vtkmodules.vtkRenderingCore import vtkTextActor
 from vislight.errors import VislightError
 from vislight.render.scene_view import SceneView, read_pixels
 
+#: how long after the last edit "auto" resolutions are re-chosen (ms)
+AUTO_PAUSE_MS = 500
+
 
 class QtViewport(QtWidgets.QWidget):
     """A QtInteractor with a SceneView on it.
@@ -43,10 +46,13 @@ class QtViewport(QtWidgets.QWidget):
         After each frame, with its time in milliseconds.
     error(str)
         A change the view could not draw (the last good picture stays).
+    auto_changed(list)
+        After a pause in editing, the objects whose ``"auto"`` resolution was re-chosen.
     """
 
     rendered = QtCore.Signal(float)
     error = QtCore.Signal(str)
+    auto_changed = QtCore.Signal(list)
 
     def __init__(self, scene, base_dir=None, variant: Callable | None = None, title: str = "",
                  parent=None):
@@ -73,6 +79,10 @@ class QtViewport(QtWidgets.QWidget):
             self.view.renderer.AddViewProp(caption)
         self._timer = QtCore.QTimer(self, singleShot=True, interval=0)
         self._timer.timeout.connect(self.render_now)
+        # "auto" resolutions are re-chosen when the user pauses (choosing takes a few
+        # tenths of a second: not on every slider event)
+        self._auto_timer = QtCore.QTimer(self, singleShot=True, interval=AUTO_PAUSE_MS)
+        self._auto_timer.timeout.connect(self._on_auto_pause)
         self.last_ms = 0.0
         self._render_count = 0
         # time every frame, also those VTK's interactor renders for a camera drag: the
@@ -104,7 +114,19 @@ class QtViewport(QtWidgets.QWidget):
             return False
         self.fit_camera()  # a rebuild (and a camera edit) puts the scene's angle back
         self.request_render()
+        if self.view.auto_stale:
+            self._auto_timer.start()  # restarted by every edit: runs once the edits stop
         return True
+
+    def _on_auto_pause(self) -> None:
+        try:
+            changed = self.view.refresh_auto()
+        except VislightError as exc:
+            self.error.emit(exc.one_line())
+            return
+        if changed:
+            self.request_render()
+            self.auto_changed.emit(changed)
 
     def fit_camera(self) -> None:
         """Keep the scene window's horizontal field of view in a narrower view.
@@ -165,6 +187,7 @@ class QtViewport(QtWidgets.QWidget):
     def close_view(self) -> None:
         """Release the plotter and its GL resources (call before the widget goes)."""
         self._timer.stop()
+        self._auto_timer.stop()
         for ov in list(self.view.overlays):
             close = getattr(ov, "detach", None) or getattr(ov, "close", None)
             if close:
