@@ -34,7 +34,7 @@ bench-quick: $(STAMP)
 screenshots: $(STAMP)
 	xvfb-run -a -s "-screen 0 1600x1000x24" $(VENV)/bin/vislight gui \
 		data/scenes/lecture_vs_corrected.toml --screenshot docs/images/gui_main.png
-	xvfb-run -a -s "-screen 0 1600x1000x24" $(PY) -m ui.screenshots docs/images
+	xvfb-run -a -s "-screen 0 1600x1000x24" $(PY) -m vislight_ui.screenshots docs/images
 
 clean:
 	rm -rf out .pytest_cache

@@ -13,8 +13,8 @@ import os
 
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 
-from vislight.autores import LADDER, ObjectProbe, choose_resolution  # noqa: E402
-from vislight.paths import SCENES_DIR  # noqa: E402
+from vislight.core.resources import SCENES_DIR  # noqa: E402
+from vislight.lab.autores import LADDER, ObjectProbe, choose_resolution  # noqa: E402
 from vislight.scene import load_scene  # noqa: E402
 
 

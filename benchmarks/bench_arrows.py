@@ -122,7 +122,7 @@ def build_ours(resolution: int, q) -> None:
 def build_glyph(resolution: int, q) -> None:
     import pyvista as pv
 
-    from vislight.geometry import sphere
+    from vislight.core.geometry import sphere
     from vislight.render.scene_view import to_polydata
 
     poly = to_polydata(sphere(0.5, resolution))

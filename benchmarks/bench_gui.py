@@ -1,4 +1,4 @@
-"""GUI speed (issue 7): slider-drag frame rate, and cold start against the import time.
+"""GUI speed: slider-drag frame rate, and cold start against the import time.
 
 1. Slider drag: the default window (1400x900) on a 100k-triangle sphere; the shininess
    slider is moved as a user's drag would (one value per mouse event, ``--events`` of them,
@@ -79,9 +79,9 @@ def bare_render(size: tuple[int, int], resolution: int, frames: int = 10) -> flo
 def slider_drag(events: int, resolution: int, size=(1400, 900)) -> dict:
     """Drag the shininess slider over ``events`` values; frames, wall time, edit cost."""
     from PySide6 import QtCore
+    from vislight_ui.app import application
+    from vislight_ui.main_window import QtMainWindow
 
-    from ui.app import application
-    from ui.main_window import QtMainWindow
     from vislight.scene import SceneDocument, parse_scene
 
     app = application()

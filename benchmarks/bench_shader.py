@@ -2,7 +2,7 @@
 
 Same 1M-triangle sphere, same window, MSAA off; the two actors are rendered in
 alternating blocks in one run (this machine is shared and noisy), and the ratio of the
-medians is printed. Target (issue 2): at most 1.10.
+medians is printed. Target: at most 1.10.
 
     .venv/bin/python benchmarks/bench_shader.py [--frames 40] [--size 800x600] [--resolution 1000]
 """

@@ -8,8 +8,8 @@ from __future__ import annotations
 import statistics
 import time
 
-from vislight.paths import SCENES_DIR
-from vislight.reference import render_reference
+from vislight.core.reference import render_reference
+from vislight.core.resources import SCENES_DIR
 from vislight.scene import load_scene, parse_scene
 
 

@@ -58,6 +58,7 @@ def scene_dict():
 @pytest.fixture
 def render():
     """Render a Scene (or scene dict) offscreen; returns (image uint8 HxWx3, view figures)."""
+    from vislight.lab.autores import auto_resolutions
     from vislight.render.scene_view import SceneView
     from vislight.scene import Scene, parse_scene
 
@@ -66,7 +67,7 @@ def render():
     def _render(scene, base_dir=None):
         if not isinstance(scene, Scene):
             scene = parse_scene(scene)
-        view = SceneView(scene, base_dir=base_dir)
+        view = SceneView(scene, base_dir=base_dir, resolutions=auto_resolutions(scene))
         views.append(view)
         img = view.image()
         return img, view

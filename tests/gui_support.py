@@ -34,8 +34,8 @@ def gui_window(qtbot, tmp_path):
     Every window is closed at teardown, and the test fails if a plotter is left open.
     """
     from PySide6 import QtCore
+    from vislight_ui.main_window import QtMainWindow
 
-    from ui.main_window import QtMainWindow
     from vislight.scene import SceneDocument, parse_scene
 
     windows = []

@@ -96,7 +96,7 @@ def test_density_follows_the_projected_area_and_zoom(render):
 
 
 def test_arrows_spread_evenly_over_the_surface():
-    from vislight.geometry import sphere
+    from vislight.core.geometry import sphere
     from vislight.render.arrows import candidates
 
     m = sphere(0.5, 64)  # vertices crowd at the poles, the area does not

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import pytest
 
-from vislight.autores import LADDER, ObjectProbe, choose_resolution, probe_size
-from vislight.errors import VislightError
-from vislight.paths import SCENES_DIR
+from vislight.core.errors import VislightError
+from vislight.core.resources import SCENES_DIR
+from vislight.lab.autores import LADDER, ObjectProbe, choose_resolution, probe_size
 from vislight.scene import apply_override, load_scene, parse_scene
 
 SCENES = sorted(SCENES_DIR.glob("*.toml"))

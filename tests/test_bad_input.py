@@ -55,7 +55,7 @@ def test_corpus_size():
 
 @pytest.mark.parametrize("path", SCENES, ids=[p.stem for p in SCENES])
 def test_bad_scene_in_process(path, tmp_path, capfd):
-    from ui.main import main
+    from vislight_ui.main import main
 
     out_dir = tmp_path / "out"
     out_dir.mkdir()
@@ -86,7 +86,7 @@ def test_bad_scene_subprocess(name, tmp_path):
 
 def test_code_in_a_scene_is_not_run(tmp_path, capfd):
     """Scene files are data: a string that looks like Python is only a string."""
-    from ui.main import main
+    from vislight_ui.main import main
 
     marker = tmp_path / "HACKED"
     scene = tmp_path / "evil.toml"
@@ -114,7 +114,8 @@ def test_a_string_field_keeps_code_as_text(tmp_path):
 
 def test_internal_error_is_one_line(monkeypatch, tmp_path, capfd):
     """A bug (not bad input) still gives one line, exit code 1, unless VISLIGHT_TRACEBACK."""
-    from ui.main import main
+    from vislight_ui.main import main
+
     from vislight.cli import render
 
     def boom(_args):
@@ -137,8 +138,7 @@ def test_repairable_mesh_warns_and_renders(path, tmp_path, capfd):
     """Meshes we repair (quads, zero-area faces, inward winding) render, with a warning."""
     import numpy as np
     from PIL import Image
-
-    from ui.main import main
+    from vislight_ui.main import main
 
     text, _ = expectations(path)
     out = tmp_path / "out.png"
@@ -169,7 +169,7 @@ BAD_ARGUMENTS = [
 
 @pytest.mark.parametrize("extra,start", BAD_ARGUMENTS, ids=[" ".join(a) for a, _ in BAD_ARGUMENTS])
 def test_bad_arguments_are_one_line(extra, start, tmp_path, capfd):
-    from ui.main import main
+    from vislight_ui.main import main
 
     scene = tmp_path / "s.toml"
     scene.write_text('[window]\nsize = [200, 150]\n[[objects]]\nresolution = 16\n')
@@ -197,8 +197,8 @@ def test_a_good_render_without_a_display_prints_nothing_on_stderr(tmp_path):
 @pytest.mark.parametrize("name", ["light_on_surface", "sphere_radius_zero", "mesh_noise_stl",
                                   "not_toml"])
 def test_load_checked_refuses_what_the_cli_refuses(name):
-    from vislight.errors import SceneError
-    from vislight.preflight import load_checked
+    from vislight.core.errors import SceneError
+    from vislight.render.preflight import load_checked
 
     path = CORPUS / "scenes" / f"{name}.toml"
     field, _ = expectations(path)
@@ -208,7 +208,7 @@ def test_load_checked_refuses_what_the_cli_refuses(name):
 
 
 def test_load_checked_returns_the_warnings():
-    from vislight.preflight import load_checked
+    from vislight.render.preflight import load_checked
 
     scene, warnings = load_checked(CORPUS / "warn_scenes" / "quads.toml")
     assert scene.objects[0].shape == "mesh"
@@ -232,7 +232,7 @@ OUTPUT_MISTAKES = [
                                                              OUTPUT_MISTAKES])
 def test_an_output_path_that_cannot_be_written_is_one_line_before_any_work(argv, start,
                                                                            tmp_path, capfd):
-    from ui.main import main
+    from vislight_ui.main import main
 
     scene = tmp_path / "s.toml"
     scene.write_text('[window]\nsize = [200, 150]\n[[objects]]\nresolution = 16\n')

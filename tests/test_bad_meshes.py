@@ -7,9 +7,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from vislight.errors import MeshError
-from vislight.mesh_checks import check_mesh, is_closed, signed_volume
-from vislight.meshio import read_mesh
+from vislight.core.errors import MeshError
+from vislight.mesh.checks import check_mesh, is_closed, signed_volume
+from vislight.mesh.read import read_mesh
 
 MESHES = Path(__file__).parent / "bad_input" / "meshes"
 
@@ -146,7 +146,7 @@ def test_mesh_over_the_limit_after_triangulation(tmp_path):
 
 
 def test_big_mesh_through_the_cli(tmp_path, monkeypatch, capfd):
-    from ui.main import main
+    from vislight_ui.main import main
 
     path, n = _sphere(tmp_path, "big.stl", binary=True)
     scene = tmp_path / "s.toml"
@@ -173,7 +173,7 @@ def test_reads_are_cached_and_follow_the_file(tmp_path):
 
 
 def test_the_cache_is_bounded_in_bytes(tmp_path, monkeypatch):
-    from vislight import meshio
+    from vislight.mesh import read as meshio
 
     monkeypatch.setattr(meshio, "CACHE_BYTES", 60_000)
     monkeypatch.setattr(meshio, "_CACHE", type(meshio._CACHE)())

@@ -7,9 +7,9 @@ import json
 
 import pytest
 
-from vislight.bench import COLUMNS, BenchConfig, coarsest_meeting, run_bench, write_results
-from vislight.bench_charts import pareto_front, write_charts
 from vislight.cli import main
+from vislight.lab.bench import COLUMNS, BenchConfig, coarsest_meeting, run_bench, write_results
+from vislight.lab.bench_charts import pareto_front, write_charts
 
 
 @pytest.fixture(scope="module")

@@ -7,9 +7,9 @@ import json
 import numpy as np
 import pytest
 
-from vislight import metrics
 from vislight.cli import main
-from vislight.reference import render_reference
+from vislight.core import metrics
+from vislight.core.reference import render_reference
 from vislight.scene import parse_scene
 
 SCENE_TOML = """

@@ -3,8 +3,7 @@
 from __future__ import annotations
 
 import pytest
-
-from ui import main as entry
+from vislight_ui import main as entry
 
 
 @pytest.mark.parametrize(

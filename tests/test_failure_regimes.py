@@ -7,11 +7,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from vislight import metrics
-from vislight.reference import render_reference
+from vislight.core import metrics
+from vislight.core.reference import render_reference
+from vislight.core.regimes import regime_warnings
 from vislight.render.measure import measure, read_coverage
 from vislight.scene import apply_override, parse_scene
-from vislight.warnings import regime_warnings
 
 
 def _cell_centre_direction(resolution: int) -> np.ndarray:

@@ -100,9 +100,9 @@ def test_panels_edit_the_model_and_the_picture_follows(gui_window):  # noqa: F81
     err = win.transform_panel.last_errors
     assert err["model"] > 5.0 and err["inverse-transpose"] < 1e-6
     # the same numbers as `vislight normals` reports for this object
-    from vislight.normal_diagnostics import object_report
-    from vislight.normals import Surface
-    from vislight.transforms import object_matrix
+    from vislight.core.transforms import object_matrix
+    from vislight.normals.computed import Surface
+    from vislight.normals.diagnostics import object_report
 
     obj = doc.scene.objects[0]
     rep = object_report(vp.view.objects[0].mesh, Surface.of(obj), object_matrix(obj))

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 from gui_support import gui_window  # noqa: F401 - the fixture
 
-from vislight import autosave
+from vislight.scene import autosave
 
 pytestmark = pytest.mark.gui
 

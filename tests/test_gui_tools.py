@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from gui_support import SMALL_SCENE, covered, gui_window  # noqa: F401 - the fixture
 
-from vislight.lighting import LightingParams, shade
+from vislight.core.lighting import LightingParams, shade
 from vislight.scene import load_scene, scene_to_dict
 
 pytestmark = pytest.mark.gui
@@ -232,9 +232,9 @@ def test_metrics_show_frames_builds_warnings_and_the_reference_error(gui_window)
 
 def test_screenshot_command_writes_the_window(qtbot, tmp_path):
     from PIL import Image
+    from vislight_ui.app import run_app
 
-    from ui.app import run_app
-    from vislight.paths import SCENES_DIR
+    from vislight.core.resources import SCENES_DIR
 
     out = tmp_path / "shot.png"
     args = argparse.Namespace(scene=str(SCENES_DIR / "default.toml"), screenshot=str(out),

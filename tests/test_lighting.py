@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from vislight.lighting import LightingParams, reflect, shade
+from vislight.core.lighting import LightingParams, reflect, shade
 from vislight.scene import parse_scene
 
 

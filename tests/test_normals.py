@@ -7,14 +7,14 @@ import json
 import numpy as np
 import pytest
 
-from vislight import geometry as g
-from vislight.normal_diagnostics import (
+from vislight.core import geometry as g
+from vislight.core.transforms import angle_between_deg, compose
+from vislight.normals.computed import Surface, compute_normals, vertex_normals
+from vislight.normals.diagnostics import (
     diagnose,
-    exact_world_normals,
     normal_matrix_errors,
+    surface_world_normals,
 )
-from vislight.normals import Surface, compute_normals, vertex_normals
-from vislight.transforms import angle_between_deg, compose
 
 SHAPES = [
     (lambda r: g.sphere(0.5, r), Surface("sphere")),
@@ -160,7 +160,7 @@ def test_normal_matrices_against_the_exact_ellipsoid():
     mesh = g.sphere(0.5, 48)
     world = compose(scale=(1.0, 1.0, 3.0), rotate=(0.0, 0.0, 25.0))
     s = Surface("sphere")
-    exact, defined = exact_world_normals(mesh, s, world)
+    exact, defined = surface_world_normals(mesh, s, world)
     # independent: the gradient of x'^2/a^2 + ... at the transformed point, in the frame
     local = mesh.points * np.array([1.0, 1.0, 3.0])
     grad = local / np.array([0.25, 0.25, 2.25])
@@ -219,7 +219,7 @@ def test_mesh_file_diagnostics(tmp_path, capsys):
     import pyvista as pv
 
     from vislight.cli import main
-    from vislight.meshio import read_mesh
+    from vislight.mesh.read import read_mesh
 
     sph = pv.Sphere(radius=0.5, theta_resolution=16, phi_resolution=12)
     normals = np.asarray(sph.point_normals).copy()

@@ -12,9 +12,8 @@ from pathlib import Path
 
 import pytest
 
-from vislight import autosave
-from vislight.errors import SceneError
-from vislight.scene import SceneDocument, load_scene, parse_scene, save_scene
+from vislight.core.errors import SceneError
+from vislight.scene import SceneDocument, autosave, load_scene, parse_scene, save_scene
 from vislight.scene import load as load_module
 
 

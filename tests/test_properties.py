@@ -13,8 +13,8 @@ import pytest
 from hypothesis import HealthCheck, given, reject, settings
 from hypothesis import strategies as st
 
-from vislight.errors import SceneError
-from vislight.lighting import LightingParams, reflect, shade
+from vislight.core.errors import SceneError
+from vislight.core.lighting import LightingParams, reflect, shade
 from vislight.scene import Scene, load_scene, parse_scene, save_scene, scene_to_dict
 from vislight.scene.materials import preset_names
 from vislight.scene.schema import (

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from vislight import metrics
-from vislight.errors import VislightError
-from vislight.reference import hit_torus, render_reference
+from vislight.core import metrics
+from vislight.core.errors import VislightError
+from vislight.core.reference import hit_torus, render_reference
 from vislight.scene import apply_override, parse_scene
 
 SPHERE = {
@@ -38,8 +38,8 @@ def test_hit_points_lie_on_the_exact_surface(shape):
     s = scene_of(obj, camera={"position": [0.6, 1.5, 2.0]})
     ref = render_reference(s)
     assert ref.mask.sum() > 1000
-    from vislight.camera import PinholeCamera
-    from vislight.transforms import object_matrix
+    from vislight.core.camera import PinholeCamera
+    from vislight.core.transforms import object_matrix
 
     cam = PinholeCamera.from_scene(s)
     rays = cam.rays()[ref.mask]
@@ -64,7 +64,7 @@ def test_hit_points_lie_on_the_exact_surface(shape):
 
 
 def test_torus_march_agrees_with_the_quartic_roots_everywhere():
-    from vislight.camera import PinholeCamera
+    from vislight.core.camera import PinholeCamera
 
     s = scene_of({"shape": "torus", "radius": 0.5, "tube_radius": 0.2},
                  camera={"position": [0.3, 1.5, 2.0]})
@@ -100,7 +100,7 @@ def test_scaled_sphere_normals_are_the_exact_ellipsoid_gradient():
     s = scene_of({"shape": "sphere", "radius": 0.4, "transform": {"scale": [1.0, 1.0, 3.0]}},
                  camera={"position": [3.4, 1.6, 1.2], "view_up": [0, 0, 1], "view_angle": 40.0})
     ref = render_reference(s)
-    from vislight.camera import PinholeCamera
+    from vislight.core.camera import PinholeCamera
 
     cam = PinholeCamera.from_scene(s)
     p = cam.position + ref.depth[ref.mask][:, None] * cam.rays()[ref.mask]
@@ -224,7 +224,7 @@ def test_zero_size_shapes_cover_nothing_and_camera_inside_sees_the_inside():
     inside = render_reference(scene_of({"shape": "sphere", "radius": 5.0}))
     assert inside.mask.all()
     # two-sided: the inner face is lit with the flipped normal, pointing at the eye
-    from vislight.camera import PinholeCamera
+    from vislight.core.camera import PinholeCamera
 
     rays = PinholeCamera.from_scene(scene_of({"shape": "sphere", "radius": 5.0})).rays()
     assert np.all(np.sum(inside.normals * rays, -1) < 0)
@@ -304,7 +304,7 @@ def test_reference_agrees_with_vtk_builtin_phong_on_a_fine_sphere():
                   "transform": {"rotate": [60.0, 0.0, 20.0]}}]},
 ])
 def test_our_phong_shader_matches_vtk_builtin(render, extra):
-    """External check (issue 2, section 6): 2/255 max, 0.5/255 mean on interior pixels."""
+    """External check: 2/255 max, 0.5/255 mean on interior pixels."""
     from vislight.render.builtin import BuiltinView
     from vislight.render.measure import read_coverage
 

@@ -5,12 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from vislight.camera import PinholeCamera
-from vislight.geometry import sphere
-from vislight.lighting import LightingParams, shade
-from vislight.paths import SCENES_DIR
+from vislight.core.camera import PinholeCamera
+from vislight.core.geometry import sphere
+from vislight.core.lighting import LightingParams, shade
+from vislight.core.resources import SCENES_DIR
+from vislight.core.transforms import normal_matrix, object_matrix, transform_points
 from vislight.scene import apply_override, load_scene, parse_scene
-from vislight.transforms import normal_matrix, object_matrix, transform_points
 
 pytestmark = pytest.mark.render
 
@@ -145,8 +145,11 @@ def test_auto_resolution_is_marked_stale_and_rechosen(render):
     scene = apply_override(scene, "objects.0.material.shininess", 300.0)
     view.set_scene(scene, "objects.0.material.shininess")
     assert view.auto_stale == {0} and view.objects[0].resolution == before  # not yet
-    assert view.refresh_auto() == [0]
-    assert view.objects[0].resolution != before
+    from vislight.lab.autores import auto_resolutions
+
+    chosen = auto_resolutions(scene, sorted(view.auto_stale))
+    assert view.set_resolution(0, chosen[0])
+    assert view.objects[0].resolution == chosen[0] != before
     assert not view.auto_stale
 
 

@@ -6,8 +6,8 @@ import math
 
 import pytest
 
-from vislight.errors import SceneError
-from vislight.paths import SCENES_DIR
+from vislight.core.errors import SceneError
+from vislight.core.resources import SCENES_DIR
 from vislight.scene import (
     Scene,
     SceneDocument,

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from vislight.errors import ShaderError
+from vislight.core.errors import ShaderError
 from vislight.render.snippets import parse_compile_log
 
 MESA_LOG = """\

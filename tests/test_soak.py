@@ -38,7 +38,7 @@ BAD_SCENES = sorted((HERE / "bad_input" / "scenes").glob("*.toml"))
 
 
 def _fails_to_load(path: Path) -> bool:
-    from vislight.errors import SceneError
+    from vislight.core.errors import SceneError
     from vislight.scene import load_scene
 
     try:
@@ -49,7 +49,7 @@ def _fails_to_load(path: Path) -> bool:
 
 
 #: bad files the GUI's File > Open must refuse: those the loader rejects, and bad meshes
-#: (the scene-level checks of ``vislight.preflight`` are not called by the GUI yet)
+#: (the scene-level checks of ``vislight.render.preflight`` are not called by the GUI yet)
 BAD_FOR_GUI = [p for p in BAD_SCENES if p.name.startswith("mesh_") or _fails_to_load(p)]
 ACTIONS = int(os.environ.get("VISLIGHT_SOAK_ACTIONS", "2000"))
 WARMUP = min(200, ACTIONS // 4)

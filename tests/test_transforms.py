@@ -10,18 +10,10 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from vislight.errors import SceneError, VislightError
-from vislight.geometry import build, sphere
-from vislight.normal_error import (
-    angle_errors,
-    exact_world_normals,
-    naive_error_bound_deg,
-    normal_error,
-    tangents,
-)
-from vislight.paths import SCENES_DIR
-from vislight.scene import apply_override, load_scene, parse_scene
-from vislight.transforms import (
+from vislight.core.errors import SceneError, VislightError
+from vislight.core.geometry import build, sphere
+from vislight.core.resources import SCENES_DIR
+from vislight.core.transforms import (
     analyze,
     check_renderable,
     compose,
@@ -30,6 +22,14 @@ from vislight.transforms import (
     rotation_xyz,
     unit,
 )
+from vislight.normals.matrix_error import (
+    angle_errors,
+    exact_world_normals,
+    naive_error_bound_deg,
+    normal_error,
+    tangents,
+)
+from vislight.scene import apply_override, load_scene, parse_scene
 
 PROPS = settings(max_examples=150, deadline=None)
 finite = st.floats(-3.0, 3.0, allow_nan=False, allow_infinity=False)
@@ -244,9 +244,9 @@ def test_inverse_transpose_is_exact_on_every_shape_even_mirrored(shape):
 
 def test_angle_errors_agree_with_the_normals_diagnostics():
     """Two independent routes to the exact normal (transformed tangents here, the analytic
-    surface through inv(M)^T in vislight.normal_diagnostics) give the same errors."""
-    from vislight.normal_diagnostics import normal_matrix_errors
-    from vislight.normals import Surface
+    surface through inv(M)^T in vislight.normals.diagnostics) give the same errors."""
+    from vislight.normals.computed import Surface
+    from vislight.normals.diagnostics import normal_matrix_errors
 
     t = {"scale": [-1.0, 2.0, 0.5], "shear": [0.3, -0.4, 0.7], "rotate": [10, 20, 30]}
     for shape in ("sphere", "torus", "cylinder"):
@@ -263,7 +263,7 @@ def test_angle_errors_agree_with_the_normals_diagnostics():
 def test_computed_normals_include_their_own_error():
     obj = parse_scene({"objects": [{"shape": "cylinder", "normals": "computed",
                                     "transform": {"scale": [1, 1, 2]}}]}).objects[0]
-    from vislight.normals import vertex_normals
+    from vislight.normals.computed import vertex_normals
 
     mesh = build(obj, 16)
     mesh.normals = vertex_normals(mesh.points, mesh.faces)
@@ -298,7 +298,7 @@ def vtk_messages():
 
 
 def _interior(mask, band=2):
-    from vislight.metrics import erode
+    from vislight.core.metrics import erode
 
     return erode(mask, band)
 
@@ -366,8 +366,8 @@ def test_mirrored_sphere_renders_like_the_plain_one():
 def _flat_disk_expected(scene, m):
     """The exact flattened sphere: a disk (radius r in the plane M makes), lit with its
     plane normal facing the eye."""
-    from vislight.camera import PinholeCamera
-    from vislight.lighting import LightingParams, shade
+    from vislight.core.camera import PinholeCamera
+    from vislight.core.lighting import LightingParams, shade
 
     cam = PinholeCamera.from_scene(scene)
     rays = cam.rays()
@@ -443,8 +443,8 @@ def test_far_translation_of_the_whole_scene_keeps_the_image(render):
 
 
 def _against_reference(view, scene, mode):
-    from vislight.metrics import compare
-    from vislight.reference import render_reference
+    from vislight.core.metrics import compare
+    from vislight.core.reference import render_reference
     from vislight.render.measure import read_coverage
     from vislight.render.scene_view import read_pixels
 
@@ -504,8 +504,8 @@ def test_transforms_command_writes_charts_and_numbers(tmp_path, capsys):
 @pytest.mark.render
 def test_image_error_step_of_the_sweep(tmp_path):
     """One step of the image sweep (what image_error.png plots): shear k = 2."""
-    from vislight.transform_charts import image_chart
-    from vislight.transform_lab import angle_step, image_step
+    from vislight.lab.transform_charts import image_chart
+    from vislight.lab.transform_lab import angle_step, image_step
 
     base = load_scene(SCENES_DIR / "ellipsoid.toml")
     step = angle_step(base, "shear", 2.0)

@@ -7,7 +7,7 @@ import sys
 import time
 from pathlib import Path
 
-from vislight.errors import VislightError
+from vislight.core.errors import VislightError
 
 DEFAULT_SIZE = (1400, 900)
 
@@ -40,8 +40,9 @@ def application():
 
 def make_window(scene_path: str | None = None, size=DEFAULT_SIZE, settings=None):
     """Build the main window on a scene file (the default scene without one)."""
-    from ui.main_window import QtMainWindow
-    from vislight.paths import DEFAULT_SCENE
+    from vislight_ui.main_window import QtMainWindow
+
+    from vislight.core.resources import DEFAULT_SCENE
     from vislight.scene import SceneDocument
 
     doc = SceneDocument.open(scene_path or DEFAULT_SCENE)

@@ -1,7 +1,7 @@
 """The error against the exact reference, as a heatmap with a colour bar.
 
-The reference (:mod:`vislight.reference`) is ray-cast at the view's size with the view's
-current camera; :mod:`vislight.metrics` gives the per-pixel error (in 1/255) and the
+The reference (:mod:`vislight.core.reference`) is ray-cast at the view's size with the view's
+current camera; :mod:`vislight.core.metrics` gives the per-pixel error (in 1/255) and the
 statistics on the pixels both cover, minus a silhouette band.
 """
 
@@ -12,7 +12,7 @@ from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg
 from matplotlib.figure import Figure
 from PySide6 import QtWidgets
 
-from vislight.errors import VislightError
+from vislight.core.errors import VislightError
 
 
 def view_camera_scene(view):
@@ -38,8 +38,8 @@ def measure_view(view, band: int = 2):
     VislightError
         When the scene has no exact reference (a triangle mesh, a flattened matrix).
     """
-    from vislight.metrics import compare, compared_pixels, error_map
-    from vislight.reference import render_reference
+    from vislight.core.metrics import compare, compared_pixels, error_map
+    from vislight.core.reference import render_reference
     from vislight.render.measure import read_coverage
     from vislight.render.scene_view import read_pixels
 

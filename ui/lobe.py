@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 from PySide6 import QtCore, QtWidgets
+from vislight_ui.panels.base import QtPanel
 
-from ui.panels.base import QtPanel
-from vislight.warnings import highlight_width_deg
+from vislight.core.regimes import highlight_width_deg
 
 #: exponents drawn in grey for comparison
 REFERENCE_EXPONENTS = (1, 2, 8, 32, 128)

@@ -29,13 +29,13 @@ def add_gui_arguments(p: argparse.ArgumentParser) -> None:
 def run_gui(args: argparse.Namespace) -> int:
     """Open the main window (imports Qt only now)."""
     if not has_display():
-        from vislight.errors import VislightError
+        from vislight.core.errors import VislightError
 
         raise VislightError(
             "no display (DISPLAY is not set): run it on a desktop, under xvfb-run, or use "
             "`vislight run` to render headless", "gui"
         )
-    from ui.app import run_app
+    from vislight_ui.app import run_app
 
     return run_app(args)
 
@@ -55,7 +55,7 @@ def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if wants_gui(argv):
         argv = ["gui", *argv[1:2]] if len(argv) > 1 and not argv[1].startswith("-") else ["gui"]
-    return cli.main(argv, extra={"gui": ("ui.main_gui_command", "open the desktop GUI")})
+    return cli.main(argv, extra={"gui": ("vislight_ui.main_gui_command", "open the desktop GUI")})
 
 
 if __name__ == "__main__":

@@ -10,25 +10,24 @@ from __future__ import annotations
 from pathlib import Path
 
 from PySide6 import QtCore, QtGui, QtWidgets
+from vislight_ui.lobe import QtLobePlot
+from vislight_ui.panels.base import QtSelection
+from vislight_ui.panels.light import QtLightPanel
+from vislight_ui.panels.material import QtMaterialPanel
+from vislight_ui.panels.metrics import QtMetricsPanel
+from vislight_ui.panels.normals import QtNormalsPanel
+from vislight_ui.panels.scene import QtScenePanel
+from vislight_ui.panels.shading import QtShadingPanel
+from vislight_ui.panels.transform import QtTransformPanel
+from vislight_ui.probe import QtProbePanel
+from vislight_ui.shader_inspector import QtShaderInspector
+from vislight_ui.split_view import SPLIT_MODES, QtSplitView
+from vislight_ui.viewport import LightHandle, QtViewport
 
-from ui.lobe import QtLobePlot
-from ui.panels.base import QtSelection
-from ui.panels.light import QtLightPanel
-from ui.panels.material import QtMaterialPanel
-from ui.panels.metrics import QtMetricsPanel
-from ui.panels.normals import QtNormalsPanel
-from ui.panels.scene import QtScenePanel
-from ui.panels.shading import QtShadingPanel
-from ui.panels.transform import QtTransformPanel
-from ui.probe import QtProbePanel
-from ui.shader_inspector import QtShaderInspector
-from ui.split_view import SPLIT_MODES, QtSplitView
-from ui.viewport import LightHandle, QtViewport
-from vislight import autosave
-from vislight.errors import VislightError
-from vislight.preflight import load_checked
+from vislight.core.errors import VislightError
 from vislight.render.arrows import NormalArrows
-from vislight.scene import SceneDocument, get_value
+from vislight.render.preflight import load_checked
+from vislight.scene import SceneDocument, autosave, get_value
 
 SCENE_FILTER = "Scenes (*.toml);;All files (*)"
 PNG_FILTER = "PNG images (*.png)"

@@ -3,7 +3,7 @@
 A ``vtkCellPicker`` finds the triangle and the point under the mouse. The normal is the one
 the shader uses there: the mesh's object-space vertex normals interpolated with the pick's
 barycentric weights (or the face normal for flat shading) and taken to world space by the
-scene's normal matrix. The numbers are :func:`vislight.lighting.shade` at that point, the
+scene's normal matrix. The numbers are :func:`vislight.core.lighting.shade` at that point, the
 numpy twin of the GLSL, per RGB channel, as the lecture writes them::
 
     I = Ia ka + Id kd (n.l) + Is ks (r.v)^n
@@ -19,13 +19,13 @@ from dataclasses import dataclass
 import numpy as np
 import pyvista as pv
 from PySide6 import QtCore, QtWidgets
+from vislight_ui.panels.base import QtPanel
+from vislight_ui.widgets import mono_label
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkRenderingCore import vtkCellPicker
 
-from ui.panels.base import QtPanel
-from ui.widgets import mono_label
-from vislight.lighting import LightingParams, light_vectors, reflect, shade
-from vislight.transforms import normal_matrix, transform_points, unit
+from vislight.core.lighting import LightingParams, light_vectors, reflect, shade
+from vislight.core.transforms import normal_matrix, transform_points, unit
 
 ARROW_COLORS = {"n": (1.0, 1.0, 1.0), "l": (1.0, 0.85, 0.2), "r": (0.3, 0.9, 1.0),
                 "v": (1.0, 0.4, 1.0)}

@@ -1,6 +1,6 @@
 """The GUI pictures of the docs, made the way ``vislight gui --screenshot`` makes one.
 
-    xvfb-run -a -s "-screen 0 1600x1000x24" .venv/bin/python -m ui.screenshots docs/images
+    xvfb-run -a -s "-screen 0 1600x1000x24" .venv/bin/python -m vislight_ui.screenshots docs/images
 
 Writes ``gui_split.png`` (flat | Gouraud | Phong, linked cameras), ``gui_probe.png`` (the
 ellipsoid with both normal matrices' arrows and a probed point) and ``gui_error.png`` (a coarse
@@ -15,9 +15,9 @@ import sys
 from pathlib import Path
 
 from PySide6 import QtCore
+from vislight_ui.app import application, make_window, screenshot
 
-from ui.app import application, make_window, screenshot
-from vislight.paths import SCENES_DIR
+from vislight.core.resources import SCENES_DIR
 
 
 def _window(scene: Path, size=(1400, 900)):

@@ -13,10 +13,10 @@ from __future__ import annotations
 import re
 
 from PySide6 import QtGui, QtWidgets
+from vislight_ui.panels.base import QtPanel
 
-from ui.panels.base import QtPanel
-from vislight.errors import ShaderError
-from vislight.paths import SHADER_DIR
+from vislight.core.errors import ShaderError
+from vislight.core.resources import SHADER_DIR
 from vislight.render.snippets import SnippetSlot
 
 EXAMPLE = ("// e.g. show the lighting as a negative:\n"

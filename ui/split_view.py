@@ -8,10 +8,9 @@ from __future__ import annotations
 
 import numpy as np
 from PySide6 import QtCore, QtWidgets
+from vislight_ui.viewport import QtViewport
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkRenderingCore import vtkCamera
-
-from ui.viewport import QtViewport
 
 #: mode -> [(pane title, shading fields forced on every object)]
 SPLIT_MODES: dict[str, list[tuple[str, dict]]] = {

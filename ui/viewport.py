@@ -19,7 +19,8 @@ from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkInteractionWidgets import vtkSphereWidget
 from vtkmodules.vtkRenderingCore import vtkTextActor
 
-from vislight.errors import VislightError
+from vislight.core.errors import VislightError
+from vislight.lab.autores import auto_resolutions
 from vislight.render.scene_view import SceneView, read_pixels
 
 #: how long after the last edit "auto" resolutions are re-chosen (ms)
@@ -63,7 +64,9 @@ class QtViewport(QtWidgets.QWidget):
                                         off_screen=False)  # also under pyvista.OFF_SCREEN
         lay.addWidget(self.interactor)
         self.variant = variant or (lambda s: s)
-        self.view = SceneView(self.variant(scene), plotter=self.interactor, base_dir=base_dir)
+        shown = self.variant(scene)
+        self.view = SceneView(shown, plotter=self.interactor, base_dir=base_dir,
+                              resolutions=auto_resolutions(shown))
         self.interactor.enable_trackball_style()
         # the window's menus own the keyboard: no pyvista keys ("q" closes the plotter) and
         # no VTK style keys ("w" wireframe, "e"/"q" exit, "r" fit bounds)
@@ -103,7 +106,16 @@ class QtViewport(QtWidgets.QWidget):
         keep = bool(key) and not key.startswith("camera")  # an edit, not a new scene
         pose = (cam.GetPosition(), cam.GetFocalPoint(), cam.GetViewUp())
         try:
-            self.view.set_scene(self.variant(scene), key)
+            shown = self.variant(scene)
+            if not key:  # a new scene: the old choices are not its choices
+                self.view.resolutions.clear()
+            # objects drawn for the first time need their "auto" chosen now (the others
+            # keep the resolution drawn until the edits pause: see _on_auto_pause)
+            drawn = {oa.index for oa in self.view.objects} if key else set()
+            new = [i for i in range(len(shown.objects))
+                   if i not in drawn and i not in self.view.resolutions]
+            self.view.resolutions.update(auto_resolutions(shown, new))
+            self.view.set_scene(shown, key)
             if keep:  # a rebuild (another object, a new shape) leaves the user's camera
                 cam.SetPosition(*pose[0])
                 cam.SetFocalPoint(*pose[1])
@@ -120,7 +132,9 @@ class QtViewport(QtWidgets.QWidget):
 
     def _on_auto_pause(self) -> None:
         try:
-            changed = self.view.refresh_auto()
+            stale = sorted(self.view.auto_stale)
+            chosen = auto_resolutions(self.view.scene, stale)
+            changed = [i for i, res in chosen.items() if self.view.set_resolution(i, res)]
         except VislightError as exc:
             self.error.emit(exc.one_line())
             return

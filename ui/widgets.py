@@ -20,7 +20,7 @@ class QtFloatSlider(QtWidgets.QSlider):
     """A QSlider over a float range (``SLIDER_STEPS`` positions).
 
     superqt's QDoubleSlider does the same; importing superqt costs about half a second at
-    start-up here, which counts against the cold-start target of issue 7.
+    start-up here, which counts against the cold-start target.
     """
 
     float_changed = QtCore.Signal(float)

@@ -1,14 +1,16 @@
 """vislight: a lab for the Phong illumination model.
 
-The core is split in two layers:
+Layers, from the bottom:
 
-* numpy-only math that needs no OpenGL: :mod:`vislight.scene` (the scene model),
-  :mod:`vislight.lighting` (the equations), :mod:`vislight.geometry` (tessellations with
-  analytic normals), :mod:`vislight.transforms` (model and normal matrices),
-  :mod:`vislight.camera` (the pinhole camera shared with VTK);
-* VTK adapters in :mod:`vislight.render`, built on the math.
+* :mod:`vislight.core`: the math in numpy (lighting equations, geometry, transforms,
+  camera, the exact reference renderer, metrics);
+* :mod:`vislight.normals`, :mod:`vislight.scene` and :mod:`vislight.mesh`: normals, the
+  scene model, users' mesh files;
+* :mod:`vislight.render`: the VTK adapters (our GLSL as shader replacements);
+* :mod:`vislight.lab`: the bench, the transform lab, the automatic resolution;
+* :mod:`vislight.cli`: the command line.
 
-Nothing in ``vislight`` imports Qt; the GUI lives in the ``ui`` package.
+Nothing in ``vislight`` imports Qt; the GUI is the ``vislight_ui`` package.
 """
 
 __version__ = "0.1.0"

@@ -6,7 +6,7 @@ from typing import Any
 
 from PySide6 import QtCore, QtWidgets
 
-from vislight.errors import VislightError
+from vislight.core.errors import VislightError
 from vislight.scene import SceneDocument
 
 

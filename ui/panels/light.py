@@ -6,8 +6,8 @@ The position can also be dragged with the handle in the 3D view (see
 
 from __future__ import annotations
 
-from ui.panels.base import QtPanel, form
-from ui.widgets import QtColorEdit, QtVectorEdit, combo, set_combo
+from vislight_ui.panels.base import QtPanel, form
+from vislight_ui.widgets import QtColorEdit, QtVectorEdit, combo, set_combo
 
 LIGHT_TYPES = ("point", "directional")
 

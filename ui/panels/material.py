@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
-from ui.panels.base import QtPanel, form
-from ui.widgets import QtColorEdit, QtSliderEdit, combo, set_combo
+from vislight_ui.panels.base import QtPanel, form
+from vislight_ui.widgets import QtColorEdit, QtSliderEdit, combo, set_combo
+
 from vislight.scene.materials import load_presets
 
 CUSTOM = "(custom)"

@@ -8,11 +8,11 @@ from __future__ import annotations
 from collections import deque
 
 from PySide6 import QtCore, QtWidgets
+from vislight_ui.panels.base import QtPanel
+from vislight_ui.widgets import mono_label
 
-from ui.panels.base import QtPanel
-from ui.widgets import mono_label
-from vislight.errors import VislightError
-from vislight.warnings import regime_warnings
+from vislight.core.errors import VislightError
+from vislight.core.regimes import regime_warnings
 
 #: the largest view (pixels) for which the error is recomputed after every change
 LIVE_PIXELS = 320 * 240
@@ -93,7 +93,7 @@ class QtMetricsPanel(QtPanel):
 
     def compare_now(self) -> bool:
         """Measure the view against the reference and show the heatmap."""
-        from ui.error_map import QtErrorMap, measure_view
+        from vislight_ui.error_map import QtErrorMap, measure_view
 
         if self.error_map is None:
             self.error_map = QtErrorMap()
@@ -118,7 +118,7 @@ class QtMetricsPanel(QtPanel):
         return True
 
     def _show_overlay(self, err) -> None:
-        from ui.error_map import ViewHeatmapOverlay
+        from vislight_ui.error_map import ViewHeatmapOverlay
 
         if self.overlay is None:
             self.overlay = ViewHeatmapOverlay(self.viewport)

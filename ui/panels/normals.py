@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 from PySide6 import QtWidgets
-
-from ui.panels.base import QtPanel, form
-from ui.widgets import QtSliderEdit, combo, set_combo, set_silently
+from vislight_ui.panels.base import QtPanel, form
+from vislight_ui.widgets import QtSliderEdit, combo, set_combo, set_silently
 
 WHICH = ("model", "inverse-transpose", "both")
 AT = ("vertices", "faces")

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 from PySide6 import QtWidgets
+from vislight_ui.panels.base import QtPanel, form
+from vislight_ui.widgets import QtVectorEdit, combo, set_combo, set_silently, spin_box
 
-from ui.panels.base import QtPanel, form
-from ui.widgets import QtVectorEdit, combo, set_combo, set_silently, spin_box
 from vislight.scene.load import scene_to_dict
 from vislight.scene.schema import APEX_MODES, NORMAL_SOURCES, SHAPES
 

@@ -7,9 +7,9 @@ to that object's override (``[[objects]].shading``), as the scene file allows.
 from __future__ import annotations
 
 from PySide6 import QtWidgets
+from vislight_ui.panels.base import QtPanel, form
+from vislight_ui.widgets import combo, set_combo, set_silently
 
-from ui.panels.base import QtPanel, form
-from ui.widgets import combo, set_combo, set_silently
 from vislight.scene.schema import INTERPOLATIONS, MODELS, NORMAL_MATRICES, TERMS
 
 SCOPES = ("all objects", "this object")

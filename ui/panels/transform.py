@@ -9,16 +9,16 @@ from __future__ import annotations
 
 import numpy as np
 from PySide6 import QtCore, QtWidgets
+from vislight_ui.panels.base import QtPanel, form
+from vislight_ui.widgets import QtSliderEdit, QtVectorEdit, mono_label
 
-from ui.panels.base import QtPanel, form
-from ui.widgets import QtSliderEdit, QtVectorEdit, mono_label
-from vislight.transforms import analyze, normal_matrix, object_matrix
+from vislight.core.transforms import analyze, normal_matrix, object_matrix
 
 
 def max_angle_errors(mesh, world: np.ndarray, obj=None) -> dict[str, float]:
     """Largest angle (degrees) of each normal matrix's normals from the exact ones.
 
-    The numbers of ``vislight normals`` (:func:`vislight.normal_diagnostics.
+    The numbers of ``vislight normals`` (:func:`vislight.normals.diagnostics.
     normal_matrix_errors`): the mesh's vertex normals through each normal matrix against
     the exact normals of the transformed surface (the analytic surface's, or the
     transformed triangles' for a mesh file).
@@ -37,8 +37,8 @@ def max_angle_errors(mesh, world: np.ndarray, obj=None) -> dict[str, float]:
     dict
         ``{"model": deg, "inverse-transpose": deg}`` (NaN where nothing is defined).
     """
-    from vislight.normal_diagnostics import normal_matrix_errors
-    from vislight.normals import Surface
+    from vislight.normals.computed import Surface
+    from vislight.normals.diagnostics import normal_matrix_errors
 
     surface = Surface.of(obj) if obj is not None else None
     errs = normal_matrix_errors(mesh, surface, world, ("model", "inverse-transpose"))

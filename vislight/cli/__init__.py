@@ -9,26 +9,21 @@ from __future__ import annotations
 
 import argparse
 import importlib
-import importlib.util
 import os
 import sys
 import warnings
 
 from vislight import __version__
-from vislight.errors import VislightError
+from vislight.core.errors import VislightError
 
 #: subcommand -> (module, one-line help)
 COMMANDS: dict[str, tuple[str, str]] = {
     "render": ("vislight.cli.render", "render a scene offscreen to a PNG"),
-    "run": ("vislight.cli.run", "the main job without a display: render the shipped scenes to out/"),
-}
-
-#: commands other issues add register here too; missing modules are skipped
-OPTIONAL_COMMANDS: dict[str, tuple[str, str]] = {
     "compare": ("vislight.cli.compare", "render through VTK and the exact reference; print the error"),
     "normals": ("vislight.cli.normals", "normals diagnostics and a render with the normals as arrows"),
-    "bench": ("vislight.cli.bench", "sweep shapes x shading x resolution: frame time against error"),
     "transforms": ("vislight.cli.transforms", "normal-matrix error against anisotropy and shear"),
+    "bench": ("vislight.cli.bench", "sweep shapes x shading x resolution: frame time against error"),
+    "run": ("vislight.cli.run", "the main job without a display: render the shipped scenes to out/"),
 }
 
 
@@ -40,11 +35,7 @@ def build_parser(extra: dict[str, tuple[str, str]] | None = None) -> argparse.Ar
     )
     parser.add_argument("--version", action="version", version=f"vislight {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    table = {**COMMANDS}
-    for name, spec in OPTIONAL_COMMANDS.items():
-        if importlib.util.find_spec(spec[0]) is not None:
-            table[name] = spec
-    table.update(extra or {})
+    table = {**COMMANDS, **(extra or {})}
     for name, (module, help_text) in table.items():
         p = sub.add_parser(name, help=help_text, description=help_text)
         mod = importlib.import_module(module)

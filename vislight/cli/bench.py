@@ -27,11 +27,11 @@ def run(args: argparse.Namespace) -> int:
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
 
-    from vislight.bench import BenchConfig, run_bench, write_results
-    from vislight.bench_charts import write_charts
     from vislight.cli.common import parse_size
     from vislight.cli.outputs import check_output_dir
-    from vislight.errors import VislightError
+    from vislight.core.errors import VislightError
+    from vislight.lab.bench import BenchConfig, run_bench, write_results
+    from vislight.lab.bench_charts import write_charts
 
     check_output_dir(args.out, "-o")
     cfg = BenchConfig.quick() if args.quick else BenchConfig()

@@ -7,8 +7,8 @@ import os
 import sys
 from pathlib import Path
 
-from vislight.atomic_write import atomic_output
-from vislight.errors import VislightError
+from vislight.core.atomic_write import atomic_output
+from vislight.core.errors import VislightError
 from vislight.scene import Scene, apply_override, load_scene, parse_override
 
 
@@ -79,7 +79,7 @@ def scene_from_args(args: argparse.Namespace) -> tuple[Scene, Path]:
     if args.size:
         scene = apply_override(scene, "window.size", list(parse_size(args.size)), file="--size")
     # files the scene names, transforms, the light: all checked before VTK opens a window
-    from vislight.preflight import check_scene
+    from vislight.render.preflight import check_scene
 
     for warning in check_scene(scene, str(path), path.parent):
         print(f"warning: {path}: {warning}", file=sys.stderr)

@@ -57,7 +57,7 @@ def save_heatmap(path, render, reference, error, title: str = "") -> None:
 def run(args: argparse.Namespace) -> int:
     """Render, ray-cast, compare; print figures and write the picture."""
     if args.band < 0:
-        from vislight.errors import VislightError
+        from vislight.core.errors import VislightError
 
         raise VislightError(f"expected a band of 0 or more pixels, got {args.band}", "--band")
     from vislight.cli.outputs import check_output_file
@@ -66,17 +66,17 @@ def run(args: argparse.Namespace) -> int:
     scene, path = scene_from_args(args)
     import numpy as np
 
-    from vislight.autores import auto_choices
-    from vislight.metrics import compared_pixels, error_map
-    from vislight.reference import check_reference_object
+    from vislight.core.metrics import compared_pixels, error_map
+    from vislight.core.reference import check_reference_object
+    from vislight.core.regimes import regime_warnings
+    from vislight.lab.autores import auto_choices, resolve_scene
     from vislight.render.measure import measure
-    from vislight.warnings import regime_warnings
 
     for i, obj in enumerate(scene.objects):
         check_reference_object(obj, i, str(path))
     for w in regime_warnings(scene):
         print(f"warning: {path}: {w}", file=sys.stderr)
-    m = measure(scene, base_dir=path.parent, terms=not args.no_terms, band=args.band,
+    m = measure(resolve_scene(scene), base_dir=path.parent, terms=not args.no_terms, band=args.band,
                 file=str(path))
     c = m.comparison
     if c.error.pixels == 0:

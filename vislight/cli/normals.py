@@ -2,7 +2,7 @@
 
 For every object: the angle between its normals, sent through each normal matrix
 (``inverse-transpose`` and the lecture's ``model``), and the exact normals of the
-transformed surface; the mesh checks of :func:`vislight.normal_diagnostics.diagnose`
+transformed surface; the mesh checks of :func:`vislight.normals.diagnostics.diagnose`
 (NaN/zero, inward, seams, degenerate faces); for analytic shapes, how far normals computed
 from the faces (area- and angle-weighted, and VTK's ``vtkPolyDataNormals``) are from the
 exact ones. With ``-o`` it renders the scene with the normals drawn as arrows.
@@ -27,8 +27,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def computed_errors(mesh, surface, feature_angle: float) -> dict:
     """Exact-normal error of normals computed from the faces: ours (area, angle) and VTK's."""
-    from vislight.normal_diagnostics import angle_stats, diagnose
-    from vislight.normals import compute_normals
+    from vislight.normals.computed import compute_normals
+    from vislight.normals.diagnostics import angle_stats, diagnose
     from vislight.render.vtk_normals import vtk_normals
 
     out = {}
@@ -43,13 +43,13 @@ def computed_errors(mesh, surface, feature_angle: float) -> dict:
 
 def object_entry(scene, i: int, base_dir, with_computed: bool = True) -> dict:
     """The JSON entry of object ``i``."""
-    from vislight.normal_diagnostics import object_report
-    from vislight.normals import Surface
-    from vislight.render.scene_view import object_mesh, resolve_resolution
-    from vislight.transforms import object_matrix
+    from vislight.core.transforms import object_matrix
+    from vislight.normals.computed import Surface
+    from vislight.normals.diagnostics import object_report
+    from vislight.render.scene_view import fixed_resolution, object_mesh
 
     obj = scene.objects[i]
-    res = resolve_resolution(obj, scene, i) if obj.shape != "mesh" else None
+    res = fixed_resolution(obj) if obj.shape != "mesh" else None
     mesh = object_mesh(obj, base_dir, res)
     surface = Surface.of(obj)
     entry = {"index": i, "shape": obj.shape, "normals": obj.normals}
@@ -77,6 +77,9 @@ def run(args: argparse.Namespace) -> int:
 
     check_output_file(args.output, "-o")
     scene, path = scene_from_args(args)
+    from vislight.lab.autores import resolve_scene
+
+    scene = resolve_scene(scene)
     base = path.parent
     result = {"scene": str(path),
               "objects": [object_entry(scene, i, base, not args.no_computed)

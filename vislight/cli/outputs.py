@@ -9,7 +9,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from vislight.errors import VislightError
+from vislight.core.errors import VislightError
 
 
 def _writable_parent(path: Path, option: str) -> None:

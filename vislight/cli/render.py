@@ -36,19 +36,21 @@ def render_stats(view, frames: int) -> dict:
 def run(args: argparse.Namespace) -> int:
     """Render; write the PNG (atomically) and print figures."""
     if args.frames < 1:
-        from vislight.errors import VislightError
+        from vislight.core.errors import VislightError
 
         raise VislightError(f"expected at least 1 frame, got {args.frames}", "--frames")
     from vislight.cli.outputs import check_output_file
 
     check_output_file(args.output, "-o")
     scene, path = scene_from_args(args)
+    from vislight.core.regimes import regime_warnings
     from vislight.render.scene_view import SceneView, read_pixels
-    from vislight.warnings import regime_warnings
 
     for w in regime_warnings(scene):
         print(f"warning: {path}: {w}", file=sys.stderr)
-    view = SceneView(scene, base_dir=path.parent)
+    from vislight.lab.autores import resolve_scene
+
+    view = SceneView(resolve_scene(scene), base_dir=path.parent)
     try:
         stats = render_stats(view, args.frames)
         image = read_pixels(view.plotter.ren_win)
@@ -58,7 +60,7 @@ def run(args: argparse.Namespace) -> int:
         save_png(args.output, image)
         stats["output"] = str(args.output)
     if any(o.resolution == "auto" for o in scene.objects):
-        from vislight.autores import auto_choices  # cached: the render chose them already
+        from vislight.lab.autores import auto_choices  # cached: the render chose them already
 
         stats["auto"] = auto_choices(scene)
     if args.json:

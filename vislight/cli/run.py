@@ -6,7 +6,7 @@ import argparse
 from pathlib import Path
 
 from vislight.cli.common import save_png
-from vislight.paths import DEFAULT_SCENE, SCENES_DIR
+from vislight.core.resources import DEFAULT_SCENE, SCENES_DIR
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -21,6 +21,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     """Render the default scene (and the other shipped scenes) headless into ``out/``."""
     from vislight.cli.outputs import check_output_dir
+    from vislight.lab.autores import resolve_scene
     from vislight.render.scene_view import SceneView
     from vislight.scene import load_scene
 
@@ -33,7 +34,7 @@ def run(args: argparse.Namespace) -> int:
     print(f"no display: rendering {len(scenes)} scene(s) headless into {out.resolve()}/")
     for path in scenes:
         scene = load_scene(path)
-        view = SceneView(scene, base_dir=path.parent)
+        view = SceneView(resolve_scene(scene), base_dir=path.parent)
         try:
             image = view.image()
             tris = view.triangles

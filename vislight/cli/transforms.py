@@ -19,7 +19,7 @@ import json
 import time
 from pathlib import Path
 
-from vislight.paths import SCENES_DIR
+from vislight.core.resources import SCENES_DIR
 
 SHORT = {"model": "model", "inverse-transpose": "inv-T",
          "inverse-transpose-unnormalized": "inv-T unnorm."}
@@ -43,15 +43,15 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def object_reports(scene, file: str) -> list[dict]:
     """Matrix report and per-mode angle errors for every object of ``scene``."""
-    from vislight.normal_error import normal_error
-    from vislight.render.scene_view import object_mesh, resolve_resolution
-    from vislight.transforms import NORMAL_MATRIX_MODES, analyze, object_matrix
+    from vislight.core.transforms import NORMAL_MATRIX_MODES, analyze, object_matrix
+    from vislight.normals.matrix_error import normal_error
+    from vislight.render.scene_view import fixed_resolution, object_mesh
 
     out = []
     for i, obj in enumerate(scene.objects):
         m = object_matrix(obj)
         rep = analyze(m)
-        res = resolve_resolution(obj, scene, i) if obj.shape != "mesh" else None
+        res = fixed_resolution(obj) if obj.shape != "mesh" else None
         mesh = object_mesh(obj, Path(file).parent, res)
         errors = {}
         for mode in NORMAL_MATRIX_MODES:
@@ -76,7 +76,7 @@ def _print_reports(reports: list[dict], file: str) -> None:
 
 
 def _print_sweep(name: str, steps) -> None:
-    from vislight.transforms import NORMAL_MATRIX_MODES
+    from vislight.core.transforms import NORMAL_MATRIX_MODES
 
     head = f"  {name:>10s} {'cond':>6s} " + " ".join(
         f"{SHORT[m] + ' max/mean':>22s}" for m in NORMAL_MATRIX_MODES)
@@ -95,14 +95,17 @@ def run(args: argparse.Namespace) -> int:
     """Report the scene's matrices, run both sweeps, write charts and numbers."""
     from vislight.cli.common import atomic_output, scene_from_args
     from vislight.cli.outputs import check_output_dir
-    from vislight.transform_charts import angle_chart, gallery, image_chart
-    from vislight.transform_lab import SWEEPS, run_sweep
+    from vislight.lab.transform_charts import angle_chart, gallery, image_chart
+    from vislight.lab.transform_lab import SWEEPS, run_sweep
 
     check_output_dir(args.output, "-o")
     args.size = getattr(args, "size", None)
     scene, path = scene_from_args(args)  # validated and checked like every other command
+    from vislight.lab.autores import resolve_scene
+
+    scene = resolve_scene(scene)
     if scene.objects and scene.objects[0].shape == "mesh":
-        from vislight.errors import VislightError
+        from vislight.core.errors import VislightError
 
         raise VislightError("the sweeps need an analytic shape as the first object, not a mesh",
                             str(path), "[[objects]][0].shape")

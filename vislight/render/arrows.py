@@ -36,11 +36,11 @@ from dataclasses import dataclass, field
 import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
 
-from vislight.geometry import TriMesh
-from vislight.normal_diagnostics import normal_matrix_errors
-from vislight.normals import Surface, cross
-from vislight.render import _vtk as vtk
-from vislight.transforms import SCENE_NORMAL_MATRIX_MODES, angle_between_deg, normal_matrix, unit
+from vislight import _vtk as vtk
+from vislight.core.geometry import TriMesh
+from vislight.core.transforms import SCENE_NORMAL_MATRIX_MODES, angle_between_deg, normal_matrix, unit
+from vislight.normals.computed import Surface, cross
+from vislight.normals.diagnostics import normal_matrix_errors
 
 TECHNIQUES = ("lines", "geometry", "instanced")
 #: measured fastest on this machine (benchmarks/bench_glyphs.py, docs/normals.md)

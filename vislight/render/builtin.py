@@ -22,16 +22,16 @@ from pathlib import Path
 import numpy as np
 import pyvista as pv
 
-from vislight.errors import VislightError
-from vislight.render import _vtk as vtk
+from vislight import _vtk as vtk
+from vislight.core.errors import VislightError
+from vislight.core.transforms import object_matrix
 from vislight.render.scene_view import (
+    fixed_resolution,
     mesh_actor,
     object_mesh,
     read_pixels,
-    resolve_resolution,
     set_camera,
 )
-from vislight.transforms import object_matrix
 
 
 def _check(scene) -> None:
@@ -109,7 +109,7 @@ class BuiltinView:
                 continue
             res = resolution if obj.shape != "mesh" else None
             if res is None and obj.shape != "mesh":
-                res = resolve_resolution(obj, scene, i)
+                res = fixed_resolution(obj)
             mesh = object_mesh(obj, base_dir, res)
             self.triangles += mesh.n_faces
             _mapper, actor = mesh_actor(mesh, object_matrix(obj))
@@ -140,13 +140,3 @@ class BuiltinView:
     def close(self) -> None:
         """Release the plotter."""
         self.plotter.close()
-
-
-def render_builtin(scene, base_dir: Path | None = None,
-                   resolution: int | None = None) -> np.ndarray:
-    """Render a scene with VTK's built-in Phong lighting; return the uint8 image."""
-    view = BuiltinView(scene, base_dir, resolution)
-    try:
-        return view.image()
-    finally:
-        view.close()

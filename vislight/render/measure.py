@@ -7,8 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
-from vislight.metrics import TERMS, Comparison, compare
-from vislight.reference import ReferenceImage, render_reference
+from vislight.core.metrics import TERMS, Comparison, compare
+from vislight.core.reference import ReferenceImage, render_reference
 from vislight.render.readback import (
     read_coverage,  # noqa: F401  (imported from here too)
     read_frame,

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from vislight.render import _vtk as vtk
+from vislight import _vtk as vtk
 
 
 def _read_buffer(ren_win: vtk.vtkRenderWindow, zbuffer: bool) -> np.ndarray:

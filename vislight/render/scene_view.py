@@ -15,11 +15,12 @@ from pathlib import Path
 import numpy as np
 import pyvista as pv
 
-from vislight.errors import VislightError
-from vislight.geometry import TriMesh, build
-from vislight.meshio import read_mesh, resolve_path
-from vislight.normals import compute_normals
-from vislight.render import _vtk as vtk
+from vislight import _vtk as vtk
+from vislight.core.errors import VislightError
+from vislight.core.geometry import TriMesh, build
+from vislight.core.transforms import check_renderable, object_matrix
+from vislight.mesh.read import read_mesh, resolve_path
+from vislight.normals.computed import compute_normals
 from vislight.render.readback import read_pixels
 from vislight.render.shader import (
     PROGRAMS,
@@ -28,7 +29,6 @@ from vislight.render.shader import (
     install_replacements,
 )
 from vislight.scene import Scene
-from vislight.transforms import check_renderable, object_matrix
 
 #: keys of an object whose change needs new geometry (the rest are uniforms)
 GEOMETRY_KEYS = {"shape", "radius", "height", "tube_radius", "size", "path", "resolution",
@@ -52,22 +52,24 @@ def object_mesh(obj, base_dir: Path | None = None, resolution: int | None = None
             mesh = compute_normals(mesh, "angle", obj.feature_angle)
         return mesh
     if resolution is None:
-        resolution = resolve_resolution(obj)
+        resolution = fixed_resolution(obj)
     mesh = build(obj, resolution)
     if obj.normals == "computed":
         mesh = compute_normals(mesh, "angle", obj.feature_angle)
     return mesh
 
 
-def resolve_resolution(obj, scene=None, index: int | None = None) -> int:
-    """The object's resolution, choosing one when it says ``"auto"``."""
-    if obj.resolution != "auto":
-        return int(obj.resolution)
-    if scene is None:
-        raise VislightError('resolution = "auto" needs the whole scene to choose from')
-    from vislight.autores import choose_resolution
+def fixed_resolution(obj) -> int:
+    """The object's whole-number resolution.
 
-    return choose_resolution(scene, index).resolution
+    ``resolution = "auto"`` is chosen before drawing, by
+    :func:`vislight.lab.autores.resolve_scene` (or ``auto_resolutions``); the renderer
+    itself never chooses.
+    """
+    if obj.resolution == "auto":
+        raise VislightError('resolution = "auto" is chosen before drawing: pass the scene '
+                            "through vislight.lab.autores.resolve_scene first", None, "resolution")
+    return int(obj.resolution)
 
 
 def to_polydata(mesh: TriMesh) -> pv.PolyData:
@@ -152,11 +154,17 @@ class SceneView:
         Where to draw; an offscreen plotter of the scene's window size by default.
     base_dir : Path, optional
         The folder mesh paths are relative to (the scene file's).
+    resolutions : dict, optional
+        Object index -> whole-number resolution for the objects whose ``resolution`` is
+        ``"auto"`` (what :func:`vislight.lab.autores.auto_resolutions` chose).
     """
 
-    def __init__(self, scene, plotter: pv.Plotter | None = None, base_dir: Path | None = None):
+    def __init__(self, scene, plotter: pv.Plotter | None = None, base_dir: Path | None = None,
+                 resolutions: dict[int, int] | None = None):
         self.scene = scene
         self.base_dir = base_dir
+        #: the chosen resolutions of the "auto" objects
+        self.resolutions: dict[int, int] = dict(resolutions or {})
         if plotter is None:
             plotter = pv.Plotter(off_screen=True, window_size=list(scene.window.size))
         self.plotter = plotter
@@ -168,7 +176,8 @@ class SceneView:
 
         self.overlays.append(NormalArrows())
         self.frame_ms: list[float] = []
-        #: objects with resolution = "auto" whose choice may be out of date (see refresh_auto)
+        #: objects with resolution = "auto" whose choice may be out of date: the owner
+        #: re-chooses (``auto_resolutions``) and calls :meth:`set_resolution`
         self.auto_stale: set[int] = set()
         self._setup_window()
         self._setup_light()
@@ -210,7 +219,7 @@ class SceneView:
     def _make_object(self, i: int, obj) -> ObjectActor:
         world = object_matrix(obj)
         check_renderable(world)
-        res = resolve_resolution(obj, self.scene, i) if obj.shape != "mesh" else None
+        res = self._resolution(i) if obj.shape != "mesh" else None
         mesh = object_mesh(obj, self.base_dir, res)
         mapper, actor = mesh_actor(mesh, world)
         actor.SetVisibility(bool(obj.visible))
@@ -221,10 +230,31 @@ class SceneView:
         self.renderer.AddActor(actor)
         return ObjectActor(i, mesh, mapper, actor, uniforms, res, world)
 
+    def _resolution(self, i: int) -> int:
+        """Object ``i``'s resolution: its own, the chosen one, or (stale) the one drawn."""
+        obj = self.scene.objects[i]
+        if obj.resolution != "auto":
+            return int(obj.resolution)
+        if i in self.resolutions:
+            return self.resolutions[i]
+        if i < len(self.objects) and self.objects[i].resolution:
+            self.auto_stale.add(i)
+            return self.objects[i].resolution
+        return fixed_resolution(obj)
+
+    def set_resolution(self, i: int, resolution: int) -> bool:
+        """Draw "auto" object ``i`` at ``resolution``; return whether its mesh changed."""
+        self.resolutions[i] = int(resolution)
+        self.auto_stale.discard(i)
+        if self.objects[i].resolution == int(resolution):
+            return False
+        self._update_geometry(i)
+        return True
+
     def _update_geometry(self, i: int) -> None:
         oa = self.objects[i]
         obj = self.scene.objects[i]
-        res = resolve_resolution(obj, self.scene, i) if obj.shape != "mesh" else None
+        res = self._resolution(i) if obj.shape != "mesh" else None
         oa.mesh = object_mesh(obj, self.base_dir, res)
         oa.resolution = res
         oa.mapper.SetInputData(to_polydata(oa.mesh))
@@ -282,12 +312,10 @@ class SceneView:
                 oa.actor.SetVisibility(bool(obj.visible))
             elif sub in GEOMETRY_KEYS:
                 self._update_geometry(i)
-        if head == "quality":
-            self.refresh_auto(all_auto=True)
-        elif head in ("objects", "shading", "light", "camera", "window"):
+        if head in ("quality", "objects", "shading", "light", "camera", "window"):
             # an "auto" resolution depends on the object's shape, shading, material and view:
-            # mark it stale; refresh_auto() re-chooses (the CLI builds after all edits; the
-            # GUI calls it when the user pauses, as choosing takes a few tenths of a second)
+            # mark it stale; the owner re-chooses (the CLI resolves before building; the GUI
+            # when the user pauses, as choosing takes a few tenths of a second)
             for oa in self.objects:
                 if self.scene.objects[oa.index].resolution == "auto" and (
                     head != "objects" or int(parts[1]) == oa.index
@@ -295,20 +323,6 @@ class SceneView:
                     self.auto_stale.add(oa.index)
         for ov in self.overlays:
             ov.apply(self, key)
-
-    def refresh_auto(self, all_auto: bool = False) -> list[int]:
-        """Re-choose the stale ``"auto"`` resolutions; return the objects re-tessellated."""
-        todo = {
-            oa.index for oa in self.objects if self.scene.objects[oa.index].resolution == "auto"
-        } if all_auto else set(self.auto_stale)
-        self.auto_stale.clear()
-        changed = []
-        for i in sorted(todo):
-            before = self.objects[i].resolution
-            self._update_geometry(i)
-            if self.objects[i].resolution != before:
-                changed.append(i)
-        return changed
 
     def apply_camera(self) -> None:
         """Set VTK's camera from the scene."""

@@ -24,10 +24,10 @@ import hashlib
 
 import numpy as np
 
-from vislight.lighting import INTERPOLATION_CODES, MODEL_CODES
-from vislight.paths import SHADER_DIR
-from vislight.render import _vtk as vtk
-from vislight.transforms import analyze, normal_matrix, orientation
+from vislight import _vtk as vtk
+from vislight.core.lighting import INTERPOLATION_CODES, MODEL_CODES
+from vislight.core.resources import SHADER_DIR
+from vislight.core.transforms import analyze, normal_matrix, orientation
 
 LIGHT_IMPL = "//VTK::Light::Impl"
 
@@ -43,8 +43,6 @@ def _program(prefix: str) -> tuple:
 
 #: program name -> (stage, VTK tag, replace_first, GLSL files) in the order they are applied
 PROGRAMS = {"phong": _program("phong"), "gouraud_flat": _program("gouraud_flat")}
-#: the replacements of the Phong shading program (the default)
-REPLACEMENTS = PROGRAMS["phong"]
 
 
 def program_for(interpolation: str) -> str:

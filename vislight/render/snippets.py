@@ -6,7 +6,7 @@ read ``vlColor`` and the ``vl*`` uniforms (and, in the per-fragment program, ``v
 the camera-relative position) and change ``fragOutput0``. VTK compiles shaders only when it draws, and
 prints a failure (with the whole numbered source) to its output window; here that output
 is captured instead, the error line is mapped back to the snippet's own line numbers and
-raised as one :class:`~vislight.errors.ShaderError`, and the last snippet that compiled is
+raised as one :class:`~vislight.core.errors.ShaderError`, and the last snippet that compiled is
 put back, so the view keeps drawing.
 
 Examples
@@ -24,8 +24,8 @@ import contextlib
 import re
 from dataclasses import dataclass
 
-from vislight.errors import ShaderError
-from vislight.render import _vtk as vtk
+from vislight import _vtk as vtk
+from vislight.core.errors import ShaderError
 from vislight.render.shader import install_replacements
 
 #: the comment :func:`install_replacements` puts before the snippet

@@ -1,6 +1,6 @@
 """VTK's ``vtkPolyDataNormals`` as a third opinion on computed normals.
 
-The numpy modules compute normals themselves (:func:`vislight.normals.compute_normals`);
+The numpy modules compute normals themselves (:func:`vislight.normals.computed.compute_normals`);
 this adapter asks VTK for its own, so the diagnostics can put the two side by side. VTK
 code lives here, under ``vislight.render``, never in the numpy modules.
 """
@@ -10,9 +10,9 @@ from __future__ import annotations
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
-from vislight.geometry import TriMesh
-from vislight.normals import weld
-from vislight.render import _vtk as vtk
+from vislight import _vtk as vtk
+from vislight.core.geometry import TriMesh
+from vislight.normals.computed import weld
 
 
 def vtk_normals(mesh: TriMesh, feature_angle: float | None = 30.0, consistency: bool = True,

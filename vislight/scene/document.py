@@ -44,7 +44,7 @@ class SceneDocument:
 
     @classmethod
     def open(cls, path: str | Path) -> SceneDocument:
-        """Load a scene file (raises :class:`~vislight.errors.SceneError`)."""
+        """Load a scene file (raises :class:`~vislight.core.errors.SceneError`)."""
         return cls(load_scene(path), path)
 
     @property

@@ -1,6 +1,6 @@
 """Reading, validating, editing and saving scene files.
 
-Every error is a :class:`~vislight.errors.SceneError` whose one line names the file, the
+Every error is a :class:`~vislight.core.errors.SceneError` whose one line names the file, the
 field (written as in the TOML file: ``[light].position``, ``[[objects]][0].material.kd``)
 and what was expected.
 """
@@ -10,16 +10,16 @@ from __future__ import annotations
 import copy
 import difflib
 import os
+import tomllib
 import typing
 from pathlib import Path
 from typing import Any
 
 import tomli_w
-import tomllib
 from pydantic import BaseModel, ValidationError
 
-from vislight.atomic_write import write_text_atomic
-from vislight.errors import SceneError
+from vislight.core.atomic_write import write_text_atomic
+from vislight.core.errors import SceneError
 from vislight.scene.materials import load_presets
 from vislight.scene.schema import Scene
 

@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 import functools
+import tomllib
 from pathlib import Path
 
-import tomllib
-
-from vislight.errors import SceneError
-from vislight.paths import MATERIALS_FILE
+from vislight.core.errors import SceneError
+from vislight.core.resources import MATERIALS_FILE
 
 
 @functools.lru_cache(maxsize=4)

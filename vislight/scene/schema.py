@@ -231,8 +231,8 @@ class Transform(_Model):
     @model_validator(mode="after")
     def _check_renderable(self) -> Transform:
         # rank 1 or 0 (a line or a point: no normal) or a projective row: say so at load
-        from vislight.errors import VislightError
-        from vislight.transforms import check_renderable, transform_matrix
+        from vislight.core.errors import VislightError
+        from vislight.core.transforms import check_renderable, transform_matrix
 
         try:
             check_renderable(transform_matrix(self))

@@ -22,7 +22,7 @@ import time
 from collections import OrderedDict
 from dataclasses import dataclass, field
 
-from vislight.errors import VislightError
+from vislight.core.errors import VislightError
 
 #: the resolution ladder (segments around), about 4 to 512
 LADDER = (4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512)
@@ -99,7 +99,7 @@ class ObjectProbe:
     """
 
     def __init__(self, scene, index: int, size=None, band: int | None = None):
-        from vislight.reference import render_reference
+        from vislight.core.reference import render_reference
 
         self.size = tuple(size or probe_size(scene))
         # the silhouette band scales with the probe, so that it leaves out the same part of
@@ -120,8 +120,8 @@ class ObjectProbe:
         return self._view
 
     def error(self, resolution: int):
-        """The :class:`~vislight.metrics.ErrorStats` and triangles at ``resolution``."""
-        from vislight.metrics import compared_pixels, error_stats
+        """The :class:`~vislight.core.metrics.ErrorStats` and triangles at ``resolution``."""
+        from vislight.core.metrics import compared_pixels, error_stats
         from vislight.render.readback import read_frame
         from vislight.scene import apply_override
 
@@ -234,3 +234,35 @@ def auto_choices(scene) -> list[dict]:
                         "metric": ch.metric, "tolerance": ch.tolerance, "met": ch.met,
                         "triangles": ch.triangles, "summary": ch.summary()})
     return out
+
+
+def auto_resolutions(scene, indices=None) -> dict[int, int]:
+    """Choose every ``resolution = "auto"`` of the scene (or of the objects ``indices``).
+
+    Returns
+    -------
+    dict
+        Object index -> the chosen whole-number resolution, for :class:`SceneView`'s
+        ``resolutions`` and :meth:`SceneView.set_resolution`.
+    """
+    wanted = range(len(scene.objects)) if indices is None else indices
+    return {
+        i: choose_resolution(scene, i).resolution
+        for i in wanted
+        if scene.objects[i].resolution == "auto" and scene.objects[i].shape != "mesh"
+    }
+
+
+def resolve_scene(scene):
+    """The scene with every ``resolution = "auto"`` replaced by its chosen whole number.
+
+    The renderer draws whole-number resolutions only; the CLI and the GUI call this (or
+    :func:`auto_resolutions`) before drawing.
+    """
+    chosen = auto_resolutions(scene)
+    if not chosen:
+        return scene
+    objects = list(scene.objects)
+    for i, res in chosen.items():
+        objects[i] = objects[i].model_copy(update={"resolution": res})
+    return scene.model_copy(update={"objects": objects})

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vislight.transforms import unit
+from vislight.core.transforms import unit
 
 MODEL_CODES = {"lambert": 0, "phong": 1, "blinn-phong": 2, "lecture": 3}
 INTERPOLATION_CODES = {"flat": 0, "vertex": 1, "fragment": 2}

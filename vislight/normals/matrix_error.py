@@ -5,7 +5,7 @@ two tangents ``t1, t2`` of the object's surface at a vertex (perpendicular to it
 object-space normal ``n``), move them with the model matrix like any other vector, and
 cross them: ``sign(det M) * (M t1) x (M t2)`` is perpendicular to the transformed surface
 and points outward (the sign undoes a mirror's flip). Each normal matrix of
-:data:`~vislight.transforms.NORMAL_MATRIX_MODES` is then measured against that direction:
+:data:`~vislight.core.transforms.NORMAL_MATRIX_MODES` is then measured against that direction:
 
 - ``"model"`` (the lecture's naive ``mat3(M)``) is exact only for a scaled orthogonal M;
 - ``"inverse-transpose"`` agrees to rounding (``(M t1) x (M t2) = cof(M) (t1 x t2)``);
@@ -19,7 +19,7 @@ computed), so for ``normals = "computed"`` the error includes the vertex-normal 
 Examples
 --------
 >>> from vislight.scene import Scene
->>> from vislight.geometry import build
+>>> from vislight.core.geometry import build
 >>> scene = Scene(objects=[{"shape": "sphere", "transform": {"scale": [1, 1, 3]}}])
 >>> obj = scene.objects[0]
 >>> mesh = build(obj, 16)
@@ -35,30 +35,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vislight.geometry import TriMesh, build
-from vislight.transforms import (
+from vislight.core.geometry import TriMesh, build
+from vislight.core.transforms import (
     NORMAL_MATRIX_MODES,
     angle_between_deg,
-    check_finite,
     normal_matrix,
     object_matrix,
-    orientation,
     unit,
 )
-
-
-def tangents(normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Two unit tangents per normal, with ``t1 x t2 = n`` for unit ``n``.
-
-    Zero normals give zero tangents.
-    """
-    n = unit(np.asarray(normals, dtype=float))
-    # the coordinate axis least aligned with n is never parallel to it
-    axis = np.zeros_like(n)
-    axis[np.arange(len(n)), np.argmin(np.abs(n), axis=1)] = 1.0
-    t1 = unit(np.cross(n, axis))
-    t2 = np.cross(n, t1)
-    return t1, t2
+from vislight.normals.exact import exact_world_normals, tangents  # noqa: F401 (re-exported)
 
 
 def analytic_object_normals(obj, mesh: TriMesh, resolution: int | None = None) -> np.ndarray:
@@ -90,22 +75,6 @@ def analytic_object_normals(obj, mesh: TriMesh, resolution: int | None = None) -
     if ref.points.shape != p.shape or not np.allclose(ref.points, p):
         raise ValueError("the mesh does not match the object's tessellation at that resolution")
     return unit(ref.normals)
-
-
-def exact_world_normals(m: np.ndarray, object_normals: np.ndarray) -> np.ndarray:
-    """Unit outward normals of the transformed surface, from transformed tangents.
-
-    Where the matrix collapses the tangent plane (a flattened object's rim) or the object
-    normal is zero (a cone apex with ``apex = "zero"``) the result is the zero vector.
-    """
-    a = np.asarray(m, dtype=float)[:3, :3]
-    check_finite(a)
-    t1, t2 = tangents(object_normals)
-    n = np.cross(t1 @ a.T, t2 @ a.T) * orientation(a)
-    scale = max(float(np.abs(a).max()), 1e-300) ** 2
-    length = np.linalg.norm(n, axis=1)
-    n[length <= 1e-12 * scale] = 0.0
-    return unit(n)
 
 
 @dataclass(frozen=True)
@@ -151,7 +120,7 @@ def normal_error(obj, mesh: TriMesh, mode: str = "model", matrix: np.ndarray | N
     mesh : TriMesh
         Its object-space mesh (what the renderer draws).
     mode : str
-        One of :data:`~vislight.transforms.NORMAL_MATRIX_MODES`.
+        One of :data:`~vislight.core.transforms.NORMAL_MATRIX_MODES`.
     matrix : ndarray, optional
         A 4x4 model matrix to use instead of the object's.
     resolution : int, optional

@@ -23,8 +23,8 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from vislight.atomic_write import write_text_atomic
-from vislight.errors import SceneError
+from vislight.core.atomic_write import write_text_atomic
+from vislight.core.errors import SceneError
 from vislight.scene import Scene, load_scene, save_scene
 
 ENV = "VISLIGHT_RECOVERY_DIR"

@@ -8,10 +8,10 @@ analytic, the angle between each normal and the exact one.
 
 :func:`normal_matrix_errors` transforms the mesh's normals by each normal matrix
 (``"inverse-transpose"`` and the lecture's ``"model"``) and measures them against the
-exact normals of the transformed surface. Those are the inverse transpose of the exact
-object-space normals, evaluated on the analytic surface (:class:`vislight.normals.Surface`),
-not taken from the tessellation; a mesh file has no analytic surface, so there the
-reference is the face normals of the transformed mesh.
+exact normals of the transformed surface (:mod:`vislight.normals.exact`, from the exact
+object-space normals evaluated on the analytic surface (:class:`vislight.normals.computed.Surface`),
+not taken from the tessellation); a mesh file has no analytic surface, so there the
+reference is the area-weighted vertex normals of the transformed mesh.
 """
 
 from __future__ import annotations
@@ -20,9 +20,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from vislight.geometry import TriMesh
-from vislight.normals import Surface, edge_pairs, face_normals, vertex_normals, weld
-from vislight.transforms import SCENE_NORMAL_MATRIX_MODES, angle_between_deg, transform_normals, unit
+from vislight.core.geometry import TriMesh
+from vislight.core.transforms import SCENE_NORMAL_MATRIX_MODES, angle_between_deg, transform_normals, unit
+from vislight.normals.computed import Surface, edge_pairs, face_normals, vertex_normals, weld
+from vislight.normals.exact import exact_world_normals
 
 #: normals of one position that differ by more than this (degrees) make a seam
 SEAM_ANGLE_DEG = 1.0
@@ -250,13 +251,14 @@ def _count_nonmanifold(faces: np.ndarray) -> int:
 # -- normal matrices ----------------------------------------------------------------------
 
 
-def exact_world_normals(mesh: TriMesh, surface: Surface | None, world: np.ndarray,
-                        near: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+def surface_world_normals(mesh: TriMesh, surface: Surface | None, world: np.ndarray,
+                          near: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """The exact unit normals of the transformed surface at the mesh's vertices.
 
-    With a surface: its exact object-space normals through ``inverse(M).T`` (the transformed
-    surface's true normals). Without (a mesh file): the area-weighted face normals of the
-    mesh through ``inverse(M).T``, the best reference a tessellation has.
+    With a surface: its exact object-space normals, transformed by
+    :func:`vislight.normals.exact.exact_world_normals` (the transformed surface's true
+    normals). Without (a mesh file): the area-weighted vertex normals of the mesh,
+    transformed the same way, the best reference a tessellation has.
 
     Returns
     -------
@@ -266,8 +268,9 @@ def exact_world_normals(mesh: TriMesh, surface: Surface | None, world: np.ndarra
     if surface is not None:
         hint = near if near is not None else mesh.normals
         exact, defined = surface.exact_normals(mesh.points, near=hint)
-        return transform_normals(world, exact), defined
-    wn = transform_normals(world, vertex_normals(np.asarray(mesh.points, float), mesh.faces, "area"))
+        wn = exact_world_normals(world, exact)
+        return wn, defined & (np.linalg.norm(wn, axis=1) > 0)
+    wn = exact_world_normals(world, vertex_normals(np.asarray(mesh.points, float), mesh.faces, "area"))
     return wn, np.linalg.norm(wn, axis=1) > 0
 
 
@@ -281,7 +284,7 @@ def normal_matrix_errors(mesh: TriMesh, surface: Surface | None, world: np.ndarr
     nrm = np.asarray(mesh.normals, float)
     finite = np.all(np.isfinite(nrm), axis=1)
     nrm = np.where(finite[:, None], nrm, 0.0)
-    exact, defined = exact_world_normals(mesh, surface, world, near=nrm)
+    exact, defined = surface_world_normals(mesh, surface, world, near=nrm)
     out = {}
     for mode in modes:
         wn = transform_normals(world, nrm, mode)

@@ -1,6 +1,6 @@
 """Warnings for scenes that sit in a known failure regime of a shading method.
 
-The checks are numpy-only estimates from the scene's parameters; see the issue on speed
+The checks are numpy-only estimates from the scene's parameters; see docs/bench.md on speed
 against accuracy for the measured regimes behind them.
 """
 
@@ -10,8 +10,8 @@ import math
 
 import numpy as np
 
-from vislight.errors import VislightError
-from vislight.transforms import analyze, object_matrix
+from vislight.core.errors import VislightError
+from vislight.core.transforms import analyze, object_matrix
 
 
 def highlight_width_deg(shininess: float, model: str = "phong", level: float = 0.5) -> float:

@@ -9,7 +9,7 @@ angle, so each side keeps its own normal.
 
 Exact normals come from the analytic surfaces: :class:`Surface` evaluates the outward
 unit normal at any point of a sphere, cylinder, cone, torus or plane (object space; the
-shapes of :mod:`vislight.geometry`), and its parametric form gives finite-difference
+shapes of :mod:`vislight.core.geometry`), and its parametric form gives finite-difference
 normals, an independent check of the normals "by symmetry" that the builders store.
 """
 
@@ -19,10 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vislight.geometry import PART_BOTTOM, PART_SURFACE, PART_TOP, TriMesh
-from vislight.transforms import unit
-
-WEIGHTINGS = ("area", "angle")
+from vislight.core.geometry import PART_BOTTOM, PART_SURFACE, PART_TOP, TriMesh
+from vislight.core.transforms import unit
 
 
 def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -194,7 +192,7 @@ def compute_normals(
 
     Examples
     --------
-    >>> from vislight.geometry import cylinder
+    >>> from vislight.core.geometry import cylinder
     >>> c = cylinder(resolution=8)  # 45 degrees between side faces, 90 at the rims
     >>> sharp, smooth = compute_normals(c, feature_angle=60), compute_normals(c, feature_angle=None)
     >>> c.n_points, sharp.n_points, smooth.n_points
@@ -242,7 +240,7 @@ def compute_normals(
 
 @dataclass(frozen=True)
 class Surface:
-    """An analytic surface in object space, as :mod:`vislight.geometry` tessellates it.
+    """An analytic surface in object space, as :mod:`vislight.core.geometry` tessellates it.
 
     Parameters
     ----------

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from vislight.transforms import NORMAL_MATRIX_MODES
+from vislight.core.transforms import NORMAL_MATRIX_MODES
 
 #: line style per normal matrix mode
 STYLE = {
@@ -28,7 +28,7 @@ def _plt():
 
 
 def _save(fig, path: Path) -> None:
-    from vislight.atomic_write import atomic_output
+    from vislight.core.atomic_write import atomic_output
 
     with atomic_output(path) as tmp:
         fig.savefig(tmp, format="png", dpi=110)

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from vislight.errors import MeshError
+from vislight.core.errors import MeshError
 
 #: a face whose area is below this fraction of the squared bounding-box diagonal is zero
 ZERO_AREA = 1e-14

@@ -186,7 +186,7 @@ class Comparison:
 
 def compare(render: np.ndarray, render_mask: np.ndarray, reference, band: int = 2,
             term_renders: dict[str, np.ndarray] | None = None) -> Comparison:
-    """Measure a render (uint8) against a :class:`~vislight.reference.ReferenceImage`.
+    """Measure a render (uint8) against a :class:`~vislight.core.reference.ReferenceImage`.
 
     Parameters
     ----------

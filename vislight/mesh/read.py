@@ -1,10 +1,10 @@
 """Reading users' mesh files (PLY, STL, OBJ, VTK/VTP) into triangle meshes.
 
 A file goes through three gates: its header and size are checked by us
-(:mod:`vislight.mesh_headers`), then a VTK reader reads it with VTK's own messages
+(:mod:`vislight.mesh.headers`), then a VTK reader reads it with VTK's own messages
 silenced and its errors collected, then the triangles are checked and repaired
-(:mod:`vislight.mesh_checks`). Every failure is a one-line
-:class:`~vislight.errors.MeshError` naming the file; repairs (triangulated polygons,
+(:mod:`vislight.mesh.checks`). Every failure is a one-line
+:class:`~vislight.core.errors.MeshError` naming the file; repairs (triangulated polygons,
 dropped zero-area faces, flipped inward winding) are listed in ``mesh.info["warnings"]``.
 """
 
@@ -17,10 +17,10 @@ from pathlib import Path
 
 import numpy as np
 
-from vislight.errors import MeshError
-from vislight.geometry import TriMesh
-from vislight.mesh_checks import check_mesh
-from vislight.mesh_headers import check_header
+from vislight.core.errors import MeshError
+from vislight.core.geometry import TriMesh
+from vislight.mesh.checks import check_mesh
+from vislight.mesh.headers import check_header
 
 #: the most triangles a mesh file may have (a guard against loading a huge file by mistake);
 #: the ``VISLIGHT_MAX_TRIANGLES`` environment variable overrides it
@@ -131,7 +131,7 @@ def _read(resolved: str, file: str, _mtime: int, _size: int, limit: int) -> TriM
 @contextlib.contextmanager
 def quiet_vtk():
     """Silence VTK's output window (warnings and errors printed to stderr) for a while."""
-    from vislight.render import _vtk as vtk
+    from vislight import _vtk as vtk
 
     was = vtk.vtkObject.GetGlobalWarningDisplay()
     vtk.vtkObject.GlobalWarningDisplayOff()
@@ -143,7 +143,7 @@ def quiet_vtk():
 
 def _vtk_read(resolved: str, suffix: str, file: str):
     """Read with VTK, silenced; return a ``vtkPolyData`` of the surface."""
-    from vislight.render import _vtk as vtk
+    from vislight import _vtk as vtk
 
     errors: list[str] = []
 
@@ -173,7 +173,7 @@ def _triangles(poly, file: str):
     """Triangulate a ``vtkPolyData``; return points, faces, normals and warnings."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
-    from vislight.render import _vtk as vtk
+    from vislight import _vtk as vtk
 
     warnings: list[str] = []
     if poly.GetNumberOfPoints() == 0:

@@ -3,7 +3,7 @@
 VTK's readers accept many broken files silently (a truncated PLY reads as garbage points,
 random bytes read as an empty mesh) or print to stderr. These checks read the header
 ourselves and compare the sizes it promises with the bytes present, so a broken file gets
-one clear :class:`~vislight.errors.MeshError` and the reader only sees plausible input.
+one clear :class:`~vislight.core.errors.MeshError` and the reader only sees plausible input.
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ import re
 import struct
 from dataclasses import dataclass
 
-from vislight.errors import MeshError
+from vislight.core.errors import MeshError
 
 #: bytes of each PLY scalar type
 PLY_SIZES = {

@@ -2,11 +2,11 @@
 
 The schema checks each value alone; these checks look at what the values mean together
 and at the files they name, so every problem is reported before VTK opens a window, as
-one :class:`~vislight.errors.SceneError` naming the scene file and the field:
+one :class:`~vislight.core.errors.SceneError` naming the scene file and the field:
 
 - a transform that cannot be drawn (NaN/Inf after composing, rank < 2, projective);
 - a shape with nothing to draw (zero radius, a plane of zero or negative size);
-- a mesh file that cannot be read (see :mod:`vislight.meshio`), or ``normals = "file"``
+- a mesh file that cannot be read (see :mod:`vislight.mesh.read`), or ``normals = "file"``
   for a mesh without normals;
 - a point light lying on an object's surface (the light direction is undefined there).
 
@@ -19,9 +19,9 @@ from pathlib import Path
 
 import numpy as np
 
-from vislight.errors import SceneError, VislightError
+from vislight.core.errors import SceneError, VislightError
+from vislight.core.transforms import check_renderable, object_matrix
 from vislight.scene.load import field_name
-from vislight.transforms import check_renderable, object_matrix
 
 #: relative distance below which a point light counts as lying on a surface
 ON_SURFACE = 1e-6
@@ -49,7 +49,7 @@ def check_scene(scene, file: str = "<scene>", base_dir: str | Path | None = None
     SceneError
         For the first problem found.
     """
-    from vislight.meshio import read_mesh, resolve_path
+    from vislight.mesh.read import read_mesh, resolve_path
 
     warnings: list[str] = []
     for i, obj in enumerate(scene.objects):

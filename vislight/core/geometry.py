@@ -16,11 +16,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from vislight.transforms import unit
+from vislight.core.transforms import unit
 
 #: codes of ``TriMesh.info["part"]``: which piece of the analytic surface a vertex is on
 PART_SURFACE, PART_TOP, PART_BOTTOM, PART_APEX = 0, 1, 2, 3
-PART_NAMES = ("surface", "top", "bottom", "apex")
 
 
 @dataclass
@@ -31,7 +30,7 @@ class TriMesh:
     faces: np.ndarray
     normals: np.ndarray | None = None
     #: what the mesh is; for analytic shapes also per-vertex ``"part"`` (a ``PART_*`` code)
-    #: and ``"uv"`` (the surface parameters of that part, see :mod:`vislight.normals`)
+    #: and ``"uv"`` (the surface parameters of that part, see :mod:`vislight.normals.computed`)
     info: dict = field(default_factory=dict)
 
     @property
@@ -48,10 +47,6 @@ class TriMesh:
         """Unit face normals by the cross product of two edges (zero for degenerate faces)."""
         p = self.points[self.faces]
         return unit(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]))
-
-    def face_centers(self) -> np.ndarray:
-        """The centroid of each face."""
-        return self.points[self.faces].mean(axis=1)
 
 
 def _grid_faces(rows: int, cols: int, offset: int = 0) -> np.ndarray:

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vislight.errors import VislightError
+from vislight.core.errors import VislightError
 
 #: every normal matrix :func:`normal_matrix` builds (the third is the transform lab's)
 NORMAL_MATRIX_MODES = ("inverse-transpose", "model", "inverse-transpose-unnormalized")

@@ -2,13 +2,13 @@
 
 Every point of shapes x interpolation x model x resolution x shininess is drawn through our
 shaders (fixed window, MSAA off) and measured against the exact reference
-(:mod:`vislight.reference`, ray-cast once per shape, model and shininess: it does not
+(:mod:`vislight.core.reference`, ray-cast once per shape, model and shininess: it does not
 depend on the tessellation or the interpolation). A second, smaller sweep (the sphere, the
 Phong model, several shininess values, the whole ladder) gives the failure map: for each
 interpolation, the coarsest resolution that meets a tolerance as the highlight narrows.
 
 Results: ``results.csv`` and ``results.json`` (one row per point; columns named as in the
-scene file and the render JSON) and three charts (:mod:`vislight.bench_charts`).
+scene file and the render JSON) and three charts (:mod:`vislight.lab.bench_charts`).
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ import statistics
 import time
 from dataclasses import dataclass, field
 
-from vislight.autores import LADDER
+from vislight.lab.autores import LADDER
 
 SHAPES = ("sphere", "cylinder", "cone", "ellipsoid")
 INTERPOLATIONS = ("flat", "vertex", "fragment")
@@ -101,7 +101,7 @@ def versions(ren_win=None) -> dict[str, str]:
     import pyvista
 
     from vislight import __version__
-    from vislight.render import _vtk as vtk
+    from vislight import _vtk as vtk
 
     out = {
         "vislight": __version__,
@@ -142,8 +142,8 @@ class _Runner:
         self.refs: dict[tuple, object] = {}
 
     def measure_point(self, view, scene, key_changes, sweep: str, shape: str) -> dict:
-        from vislight.metrics import compare
-        from vislight.reference import render_reference
+        from vislight.core.metrics import compare
+        from vislight.core.reference import render_reference
         from vislight.render.readback import read_frame
 
         obj = scene.objects[0]
@@ -266,7 +266,7 @@ def write_results(result: BenchResult, out_dir) -> dict[str, str]:
     import json
     from pathlib import Path
 
-    from vislight.atomic_write import atomic_output
+    from vislight.core.atomic_write import atomic_output
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)

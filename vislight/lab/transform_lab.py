@@ -6,10 +6,10 @@ sphere): a scale of ``s`` on z (``s`` = 1..10, the anisotropy ratio) and a shear
 every step:
 
 - the angle error of each normal matrix mode per vertex, against the exact normals of the
-  transformed surface (:mod:`vislight.normal_error`), numpy only;
+  transformed surface (:mod:`vislight.normals.matrix_error`), numpy only;
 - optionally the image error: the VTK render with that normal matrix against the exact
-  reference (:func:`vislight.reference.render_reference`, lit with the true normals), on
-  the pixels both cover away from the silhouette (:func:`vislight.metrics.compare`).
+  reference (:func:`vislight.core.reference.render_reference`, lit with the true normals), on
+  the pixels both cover away from the silhouette (:func:`vislight.core.metrics.compare`).
 
 Each step gets its own camera, fitted to the transformed object's bounding sphere from a
 fixed direction (the object stays the same size on screen), with the light fixed relative
@@ -22,11 +22,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from vislight.errors import VislightError
-from vislight.geometry import bounding_radius, build
-from vislight.normal_error import naive_error_bound_deg, normal_error
+from vislight.core.errors import VislightError
+from vislight.core.geometry import bounding_radius, build
+from vislight.core.transforms import NORMAL_MATRIX_MODES, analyze, object_matrix
+from vislight.normals.matrix_error import naive_error_bound_deg, normal_error
 from vislight.scene import Scene, parse_scene
-from vislight.transforms import NORMAL_MATRIX_MODES, analyze, object_matrix
 
 #: what each sweep varies: name -> (axis label, values, values with --quick)
 SWEEPS = {
@@ -105,7 +105,7 @@ def angle_step(base: Scene, sweep: str, value: float, resolution: int | None = N
     res = int(resolution or (obj.resolution if obj.resolution != "auto" else 64))
     mesh = build(obj, res)
     if obj.normals == "computed":
-        from vislight.normals import vertex_normals
+        from vislight.normals.computed import vertex_normals
 
         mesh.normals = vertex_normals(mesh.points, mesh.faces)
     m = object_matrix(obj)
@@ -125,8 +125,8 @@ def image_step(step: Step, base: Scene, sweep: str, size: tuple[int, int], view=
 
     Renders through VTK, so it needs an OpenGL context.
     """
-    from vislight.metrics import compare
-    from vislight.reference import render_reference
+    from vislight.core.metrics import compare
+    from vislight.core.reference import render_reference
     from vislight.render.readback import read_frame
     from vislight.render.scene_view import SceneView
 

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vislight.transforms import unit
+from vislight.core.transforms import unit
 
 
 @dataclass(frozen=True)

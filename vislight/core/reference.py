@@ -1,9 +1,9 @@
 """The exact reference: the scene's lighting on the analytic surfaces, ray-cast in float64.
 
 No tessellation and no rasterisation: every pixel centre of the scene's camera
-(:class:`~vislight.camera.PinholeCamera`, the same pinhole model as VTK's) casts a ray,
+(:class:`~vislight.core.camera.PinholeCamera`, the same pinhole model as VTK's) casts a ray,
 the ray is taken into each object's space by the inverse of its full model matrix
-(:func:`~vislight.transforms.object_matrix`) and intersected with the exact shape there:
+(:func:`~vislight.core.transforms.object_matrix`) and intersected with the exact shape there:
 
 - sphere ``|p| = radius``;
 - cylinder along z (side and both caps), ``|z| <= height/2``;
@@ -14,15 +14,15 @@ the ray is taken into each object's space by the inverse of its full model matri
 
 The ray parameter is the world distance along the unit ray (an affine map keeps it), so
 the nearest hit over all objects wins. The object-space unit normal goes to world space by
-the scene's normal matrix (:func:`~vislight.transforms.normal_matrix`, the inverse
+the scene's normal matrix (:func:`~vislight.core.transforms.normal_matrix`, the inverse
 transpose or the naive ``mat3(M)``), exactly as the shader does it: the lecture model sees
 that vector unnormalised, the corrected models normalise it. Lighting is two-sided like the
 shader: where the surface faces away from the eye (judged by the true, inverse-transpose
 normal, as ``gl_FrontFacing`` judges the triangle) the normal is negated. The equations
-are :func:`vislight.lighting.shade`, the numpy twin of the GLSL.
+are :func:`vislight.core.lighting.shade`, the numpy twin of the GLSL.
 
 Triangle meshes (``shape = "mesh"``) have no analytic surface: they raise
-:class:`~vislight.errors.VislightError`.
+:class:`~vislight.core.errors.VislightError`.
 """
 
 from __future__ import annotations
@@ -32,11 +32,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vislight.camera import PinholeCamera
-from vislight.errors import VislightError
-from vislight.geometry import bounding_radius
-from vislight.lighting import LightingParams, shade
-from vislight.transforms import analyze, normal_matrix, object_matrix, unit
+from vislight.core.camera import PinholeCamera
+from vislight.core.errors import VislightError
+from vislight.core.geometry import bounding_radius
+from vislight.core.lighting import LightingParams, shade
+from vislight.core.transforms import analyze, normal_matrix, object_matrix, unit
 
 #: rays start this far (world units) in front of the eye; hits closer are ignored
 T_MIN = 1e-9

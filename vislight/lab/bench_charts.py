@@ -36,7 +36,7 @@ def pareto_front(points: list[tuple[float, float]]) -> list[tuple[float, float]]
 
 
 def _save(fig, path: Path) -> str:
-    from vislight.atomic_write import atomic_output
+    from vislight.core.atomic_write import atomic_output
 
     with atomic_output(path) as tmp:
         fig.savefig(tmp, format="png", dpi=110)
@@ -147,8 +147,8 @@ def failure_map(table: dict[str, dict[float, int | None]], ladder_max: int, path
 
 
 def write_charts(result, out_dir) -> dict[str, str]:
-    """Draw all three charts of a :class:`~vislight.bench.BenchResult` into ``out_dir``."""
-    from vislight.bench import coarsest_meeting
+    """Draw all three charts of a :class:`~vislight.lab.bench.BenchResult` into ``out_dir``."""
+    from vislight.lab.bench import coarsest_meeting
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)

@@ -1,0 +1,1 @@
+"""Mesh files: header checks before any allocation, reading through VTK, mesh checks."""

@@ -1,0 +1,1 @@
+"""Normals, numpy only: computed from faces, exact world normals, diagnostics, matrix error."""
