@@ -95,6 +95,11 @@ def mesh_actor(mesh: TriMesh, world: np.ndarray | None = None
     mapper = vtk.vtkPolyDataMapper()
     mapper.SetInputData(to_polydata(mesh))
     mapper.ScalarVisibilityOff()
+    # VTK's default (auto) shift-scale stores a small or off-centre mesh's points shifted
+    # and scaled in the vertex buffer and folds the inverse into its own matrices only; our
+    # vertex shader applies vlModelRel to vertexMC itself, so it needs the points as given
+    # (with it, a 0.02-wide plane was lit as if 50 times larger: 13 deg off at its edges)
+    mapper.SetVBOShiftScaleMethod(0)  # vtkOpenGLVertexBufferObject.DISABLE_SHIFT_SCALE
     actor = vtk.vtkActor()
     actor.SetMapper(mapper)
     if world is not None:
