@@ -16,6 +16,7 @@ from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
+from image_compare import compare_images  # noqa: E402
 
 TESTS = Path(__file__).parent
 BASELINES = TESTS / "baselines"
@@ -86,37 +87,35 @@ def _save(path: Path, img: np.ndarray) -> None:
 
 @pytest.fixture
 def image_baseline(request):
-    """Compare an image with ``tests/baselines/<name>.png``.
+    """Compare an image with ``tests/baselines/<name>.png`` (see :func:`compare_images`).
 
-    Fails when more than ``max_bad_fraction`` of the pixels differ by more than
-    ``pixel_tol`` (in 0..255, any channel), or the mean difference exceeds ``mean_tol``.
+    A missing baseline fails; ``pytest --regen-baselines`` writes it (as pytest-pyvista
+    does). ``covered``: the pixels to compare (e.g. the render's depth-buffer coverage);
+    default, those not black in either image.
     """
     from PIL import Image
 
     regen = request.config.getoption("--regen-baselines")
 
-    def _check(name, img, pixel_tol=8, max_bad_fraction=0.002, mean_tol=1.0):
+    def _check(name, img, covered=None):
         path = BASELINES / f"{name}.png"
-        if regen or not path.exists():
-            if not regen and os.environ.get("CI"):
-                pytest.fail(f"missing baseline {path}; run pytest --regen-baselines")
+        if regen:
             _save(path, img)
             return
-        ref = np.asarray(Image.open(path).convert("RGB"))
-        if ref.shape != img.shape:
+        if not path.exists():
             _save(FAILED / f"{name}.png", img)
-            pytest.fail(f"{name}: size {img.shape} differs from the baseline's {ref.shape}")
-        diff = np.abs(img.astype(int) - ref.astype(int))
-        bad = float(np.mean(diff.max(axis=2) > pixel_tol))
-        mean = float(diff.mean())
-        if bad > max_bad_fraction or mean > mean_tol:
+            pytest.fail(f"missing baseline {path}: look at {FAILED / (name + '.png')}, "
+                        "then run pytest --regen-baselines")
+        ref = np.asarray(Image.open(path).convert("RGB"))
+        if covered is not None and ref.shape == img.shape:
+            covered = covered | ref.any(-1)
+        ok, summary = compare_images(img, ref, covered)
+        if not ok:
             _save(FAILED / f"{name}.png", img)
             _save(FAILED / f"{name}-baseline.png", ref)
-            _save(FAILED / f"{name}-diff.png", np.clip(diff * 8, 0, 255).astype(np.uint8))
-            pytest.fail(
-                f"{name}: {bad:.2%} of pixels differ by more than {pixel_tol}/255 "
-                f"(allowed {max_bad_fraction:.2%}), mean difference {mean:.3f}/255; "
-                f"see {FAILED}"
-            )
+            if ref.shape == img.shape:
+                diff = np.abs(img.astype(int) - ref.astype(int))
+                _save(FAILED / f"{name}-diff.png", np.clip(diff * 8, 0, 255).astype(np.uint8))
+            pytest.fail(f"{name}: {summary}; see {FAILED}")
 
     return _check

@@ -10,6 +10,7 @@ from vislight.core.geometry import sphere
 from vislight.core.lighting import LightingParams, shade
 from vislight.core.resources import SCENES_DIR
 from vislight.core.transforms import normal_matrix, object_matrix, transform_points
+from vislight.render.readback import read_coverage
 from vislight.scene import apply_override, load_scene, parse_scene
 
 pytestmark = pytest.mark.render
@@ -28,7 +29,7 @@ def test_shipped_scene_baselines(name, render, image_baseline):
     k = 300 / max(w, h)
     img, view = render(small(scene, int(w * k), int(h * k)), base_dir=SCENES_DIR)
     assert img.max() > 60, "the scene rendered black"
-    image_baseline(f"scene_{name}", img)
+    image_baseline(f"scene_{name}", img, read_coverage(view.plotter.ren_win))
 
 
 def test_switching_lighting_choices_never_rebuilds_the_shader(render):
