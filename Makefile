@@ -5,7 +5,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.vislight-installed
 
-.PHONY: run test lint bench bench-quick screenshots clean setup
+.PHONY: run test test-no-opengl mutants lint bench bench-quick screenshots clean setup
 
 $(STAMP): pyproject.toml scripts/setup.sh
 	bash scripts/setup.sh
@@ -20,6 +20,12 @@ test: $(STAMP)
 	$(PY) -m ruff check vislight ui tests benchmarks
 	$(VENV)/bin/lint-imports
 	$(PY) -m pytest
+	$(MAKE) --no-print-directory test-no-opengl
+
+# the tests not marked render/gui, with every VTK render window made to fail (and no EGL,
+# no X): proves they need no OpenGL, and that tests/conftest.py marks every one that does
+test-no-opengl: $(STAMP)
+	env -u DISPLAY VISLIGHT_BLOCK_OPENGL=1 $(PY) -m pytest -q -p no:xvfb -m "not render and not gui"
 
 lint: $(STAMP)
 	$(PY) -m ruff check vislight ui tests benchmarks

@@ -12,6 +12,22 @@ import os
 
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 
+if os.environ.get("VISLIGHT_BLOCK_OPENGL") == "1":
+    # prove that the unmarked tests need no OpenGL: every VTK render window fails, here
+    # and (through sitecustomize on PYTHONPATH) in the subprocesses the tests start; EGL
+    # and X are taken away too, in case something reaches OpenGL another way
+    import sys
+
+    _block_dir = os.path.join(os.path.dirname(__file__), "_block_opengl")
+    sys.path.insert(0, _block_dir)
+    os.environ["PYTHONPATH"] = os.pathsep.join(
+        [_block_dir, *filter(None, [os.environ.get("PYTHONPATH")])])
+    os.environ["__EGL_VENDOR_LIBRARY_FILENAMES"] = "/nonexistent"
+    os.environ.pop("DISPLAY", None)
+    import no_opengl
+
+    no_opengl.block()
+
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
@@ -29,6 +45,42 @@ def pytest_addoption(parser):
     parser.addoption(
         "--regen-baselines", action="store_true", help="rewrite the image baselines"
     )
+
+
+#: fixtures that open an OpenGL window (marker "render") or a Qt window ("gui")
+RENDER_FIXTURES = {"render", "image_baseline"}
+GUI_FIXTURES = {"qtbot", "qapp"}
+#: tests that open a VTK window themselves (SceneView, measure, autores, the CLI's
+#: render/compare), by module and test-function name prefix ("" = every test there).
+#: Checked by running ``VISLIGHT_BLOCK_OPENGL=1 pytest -p no:xvfb -m "not render and not
+#: gui"``, which fails any render window: an unlisted test that renders fails that run.
+RENDER_TESTS = {
+    "test_autores.py": [""],
+    "test_bench.py": ["test_rows_cover", "test_failure_sweep", "test_files_and_charts"],
+    "test_compare.py": ["test_render_terms", "test_measure_", "test_cli_compare_"],
+    "test_failure_regimes.py": ["test_gouraud_misses", "test_flat_never_converges",
+                                "test_naive_normal_matrix_fails",
+                                "test_lecture_diffuse_goes_negative"],
+    "test_reference.py": ["test_ellipsoid_inverse_transpose", "test_flattened_objects",
+                          "test_reference_agrees_with_vtk", "test_our_phong_shader",
+                          "test_fragment_error_converges", "test_fragment_beats_vertex",
+                          "test_fine_tessellations_converge", "test_mirrored_objects"],
+}
+
+
+def pytest_collection_modifyitems(config, items):
+    """Mark every test that opens an OpenGL window ``render`` (or ``gui``), so that
+    ``-m "not render and not gui"`` runs with no OpenGL at all."""
+    for item in items:
+        names = set(getattr(item, "fixturenames", ()))
+        own = item.get_closest_marker
+        if names & GUI_FIXTURES and not own("gui"):
+            item.add_marker(pytest.mark.gui)
+        prefixes = RENDER_TESTS.get(item.path.name, ())
+        func = getattr(item, "originalname", item.name)
+        listed = any(func.startswith(p) for p in prefixes)
+        if (names & RENDER_FIXTURES or listed) and not own("render") and not own("gui"):
+            item.add_marker(pytest.mark.render)
 
 
 @pytest.fixture(scope="session", autouse=True)
