@@ -27,6 +27,11 @@ test: $(STAMP)
 test-no-opengl: $(STAMP)
 	env -u DISPLAY VISLIGHT_BLOCK_OPENGL=1 $(PY) -m pytest -q -p no:xvfb -m "not render and not gui"
 
+# mutation testing (not part of make test): plants 39 lighting mistakes in copies of the
+# tree and runs the oracle, render and reference tests against each; prints the table
+mutants: $(STAMP)
+	$(PY) scripts/mutants.py -j 2
+
 lint: $(STAMP)
 	$(PY) -m ruff check vislight ui tests benchmarks
 	$(VENV)/bin/lint-imports

@@ -7,9 +7,12 @@ the 3D view after each; Qt's events run every 5 actions and every view and panel
 up every 25. pytest-qt fails the test on any
 exception raised inside a Qt slot. Checked at the end:
 
-- the resident memory grew by at most 100 MB after a warm-up;
-- the number of shader programs VTK used is at most the number of distinct shader sources
-  (switching model, interpolation, terms... never compiles a new program: they are uniforms);
+- the resident memory grew by at most 25 KB per action after the warm-up (45 MB for the
+  1,800 measured actions of the default run): a leak of 50 KB per action (90 MB) fails it,
+  while the measured growth is +1.4 to +9 MB;
+- exactly one shader program per distinct (view, shader source) pair: a program compiled
+  twice for the same source (a rebuild) fails it (switching model, interpolation, terms...
+  never compiles a new program: they are uniforms);
 - a file that failed to open left the last good scene in place; a broken file was never
   overwritten by a save; every saved file loads back as the scene that was saved.
 
@@ -53,6 +56,8 @@ def _fails_to_load(path: Path) -> bool:
 BAD_FOR_GUI = [p for p in BAD_SCENES if p.name.startswith("mesh_") or _fails_to_load(p)]
 ACTIONS = int(os.environ.get("VISLIGHT_SOAK_ACTIONS", "2000"))
 WARMUP = min(200, ACTIONS // 4)
+#: the memory growth allowed per measured action: half of the 50 KB/action leak it must catch
+LEAK_LIMIT_KB = 25.0
 SOAK_SCENE = {
     "window": {"size": [320, 240]},
     "camera": {"position": [0.0, 0.0, 2.6]},
@@ -268,6 +273,8 @@ def test_long_session(gui_window, program_log, tmp_path, capsys):  # noqa: F811
               f"views; {session.counts}")
     assert sum(session.counts.values()) == ACTIONS
     assert min(session.counts.values()) > 0 and len(session.counts) == len(Session.WEIGHTS)
-    assert growth <= 100.0, f"resident memory grew by {growth:.1f} MB"
-    assert 0 < programs <= sources
+    limit = LEAK_LIMIT_KB * (ACTIONS - WARMUP) / 1024.0
+    assert growth <= limit, (f"resident memory grew by {growth:.1f} MB over "
+                             f"{ACTIONS - WARMUP} actions (allowed {limit:.0f} MB)")
+    assert programs == sources > 0, f"{programs} programs for {sources} distinct sources"
     assert sources <= 8 * views, f"{sources} shader sources in {views} views: rebuilds?"

@@ -1,0 +1,238 @@
+"""Mutation testing: plant plausible lighting mistakes in a copy of the repo, run the tests.
+
+``make mutants`` (or ``python scripts/mutants.py [-j 2] [-k NAME]``). Each mutant is a list
+of textual patches (file, pattern, replacement), applied to every occurrence in a fresh
+copy of the working tree (the real tree is never touched); the copy's tests then run one
+file at a time, each with ``-x`` (the first failure is enough to call the file a killer).
+A pattern that no longer matches is an error: the tool stops with exit 2 and names it, so a
+rewrite of the shaders or of ``lighting.py`` cannot silently turn a mutant into a no-op.
+
+Prints a table: mutant, where the mistake is (glsl / numpy / both), the test files that
+killed it (with the first failing test), and the score. Exit 1 when a mutant survives.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+GLSL = "vislight/shaders/lighting.glsl"
+VS = "vislight/shaders/gouraud_flat_vs_impl.glsl"
+FLAT_FS = "vislight/shaders/gouraud_flat_fs_impl.glsl"
+PHONG_FS = "vislight/shaders/phong_fs_impl.glsl"
+PHONG_VS = "vislight/shaders/phong_vs_impl.glsl"
+NUMPY = "vislight/core/lighting.py"
+TRANSFORMS = "vislight/core/transforms.py"
+SHADER_PY = "vislight/render/shader.py"
+
+#: the test files run against each mutant, fastest and most pointed first
+TESTS = ["tests/test_hand_derived.py", "tests/test_lighting.py", "tests/test_povray.py",
+         "tests/test_render.py", "tests/test_reference.py", "tests/test_transforms.py",
+         "tests/test_baselines.py", "tests/test_failure_regimes.py"]
+
+
+@dataclass(frozen=True)
+class Mutant:
+    """A named mistake: textual patches (file, pattern, replacement) of the tree."""
+
+    name: str
+    where: str  # "glsl", "numpy" or "both"
+    patches: tuple[tuple[str, str, str], ...]
+
+
+def M(name, where, *patches):  # noqa: N802
+    """A mutant from its patches."""
+    return Mutant(name, where, tuple(patches))
+
+
+BLINN4_GLSL = (GLSL, "lecture ? 8.0 : vlShininess",
+               "lecture ? 8.0 : (vlModel == 2 ? 4.0 : 1.0) * vlShininess")
+BLINN4_NP = (NUMPY, "np.maximum(cos, 0.0) ** p.shininess",
+             "np.maximum(cos, 0.0) ** (p.shininess * (4.0 if p.model == 'blinn-phong' else 1.0))")
+UNGATED_GLSL = (GLSL, "ndl > 0.0", "ndl > -2.0")
+UNGATED_NP = (NUMPY, "np.maximum(cos, 0.0) ** p.shininess, 0.0)",
+              "np.maximum(cos, 0.0) ** p.shininess, np.maximum(cos, 0.0) ** p.shininess)")
+DIFF97_GLSL = (GLSL, "max(ndl, 0.0)", "0.97 * max(ndl, 0.0)")
+DIFF97_NP = (NUMPY, "np.maximum(ndl, 0.0)", "0.97 * np.maximum(ndl, 0.0)")
+HALF_GLSL = (GLSL, "vlSafeNormalize(l + v)", "vlSafeNormalize(l - v)")
+HALF_NP = (NUMPY, "unit(l_vec + v)", "unit(l_vec - v)")
+REFL_GLSL = (GLSL, "dot(reflect(-l, n), v)", "dot(reflect(l, n), v)")
+REFL_NP = (NUMPY, "cos = _dot(reflect(-l_vec, n), v)", "cos = _dot(reflect(l_vec, n), v)")
+LECT16_GLSL = (GLSL, "lecture ? 8.0", "lecture ? 16.0")
+LECT16_NP = (NUMPY, "LECTURE_SHININESS = 8.0", "LECTURE_SHININESS = 16.0")
+AMBKD_GLSL = (GLSL, "* vlKa", "* vlKd")
+AMBKD_NP = (NUMPY, "* p.ka", "* p.kd")
+
+MUTANTS = [
+    # the lighting models, in the GLSL only
+    M("glsl: specular not gated by n.l > 0", "glsl", UNGATED_GLSL),
+    M("glsl: diffuse not clamped (max(n.l, 0) -> n.l)", "glsl", (GLSL, "max(ndl, 0.0)", "ndl")),
+    M("glsl: diffuse x 0.97", "glsl", DIFF97_GLSL),
+    M("glsl: Blinn-Phong exponent x 4", "glsl", BLINN4_GLSL),
+    M("glsl: half vector l - v", "glsl", HALF_GLSL),
+    M("glsl: Phong reflect(l, n) for reflect(-l, n)", "glsl", REFL_GLSL),
+    M("glsl: v = normalize(p) (towards the scene)", "glsl",
+      (GLSL, "vlSafeNormalize(-p)", "vlSafeNormalize(p)")),
+    M("glsl: normal not re-normalised", "glsl", (GLSL, "? n : vlSafeNormalize(n)", "? n : n")),
+    M("glsl: ambient uses kd", "glsl", AMBKD_GLSL),
+    M("glsl: specular uses kd", "glsl", (GLSL, "* vlKs", "* vlKd")),
+    M("glsl: directional light sign (l = direction of travel)", "glsl",
+      (GLSL, ": -vlLight.xyz", ": vlLight.xyz")),
+    # the lecture model
+    M("glsl: lecture normal re-normalised", "glsl",
+      (GLSL, "(lecture || vlRenormalize < 0.5)", "(vlRenormalize < 0.5)")),
+    M("glsl: lecture exponent 16", "glsl", LECT16_GLSL),
+    M("glsl: lecture diffuse 0.25 b", "glsl",
+      (GLSL, "dif = vlTerms.y * 0.5 *", "dif = vlTerms.y * 0.25 *")),
+    # interpolation, flat normals, two-sided lighting, normal matrices in the shaders
+    M("glsl: Gouraud colours not clamped before interpolation", "glsl",
+      (VS, "c = vlModel == 3 ? c : clamp(c, 0.0, 1.0);", "c = c;")),
+    M("glsl: Gouraud lit at the object-space position", "glsl",
+      (VS, "vec3 vlPos = (vlModelRel * vertexMC).xyz;", "vec3 vlPos = vertexMC.xyz;")),
+    M("glsl: Gouraud normal without the normal matrix", "glsl",
+      (VS, "vec3 n = vlNormalMatrix * normalMC;", "vec3 n = normalMC;")),
+    M("glsl: Phong-shading normal without the normal matrix", "glsl",
+      (PHONG_VS, "vlNormal = vlNormalMatrix * normalMC;", "vlNormal = normalMC;")),
+    M("glsl: vertex interpolation ignored (lit per fragment)", "glsl",
+      (FLAT_FS, "vlInterp == 1 ?", "vlInterp == 7 ?")),
+    M("glsl: flat normal skips the normal matrix", "glsl",
+      (FLAT_FS, "vlFaceNormalMatrix * vlSafeNormalize(vlFaceToObject * vlFace)",
+       "vlSafeNormalize(vlFace)")),
+    M("glsl: flat normal not turned to the eye", "glsl",
+      (FLAT_FS, "vlFace = dot(vlFace, vlPosOrColor) > 0.0 ? -vlFace : vlFace;", "")),
+    M("glsl: back faces lit with the front normal (fragment)", "glsl",
+      (PHONG_FS, "? vlNormal : -vlNormal", "? vlNormal : vlNormal")),
+    # the numpy twin only
+    M("numpy: specular not gated by n.l > 0", "numpy", UNGATED_NP),
+    M("numpy: diffuse not clamped", "numpy", (NUMPY, "np.maximum(ndl, 0.0)", "ndl")),
+    M("numpy: Blinn-Phong exponent x 4", "numpy", BLINN4_NP),
+    M("numpy: half vector l - v", "numpy", HALF_NP),
+    M("numpy: Phong reflect(l, n)", "numpy", REFL_NP),
+    M("numpy: lecture exponent 16", "numpy", LECT16_NP),
+    M("numpy: directional light sign", "numpy",
+      (NUMPY, "np.broadcast_to(-p.light_direction", "np.broadcast_to(p.light_direction")),
+    # the same mistake in both
+    M("both: Blinn-Phong exponent x 4", "both", BLINN4_GLSL, BLINN4_NP),
+    M("both: specular not gated by n.l > 0", "both", UNGATED_GLSL, UNGATED_NP),
+    M("both: diffuse x 0.97", "both", DIFF97_GLSL, DIFF97_NP),
+    M("both: half vector l - v", "both", HALF_GLSL, HALF_NP),
+    M("both: Phong reflect(l, n)", "both", REFL_GLSL, REFL_NP),
+    M("both: lecture exponent 16", "both", LECT16_GLSL, LECT16_NP),
+    M("both: ambient uses kd", "both", AMBKD_GLSL, AMBKD_NP),
+    # the normal matrix, computed once in numpy and used by the shader and the reference
+    M("both: normal matrix inv(M) (not transposed)", "both",
+      (TRANSFORMS, "return cof / det", "return cof.T / det")),
+    M("both: normal matrix loses det's sign (mirrors)", "both",
+      (TRANSFORMS, "return cof / det", "return cof / abs(det)")),
+    M("shader.py: the scene's normal matrix ignored (always mat3(M))", "glsl",
+      (SHADER_PY, "nm = normal_matrix(self.world_matrix, mode)",
+       'nm = normal_matrix(self.world_matrix, "model")')),
+]
+
+IGNORE = shutil.ignore_patterns(".venv", ".git", "out", "__pycache__", ".pytest_cache",
+                                "_failed_images", "*.egg-info", ".hypothesis")
+
+
+class PatternGone(Exception):
+    """A mutant's pattern is no longer in the code."""
+
+
+def check_patterns(mutants: list[Mutant]) -> None:
+    """Every pattern must match the real tree: else the mutant would test nothing."""
+    missing = []
+    for m in mutants:
+        for path, pattern, _ in m.patches:
+            if pattern not in (ROOT / path).read_text():
+                missing.append(f"{m.name}: {path}: pattern {pattern!r} not found")
+    if missing:
+        raise PatternGone("\n".join(missing))
+
+
+def run_mutant(m: Mutant, tests: list[str], python: str, first: bool = False) -> dict:
+    """Apply ``m`` to a copy of the tree; run each test file there; return the killers."""
+    t0 = time.time()
+    with tempfile.TemporaryDirectory(prefix="vislight-mutant-") as tmp:
+        copy = Path(tmp) / "repo"
+        shutil.copytree(ROOT, copy, symlinks=True, ignore=IGNORE)
+        for path, pattern, repl in m.patches:
+            f = copy / path
+            text = f.read_text()
+            if pattern not in text:
+                raise PatternGone(f"{m.name}: {path}: pattern {pattern!r} not found")
+            f.write_text(text.replace(pattern, repl))
+        env = dict(os.environ, PYTHONPATH=str(copy), PYTHONDONTWRITEBYTECODE="1")
+        env.pop("CI", None)
+        probe = subprocess.run([python, "-c", "import vislight; print(vislight.__file__)"],
+                               cwd=copy, env=env, capture_output=True, text=True)
+        if not probe.stdout.strip().startswith(str(copy)):
+            raise RuntimeError(f"the copy's vislight is not the one imported: {probe.stdout}")
+        killers = {}
+        for t in tests:
+            res = subprocess.run(
+                [python, "-m", "pytest", "-x", "-q", "-p", "no:randomly", "-p", "no:cacheprovider",
+                 "--no-header", "-rf", t],
+                cwd=copy, env=env, capture_output=True, text=True, timeout=900)
+            if res.returncode == 1:
+                failed = next((ln.split(" ", 1)[1].split(" - ")[0]
+                               for ln in res.stdout.splitlines() if ln.startswith("FAILED ")), "?")
+                killers[t] = failed.split("::", 1)[-1]
+            elif res.returncode not in (0, 5):
+                killers[t] = f"error (exit {res.returncode})"
+            if first and killers:
+                break
+    return {"mutant": m, "killers": killers, "seconds": time.time() - t0}
+
+
+def main(argv=None) -> int:
+    """Run the mutants; print the table; exit 0 when every one is killed."""
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("-j", "--jobs", type=int, default=2, help="mutants run at once (2)")
+    ap.add_argument("-k", default="", help="only the mutants whose name contains this")
+    ap.add_argument("--list", action="store_true", help="list the mutants and exit")
+    ap.add_argument("--first", action="store_true",
+                    help="stop at the first test file that kills each mutant (faster)")
+    ap.add_argument("--tests", nargs="*", default=TESTS, help="test files to run")
+    args = ap.parse_args(argv)
+    mutants = [m for m in MUTANTS if args.k in m.name]
+    if args.list:
+        for m in mutants:
+            print(f"{m.where:6s} {m.name}")
+        return 0
+    try:
+        check_patterns(mutants)
+    except PatternGone as exc:
+        print(f"mutants: a pattern no longer matches the code; update scripts/mutants.py:\n{exc}",
+              file=sys.stderr)
+        return 2
+    python = str(ROOT / ".venv/bin/python") if (ROOT / ".venv/bin/python").exists() else sys.executable
+    t0 = time.time()
+    print(f"{len(mutants)} mutants x {len(args.tests)} test files, {args.jobs} at once", flush=True)
+    results = []
+    with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        for r in pool.map(lambda m: run_mutant(m, args.tests, python, args.first), mutants):
+            results.append(r)
+            m, k = r["mutant"], r["killers"]
+            print(f"  {'killed ' if k else 'SURVIVED'} {m.name} ({r['seconds']:.0f} s)", flush=True)
+    print()
+    print("| mutant | where | killed by (test file: first failing test) |")
+    print("|---|---|---|")
+    for r in results:
+        m, k = r["mutant"], r["killers"]
+        cell = "; ".join(f"{Path(t).name}: {first}" for t, first in k.items()) or "**SURVIVED**"
+        print(f"| {m.name} | {m.where} | {cell} |")
+    killed = sum(1 for r in results if r["killers"])
+    print(f"\n{killed}/{len(results)} mutants killed in {time.time() - t0:.0f} s")
+    return 0 if killed == len(results) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
