@@ -56,7 +56,8 @@ GUI_FIXTURES = {"qtbot", "qapp"}
 #: gui"``, which fails any render window: an unlisted test that renders fails that run.
 RENDER_TESTS = {
     "test_autores.py": [""],
-    "test_bench.py": ["test_rows_cover", "test_failure_sweep", "test_files_and_charts"],
+    "test_bench.py": ["test_rows_cover", "test_failure_sweep", "test_files_and_charts",
+                      "test_charts_plot"],
     "test_compare.py": ["test_render_terms", "test_measure_", "test_cli_compare_"],
     "test_failure_regimes.py": ["test_gouraud_misses", "test_flat_never_converges",
                                 "test_naive_normal_matrix_fails",

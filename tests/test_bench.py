@@ -86,3 +86,45 @@ def test_pareto_front():
 def test_cli_bad_arguments_exit_2(argv, tmp_path, capsys):
     assert main(["bench", "-o", str(tmp_path), *argv]) == 2
     assert capsys.readouterr().err.startswith("error: ")
+
+
+def test_charts_plot_the_sweep_data(tiny, tmp_path, monkeypatch):
+    """The charts' artists hold the sweep's numbers (not only a PNG file)."""
+    import numpy as np
+
+    from vislight.lab import bench_charts
+
+    figs = {}
+
+    def keep(fig, path):
+        figs[path.stem] = fig
+        fig.savefig(path, format="png", dpi=40)
+        return str(path)
+
+    monkeypatch.setattr(bench_charts, "_save", keep)
+    monkeypatch.setattr(bench_charts._plt(), "close", lambda fig: None)
+    _, result, _ = tiny
+    write_charts(result, tmp_path)
+    main_rows = [r for r in result.rows if r["sweep"] == "main"]
+    # error against time: one scatter per interpolation, the rows' (frame time, error)
+    ax = figs["error_vs_time"].axes[0]
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert {"flat", "fragment"} <= set(labels) and "Pareto front" in labels
+    for coll in ax.collections:
+        label = coll.get_label()
+        sel = [r for r in main_rows if r["interpolation"] == label]
+        want = sorted((r["median_frame_ms"], max(bench_charts.FLOOR, r["error_mean"]))
+                      for r in sel)
+        got = sorted(map(tuple, np.asarray(coll.get_offsets(), float)))
+        assert len(sel) > 0 and np.allclose(got, want), label
+    # error against triangles: the triangle counts of the rows
+    ax = figs["error_vs_triangles"].axes[0]
+    xs = sorted(float(x) for c in ax.collections for x in np.asarray(c.get_offsets())[:, 0])
+    assert xs == sorted(float(r["triangles"]) for r in main_rows)
+    # failure map: flat never meets the tolerance at shininess 200 (drawn above the ladder)
+    ax = figs["failure_map"].axes[0]
+    lines = {ln.get_label(): ln for ln in ax.get_lines() if not ln.get_label().startswith("_")}
+    flat = dict(zip(lines["flat"].get_xdata(), lines["flat"].get_ydata()))
+    assert flat[200.0] > 128  # "never": above the top of the ladder (128 segments)
+    frag = dict(zip(lines["fragment"].get_xdata(), lines["fragment"].get_ydata()))
+    assert frag[10.0] in (8, 32, 128) and frag[10.0] <= frag[200.0]
