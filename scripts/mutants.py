@@ -37,7 +37,8 @@ SHADER_PY = "vislight/render/shader.py"
 #: the test files run against each mutant, fastest and most pointed first
 TESTS = ["tests/test_hand_derived.py", "tests/test_lighting.py", "tests/test_povray.py",
          "tests/test_render.py", "tests/test_reference.py", "tests/test_transforms.py",
-         "tests/test_baselines.py", "tests/test_failure_regimes.py"]
+         "tests/test_baselines.py", "tests/test_failure_regimes.py",
+         "tests/test_gouraud_vertices.py"]
 
 
 @dataclass(frozen=True)
