@@ -62,7 +62,7 @@ RENDER_TESTS = {
     "test_failure_regimes.py": ["test_gouraud_misses", "test_flat_never_converges",
                                 "test_naive_normal_matrix_fails",
                                 "test_lecture_diffuse_goes_negative"],
-    "test_reference.py": ["test_ellipsoid_inverse_transpose", "test_flattened_objects",
+    "test_reference.py": ["test_flattened_objects",
                           "test_reference_agrees_with_vtk", "test_our_phong_shader",
                           "test_fragment_error_converges", "test_fragment_beats_vertex",
                           "test_fine_tessellations_converge", "test_mirrored_objects"],

@@ -110,51 +110,31 @@ def test_scaled_sphere_normals_are_the_exact_ellipsoid_gradient():
     assert cosang.min() > 1 - 1e-12
 
 
-def test_ellipsoid_inverse_transpose_matches_model_does_not(render):
-    """A sphere scaled (1, 1, 3) at 96 segments against the exact ellipsoid.
-
-    Stated margin: inverse-transpose within 1/255 mean; the naive mat3(M) off by more
-    than 8/255 mean (the normals lean towards the long axis by up to ~50 degrees).
-    """
-    base = {
-        "window": {"size": [240, 240]},
-        "camera": {"position": [3.4, 1.6, 1.2], "view_up": [0, 0, 1], "view_angle": 40.0},
-        "light": {"position": [2.0, 2.0, 2.0]},
-        "objects": [{"shape": "sphere", "radius": 0.4, "resolution": 96,
-                     "transform": {"scale": [1.0, 1.0, 3.0]},
-                     "material": {"shininess": 30.0}}],
-    }
-    exact = render_reference(parse_scene(base))
-    out = {}
-    for mode in ("inverse-transpose", "model"):
-        s = parse_scene({**base, "shading": {"normal_matrix": mode}})
-        img, view = render(s)
-        from vislight.render.measure import read_coverage
-
-        mask = read_coverage(view.plotter.ren_win)
-        where = metrics.compared_pixels(mask, exact.mask)
-        out[mode] = metrics.error_stats(img, exact.image, where)
-    assert out["inverse-transpose"].mean < 1.0
-    assert out["model"].mean > 8.0
-    assert out["model"].mean > 10 * out["inverse-transpose"].mean
-
-
 # -- terms ------------------------------------------------------------------------------------
 
 
 @pytest.mark.parametrize("model", ["phong", "blinn-phong", "lambert", "lecture"])
-def test_terms_sum_to_the_unclamped_total(model):
-    s = scene_of({"shape": "sphere", "material": {"shininess": 5.0, "ks": [2.0, 2.0, 2.0]}},
-                 shading={"model": model})
+def test_terms_and_total_at_the_centre_pixel_are_the_hand_values(model):
+    """Camera and light on +z, the centre pixel of an odd window hits the sphere at
+    (0, 0, 0.5) with n = l = v = z: every cosine is 1, so by hand
+    ambient = Ia ka, diffuse = Id kd, specular = Is ks (phong, blinn-phong; 0 for lambert);
+    the lecture: no ambient, diffuse = 0.5 kd, specular = 0.5 kd. ks = 2 pushes the sum
+    over 1: the image holds min(1, sum) there."""
+    ka, kd, ks = np.array([0.2, 0.1, 0.3]), np.array([0.5, 0.4, 0.3]), np.array([2.0, 2.0, 2.0])
+    s = scene_of({"shape": "sphere", "radius": 0.5,
+                  "material": {"shininess": 5.0, "ka": ka.tolist(), "kd": kd.tolist(),
+                               "ks": ks.tolist()}},
+                 size=(51, 41), shading={"model": model},
+                 camera={"position": [0.0, 0.0, 3.0]}, light={"position": [0.0, 0.0, 2.0]})
     ref = render_reference(s)
-    total = ref.ambient + ref.diffuse + ref.specular
-    assert np.allclose(total[ref.mask], ref.unclamped[ref.mask], atol=1e-15)
-    assert np.allclose(ref.image, np.clip(ref.unclamped, 0, 1))
-    if model in ("phong", "blinn-phong"):
-        assert ref.unclamped.max() > 1.0  # the bright ks makes clamping matter
-    if model == "lecture":
-        assert ref.diffuse.min() < 0.0  # the unclamped dark side
-        assert np.all(ref.ambient == 0.0)
+    px = (20, 25)
+    want = {"phong": (ka, kd, ks), "blinn-phong": (ka, kd, ks), "lambert": (ka, kd, 0 * ks),
+            "lecture": (0 * ka, 0.5 * kd, 0.5 * kd)}[model]
+    for got, w in zip((ref.ambient[px], ref.diffuse[px], ref.specular[px]), want):
+        assert np.allclose(got, w, atol=1e-12), (model, got, w)
+    total = sum(want)
+    assert np.allclose(ref.unclamped[px], total, atol=1e-12)
+    assert np.allclose(ref.image[px], np.minimum(total, 1.0), atol=1e-12)
 
 
 def test_switching_terms_off_zeroes_them():

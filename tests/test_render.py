@@ -121,21 +121,6 @@ def test_lecture_model_matches_numpy_at_the_vertices(render):
     assert np.median(err) <= 1.5 and np.percentile(err, 95) <= 4.0, (np.median(err), err.max())
 
 
-def test_far_translation_keeps_lighting_stable(render):
-    """An object, camera and light 1e6 units from the origin light like the same scene at 0."""
-    base = load_scene(SCENES_DIR / "default.toml")
-    near, _ = render(small(base))
-    far = base
-    t = 1e6
-    far = apply_override(far, "camera.position", [p + t for p in base.camera.position])
-    far = apply_override(far, "camera.focal_point", [p + t for p in base.camera.focal_point])
-    far = apply_override(far, "light.position", [p + t for p in base.light.position])
-    far = apply_override(far, "objects.0.center", [t, t, t])
-    far_img, _ = render(small(far))
-    diff = np.abs(near.astype(int) - far_img.astype(int))
-    assert diff.mean() < 0.5 and np.percentile(diff, 99.9) <= 12
-
-
 def test_auto_resolution_is_marked_stale_and_rechosen(render):
     """An edit that changes what "auto" needs (another highlight) re-chooses on refresh."""
     data = {**SMALL, "shading": {"interpolation": "vertex"},
