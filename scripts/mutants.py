@@ -108,8 +108,11 @@ MUTANTS = [
     M("glsl: flat normal skips the normal matrix", "glsl",
       (FLAT_FS, "vlFaceNormalMatrix * vlSafeNormalize(vlFaceToObject * vlFace)",
        "vlSafeNormalize(vlFace)")),
-    M("glsl: flat normal not turned to the eye", "glsl",
-      (FLAT_FS, "vlFace = dot(vlFace, vlPosOrColor) > 0.0 ? -vlFace : vlFace;", "")),
+    # (dropping the turn altogether is an equivalent mutant here: the screen-space cross
+    # product already faces the eye on llvmpipe; turning it the wrong way is not)
+    M("glsl: flat normal turned away from the eye", "glsl",
+      (FLAT_FS, "dot(vlFace, vlPosOrColor) > 0.0 ? -vlFace : vlFace",
+       "dot(vlFace, vlPosOrColor) > 0.0 ? vlFace : -vlFace")),
     M("glsl: back faces lit with the front normal (fragment)", "glsl",
       (PHONG_FS, "? vlNormal : -vlNormal", "? vlNormal : vlNormal")),
     # the numpy twin only

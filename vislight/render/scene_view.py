@@ -212,6 +212,10 @@ class SceneView:
 
     def rebuild(self) -> None:
         """Rebuild every actor from the scene."""
+        # a new scene may have fewer objects, or no "auto" where there was one: a stale
+        # mark left from the old scene would send the owner re-choosing a missing object
+        self.auto_stale = {i for i in self.auto_stale if i < len(self.scene.objects)
+                           and self.scene.objects[i].resolution == "auto"}
         for oa in self.objects:
             self.renderer.RemoveActor(oa.actor)
         self.objects = []
