@@ -9,6 +9,7 @@ import pytest
 from gui_support import SMALL_SCENE, covered, gui_window  # noqa: F401 - the fixture
 
 from vislight.core.lighting import LightingParams, shade
+from vislight.render.shader import snippet_of
 from vislight.scene import load_scene, scene_to_dict
 
 pytestmark = pytest.mark.gui
@@ -139,7 +140,7 @@ def test_a_broken_snippet_keeps_the_last_good_shader(gui_window):  # noqa: F811
     assert len(vp.view.objects) == 2
     vp.render_now()
     good = "fragOutput0.rgb = vec3(1.0) - fragOutput0.rgb;"
-    assert all(oa.actor.vislight_snippet == good for oa in vp.view.objects)
+    assert all(snippet_of(oa.actor) == good for oa in vp.view.objects)
     win.undo_action.trigger()
     win._on_reset_camera_click()
     assert ins.apply_snippet("")

@@ -1,5 +1,18 @@
 """vislight: a lab for the Phong illumination model.
 
+In Python, as pyvista is used (``docs/python-api.md``)::
+
+    import pyvista as pv
+    import vislight as vl
+
+    pl = pv.Plotter()
+    vl.apply_lighting(pl.add_mesh(pv.Sphere()), pl, model="blinn-phong")
+    pl.show()
+
+The API's names (:func:`apply_lighting`, :func:`add_lit_mesh`, :func:`render`,
+:func:`compare`, :func:`plot`, :mod:`examples` ...) are loaded on first use, so
+``import vislight`` (and the command line's start-up) imports neither VTK nor pyvista.
+
 Layers, from the bottom:
 
 * :mod:`vislight.core`: the math in numpy (lighting equations, geometry, transforms,
@@ -8,9 +21,62 @@ Layers, from the bottom:
   scene model, users' mesh files;
 * :mod:`vislight.render`: the VTK adapters (our GLSL as shader replacements);
 * :mod:`vislight.lab`: the bench, the transform lab, the automatic resolution;
-* :mod:`vislight.cli`: the command line.
+* :mod:`vislight.cli`: the command line;
+* :mod:`vislight.api`: the Python API.
 
 Nothing in ``vislight`` imports Qt; the GUI is the ``vislight_ui`` package.
 """
 
+from __future__ import annotations
+
+import types
+
 __version__ = "0.1.0"
+
+#: the names ``vislight`` lends from :mod:`vislight.api`, imported on first use (PEP 562)
+API_NAMES = (
+    "LitActor",
+    "add_lit_mesh",
+    "apply_lighting",
+    "compare",
+    "examples",
+    "lighting_of",
+    "load_scene",
+    "plot",
+    "render",
+    "render_reference",
+)
+
+__all__ = ["__version__", *API_NAMES]
+
+
+class CallablePackage(types.ModuleType):
+    """The class of the package :mod:`vislight.render`, which is also ``vl.render``.
+
+    ``vislight.render`` is a subpackage (the VTK adapters), and Python binds a subpackage
+    to its parent's attribute of the same name when it is imported; so the API's
+    ``vl.render(scene)`` is that package, called: it runs :func:`vislight.api.render`.
+    """
+
+    def __call__(self, scene_or_path, size=None):
+        """Render a scene: :func:`vislight.api.render` (offscreen, ``(H, W, 3)`` uint8)."""
+        import importlib
+
+        return importlib.import_module("vislight.api.scenes").render(scene_or_path, size)
+
+
+def __getattr__(name: str):
+    if name in API_NAMES:
+        import importlib
+
+        if name == "render":  # the subpackage, callable (CallablePackage)
+            return importlib.import_module("vislight.render")
+
+        value = getattr(importlib.import_module("vislight.api"), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'vislight' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *API_NAMES})

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import weakref
 
 import numpy as np
 
@@ -61,10 +62,46 @@ def replacement_code(files: tuple[str, ...]) -> str:
     return "\n".join(glsl(f) for f in files)
 
 
+#: pyvista's name for our replacements in its registry (``Actor.add_shader_replacement``)
+FEATURE = "vislight"
+
+#: actor -> (program, snippet) of the replacements we put on it: state kept here, not as
+#: attributes on VTK objects (a pyvista ``Actor`` refuses new attributes)
+_INSTALLED: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def installed(actor: vtk.vtkActor) -> tuple[str, str] | None:
+    """The ``(program, snippet)`` our replacements on ``actor`` draw, or None without them."""
+    return _INSTALLED.get(actor)
+
+
+def snippet_of(actor: vtk.vtkActor) -> str:
+    """The user snippet on ``actor``'s fragment shader (``""``: none)."""
+    return (_INSTALLED.get(actor) or ("phong", ""))[1]
+
+
+def remove_replacements(actor: vtk.vtkActor) -> None:
+    """Take our replacements (only ours) off an actor's shader property."""
+    if hasattr(actor, "clear_shader_replacements"):  # a pyvista Actor: its registry
+        actor.clear_shader_replacements(_feature_name=FEATURE)
+    else:
+        sp = actor.GetShaderProperty()
+        for stage, tag, first, _files in PROGRAMS["phong"]:  # both programs use these tags
+            if stage == "vertex":
+                sp.ClearVertexShaderReplacement(tag, first)
+            else:
+                sp.ClearFragmentShaderReplacement(tag, first)
+    _INSTALLED.pop(actor, None)
+
+
 def install_replacements(
     actor: vtk.vtkActor, extra_fragment: str = "", program: str | None = None
 ) -> None:
     """Put our lighting into an actor's shader property.
+
+    On a pyvista ``Actor`` the replacements go through pyvista's registry
+    (``add_shader_replacement``, feature ``"vislight"``), so pyvista's own shader features
+    on other tags stay; on a plain ``vtkActor`` only our tags are replaced.
 
     Parameters
     ----------
@@ -75,19 +112,21 @@ def install_replacements(
     program : {"phong", "gouraud_flat"}, optional
         Which program; by default the one the actor has (``"phong"`` at first).
     """
-    program = program or getattr(actor, "vislight_program", "phong")
+    program = program or (installed(actor) or ("phong", ""))[0]
+    remove_replacements(actor)
     sp = actor.GetShaderProperty()
-    sp.ClearAllShaderReplacements()
     for stage, tag, first, files in PROGRAMS[program]:
         code = replacement_code(files)
         if stage == "fragment" and tag == LIGHT_IMPL and extra_fragment:
             code += "\n  // user snippet\n" + extra_fragment + "\n"
-        if stage == "vertex":
+        if hasattr(actor, "add_shader_replacement"):
+            actor.add_shader_replacement(stage, tag, code, replace_first=first,
+                                         _feature_name=FEATURE)
+        elif stage == "vertex":
             sp.AddVertexShaderReplacement(tag, first, code, False)
         else:
             sp.AddFragmentShaderReplacement(tag, first, code, False)
-    actor.vislight_program = program
-    actor.vislight_snippet = extra_fragment
+    _INSTALLED[actor] = (program, extra_fragment)
     # VTK keeps lighting (and so the normal attribute) only with a light on and
     # non-flat interpolation; we choose flat/vertex/fragment ourselves.
     actor.GetProperty().SetInterpolationToPhong()
@@ -100,9 +139,10 @@ def use_program(actor: vtk.vtkActor, interpolation: str) -> bool:
     Returns True when the program changed.
     """
     program = program_for(interpolation)
-    if getattr(actor, "vislight_program", "phong") == program:
+    now, snippet = installed(actor) or ("phong", "")
+    if now == program:
         return False
-    install_replacements(actor, getattr(actor, "vislight_snippet", ""), program)
+    install_replacements(actor, snippet, program)
     return True
 
 

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 from vislight import _vtk as vtk
 from vislight.core.errors import ShaderError
-from vislight.render.shader import install_replacements
+from vislight.render.shader import install_replacements, snippet_of
 
 #: the comment :func:`install_replacements` puts before the snippet
 MARKER = "// user snippet"
@@ -111,7 +111,6 @@ class SnippetSlot:
     def _install(self, code: str) -> None:
         for oa in self.view.objects:
             install_replacements(oa.actor, extra_fragment=code)
-            oa.actor.vislight_snippet = code
 
     def set(self, code: str) -> None:
         """Compile ``code`` into every object's fragment shader, or keep the last good one.
@@ -160,6 +159,5 @@ class SnippetSlot:
     def apply(self, view, key: str) -> None:
         """Overlay hook: give actors that a rebuild made the good snippet."""
         for oa in view.objects:
-            if getattr(oa.actor, "vislight_snippet", "") != self.good:
+            if snippet_of(oa.actor) != self.good:
                 install_replacements(oa.actor, extra_fragment=self.good)
-                oa.actor.vislight_snippet = self.good
