@@ -26,8 +26,29 @@ def add_gui_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--size", metavar="WxH", default=None, help="window size (default 1400x900)")
 
 
+def check_gui_extra() -> None:
+    """Raise one line saying what to install when PySide6 or pyvistaqt is missing.
+
+    Raises
+    ------
+    VislightError
+        Naming the missing package and ``pip install "vislight[gui]"``.
+    """
+    import importlib
+
+    for module in ("PySide6", "pyvistaqt"):
+        try:
+            importlib.import_module(module)
+        except ImportError:
+            from vislight.core.errors import VislightError
+
+            raise VislightError(f'the GUI needs {module}, which is not installed: '
+                                f'pip install "vislight[gui]"', "gui") from None
+
+
 def run_gui(args: argparse.Namespace) -> int:
     """Open the main window (imports Qt only now)."""
+    check_gui_extra()
     if not has_display():
         from vislight.core.errors import VislightError
 
