@@ -72,8 +72,10 @@ class LitActor:
     light : vislight.scene.Light or None
         The light; ``None`` is the camera light (over the camera's right shoulder,
         following the camera).
-    actor, renderer
-        The VTK actor lit and the renderer that draws it.
+    actor : pyvista.Actor or vtk.vtkActor
+        The actor lit.
+    renderer : pyvista.Renderer
+        The renderer that draws it.
 
     Examples
     --------
@@ -89,10 +91,12 @@ class LitActor:
     >>> pl.close()
     """
 
-    def __init__(self, actor, plotter, scene: Scene, follow_camera: bool):
+    def __init__(self, actor, renderer, scene: Scene, follow_camera: bool):
+        # The renderer's observer owns the handle (the lighting follows the camera even if
+        # the handle is dropped); the handle holds the renderer weakly, so no cycle keeps
+        # VTK objects alive.
         self.actor = actor
-        self.plotter = plotter
-        self.renderer = _renderer_of(actor, plotter)
+        self._renderer = weakref.ref(renderer)
         self._scene = scene
         self._follow_camera = follow_camera
         self._removed = False
@@ -102,8 +106,13 @@ class LitActor:
         self._saved_input = self._ensure_normals()
         install_replacements(actor, program="phong")
         self._uniforms = LightingUniforms(actor)
-        self._observer = self.renderer.AddObserver(vtk.vtkCommand.StartEvent, self._on_render)
+        self._observer = renderer.AddObserver(vtk.vtkCommand.StartEvent, self._on_render)
         self._push()
+
+    @property
+    def renderer(self):
+        """The renderer that draws the actor."""
+        return self._renderer()
 
     # -- the lighting, as attributes -------------------------------------------------------
     def _get_shading(self, name: str):
@@ -199,6 +208,8 @@ class LitActor:
     def _push(self) -> None:
         """Set every uniform from the handle's scene (uniforms only)."""
         scene = self._scene
+        if self.renderer is None:  # the plotter is gone
+            return
         camera = self.renderer.GetActiveCamera()
         if self._follow_camera:
             scene = apply_override(scene, "light", _camera_light(camera), file=_WHERE)
@@ -230,7 +241,8 @@ class LitActor:
         if self._removed:
             return
         self._removed = True
-        self.renderer.RemoveObserver(self._observer)
+        if self.renderer is not None:
+            self.renderer.RemoveObserver(self._observer)
         remove_replacements(self.actor)
         sp = self.actor.GetShaderProperty()
         for uniforms in (sp.GetVertexCustomUniforms(), sp.GetFragmentCustomUniforms()):
@@ -372,7 +384,7 @@ def apply_lighting(actor, plotter, *, model: str = "phong", interpolation: str =
     old = _HANDLES.get(actor)
     if old is not None:
         old.remove()
-    handle = LitActor(actor, plotter, scene, follow_camera=light is None)
+    handle = LitActor(actor, renderer, scene, follow_camera=light is None)
     _HANDLES[actor] = handle
     return handle
 

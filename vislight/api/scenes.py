@@ -166,15 +166,16 @@ def compare(scene_or_path, size: tuple[int, int] | None = None, *, band: int = 2
     Returns
     -------
     dict
-        The JSON object ``vislight compare --json`` prints: ``error`` (``mean``, ``rmse``,
-        ``p99``, ``max``, ``pixels``, in 1/255), ``terms``, ``highlights``, ``size``,
-        ``auto``, ``reference_ms`` (a timing) ...
+        The JSON object ``vislight compare --json`` prints: ``error_mean``,
+        ``error_rmse``, ``error_p99``, ``error_max`` (in 1/255) on ``pixels`` pixels,
+        ``terms`` (the same per term), ``highlights``, ``size``, ``auto``,
+        ``reference_ms`` (a timing) ...
 
     Examples
     --------
     >>> import vislight as vl
     >>> figures = vl.compare(vl.examples.scene("default"), terms=False)
-    >>> figures["error"]["mean"] < 1.0  # within one 8-bit step on average
+    >>> figures["error_mean"] < 1.0  # within one 8-bit step on average
     True
     """
     _offscreen_default()

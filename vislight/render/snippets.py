@@ -11,11 +11,17 @@ put back, so the view keeps drawing.
 
 Examples
 --------
->>> slot = SnippetSlot(view)                     # doctest: +SKIP
->>> slot.set("fragOutput0.rgb = 1.0 - fragOutput0.rgb;")   # doctest: +SKIP
->>> slot.set("fragOutput0.rgb = nope;")          # doctest: +SKIP
+>>> from vislight.render.scene_view import SceneView
+>>> from vislight.scene import Scene
+>>> view = SceneView(Scene.model_validate({"window": {"size": [64, 48]}}))
+>>> slot = SnippetSlot(view)
+>>> slot.set("fragOutput0.rgb = 1.0 - fragOutput0.rgb;")
+>>> slot.set("fragOutput0.rgb = nope;")  # doctest: +ELLIPSIS
 Traceback (most recent call last):
-ShaderError: snippet: line 1: 'nope' undeclared
+vislight.core.errors.ShaderError: snippet: line 1: ...nope...
+>>> slot.good
+'fragOutput0.rgb = 1.0 - fragOutput0.rgb;'
+>>> view.close()
 """
 
 from __future__ import annotations
