@@ -5,7 +5,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.vislight-installed
 
-.PHONY: run test lint bench bench-quick screenshots clean setup
+.PHONY: run test lint bench bench-quick screenshots api-images clean setup
 
 $(STAMP): pyproject.toml scripts/setup.sh
 	bash scripts/setup.sh
@@ -17,12 +17,12 @@ run: $(STAMP)
 	$(VENV)/bin/vislight run
 
 test: $(STAMP)
-	$(PY) -m ruff check vislight ui tests benchmarks
+	$(PY) -m ruff check vislight ui tests benchmarks examples
 	$(VENV)/bin/lint-imports
 	$(PY) -m pytest
 
 lint: $(STAMP)
-	$(PY) -m ruff check vislight ui tests benchmarks
+	$(PY) -m ruff check vislight ui tests benchmarks examples
 	$(VENV)/bin/lint-imports
 
 bench: $(STAMP)
@@ -35,6 +35,10 @@ screenshots: $(STAMP)
 	xvfb-run -a -s "-screen 0 1600x1000x24" $(VENV)/bin/vislight gui \
 		data/scenes/lecture_vs_corrected.toml --screenshot docs/images/gui_main.png
 	xvfb-run -a -s "-screen 0 1600x1000x24" $(PY) -m vislight_ui.screenshots docs/images
+
+# the pictures of docs/python-api.md: every example of examples/, saved into docs/images
+api-images: $(STAMP)
+	for f in examples/[a-z]*.py; do $(PY) $$f docs/images || exit 1; done
 
 clean:
 	rm -rf out .pytest_cache
