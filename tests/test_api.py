@@ -178,7 +178,8 @@ def test_a_lit_user_sphere_matches_the_exact_reference():
     where = compared_pixels(mask, ref.mask, 2)
     err = error_map(ours, exact)[where]
     assert where.sum() > 5000
-    assert err.mean() < 1.0 and np.percentile(err, 99) < 4.0, (err.mean(), np.percentile(err, 99))
+    # measured: mean 0.005/255, max 1/255 on 13,120 pixels
+    assert err.mean() < 0.1 and err.max() <= 2.0, (err.mean(), err.max())
     pl.close()
 
 
