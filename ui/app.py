@@ -43,9 +43,14 @@ def make_window(scene_path: str | None = None, size=DEFAULT_SIZE, settings=None)
     from vislight_ui.main_window import QtMainWindow
 
     from vislight.core.resources import DEFAULT_SCENE
+    from vislight.render.preflight import load_checked
     from vislight.scene import SceneDocument
 
-    doc = SceneDocument.open(scene_path or DEFAULT_SCENE)
+    path = scene_path or DEFAULT_SCENE
+    scene, warnings = load_checked(path)  # the one load path: what `vislight render` accepts
+    for warning in warnings:
+        print(f"warning: {path}: {warning}", file=sys.stderr)
+    doc = SceneDocument(scene, path)
     if scene_path is None:
         doc.path = None  # edits of the default scene are saved somewhere else
     win = QtMainWindow(doc, settings=settings)

@@ -8,8 +8,11 @@ import sys
 from pathlib import Path
 
 from vislight.core.atomic_write import atomic_output
-from vislight.core.errors import VislightError
-from vislight.scene import Scene, apply_override, load_scene, parse_override
+from vislight.scene import Scene
+from vislight.scene.overrides import apply_overrides, parse_size
+
+__all__ = ["add_scene_arguments", "apply_overrides", "parse_size", "scene_from_args", "save_png",
+           "atomic_output"]
 
 
 def add_scene_arguments(p: argparse.ArgumentParser) -> None:
@@ -26,62 +29,18 @@ def add_scene_arguments(p: argparse.ArgumentParser) -> None:
     )
 
 
-def apply_overrides(scene: Scene, overrides: list[tuple[str, object]]) -> Scene:
-    """Apply ``--set`` overrides in order, each validated like the file.
-
-    One that is invalid on its own but valid once a later one is in (``shape=mesh`` before
-    ``path=...``) is retried after the others, unless a later one set the same key; the
-    first error that remains is raised.
-    """
-    pending = list(enumerate(overrides))
-    while pending:
-        failed: list[tuple[int, tuple[str, object]]] = []
-        error: VislightError | None = None
-        for i, (key, value) in pending:
-            try:
-                scene = apply_override(scene, key, value, file=f"--set {key}")
-            except VislightError as exc:
-                failed.append((i, (key, value)))
-                error = error or exc
-        if len(failed) == len(pending):
-            raise error
-        failed_at = {i for i, _ in failed}
-        went_in = [(j, key) for j, (key, _) in pending if j not in failed_at]
-        # a later override of the same key that went in wins over a failed earlier one
-        pending = [(i, (key, value)) for i, (key, value) in failed
-                   if not any(k == key and j > i for j, k in went_in)]
-    return scene
-
-
-def parse_size(text: str) -> tuple[int, int]:
-    """Parse ``--size WIDTHxHEIGHT`` (``640x480``).
-
-    Raises
-    ------
-    VislightError
-        When ``text`` is not two integers joined by ``x``.
-    """
-    try:
-        w, h = (int(x) for x in text.lower().split("x"))
-    except ValueError:
-        raise VislightError(f"expected WIDTHxHEIGHT, got {text!r}", "--size") from None
-    return w, h
-
-
 def scene_from_args(args: argparse.Namespace) -> tuple[Scene, Path]:
     """Load ``args.scene``, apply ``--size`` and ``--set`` (validated like the file), check it.
 
-    Warnings about repaired mesh files go to stderr; every error is a ``VislightError``.
+    Through :func:`vislight.render.preflight.load_checked`, the one load path of every
+    command and the GUI. Warnings (an empty file, repaired mesh files) go to stderr; every
+    error is a ``VislightError``.
     """
-    path = Path(args.scene)
-    scene = load_scene(path)
-    scene = apply_overrides(scene, [parse_override(text) for text in args.overrides])
-    if args.size:
-        scene = apply_override(scene, "window.size", list(parse_size(args.size)), file="--size")
-    # files the scene names, transforms, the light: all checked before VTK opens a window
-    from vislight.render.preflight import check_scene
+    from vislight.render.preflight import load_checked
 
-    for warning in check_scene(scene, str(path), path.parent):
+    path = Path(args.scene)
+    scene, warnings = load_checked(path, args.overrides, getattr(args, "size", None))
+    for warning in warnings:
         print(f"warning: {path}: {warning}", file=sys.stderr)
     return scene, path
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from vislight.cli.common import save_png
@@ -22,8 +23,8 @@ def run(args: argparse.Namespace) -> int:
     """Render the default scene (and the other shipped scenes) headless into ``out/``."""
     from vislight.cli.outputs import check_output_dir
     from vislight.lab.autores import resolve_scene
+    from vislight.render.preflight import load_checked
     from vislight.render.scene_view import SceneView
-    from vislight.scene import load_scene
 
     check_output_dir(args.out, "-o")
     if args.scene:
@@ -31,9 +32,14 @@ def run(args: argparse.Namespace) -> int:
     else:
         scenes = [DEFAULT_SCENE] + sorted(p for p in SCENES_DIR.glob("*.toml") if p != DEFAULT_SCENE)
     out = Path(args.out)
+    loaded = []
+    for path in scenes:  # every scene loaded and checked, as render does, before any is drawn
+        scene, warnings = load_checked(path)
+        for warning in warnings:
+            print(f"warning: {path}: {warning}", file=sys.stderr)
+        loaded.append((path, scene))
     print(f"no display: rendering {len(scenes)} scene(s) headless into {out.resolve()}/")
-    for path in scenes:
-        scene = load_scene(path)
+    for path, scene in loaded:
         view = SceneView(resolve_scene(scene), base_dir=path.parent)
         try:
             image = view.image()

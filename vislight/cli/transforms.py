@@ -104,9 +104,12 @@ def run(args: argparse.Namespace) -> int:
     from vislight.lab.autores import resolve_scene
 
     scene = resolve_scene(scene)
-    if scene.objects and scene.objects[0].shape == "mesh":
-        from vislight.core.errors import VislightError
+    from vislight.core.errors import VislightError
 
+    if not scene.objects:
+        raise VislightError("the sweeps run on the scene's first object, and it has none",
+                            str(path), "objects")
+    if scene.objects[0].shape == "mesh":
         raise VislightError("the sweeps need an analytic shape as the first object, not a mesh",
                             str(path), "[[objects]][0].shape")
     out_dir = Path(args.output)

@@ -259,3 +259,30 @@ def build(obj, resolution: int | None = None) -> TriMesh:
     if obj.shape == "plane":
         return plane(obj.size, res)
     raise ValueError(f"shape {obj.shape!r} has no analytic tessellation")
+
+
+def estimate_triangles(obj, resolution: int) -> int:
+    """How many triangles :func:`build` makes for an analytic shape, without building it.
+
+    Exact for the tessellations above (up to a few triangles at the poles), so a scene's
+    triangle budget can be checked before any array is allocated.
+    """
+    n = max(3, int(resolution))
+    r, h = float(obj.radius), float(obj.height)
+    if obj.shape == "sphere":
+        return 2 * n * max(2, n // 2) - 2 * n
+    if obj.shape == "cylinder":
+        return 2 * n * along_segments(n, h, 2 * np.pi * r) + 2 * n
+    if obj.shape == "cone":
+        rows = along_segments(n, float(np.hypot(r, h)), 2 * np.pi * r)
+        return 2 * n * max(0, rows - 1) + 2 * n
+    if obj.shape == "torus":
+        m = max(3, along_segments(n, 2 * np.pi * obj.tube_radius, 2 * np.pi * r))
+        return 2 * n * m
+    if obj.shape == "plane":
+        sx, sy = float(obj.size[0]), float(obj.size[1])
+        n = max(1, int(resolution))
+        nx = n if sx >= sy else max(1, int(round(n * sx / max(sy, 1e-300))))
+        ny = n if sy >= sx else max(1, int(round(n * sy / max(sx, 1e-300))))
+        return 2 * nx * ny
+    raise ValueError(f"shape {obj.shape!r} has no analytic tessellation")

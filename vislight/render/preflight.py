@@ -8,9 +8,12 @@ one :class:`~vislight.core.errors.SceneError` naming the scene file and the fiel
 - a shape with nothing to draw (zero radius, a plane of zero or negative size);
 - a mesh file that cannot be read (see :mod:`vislight.mesh.read`), or ``normals = "file"``
   for a mesh without normals;
-- a point light lying on an object's surface (the light direction is undefined there).
+- a point light lying on an object's surface (the light direction is undefined there);
+- more triangles in the whole scene than the budget (``VISLIGHT_MAX_TRIANGLES``),
+  estimated from shapes and resolutions before anything is built.
 
-Repairs done to meshes come back as warnings.
+Repairs done to meshes come back as warnings. :func:`load_checked` is the one way every
+command and the GUI load a scene file: read, overrides, these checks.
 """
 
 from __future__ import annotations
@@ -19,12 +22,24 @@ from pathlib import Path
 
 import numpy as np
 
-from vislight.core.errors import SceneError, VislightError
+from vislight.core.errors import SceneError, VislightError, show
+from vislight.core.geometry import estimate_triangles
 from vislight.core.transforms import check_renderable, object_matrix
 from vislight.scene.load import field_name
 
 #: relative distance below which a point light counts as lying on a surface
 ON_SURFACE = 1e-6
+#: the finest resolution ``"auto"`` may choose (``vislight.lab.autores.LADDER[-1]``; a test
+#: keeps them equal): the budget counts an auto object at it
+AUTO_MAX_RESOLUTION = 512
+
+
+def _over_budget(total: int, limit: int, i: int, file: str, key: str) -> None:
+    if total > limit:
+        raise SceneError(
+            f"the scene would have {total:,} triangles up to object {i}, more than the limit "
+            f"of {limit:,} (VISLIGHT_MAX_TRIANGLES); lower the resolutions",
+            file, field_name(("objects", i, key)))
 
 
 def check_scene(scene, file: str = "<scene>", base_dir: str | Path | None = None) -> list[str]:
@@ -49,25 +64,35 @@ def check_scene(scene, file: str = "<scene>", base_dir: str | Path | None = None
     SceneError
         For the first problem found.
     """
-    from vislight.mesh.read import read_mesh, resolve_path
+    from vislight.mesh.read import read_mesh, resolve_path, triangle_limit
 
     warnings: list[str] = []
-    for i, obj in enumerate(scene.objects):
+    limit = triangle_limit()
+    total = 0
+    for i, obj in enumerate(scene.objects):  # shapes first: nothing is read or built yet
         _check_size(obj, i, file)
+        if obj.shape != "mesh":
+            res = AUTO_MAX_RESOLUTION if obj.resolution == "auto" else obj.resolution
+            total += estimate_triangles(obj, res)
+            _over_budget(total, limit, i, file, "resolution")
+    for i, obj in enumerate(scene.objects):
         world = _check_transform(obj, i, file)
         if obj.shape == "mesh":
             field = field_name(("objects", i, "path"))
             try:
                 mesh = read_mesh(resolve_path(obj.path, Path(base_dir) if base_dir else None))
             except VislightError as exc:
-                raise SceneError(f"{obj.path}: {exc.message}", file, field) from None
+                raise SceneError(f"{show(obj.path, 120)}: {exc.message}", file, field) from None
+            total += mesh.n_faces
+            _over_budget(total, limit, i, file, "path")
             if obj.normals == "file" and mesh.normals is None:
                 raise SceneError(
                     f'{obj.path} has no normals; use normals = "computed"',
                     file,
                     field_name(("objects", i, "normals")),
                 )
-            warnings += [f"{field}: {obj.path}: {w}" for w in mesh.info.get("warnings", [])]
+            warnings += [f"{field}: {show(obj.path, 120)}: {w}"
+                         for w in mesh.info.get("warnings", [])]
         else:
             _check_light_on_surface(scene, obj, i, world, file)
     return warnings
@@ -149,23 +174,57 @@ def _check_light_on_surface(scene, obj, i: int, world: np.ndarray, file: str) ->
         )
 
 
-def load_checked(path) -> tuple:
-    """Load a scene file and run :func:`check_scene` on it: what the CLI accepts, and no more.
+def load_checked(path, overrides=(), size: str | tuple[int, int] | None = None,
+                 *, check_reference: bool = False) -> tuple:
+    """Load a scene file and check it: the one load path of every command and the GUI.
 
-    For a GUI's File > Open, so it refuses what ``vislight render`` refuses.
+    Reads the file (:func:`~vislight.scene.load.read_scene`: regular files only, at most 1 MB,
+    TOML, the schema), applies the ``--set`` overrides and the size (each validated like the
+    file), then :func:`check_scene` (transforms, sizes, the light, the triangle budget, the
+    mesh files). ``vislight render``, ``compare``, ``normals``, ``transforms``, ``run`` and
+    ``vislight gui`` (File > Open too) all call it, so no entry point draws what another
+    refuses.
+
+    Parameters
+    ----------
+    path : path
+        The scene file.
+    overrides : sequence of str or (key, value)
+        ``section.key=value`` texts (as ``--set`` takes them) or parsed pairs.
+    size : str or (int, int), optional
+        ``"WxH"`` (as ``--size`` takes it) or a pair, overriding ``[window].size``.
+    check_reference : bool
+        Also refuse objects the exact reference cannot ray-cast (``vislight compare``).
 
     Returns
     -------
     (Scene, list of str)
-        The scene and the warnings about repaired mesh files.
+        The scene and the warnings (an empty file, repaired mesh files), each
+        ``"FIELD: message"`` or a sentence, without the file name.
 
     Raises
     ------
-    SceneError
-        As :func:`~vislight.scene.load_scene` or :func:`check_scene`.
+    VislightError
+        For the first problem, as one line naming the file (or the option) and the field.
     """
-    from vislight.scene import load_scene
+    from vislight.scene.load import apply_override, parse_override, read_scene
 
     path = Path(path)
-    scene = load_scene(path)
-    return scene, check_scene(scene, str(path), path.parent)
+    scene, warnings = read_scene(path)
+    pairs = [parse_override(o) if isinstance(o, str) else tuple(o) for o in overrides]
+    if pairs:
+        from vislight.scene.overrides import apply_overrides
+
+        scene = apply_overrides(scene, pairs)
+    if size is not None:
+        from vislight.scene.overrides import parse_size
+
+        wh = parse_size(size) if isinstance(size, str) else tuple(size)
+        scene = apply_override(scene, "window.size", list(wh), file="--size")
+    warnings = warnings + check_scene(scene, str(path), path.parent)
+    if check_reference:
+        from vislight.core.reference import check_reference_object
+
+        for i, obj in enumerate(scene.objects):
+            check_reference_object(obj, i, str(path))
+    return scene, warnings

@@ -19,12 +19,14 @@ import tomli_w
 from pydantic import BaseModel, ValidationError
 
 from vislight.core.atomic_write import write_text_atomic
-from vislight.core.errors import SceneError
+from vislight.core.errors import SceneError, show
+from vislight.core.input_files import check_input_file
 from vislight.scene.materials import load_presets
 from vislight.scene.schema import Scene
 
 __all__ = [
     "load_scene",
+    "read_scene",
     "parse_scene",
     "scene_to_dict",
     "save_scene",
@@ -87,7 +89,8 @@ def _check_unknown_keys(data: Any, model: type[BaseModel], loc: tuple, file: str
         if key not in fields:
             near = difflib.get_close_matches(str(key), list(fields), n=1, cutoff=0.6)
             hint = f'; did you mean "{near[0]}"?' if near else f"; known keys: {', '.join(fields)}"
-            raise SceneError(f'unknown key "{key}"{hint}', file, field_name((*loc, key)))
+            raise SceneError(f'unknown key "{show(key, 80)}"{hint}', file,
+                             field_name((*loc, key)))
         sub = _model_of(fields[key].annotation)
         if sub is None:
             continue
@@ -112,11 +115,15 @@ def _resolve_presets(data: dict, file: str) -> dict:
         if name is None:
             continue
         presets = presets or load_presets()
-        if not isinstance(name, str) or name not in presets:
+        if not isinstance(name, str):
+            raise SceneError(f"expected the name of a preset (a string), got {type(name).__name__}"
+                             f" {show(repr(name), 60)}", file,
+                             field_name(("objects", i, "material", "preset")))
+        if name not in presets:
             near = difflib.get_close_matches(str(name), list(presets), n=1, cutoff=0.5)
             hint = f'; did you mean "{near[0]}"?' if near else ""
             raise SceneError(
-                f'unknown preset "{name}"{hint} (presets are in data/materials.toml)',
+                f'unknown preset "{show(name, 80)}"{hint} (presets are in data/materials.toml)',
                 file,
                 field_name(("objects", i, "material", "preset")),
             )
@@ -132,7 +139,7 @@ def _message(err: dict) -> str:
     kind = err.get("type", "")
     if kind == "literal_error":
         got = err.get("input")
-        msg = f"{msg}, got {got!r}"
+        msg = f"{msg}, got {show(repr(got), 80)}"
         near = None
         expected = err.get("ctx", {}).get("expected", "")
         options = [o.strip().strip("'") for o in expected.replace(" or ", ",").split(",")]
@@ -142,10 +149,10 @@ def _message(err: dict) -> str:
             near = near or difflib.get_close_matches(got, options, n=1, cutoff=0.5)
         if near:
             msg += f'; did you mean "{near[0]}"?'
-    elif kind in ("float_type", "int_type", "float_parsing", "int_parsing", "bool_type"):
-        msg = f"{msg}, got {err.get('input')!r}"
-    elif kind in ("greater_than", "greater_than_equal", "less_than", "less_than_equal"):
-        msg = f"{msg}, got {err.get('input')!r}"
+    elif kind in ("float_type", "int_type", "float_parsing", "int_parsing", "bool_type",
+                  "greater_than", "greater_than_equal", "less_than", "less_than_equal",
+                  "int_from_float", "finite_number", "string_type"):
+        msg = f"{msg}, got {show(repr(err.get('input')), 80)}"
     return msg
 
 
@@ -202,8 +209,56 @@ def parse_scene(data: dict, file: str = "<scene>") -> Scene:
         raise SceneError(msg, file, field_name(loc)) from None
 
 
-def load_scene(path: str | os.PathLike) -> Scene:
-    """Read and validate a scene file.
+#: the largest scene file read (a scene is a few kB; this keeps /dev/zero-like mistakes cheap)
+MAX_SCENE_BYTES = 1 << 20
+#: the deepest nesting of arrays and tables a scene may hold (the format needs 3: a matrix)
+MAX_NESTING = 8
+
+
+def _check_nesting(data: Any, file: str) -> None:
+    """Refuse data nested deeper than :data:`MAX_NESTING` (iterative: no recursion)."""
+    stack: list[tuple[Any, tuple, int]] = [(data, (), 0)]
+    while stack:
+        node, loc, depth = stack.pop()
+        if depth > MAX_NESTING:
+            raise SceneError(f"arrays or tables nested more than {MAX_NESTING} levels deep",
+                             file, field_name(loc[:4]))
+        if isinstance(node, dict):
+            stack.extend((v, (*loc, k), depth + 1) for k, v in node.items())
+        elif isinstance(node, list):
+            stack.extend((v, (*loc, i), depth + 1) for i, v in enumerate(node))
+
+
+def _invisible_hint(text: str, error: str) -> str | None:
+    """Name an invisible character on the line a TOML error points at, if there is one."""
+    import re
+    import unicodedata
+
+    m = re.search(r"at line (\d+)", error)
+    if not m:
+        return None
+    n = int(m.group(1))
+    lines = text.splitlines()
+    if not 1 <= n <= len(lines):
+        return None
+    for col, ch in enumerate(lines[n - 1], start=1):
+        cat = unicodedata.category(ch)
+        if ch not in " \t" and (cat.startswith("C") or cat.startswith("Z")):
+            return (f"line {n}, column {col} holds an invisible character {show(ch)} "
+                    f"({unicodedata.name(ch, 'unnamed').lower()}); delete it")
+    return None
+
+
+def read_scene(path: str | os.PathLike) -> tuple[Scene, list[str]]:
+    """Read and validate a scene file; return it with warnings about the file itself.
+
+    The path must be a regular file of at most :data:`MAX_SCENE_BYTES` (a FIFO, a device or
+    a folder is refused before anything reads it). A UTF-8 byte order mark is skipped. A
+    file that holds no settings at all gives a warning: the defaults are drawn.
+
+    Returns
+    -------
+    (Scene, list of str)
 
     Raises
     ------
@@ -211,23 +266,45 @@ def load_scene(path: str | os.PathLike) -> Scene:
         If the file cannot be read, is not TOML or does not validate.
     """
     file = str(path)
+    check_input_file(path, "a scene file (.toml)", MAX_SCENE_BYTES, SceneError)
     try:
         raw = Path(path).read_bytes()
-    except FileNotFoundError:
-        raise SceneError("no such file", file) from None
-    except IsADirectoryError:
-        raise SceneError("is a directory, expected a scene file (.toml)", file) from None
     except OSError as exc:
-        raise SceneError(f"cannot read ({exc.strerror})", file) from None
+        from vislight.core.input_files import os_reason
+
+        raise SceneError(f"cannot read ({os_reason(exc)})", file) from None
+    if raw.startswith(b"\xef\xbb\xbf"):  # a UTF-8 byte order mark, as some editors write
+        raw = raw[3:]
     try:
         text = raw.decode("utf-8")
-    except UnicodeDecodeError:
-        raise SceneError("not a text file (expected UTF-8 TOML)", file) from None
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].count(b"\n") + 1
+        raise SceneError(f"not a text file (expected UTF-8 TOML; line {line} holds byte "
+                         f"0x{raw[exc.start]:02x})", file) from None
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise SceneError(f"not valid TOML: {exc}", file) from None
-    return parse_scene(data, file)
+        raise SceneError(f"not valid TOML: {_invisible_hint(text, str(exc)) or exc}",
+                         file) from None
+    except RecursionError:
+        raise SceneError(f"arrays or tables nested too deeply to read (a scene nests at most "
+                         f"{MAX_NESTING} levels)", file) from None
+    _check_nesting(data, file)
+    warnings = []
+    if not data:
+        warnings.append("the file is empty (it sets nothing): drawing the default scene")
+    return parse_scene(data, file), warnings
+
+
+def load_scene(path: str | os.PathLike) -> Scene:
+    """Read and validate a scene file (:func:`read_scene` without its warnings).
+
+    Raises
+    ------
+    SceneError
+        If the file cannot be read, is not TOML or does not validate.
+    """
+    return read_scene(path)[0]
 
 
 def scene_to_dict(scene: Scene) -> dict:
@@ -279,6 +356,9 @@ def parse_override(text: str) -> tuple[str, Any]:
         parsed = tomllib.loads(f"v = {value.strip()}")["v"]
     except tomllib.TOMLDecodeError:
         parsed = value.strip()
+    except RecursionError:
+        raise SceneError("the value is nested too deeply", "--set " + show(key, 80)) from None
+    _check_nesting(parsed, "--set " + key)
     return key, parsed
 
 
@@ -322,7 +402,7 @@ def apply_override(scene: Scene, key: str, value: Any, file: str = "--set") -> S
         if last == "preset" and "material" in key:
             # a preset replaces the coefficients it names
             presets = load_presets()
-            if value in presets:
+            if isinstance(value, str) and value in presets:
                 node.update(presets[value])
     else:
         raise SceneError("no such field", file, field_name(tuple(parts)))

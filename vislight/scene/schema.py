@@ -11,6 +11,8 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
 
+from vislight.core.errors import show
+
 SHAPES = ("sphere", "cylinder", "cone", "torus", "plane", "mesh")
 MODELS = ("lambert", "phong", "blinn-phong", "lecture")
 INTERPOLATIONS = ("flat", "vertex", "fragment")
@@ -20,28 +22,43 @@ NORMAL_SOURCES = ("analytic", "computed", "file")
 APEX_MODES = ("shared", "split", "zero")
 
 
-def _number(value: object) -> float:
+#: the largest coordinate (positions, translations, matrix entries) a scene may hold: the GPU
+#: computes in float32, where a squared length of 1e40 overflows (max 3.4e38)
+MAX_COORD = 1e12
+#: the largest colour or coefficient (light and material RGB): products stay far from float32's max
+MAX_COLOR = 1e6
+
+
+def _number(value: object, limit: float | None = None) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ValueError(f"expected a number, got {_describe(value)}")
-    v = float(value)
+    try:
+        v = float(value)
+    except OverflowError:  # an integer of hundreds of digits
+        raise ValueError(
+            f"expected a finite number, got an integer of {len(str(abs(value))):,} digits"
+        ) from None
     if not math.isfinite(v):
         raise ValueError(f"expected a finite number, got {value}")
+    if limit is not None and abs(v) > limit:
+        raise ValueError(f"expected a number in -{limit:g}..{limit:g} (float32 on the GPU), "
+                         f"got {v:g}")
     return v
 
 
 def _describe(value: object) -> str:
     if isinstance(value, str):
-        return f'the string "{value}"'
+        return f'the string "{show(value, 60)}"'
     if isinstance(value, bool):
         return "a boolean"
     if isinstance(value, dict):
         return "a table"
     if isinstance(value, list):
         return f"a list of {len(value)}"
-    return repr(value)
+    return show(repr(value), 60)
 
 
-def _vector(n: int):
+def _vector(n: int, limit: float | None = None):
     def check(value: object) -> list[float]:
         if not isinstance(value, (list, tuple)):
             raise ValueError(f"expected {n} numbers, got {_describe(value)}")
@@ -50,7 +67,7 @@ def _vector(n: int):
         out = []
         for i, x in enumerate(value):
             try:
-                out.append(_number(x))
+                out.append(_number(x, limit))
             except ValueError as exc:
                 raise ValueError(f"item {i}: {exc}") from None
         return out
@@ -62,16 +79,17 @@ def _finite(value: object) -> float:
     return _number(value)
 
 
-Vec3 = Annotated[list[float], BeforeValidator(_vector(3))]
-Vec2 = Annotated[list[float], BeforeValidator(_vector(2))]
+#: a point or a vector: three numbers, each in -MAX_COORD..MAX_COORD
+Vec3 = Annotated[list[float], BeforeValidator(_vector(3, MAX_COORD))]
+Vec2 = Annotated[list[float], BeforeValidator(_vector(2, MAX_COORD))]
 Finite = Annotated[float, BeforeValidator(_finite)]
 
 
 def _color(value: object) -> list[float]:
     v = _vector(3)(value)
     for i, c in enumerate(v):
-        if c < 0:
-            raise ValueError(f"item {i}: expected a value >= 0, got {c}")
+        if not 0 <= c <= MAX_COLOR:
+            raise ValueError(f"item {i}: expected a value in 0..{MAX_COLOR:g}, got {c:g}")
     return v
 
 
@@ -85,7 +103,7 @@ def _matrix4(value: object) -> list[list[float]]:
     rows = []
     for i, row in enumerate(value):
         try:
-            rows.append(_vector(4)(row))
+            rows.append(_vector(4, MAX_COORD)(row))
         except ValueError as exc:
             raise ValueError(f"row {i}: {exc}") from None
     return rows
@@ -97,8 +115,11 @@ Matrix4 = Annotated[list[list[float]], BeforeValidator(_matrix4)]
 def _resolution(value: object) -> int | str:
     if value == "auto":
         return "auto"
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or value != int(value):
+    if (isinstance(value, bool) or not isinstance(value, (int, float))
+            or (isinstance(value, float) and not math.isfinite(value)) or value != int(value)):
         raise ValueError(f'expected a whole number of segments or "auto", got {_describe(value)}')
+    if not 3 <= value <= 2048:
+        raise ValueError(f'expected 3..2048 segments or "auto", got {show(value, 40)}')
     return int(value)
 
 
@@ -137,7 +158,7 @@ class Camera(_Model):
     position: Vec3 = [0.3, 0.4, 2.5]
     focal_point: Vec3 = [0.0, 0.0, 0.0]
     view_up: Vec3 = [0.0, 1.0, 0.0]
-    view_angle: Finite = Field(30.0, gt=0.5, lt=179.0)
+    view_angle: Finite = Field(30.0, ge=0.5, le=179.0)
 
     @model_validator(mode="after")
     def _check_frame(self) -> Camera:
@@ -181,7 +202,7 @@ def _terms(value: object) -> list[str]:
     out = []
     for t in value:
         if t not in TERMS:
-            raise ValueError(f"unknown term {t!r}; expected some of {list(TERMS)}")
+            raise ValueError(f"unknown term {show(repr(t), 60)}; expected some of {list(TERMS)}")
         if t not in out:
             out.append(t)
     return [t for t in TERMS if t in out]
@@ -263,10 +284,6 @@ class SceneObject(_Model):
 
     @model_validator(mode="after")
     def _check_shape(self) -> SceneObject:
-        if isinstance(self.resolution, int) and not (3 <= self.resolution <= 2048):
-            raise ValueError(
-                f'resolution: expected 3..2048 segments or "auto", got {self.resolution}'
-            )
         if self.shape == "mesh":
             if not self.path:
                 raise ValueError('path: a shape = "mesh" object needs a path to a mesh file')
