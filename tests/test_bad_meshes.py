@@ -29,9 +29,9 @@ ERRORS = {
     "bad_index.obj": "do not exist",
     "all_zero_area.obj": "zero area",
     "unknown_format.xyz": "unknown mesh format",
-    "noise.vtp": "no points",
-    "truncated.vtp": "no points",
-    "truncated.vtk": "no points",
+    "noise.vtp": "not a VTK XML file",
+    "truncated.vtp": "truncated",
+    "truncated.vtk": "truncated",
 }
 
 
@@ -184,3 +184,106 @@ def test_the_cache_is_bounded_in_bytes(tmp_path, monkeypatch):
     assert 1 <= len(cached) < 4
     assert sum(meshio._nbytes(m) for m in cached) <= 60_000
     assert cached[-1].info["path"] == str(paths[-1])  # the newest is kept
+
+
+#: issue 11: every format's header and size checked before VTK allocates; real causes
+ERRORS_ISSUE_11 = {
+    "huge_grid.vtk": "108,000,000 triangles, more than the limit",
+    "huge_rectilinear.vtk": "more than the limit",
+    "huge_points.vtk": "truncated",
+    "huge_polygons.vtk": "truncated",
+    "huge_point_data.vtk": "is more than the 3 points",
+    "truncated_binary.vtk": "truncated",
+    "truncated_cells.vtk": "truncated",
+    "truncated_grid.vtk": "truncated",
+    "unknown_dataset.vtk": "expected DATASET",
+    "not_vtk.vtk": "not a legacy VTK file",
+    "wrong_type.vtp": 'this one says "UnstructuredGrid"',
+    "bad_count.vtp": "is not a count",
+    "huge_points.vtp": "truncated",
+    "huge_points_compressed.vtp": "1,000,000,000 points, more than the limit",
+    "huge_polys.vtp": "900,000,000 faces, more than the limit",
+    "index_zero.obj": "line 4: face index 0 is invalid in OBJ",
+    "index_zero_slashes.obj": "face index 0 is invalid in OBJ",
+    "overflow.obj": "1e39 is beyond float32's range",
+    "overflow_ascii.stl": "1e50 is beyond float32's range",
+    "overflow_double.ply": "beyond float32's range (|x| > 3.4e38, up to 1e+200)",
+    "overflow_double_ascii.ply": "1e200 is beyond float32's range",
+    "huge_vertex_count.ply": "truncated",
+    "loop_a.ply": "symlink loop",
+}
+
+
+@pytest.mark.parametrize("name", list(ERRORS_ISSUE_11))
+def test_bad_mesh_header_is_one_clean_error(name, capfd):
+    with pytest.raises(MeshError) as info:
+        read_mesh(MESHES / name)
+    line = info.value.one_line()
+    assert line.startswith(str(MESHES / name)) and ERRORS_ISSUE_11[name] in line, line
+    captured = capfd.readouterr()
+    assert captured.err == "" and captured.out == "", "VTK printed something"
+
+
+def test_header_checks_refuse_before_reading_much(monkeypatch):
+    """The 96-byte grid of 3000^3 points never reaches VTK's reader."""
+    from vislight.mesh import read as meshio
+
+    def no_vtk(*_a, **_k):
+        raise AssertionError("VTK's reader was called")
+
+    monkeypatch.setattr(meshio, "_vtk_read", no_vtk)
+    for name in ("huge_grid.vtk", "huge_points.vtp", "huge_points_compressed.vtp",
+                 "huge_points.vtk", "overflow_double.ply"):
+        with pytest.raises(MeshError):
+            read_mesh(MESHES / name)
+
+
+@pytest.mark.parametrize("kind", ["fifo", "dev_zero", "dir", "long", "broken_link", "nul"])
+def test_mesh_paths_that_are_not_regular_files(kind, tmp_path):
+    import os
+
+    path = {"dev_zero": Path("/dev/zero"), "dir": tmp_path, "long": tmp_path / ("x" * 300 + ".ply"),
+            "nul": tmp_path / "a\0b.ply"}.get(kind, tmp_path / "m.ply")
+    if kind == "fifo":
+        os.mkfifo(path)
+    if kind == "broken_link":
+        path.symlink_to(tmp_path / "gone.ply")
+    want = {"fifo": "is a FIFO (named pipe), not a regular file",
+            "dev_zero": "is a character device", "dir": "is a folder",
+            "long": "the path is too long", "broken_link": "a broken symlink",
+            "nul": "NUL byte"}[kind]
+    with pytest.raises(MeshError, match=want.replace("(", r"\(").replace(")", r"\)")):
+        read_mesh(path)
+
+
+def _vtk_datasets(tmp_path: Path):
+    import pyvista as pv
+
+    sphere = pv.Sphere(theta_resolution=12, phi_resolution=8)
+    with_data = sphere.copy()
+    with_data.point_data["s"] = np.arange(sphere.n_points, dtype=float)
+    with_data.point_data["v"] = np.ones((sphere.n_points, 3))
+    with_data.cell_data["c"] = np.arange(sphere.n_cells)
+    with_data.field_data["f"] = [1.0, 2.0, 3.0]
+    image = pv.ImageData(dimensions=(6, 7, 8))
+    image.point_data["v"] = np.arange(image.n_points, dtype=float)
+    rect = pv.RectilinearGrid(np.arange(4.0), np.arange(5.0), np.arange(3.0))
+    grid = image.cast_to_structured_grid()
+    return {"poly": sphere, "poly_data": with_data, "image": image, "rect": rect,
+            "structured": grid, "unstructured": sphere.cast_to_unstructured_grid()}
+
+
+@pytest.mark.parametrize("binary", [True, False], ids=["binary", "ascii"])
+def test_every_legacy_vtk_dataset_still_reads(tmp_path, binary, capfd):
+    """The header check refuses none of the legacy datasets VTK itself writes."""
+    for name, ds in _vtk_datasets(tmp_path).items():
+        path = tmp_path / f"{name}.vtk"
+        ds.save(path, binary=binary)
+        mesh = read_mesh(path)
+        assert mesh.n_faces > 0, name
+    for name, ds in _vtk_datasets(tmp_path).items():
+        if name.startswith("poly"):
+            path = tmp_path / f"{name}.vtp"
+            ds.save(path, binary=binary)
+            assert read_mesh(path).n_faces == ds.n_cells
+    assert capfd.readouterr().err == ""

@@ -65,6 +65,11 @@ def check_mesh(
     MeshError
         For problems that cannot be repaired (see the module docstring).
     """
+    with np.errstate(all="ignore"):  # huge coordinates: the results are checked below
+        return _check_mesh(points, faces, normals, file, max_triangles)
+
+
+def _check_mesh(points, faces, normals, file, max_triangles):
     warnings: list[str] = []
     points = np.asarray(points, dtype=float).reshape(-1, 3)
     faces = np.asarray(faces, dtype=np.int64).reshape(-1, 3)

@@ -12,7 +12,7 @@ import re
 import struct
 from dataclasses import dataclass
 
-from vislight.core.errors import MeshError
+from vislight.core.errors import MeshError, show
 
 #: bytes of each PLY scalar type
 PLY_SIZES = {
@@ -23,6 +23,27 @@ PLY_SIZES = {
 }
 #: a PLY header longer than this is not a header
 MAX_HEADER = 65536
+#: bytes of each legacy VTK data type
+VTK_SIZES = {
+    "bit": 1, "char": 1, "signed_char": 1, "unsigned_char": 1, "short": 2, "unsigned_short": 2,
+    "int": 4, "unsigned_int": 4, "long": 8, "unsigned_long": 8, "float": 4, "double": 8,
+    "vtktypeint64": 8, "vtktypeuint64": 8, "vtkidtype": 8, "string": 1,
+}
+#: the surface datasets a legacy VTK file may hold
+VTK_DATASETS = ("POLYDATA", "UNSTRUCTURED_GRID", "STRUCTURED_GRID", "STRUCTURED_POINTS",
+                "RECTILINEAR_GRID")
+_VTK_SECTION = re.compile(
+    rb"(?m)^[ \t]*(POINTS|CELLS|CELL_TYPES|POLYGONS|TRIANGLE_STRIPS|LINES|VERTICES|OFFSETS|"
+    rb"CONNECTIVITY|DIMENSIONS|X_COORDINATES|Y_COORDINATES|Z_COORDINATES|POINT_DATA|"
+    rb"CELL_DATA|SCALARS|COLOR_SCALARS|VECTORS|NORMALS|TEXTURE_COORDINATES|TENSORS|"
+    rb"LOOKUP_TABLE|FIELD|METADATA)\b([^\n]*)\n"
+)
+_VTK_FIELD_ARRAY = re.compile(rb"(?m)^[ \t]*(\S+)[ \t]+(\d+)[ \t]+(\d+)[ \t]+(\w+)[ \t]*\r?\n")
+
+
+def max_points(max_triangles: int) -> int:
+    """The most points a mesh file may declare: 3 per allowed triangle (no sharing at all)."""
+    return 3 * max_triangles
 
 
 @dataclass
@@ -32,6 +53,8 @@ class HeaderInfo:
     format: str
     faces: int | None = None
     points: int | None = None
+    #: the PLY vertex coordinates' type (``"float"``, ``"double"``...), where known
+    coord_type: str | None = None
 
 
 def check_header(data: bytes, suffix: str, file: str, max_triangles: int) -> HeaderInfo:
@@ -59,8 +82,18 @@ def check_header(data: bytes, suffix: str, file: str, max_triangles: int) -> Hea
         info = _check_stl(data, file)
     elif suffix == ".obj":
         info = _check_obj(data, file)
+    elif suffix == ".vtk":
+        info = _check_legacy_vtk(data, file, max_triangles)
+    elif suffix == ".vtp":
+        info = _check_vtp(data, file, max_triangles)
     else:
         info = HeaderInfo(suffix.lstrip("."))
+    if info.points is not None and info.points > max_points(max_triangles):
+        raise MeshError(
+            f"the header promises {info.points:,} points, more than the limit of "
+            f"{max_points(max_triangles):,} (3 x VISLIGHT_MAX_TRIANGLES)",
+            file,
+        )
     if info.faces is not None and info.faces > max_triangles:
         raise MeshError(
             f"the header promises {info.faces:,} faces, more than the limit of "
@@ -133,7 +166,10 @@ def _check_ply(data: bytes, file: str) -> HeaderInfo:
                 f"the file has {len(body):,}",
                 file,
             )
-    return HeaderInfo("ply", faces=counts.get("face"), points=counts["vertex"])
+    coord = next((p[1] for p in vertex[2] if p[0] == "scalar" and p[2] == "x"), None)
+    coord_type = {4: "float", 8: "double"}.get(coord)
+    return HeaderInfo("ply", faces=counts.get("face"), points=counts["vertex"],
+                      coord_type=coord_type)
 
 
 def _check_stl(data: bytes, file: str) -> HeaderInfo:
@@ -191,4 +227,203 @@ def _check_obj(data: bytes, file: str) -> HeaderInfo:
         raise MeshError("the OBJ file has no vertices (no v lines)", file)
     if faces == 0:
         raise MeshError("the mesh has no faces (a point cloud cannot be lit)", file)
+    zero = re.search(r"(?m)^[ \t]*f[ \t](?:[^\n]*?[ \t])?0(?=[/ \t\r\n]|$)", text)
+    if zero:
+        line = text.count("\n", 0, zero.start()) + 1
+        raise MeshError(f"line {line}: face index 0 is invalid in OBJ (vertices count from 1; "
+                        "negative indices count back from the last)", file)
     return HeaderInfo("obj", faces=faces, points=points)
+
+
+def _ints(words: list[bytes], n: int, line: str, file: str) -> list[int]:
+    try:
+        values = [int(w) for w in words[:n]]
+    except ValueError:
+        values = []
+    if len(values) < n or any(v < 0 for v in values):
+        raise MeshError(f"legacy VTK: cannot read the counts in {show(line, 80)!r}", file)
+    return values
+
+
+def _check_legacy_vtk(data: bytes, file: str, max_triangles: int) -> HeaderInfo:
+    """The sizes a legacy ``.vtk`` file declares, against the bytes it holds.
+
+    Each section (``POINTS n type``, ``POLYGONS n size``, ``DIMENSIONS nx ny nz``, the
+    point and cell data) promises a number of values; ASCII needs at least 2 bytes a value
+    (a digit and a separator), binary the type's size. A count the file cannot hold is
+    "truncated" before VTK allocates for it.
+    """
+    if not data.startswith(b"# vtk DataFile"):
+        raise MeshError('not a legacy VTK file (it does not start with "# vtk DataFile")', file)
+    head = data[:4096].split(b"\n", 4)
+    if len(head) < 5:
+        raise MeshError("truncated: the legacy VTK header is shorter than its 4 lines", file)
+    mode = head[2].strip().upper()
+    if mode not in (b"ASCII", b"BINARY"):
+        raise MeshError(f"legacy VTK line 3: expected ASCII or BINARY, got "
+                        f"{show(head[2].decode('latin-1').strip(), 40)!r}", file)
+    binary = mode == b"BINARY"
+    m = re.match(rb"\s*DATASET\s+(\w+)", head[3])
+    kind = m.group(1).decode("ascii").upper() if m else None
+    if kind not in VTK_DATASETS:
+        got = kind or head[3].decode("latin-1").strip()
+        raise MeshError(f"legacy VTK line 4: expected DATASET {' | '.join(VTK_DATASETS)}, got "
+                        f"{show(got, 40)!r}", file)
+    sections = list(_VTK_SECTION.finditer(data))
+    points = 0
+    faces = 0
+    cells = 0
+    grid_points = None
+    current = 0  # the tuple count of the POINT_DATA / CELL_DATA section being read
+    cells_pending: tuple[int, int] | None = None  # (offsets, connectivity) of a 5.x cell block
+    field_arrays = 0
+    todo: list[tuple[int, int, int, str]] = []  # (data start, values, bytes a value, line)
+    for sec in sections:
+        key = sec.group(1).decode("ascii")
+        words = sec.group(2).split()
+        line = (key + " " + sec.group(2).decode("latin-1").strip()).strip()
+        start = sec.end()
+        values, size = 0, 4
+        if key == "POINTS":
+            (n,) = _ints(words, 1, line, file)
+            points = n
+            size = VTK_SIZES.get(words[1].decode().lower(), 4) if len(words) > 1 else 4
+            values = 3 * n
+        elif key in ("POLYGONS", "TRIANGLE_STRIPS", "LINES", "VERTICES", "CELLS"):
+            n, total = _ints(words, 2, line, file)
+            if key in ("POLYGONS", "TRIANGLE_STRIPS", "CELLS"):
+                faces += n
+            cells += n
+            cells_pending = (n, total)  # 5.x: counts of OFFSETS and CONNECTIVITY follow
+            values = total  # 4.x and older: the cell arrays follow, `total` ints
+        elif key in ("OFFSETS", "CONNECTIVITY") and cells_pending is not None:
+            values = cells_pending[0] if key == "OFFSETS" else cells_pending[1]
+            size = VTK_SIZES.get(words[0].decode().lower(), 8) if words else 8
+            # in 5.x the header line above held these counts, not data: take it back
+            if todo and todo[-1][3].split()[0] in ("POLYGONS", "TRIANGLE_STRIPS", "LINES",
+                                                   "VERTICES", "CELLS"):
+                todo.pop()
+        elif key == "CELL_TYPES":
+            (values,) = _ints(words, 1, line, file)
+        elif key == "DIMENSIONS":
+            nx, ny, nz = _ints(words, 3, line, file)
+            grid_points = nx * ny * nz
+            surface = 4 * (nx * ny + ny * nz + nz * nx)
+            if surface > max_triangles:
+                raise MeshError(
+                    f"the surface of a {nx}x{ny}x{nz} grid has about {surface:,} triangles, "
+                    f"more than the limit of {max_triangles:,} (VISLIGHT_MAX_TRIANGLES)", file)
+        elif key in ("X_COORDINATES", "Y_COORDINATES", "Z_COORDINATES"):
+            (values,) = _ints(words, 1, line, file)
+            size = VTK_SIZES.get(words[1].decode().lower(), 4) if len(words) > 1 else 4
+        elif key in ("POINT_DATA", "CELL_DATA"):
+            (current,) = _ints(words, 1, line, file)
+            if key == "POINT_DATA":
+                most = grid_points if grid_points is not None else points
+            else:
+                most = grid_points if grid_points is not None else cells
+            if current > most:
+                raise MeshError(f"legacy VTK: {show(line, 60)} is more than the {most:,} "
+                                f"{'points' if key == 'POINT_DATA' else 'cells'} the file has",
+                                file)
+        elif key in ("SCALARS", "VECTORS", "NORMALS", "TENSORS", "TEXTURE_COORDINATES",
+                     "COLOR_SCALARS"):
+            comps = {"VECTORS": 3, "NORMALS": 3, "TENSORS": 9}.get(key, 1)
+            tname = words[1].decode().lower() if len(words) > 1 else "float"
+            if key == "SCALARS" and len(words) > 2:
+                (comps,) = _ints(words[2:], 1, line, file)
+            elif key == "TEXTURE_COORDINATES" and len(words) > 1:
+                (comps,) = _ints(words[1:], 1, line, file)
+                tname = words[2].decode().lower() if len(words) > 2 else "float"
+            elif key == "COLOR_SCALARS" and len(words) > 1:
+                (comps,) = _ints(words[1:], 1, line, file)
+                tname = "unsigned_char"
+            values = current * comps
+            size = VTK_SIZES.get(tname, 4)
+            if key == "SCALARS" and re.match(rb"[ \t]*LOOKUP_TABLE\b", data[start:start + 64]):
+                start = data.find(b"\n", start) + 1 or len(data)  # the LOOKUP_TABLE line
+        elif key == "LOOKUP_TABLE" and len(words) > 1:
+            (n,) = _ints(words[1:], 1, line, file)
+            values, size = 4 * n, 1
+        elif key == "FIELD":
+            (field_arrays,) = _ints(words[1:], 1, line, file) if len(words) > 1 else (0,)
+            start = sec.end()
+            for _ in range(field_arrays):  # each array: "name components tuples type"
+                am = _VTK_FIELD_ARRAY.search(data, start)
+                if am is None:
+                    raise MeshError(f"truncated: the legacy VTK {line} section ends early", file)
+                comps, tuples = int(am.group(2)), int(am.group(3))
+                n = comps * tuples
+                tsize = VTK_SIZES.get(am.group(4).decode("latin-1").lower(), 4)
+                todo.append((am.end(), n, tsize, f"FIELD array {am.group(1).decode('latin-1')}"))
+                start = am.end() + (n * tsize if binary else max(0, 2 * n - 1))
+            continue
+        if values:
+            todo.append((start, values, size, line))
+    if kind in ("POLYDATA", "UNSTRUCTURED_GRID", "STRUCTURED_GRID") and points == 0:
+        if not any(s.group(1) == b"POINTS" for s in sections):
+            raise MeshError(f"truncated or empty: the legacy VTK {kind} has no POINTS section",
+                            file)
+    # each section's values must fit between its start and the next section (or the end)
+    starts = sorted({t[0] for t in todo} | {s.start() for s in sections})
+    for start, values, size, line in todo:
+        nxt = next((p for p in starts if p > start), len(data))
+        room = nxt - start
+        need = values * size if binary else 2 * values - 1
+        if not binary and room < (1 << 20):
+            have = len(data[start:nxt].split())
+            short = have < values
+        else:
+            have = room
+            short = room < need
+        if short:
+            unit = "values" if not binary and room < (1 << 20) else "bytes"
+            want = values if unit == "values" else need
+            raise MeshError(
+                f"truncated: the legacy VTK section {show(line, 60)!r} promises {want:,} "
+                f"{unit}, the file has {have:,}", file)
+    n_points = grid_points if grid_points is not None else points
+    return HeaderInfo("vtk", faces=faces or None, points=n_points)
+
+
+def _xml_int(attrs: bytes, name: str, file: str) -> int:
+    m = re.search(rb"\b" + name.encode() + rb'\s*=\s*"([^"]*)"', attrs)
+    if m is None:
+        return 0
+    text = m.group(1).strip()
+    if not text.isdigit():
+        raise MeshError(f"VTK XML: {name}=\"{show(text.decode('latin-1'), 40)}\" is not a "
+                        "count", file)
+    return int(text)
+
+
+def _check_vtp(data: bytes, file: str, max_triangles: int) -> HeaderInfo:
+    """The counts a ``.vtp`` file's pieces declare, before VTK's reader allocates for them."""
+    head = data[:MAX_HEADER]
+    m = re.search(rb"<VTKFile\b([^>]*)>", head)
+    if m is None:
+        raise MeshError("not a VTK XML file (no <VTKFile> element at the start)", file)
+    t = re.search(rb'\btype\s*=\s*"([^"]*)"', m.group(1))
+    kind = t.group(1).decode("latin-1") if t else ""
+    if kind != "PolyData":
+        raise MeshError(f'a .vtp file holds type="PolyData"; this one says '
+                        f'"{show(kind, 40)}"', file)
+    if not re.search(rb"</VTKFile>\s*$", data[-4096:]):
+        raise MeshError("truncated: the VTK XML file does not end with </VTKFile>", file)
+    appended = data.find(b"<AppendedData")
+    xml = data if appended < 0 else data[:appended]
+    points = polys = 0
+    for piece in re.finditer(rb"<Piece\b([^>]*)>", xml):
+        points += _xml_int(piece.group(1), "NumberOfPoints", file)
+        polys += _xml_int(piece.group(1), "NumberOfPolys", file)
+        polys += _xml_int(piece.group(1), "NumberOfStrips", file)
+    if points == 0:
+        raise MeshError("the VTK XML file declares no points (NumberOfPoints)", file)
+    compressed = b"compressor" in m.group(1)
+    # uncompressed, every coordinate and face index takes at least 2 bytes (ASCII "0 ")
+    need = 2 * (3 * points + 3 * polys) - 1
+    if not compressed and len(data) < need:
+        raise MeshError(
+            f"truncated: the VTK XML file declares {points:,} points and {polys:,} faces, "
+            f"at least {need:,} bytes uncompressed; the file has {len(data):,}", file)
+    return HeaderInfo("vtp", faces=polys or None, points=points)

@@ -12,13 +12,15 @@ from __future__ import annotations
 
 import contextlib
 import os
+import re
 from collections import OrderedDict
 from pathlib import Path
 
 import numpy as np
 
-from vislight.core.errors import MeshError
+from vislight.core.errors import MeshError, show
 from vislight.core.geometry import TriMesh
+from vislight.core.input_files import check_input_file, os_reason
 from vislight.mesh.checks import check_mesh
 from vislight.mesh.headers import check_header
 
@@ -26,6 +28,8 @@ from vislight.mesh.headers import check_header
 #: the ``VISLIGHT_MAX_TRIANGLES`` environment variable overrides it
 MAX_TRIANGLES = 5_000_000
 SUFFIXES = (".ply", ".stl", ".obj", ".vtk", ".vtp")
+#: the largest mesh file read (5,000,000 triangles as ASCII PLY with doubles is about 400 MB)
+MAX_MESH_BYTES = 2 << 30
 #: the VTK reader class for each suffix
 READERS = {
     ".ply": "vtkPLYReader",
@@ -73,12 +77,11 @@ def read_mesh(path: str | Path, max_triangles: int | None = None) -> TriMesh:
     path = Path(path)
     file = str(path)
     limit = triangle_limit() if max_triangles is None else int(max_triangles)
-    if not path.exists():
-        raise MeshError("no such file", file)
-    if path.is_dir():
-        raise MeshError("is a directory, expected a mesh file", file)
+    # a FIFO, a device, a folder, a symlink loop or a path too long: refused before any read
+    check_input_file(path, "a mesh file", MAX_MESH_BYTES, MeshError)
     if path.suffix.lower() not in SUFFIXES:
-        raise MeshError(f"unknown mesh format {path.suffix!r}; expected one of {SUFFIXES}", file)
+        raise MeshError(f"unknown mesh format {show(path.suffix, 40)!r}; expected one of "
+                        f"{SUFFIXES}", file)
     st = path.stat()
     if st.st_size == 0:
         raise MeshError("the file is empty", file)
@@ -117,15 +120,109 @@ def _read(resolved: str, file: str, _mtime: int, _size: int, limit: int) -> TriM
     try:
         data = Path(resolved).read_bytes()
     except OSError as exc:
-        raise MeshError(f"cannot read ({exc.strerror})", file) from None
+        raise MeshError(f"cannot read ({os_reason(exc)})", file) from None
     suffix = Path(resolved).suffix.lower()
-    check_header(data, suffix, file, limit)
+    header = check_header(data, suffix, file, limit)
+    _check_float32_range(data, suffix, header, file)
     del data
     poly = _vtk_read(resolved, suffix, file)
     points, faces, normals, warnings = _triangles(poly, file)
-    points, faces, normals, more = check_mesh(points, faces, normals, file, limit)
+    try:
+        points, faces, normals, more = check_mesh(points, faces, normals, file, limit)
+    except MeshError as exc:
+        if "NaN or Inf" in exc.message and _overflowed(resolved, suffix, header):
+            n = int(np.sum(~np.all(np.isfinite(points), axis=1)))
+            raise MeshError(f"{n:,} vertices have finite coordinates beyond float32's range "
+                            "(|x| > 3.4e38): VTK reads them as float32, where they overflow "
+                            "to Inf; scale the mesh down", file) from None
+        raise
+    if header.coord_type == "double":
+        big = float(np.max(np.abs(points))) if len(points) else 0.0
+        if big > 1e12:
+            more.append(f"coordinates up to {big:.3g}: float32 on the GPU loses precision "
+                        "far from the origin")
     info = {"shape": "mesh", "path": file, "warnings": warnings + more}
     return TriMesh(points, faces, normals, info)
+
+
+#: an exponent a float32 cannot hold (|x| >= 1e39), in a text file's numbers
+_HUGE_EXPONENT = re.compile(rb"\d\.?\d*[eE]\+?0*(?:39|[4-9]\d|[1-9]\d{2,})(?!\d)")
+FLOAT32_MAX = float(np.finfo(np.float32).max)
+
+
+def _check_float32_range(data: bytes, suffix: str, header, file: str) -> None:
+    """Refuse finite coordinates beyond float32's range, which VTK's readers overflow to Inf.
+
+    Binary PLY of doubles: its vertex block read with numpy. Text formats: a number with an
+    exponent of 39 or more.
+    """
+    binary = header.format.startswith("stl-binary") or (
+        suffix == ".ply" and b"binary_" in data[:200]) or (
+        suffix == ".vtk" and b"BINARY" in data[:300].upper())
+    if suffix == ".ply" and binary and header.coord_type == "double":
+        with np.errstate(all="ignore"):
+            xyz = _ply_vertex_block(data)
+            if xyz is None:
+                return
+            finite = np.isfinite(xyz)
+            big = finite & (np.abs(xyz) > FLOAT32_MAX)
+        if np.any(big):
+            n = int(np.sum(np.any(big, axis=1)))
+            raise MeshError(f"{n:,} vertices have coordinates beyond float32's range "
+                            f"(|x| > 3.4e38, up to {np.max(np.abs(xyz[finite])):.3g}); VTK "
+                            "and the GPU hold float32, where they overflow; scale the mesh "
+                            "down", file)
+    elif not binary and suffix != ".vtp":
+        m = _HUGE_EXPONENT.search(data)
+        if m:
+            line = data.count(b"\n", 0, m.start()) + 1
+            raise MeshError(f"line {line}: {m.group().decode()} is beyond float32's range "
+                            "(|x| > 3.4e38); VTK and the GPU hold float32, where it overflows; "
+                            "scale the mesh down", file)
+
+
+def _overflowed(resolved: str, suffix: str, header) -> bool:
+    """True when a file whose reader gave NaN/Inf holds only finite numbers: it overflowed.
+
+    Text formats: no ``nan``/``inf`` word in the file. Binary PLY of doubles: the vertex
+    block read with numpy is finite. Only called on the error path (it reads the file again).
+    """
+    data = Path(resolved).read_bytes()
+    if suffix == ".ply" and header.coord_type == "double" and b"binary_" in data[:200]:
+        vertex = _ply_vertex_block(data)
+        return vertex is not None and bool(np.all(np.isfinite(vertex)))
+    if b"\x00" in data[:4096] and suffix != ".obj":
+        return False  # other binary files: the NaN/Inf may be in the file
+    return re.search(rb"(?i)(?<![a-z])[+-]?(nan|inf)", data) is None
+
+
+def _ply_vertex_block(data: bytes):
+    """The x, y, z of a binary PLY whose first element is the vertex list of scalars."""
+    from vislight.mesh.headers import PLY_SIZES
+
+    end = re.search(rb"end_header\r?\n", data)
+    head = data[: end.start()].decode("ascii").splitlines()
+    order = "<" if "binary_little_endian" in data[:200].decode("ascii", "replace") else ">"
+    codes = {1: "i1", 2: "i2", 4: "f4", 8: "f8"}
+    fields, n, in_vertex = [], 0, False
+    for line in head:
+        w = line.split()
+        if w[:1] == ["element"]:
+            if in_vertex:
+                break
+            in_vertex = w[1] == "vertex"
+            if not in_vertex:
+                return None
+            n = int(w[2])
+        elif in_vertex and w[:1] == ["property"]:
+            if w[1] == "list":
+                return None
+            code = codes[PLY_SIZES[w[1]]]
+            if w[1] in ("int", "uint", "int32", "uint32"):
+                code = "i4"
+            fields.append((w[2], order + code))
+    rows = np.frombuffer(data, np.dtype(fields), count=n, offset=end.end())
+    return np.stack([rows["x"], rows["y"], rows["z"]], -1).astype(float)
 
 
 @contextlib.contextmanager

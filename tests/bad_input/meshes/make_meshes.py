@@ -77,6 +77,55 @@ def main() -> None:
         "all_zero_area.obj": obj([(0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0)],
                                  [(0, 1, 2), (1, 2, 3)]),
         "unknown_format.xyz": "0 0 0\n1 0 0\n0 1 0\n",
+        # issue 11: every format's header checked before VTK allocates
+        "huge_grid.vtk": "# vtk DataFile Version 3.0\nx\nASCII\nDATASET STRUCTURED_POINTS\n"
+        "DIMENSIONS 3000 3000 3000\nSPACING 1 1 1\nORIGIN 0 0 0\n",
+        "huge_rectilinear.vtk": "# vtk DataFile Version 3.0\nx\nASCII\nDATASET RECTILINEAR_GRID\n"
+        "DIMENSIONS 5000 5000 1\nX_COORDINATES 5000 float\n0 1\n",
+        "huge_points.vtk": "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET POLYDATA\n"
+        "POINTS 1000000000 float\n",
+        "huge_polygons.vtk": "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\n"
+        "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1000000000 4000000000\n3 0 1 2\n",
+        "huge_point_data.vtk": "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\n"
+        "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n"
+        "POINT_DATA 2000000000\nSCALARS s float 1\nLOOKUP_TABLE default\n0 0 0\n",
+        "truncated_binary.vtk": b"# vtk DataFile Version 3.0\nx\nBINARY\nDATASET POLYDATA\n"
+        b"POINTS 4 float\n" + struct.pack(">6f", 0, 0, 0, 1, 0, 0),
+        "truncated_cells.vtk": "# vtk DataFile Version 3.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+        "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1",
+        "truncated_grid.vtk": "# vtk DataFile Version 3.0\nx\nASCII\nDATASET STRUCTURED_GRID\n"
+        "DIMENSIONS 2 2 2\nPOINTS 8 float\n0 0 0 1 0 0\n",
+        "unknown_dataset.vtk": "# vtk DataFile Version 3.0\nx\nASCII\nDATASET TEAPOT\n\n",
+        "not_vtk.vtk": "hello, this is a text file and not a mesh\n" * 3,
+        "wrong_type.vtp": '<?xml version="1.0"?>\n<VTKFile type="UnstructuredGrid" version="1.0">\n'
+        "<UnstructuredGrid></UnstructuredGrid></VTKFile>\n",
+        "bad_count.vtp": '<?xml version="1.0"?>\n<VTKFile type="PolyData" version="1.0">\n'
+        '<PolyData><Piece NumberOfPoints="many" NumberOfPolys="1"></Piece></PolyData>'
+        "</VTKFile>\n",
+        "huge_points.vtp": '<?xml version="1.0"?>\n<VTKFile type="PolyData" version="1.0">\n'
+        '<PolyData><Piece NumberOfPoints="1000000000" NumberOfPolys="1"><Points>'
+        '<DataArray type="Float32" NumberOfComponents="3" format="ascii">0 0 0</DataArray>'
+        "</Points></Piece></PolyData></VTKFile>\n",
+        "huge_points_compressed.vtp": '<?xml version="1.0"?>\n<VTKFile type="PolyData" '
+        'version="1.0" compressor="vtkZLibDataCompressor">\n<PolyData><Piece '
+        'NumberOfPoints="1000000000" NumberOfPolys="1"></Piece></PolyData></VTKFile>\n',
+        "huge_polys.vtp": '<?xml version="1.0"?>\n<VTKFile type="PolyData" version="1.0" '
+        'compressor="vtkZLibDataCompressor">\n<PolyData><Piece NumberOfPoints="3" '
+        'NumberOfPolys="900000000"></Piece></PolyData></VTKFile>\n',
+        "index_zero.obj": "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n",
+        "index_zero_slashes.obj": "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 0/1\n",
+        "overflow.obj": obj([(0, 0, 0), (1, 0, 0), ("1e39", 1, 0)], [(0, 1, 2)]),
+        "overflow_ascii.stl": "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
+        "vertex 1e50 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n",
+        "overflow_double.ply": PLY_HEAD.replace("float", "double").format(
+            fmt="binary_little_endian", nv=4, face=FACE.format(nf=4)).encode()
+        + struct.pack("<12d", 0, 0, 0, 1e200, 0, 0, 0, 1, 0, 0, 0, 1)
+        + b"".join(struct.pack("<B3i", 3, *f) for f in TET_F),
+        "overflow_double_ascii.ply": PLY_HEAD.replace("float", "double").format(
+            fmt="ascii", nv=4, face=FACE.format(nf=4))
+        + "0 0 0\n1e200 0 0\n0 1 0\n0 0 1\n" + "".join(f"3 {a} {b} {c}\n" for a, b, c in TET_F),
+        "huge_vertex_count.ply": PLY_HEAD.format(fmt="binary_little_endian", nv=10**9, face="")
+        + "\0" * 12,
         # warning-but-render cases
         "zero_area_faces.obj": obj([*TET_V, (0.5, 0, 0)], [*TET_F, (0, 4, 1)]),
         "quads.obj": obj(CUBE_V, CUBE_Q),
@@ -86,6 +135,10 @@ def main() -> None:
         data = content.encode() if isinstance(content, str) else content
         (HERE / name).write_bytes(data)
         print(f"{name}: {len(data)} bytes")
+    # a symlink loop (git keeps symlinks); a FIFO cannot be committed: tests make one
+    for a, b in (("loop_a.ply", "loop_b.ply"), ("loop_b.ply", "loop_a.ply")):
+        if not (HERE / a).is_symlink():
+            (HERE / a).symlink_to(b)
 
 
 if __name__ == "__main__":
