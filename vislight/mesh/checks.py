@@ -26,12 +26,23 @@ def signed_volume(points: np.ndarray, faces: np.ndarray) -> float:
 
 
 def is_closed(faces: np.ndarray) -> bool:
-    """True when every edge is shared by exactly two faces (a closed surface)."""
+    """True when every edge is shared by exactly two faces (a closed surface).
+
+    One sort of the edges as single int64 keys (``lo * n + hi``): sorted, a closed mesh's
+    keys come in pairs, equal within each pair and different from the next pair.
+    """
+    faces = np.asarray(faces, np.int64)
     if len(faces) == 0:
         return False
-    edges = np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
-    _, counts = np.unique(edges, axis=0, return_counts=True)
-    return bool(np.all(counts == 2))
+    a = faces.ravel()
+    b = faces[:, [1, 2, 0]].ravel()
+    n = int(faces.max()) + 1
+    keys = np.minimum(a, b) * n + np.maximum(a, b)
+    keys.sort()
+    if len(keys) % 2:
+        return False
+    first, second = keys[0::2], keys[1::2]
+    return bool(np.array_equal(first, second) and np.all(second[:-1] != first[1:]))
 
 
 def check_mesh(

@@ -1,0 +1,112 @@
+"""Loading a big mesh: ours (read, check, compute normals) against VTK's reader + normals.
+
+Writes a binary PLY of about ``--triangles`` triangles (a UV sphere, default 5,000,000, the
+documented limit) into a temporary folder, then measures, each in a fresh subprocess so
+peak memory (``resource.getrusage(RUSAGE_SELF).ru_maxrss``) is its own:
+
+- ``ours``: ``vislight.mesh.read.read_mesh`` (header check, VTK's reader, triangulation,
+  the mesh checks: finite, indices, zero area, closed/winding) and
+  ``vislight.normals.computed.compute_normals`` (welding, feature-angle splitting);
+- ``vtk``: ``vtkPLYReader`` + ``vtkPolyDataNormals`` (feature angle 30, splitting on).
+
+Each side runs ``--repeats`` times, alternating; the best time of each is compared.
+Targets (issue 11 §8): time ratio <= 3, peak memory ratio <= 2.
+
+    .venv/bin/python benchmarks/bench_mesh_load.py [--triangles 5000000] [--repeats 2]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+CHILD = r"""
+import json, resource, sys, time
+path, side = sys.argv[1], sys.argv[2]
+import numpy as np
+from vislight import _vtk as vtk
+from vislight.mesh.read import read_mesh
+from vislight.normals.computed import compute_normals
+base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+t0 = time.perf_counter()
+if side == "ours":
+    mesh = read_mesh(path)
+    t1 = time.perf_counter()
+    out = compute_normals(mesh, "area", 30.0)
+    n = out.n_points
+else:
+    r = vtk.vtkPLYReader()
+    r.SetFileName(path)
+    r.Update()
+    t1 = time.perf_counter()
+    f = vtk.vtkPolyDataNormals()
+    f.SetInputConnection(r.GetOutputPort())
+    f.SetFeatureAngle(30.0)
+    f.SplittingOn()
+    f.Update()
+    n = f.GetOutput().GetNumberOfPoints()
+t2 = time.perf_counter()
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+print(json.dumps({"seconds": t2 - t0, "read_s": t1 - t0, "normals_s": t2 - t1,
+                  "peak_mb": peak / 1024, "import_mb": base / 1024, "points": n}))
+"""
+
+
+def write_ply(path: Path, triangles: int) -> int:
+    """A closed UV sphere of about ``triangles`` triangles as binary PLY; return the count."""
+    import numpy as np
+
+    from vislight.core.geometry import sphere
+
+    res = max(8, int(round((triangles + 2 * np.sqrt(triangles)) ** 0.5)))
+    mesh = sphere(0.5, res)
+    head = (f"ply\nformat binary_little_endian 1.0\nelement vertex {mesh.n_points}\n"
+            "property float x\nproperty float y\nproperty float z\n"
+            f"element face {mesh.n_faces}\nproperty list uchar int vertex_indices\nend_header\n")
+    faces = np.zeros(mesh.n_faces, dtype=[("n", "u1"), ("i", "<i4", 3)])
+    faces["n"] = 3
+    faces["i"] = mesh.faces
+    with open(path, "wb") as f:
+        f.write(head.encode())
+        f.write(mesh.points.astype("<f4").tobytes())
+        f.write(faces.tobytes())
+    return mesh.n_faces
+
+
+def measure(path: Path, side: str) -> dict:
+    proc = subprocess.run([sys.executable, "-c", CHILD, str(path), side], capture_output=True,
+                          text=True, check=True)
+    return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--triangles", type=int, default=5_000_000)
+    p.add_argument("--repeats", type=int, default=2)
+    args = p.parse_args(argv)
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "big.ply"
+        n = write_ply(path, args.triangles)
+        print(f"{path.name}: {n:,} triangles, {path.stat().st_size / 2**20:.0f} MB")
+        runs: dict[str, list[dict]] = {"ours": [], "vtk": []}
+        for _ in range(args.repeats):
+            for side in ("vtk", "ours"):
+                r = measure(path, side)
+                runs[side].append(r)
+                print(f"  {side:4s} {r['seconds']:7.2f} s (read {r['read_s']:.2f}, normals "
+                      f"{r['normals_s']:.2f}), peak {r['peak_mb']:7.0f} MB "
+                      f"(after imports {r['import_mb']:.0f}), {r['points']:,} points out")
+    best = {s: min(r["seconds"] for r in rs) for s, rs in runs.items()}
+    peak = {s: min(r["peak_mb"] for r in rs) for s, rs in runs.items()}
+    t_ratio, m_ratio = best["ours"] / best["vtk"], peak["ours"] / peak["vtk"]
+    print(f"time ours/vtk: {t_ratio:.2f} (target <= 3); peak memory ours/vtk: {m_ratio:.2f} "
+          f"(target <= 2)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
