@@ -16,8 +16,7 @@ import warnings
 from pathlib import Path
 
 import pytest
-
-from test_bad_input import CORPUS, SCENES, check_error, expectations
+from test_bad_input import CORPUS, SCENES, check_error
 
 VISLIGHT = Path(sys.executable).parent / "vislight"
 GOOD = '[window]\nsize = [200, 150]\n[[objects]]\nresolution = 16\n'
