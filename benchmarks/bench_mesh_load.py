@@ -60,6 +60,7 @@ def write_ply(path: Path, triangles: int) -> int:
     """A closed UV sphere of about ``triangles`` triangles as binary PLY; return the count."""
     import numpy as np
 
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
     from vislight.core.geometry import sphere
 
     res = max(8, int(round((triangles + 2 * np.sqrt(triangles)) ** 0.5)))
@@ -87,10 +88,19 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--triangles", type=int, default=5_000_000)
     p.add_argument("--repeats", type=int, default=2)
+    p.add_argument("--write", metavar="PATH", help=argparse.SUPPRESS)
     args = p.parse_args(argv)
+    if args.write:
+        print(write_ply(Path(args.write), args.triangles))
+        return 0
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "big.ply"
-        n = write_ply(path, args.triangles)
+        # written by a child: Linux keeps ru_maxrss across exec, so the parent stays small
+        # and each measuring child starts from its own imports
+        out = subprocess.run([sys.executable, __file__, "--write", str(path),
+                              "--triangles", str(args.triangles)], capture_output=True,
+                             text=True, check=True)
+        n = int(out.stdout.strip())
         print(f"{path.name}: {n:,} triangles, {path.stat().st_size / 2**20:.0f} MB")
         runs: dict[str, list[dict]] = {"ours": [], "vtk": []}
         for _ in range(args.repeats):

@@ -19,10 +19,36 @@ from vislight.core.errors import MeshError
 ZERO_AREA = 1e-14
 
 
+#: faces handled at once by the chunked loops (bounds their temporary arrays to ~100 MB)
+CHUNK = 1 << 20
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    out = np.empty_like(a)
+    out[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
+    out[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
+    out[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    return out
+
+
+def face_vectors(points: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """``(p1 - p0) x (p2 - p0)`` per face (twice the area, along the normal), in chunks."""
+    out = np.empty((len(faces), 3))
+    for i in range(0, len(faces), CHUNK):
+        f = faces[i:i + CHUNK]
+        p0 = points[f[:, 0]]
+        out[i:i + CHUNK] = _cross(points[f[:, 1]] - p0, points[f[:, 2]] - p0)
+    return out
+
+
 def signed_volume(points: np.ndarray, faces: np.ndarray) -> float:
     """Signed volume enclosed by a closed triangle mesh (positive when wound outward)."""
-    p = points[faces]
-    return float(np.sum(np.einsum("ij,ij->i", p[:, 0], np.cross(p[:, 1], p[:, 2]))) / 6.0)
+    total = 0.0
+    for i in range(0, len(faces), CHUNK):
+        f = faces[i:i + CHUNK]
+        p0 = points[f[:, 0]]
+        total += float(np.einsum("ij,ij->", p0, _cross(points[f[:, 1]], points[f[:, 2]])))
+    return total / 6.0
 
 
 def is_closed(faces: np.ndarray) -> bool:
@@ -103,14 +129,15 @@ def _check_mesh(points, faces, normals, file, max_triangles):
             f"{bad} faces refer to vertices that do not exist (the file has {len(points)})", file
         )
     extent = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
-    p = points[faces]
-    area2 = np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1)
+    fv = face_vectors(points, faces)
+    area2 = np.sqrt(np.einsum("ij,ij->i", fv, fv))
     zero = area2 <= ZERO_AREA * max(extent, 1e-300) ** 2
     if np.all(zero):
         raise MeshError(f"all {len(faces):,} faces have zero area (nothing to light)", file)
     if np.any(zero):
         warnings.append(f"dropped {int(zero.sum()):,} of {len(faces):,} faces with zero area")
         faces = faces[~zero]
+        fv = fv[~zero]
     if normals is not None:
         normals = np.asarray(normals, dtype=float)
         if normals.shape != points.shape:
@@ -126,9 +153,8 @@ def _check_mesh(points, faces, normals, file, max_triangles):
         faces = faces[:, [0, 2, 1]]
         warnings.append("the faces are wound inward (negative signed volume); flipped outward")
         if normals is not None:
-            fn = np.cross(p[~zero][:, 1] - p[~zero][:, 0], p[~zero][:, 2] - p[~zero][:, 0])
             corner = normals[faces[:, 0]]
-            if np.sum(np.einsum("ij,ij->i", fn, corner)) > 0:  # they follow the inward winding
+            if np.einsum("ij,ij->", fv, corner) > 0:  # they follow the inward winding
                 normals = -normals
                 warnings.append("the file's normals pointed inward too; flipped")
     return points, faces, normals, warnings

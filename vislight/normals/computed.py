@@ -109,32 +109,39 @@ def weld(points: np.ndarray, tolerance: float | None = None) -> tuple[np.ndarray
         diag = float(np.linalg.norm(points.max(0) - points.min(0)))
         tolerance = max(diag, 1e-300) * 1e-9
     key = np.round((points - points.min(0)) / tolerance).astype(np.int64)
-    _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
-    return first, inverse.ravel()
+    # rows in lexicographic order (x, then y, then z), ties in index order: the same groups
+    # and order as np.unique(key, axis=0), several times faster than its structured sort
+    order = np.lexsort((key[:, 2], key[:, 1], key[:, 0]))
+    ks = key[order]
+    start = np.ones(len(order), bool)
+    start[1:] = np.any(ks[1:] != ks[:-1], axis=1)
+    first = order[start]
+    inverse = np.empty(len(order), np.int64)
+    inverse[order] = np.cumsum(start) - 1
+    return first, inverse
 
 
 def _components(n: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Connected components of ``n`` nodes joined by edges ``a[i] - b[i]``: a label per node.
 
-    Label propagation with pointer jumping; the per-node minimum over the edges is a
-    ``minimum.reduceat`` over the edge ends sorted once (much faster than ``minimum.at``).
+    Hooking and pointer jumping: each round, the root of every edge's larger label hooks to
+    its smaller one, then pointers jump until each node holds its root. Edges whose ends
+    already share a root are dropped (they stay settled), and the jumps only visit the
+    nodes that still move, so a pole's long fan does not cost passes over the whole mesh.
     """
     lab = np.arange(n)
-    if len(a) == 0:
-        return lab
-    while True:
+    while len(a):
         la, lb = lab[a], lab[b]
-        lo, hi = np.minimum(la, lb), np.maximum(la, lb)
-        if np.array_equal(lo, hi):
-            return lab
-        # hook: every label points at the smallest label it is joined to (roots only move
-        # down), then jump pointers until each node holds its root
-        np.minimum.at(lab, hi, lo)
-        while True:
-            nxt = lab[lab]
-            if np.array_equal(nxt, lab):
-                break
-            lab = nxt
+        open_ = la != lb
+        if not open_.any():
+            break
+        a, b, la, lb = a[open_], b[open_], la[open_], lb[open_]
+        np.minimum.at(lab, np.maximum(la, lb), np.minimum(la, lb))
+        moving = np.flatnonzero(lab != lab[lab])
+        while len(moving):
+            lab[moving] = lab[lab[moving]]
+            moving = moving[lab[moving] != lab[lab[moving]]]
+    return lab
 
 
 def edge_pairs(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -154,7 +161,7 @@ def edge_pairs(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     b = faces[:, [1, 2, 0]].ravel()
     n = int(faces.max()) + 1 if faces.size else 1
     key = np.minimum(a, b).astype(np.int64) * n + np.maximum(a, b)
-    order = np.argsort(key, kind="stable")
+    order = np.argsort(key)
     key_s = key[order]
     start = np.ones(len(order), bool)
     start[1:] = key_s[1:] != key_s[:-1]
@@ -217,29 +224,47 @@ def compute_normals(
         src = np.arange(len(points))
         faces_w = faces
     pts_w = points[src]
-    w = corner_weights(pts_w, faces_w, weighting)
+    # area weighting: each corner adds its face's un-normalised normal; no (M, 3, 3) array
+    fn_raw = face_normals(pts_w, faces_w, normalize=False)
+    w = corner_weights(pts_w, faces_w, weighting) if weighting != "area" else None
     info = {**{k: v for k, v in mesh.info.items() if k not in ("part", "uv")},
             "normals": "computed", "weighting": weighting, "feature_angle": feature_angle}
     if feature_angle is None or feature_angle >= 180.0:
         feature_angle = 180.0
     corners = len(faces_w) * 3
     f, k, same = edge_pairs(faces_w)
-    fn = face_normals(pts_w, faces_w)
-    cosang = np.sum(fn[f[:, 0]] * fn[f[:, 1]], axis=1)
-    smooth = (cosang >= np.cos(np.radians(feature_angle)) - 1e-12) & ~same
     if feature_angle >= 180.0:
         smooth = ~same
+    else:
+        fn = unit(fn_raw)
+        cosang = np.einsum("ij,ij->i", fn[f[:, 0]], fn[f[:, 1]])
+        del fn
+        smooth = (cosang >= np.cos(np.radians(feature_angle)) - 1e-12) & ~same
+        del cosang
     f, k = f[smooth], k[smooth]
+    del smooth, same
     # the edge runs k -> k+1 in face 0 and k' -> k'+1 in face 1, opposite ways: corner k of
     # face 0 is the vertex at corner k'+1 of face 1, and the other way round
     ca = np.concatenate([f[:, 0] * 3 + k[:, 0], f[:, 0] * 3 + (k[:, 0] + 1) % 3])
     cb = np.concatenate([f[:, 1] * 3 + (k[:, 1] + 1) % 3, f[:, 1] * 3 + k[:, 1]])
+    del f, k
     lab = _components(corners, ca, cb)
-    _, rep, inv = np.unique(lab, return_index=True, return_inverse=True)
-    inv = inv.ravel()
+    del ca, cb
+    # each label is the smallest corner of its component, which holds it itself: the roots,
+    # ascending, are np.unique(lab) and its first occurrences; no sort needed
+    rep = np.flatnonzero(lab == np.arange(corners))
+    relabel = np.empty(corners, np.int64)
+    relabel[rep] = np.arange(len(rep))
+    inv = relabel[lab]
+    del lab, relabel
     corner_vertex = faces_w.ravel()
     new_pts = pts_w[corner_vertex[rep]]
-    normals = unit(_accumulate(inv, w.reshape(-1, 3), len(rep)))
+    if w is None:
+        corner_label = inv.reshape(-1, 3)
+        acc = sum(_accumulate(corner_label[:, j], fn_raw, len(rep)) for j in range(3))
+    else:
+        acc = _accumulate(inv, w.reshape(-1, 3), len(rep))
+    normals = unit(acc)
     info["source"] = src[corner_vertex[rep]]
     return TriMesh(new_pts, inv.reshape(-1, 3).astype(np.int64), normals, info)
 
