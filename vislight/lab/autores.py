@@ -243,9 +243,11 @@ def auto_resolutions(scene, indices=None) -> dict[int, int]:
     -------
     dict
         Object index -> the chosen whole-number resolution, for :class:`SceneView`'s
-        ``resolutions`` and :meth:`SceneView.set_resolution`.
+        ``resolutions`` and :meth:`SceneView.set_resolution`. Indices the scene no longer
+        has (an object deleted since it was marked stale) are skipped.
     """
-    wanted = range(len(scene.objects)) if indices is None else indices
+    n = len(scene.objects)
+    wanted = range(n) if indices is None else [i for i in indices if 0 <= i < n]
     return {
         i: choose_resolution(scene, i).resolution
         for i in wanted

@@ -212,6 +212,9 @@ class SceneView:
         self.objects = []
         for i, obj in enumerate(self.scene.objects):
             self.objects.append(self._make_object(i, obj))
+        n = len(self.objects)
+        self.auto_stale = {i for i in self.auto_stale if i < n}
+        self.resolutions = {i: r for i, r in self.resolutions.items() if i < n}
         self.apply_camera()
         for ov in self.overlays:
             ov.apply(self, "")
