@@ -62,11 +62,28 @@ RENDER_TESTS = {
     "test_failure_regimes.py": ["test_gouraud_misses", "test_flat_never_converges",
                                 "test_naive_normal_matrix_fails",
                                 "test_lecture_diffuse_goes_negative"],
+    "test_wheel.py": ["test_the_installed_wheel_renders"],
     "test_reference.py": ["test_flattened_objects",
                           "test_reference_agrees_with_vtk", "test_our_phong_shader",
                           "test_fragment_error_converges", "test_fragment_beats_vertex",
                           "test_fine_tessellations_converge", "test_mirrored_objects"],
 }
+
+
+#: tests that start the GUI in a subprocess (they need the X server): module -> the
+#: parameter ids (in brackets) or name prefixes
+GUI_TESTS = {"test_input_limits.py": ["[gui]"]}
+#: docstring examples (--doctest-modules) in these vislight folders may draw
+RENDER_DOCTEST_DIRS = ("render", "api", "lab", "cli")
+
+
+def _listed(item, table) -> bool:
+    """Whether ``table`` (module -> name prefixes or "[param]" ids) names this test."""
+    func = getattr(item, "originalname", item.name)
+    for p in table.get(item.path.name, ()):
+        if (p in item.name) if p.startswith("[") else func.startswith(p):
+            return True
+    return False
 
 
 def pytest_collection_modifyitems(config, items):
@@ -75,12 +92,14 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         names = set(getattr(item, "fixturenames", ()))
         own = item.get_closest_marker
-        if names & GUI_FIXTURES and not own("gui"):
+        if (names & GUI_FIXTURES or _listed(item, GUI_TESTS)) and not own("gui"):
             item.add_marker(pytest.mark.gui)
-        prefixes = RENDER_TESTS.get(item.path.name, ())
-        func = getattr(item, "originalname", item.name)
-        listed = any(func.startswith(p) for p in prefixes)
-        if (names & RENDER_FIXTURES or listed) and not own("render") and not own("gui"):
+        if isinstance(item, pytest.DoctestItem) and item.path.parent.name in RENDER_DOCTEST_DIRS \
+                and not own("render"):
+            item.add_marker(pytest.mark.render)
+            continue
+        if (names & RENDER_FIXTURES or _listed(item, RENDER_TESTS)) and not own("render") \
+                and not own("gui"):
             item.add_marker(pytest.mark.render)
 
 
