@@ -43,11 +43,27 @@ TESTS = ["tests/test_hand_derived.py", "tests/test_lighting.py", "tests/test_pov
 
 @dataclass(frozen=True)
 class Mutant:
-    """A named mistake: textual patches (file, pattern, replacement) of the tree."""
+    """A named mistake: textual patches (file, pattern, replacement) of the tree.
+
+    A patch may instead be a tuple of such triples: alternatives for different versions
+    of the code (the first whose pattern matches is applied; none matching is an error).
+    """
 
     name: str
     where: str  # "glsl", "numpy" or "both"
-    patches: tuple[tuple[str, str, str], ...]
+    patches: tuple
+
+    def resolved(self, root: Path) -> list[tuple[str, str, str]]:
+        """The (file, pattern, replacement) triples that match the tree at ``root``."""
+        out = []
+        for patch in self.patches:
+            alts = patch if isinstance(patch[0], tuple) else (patch,)
+            hit = next((a for a in alts if a[1] in (root / a[0]).read_text()), None)
+            if hit is None:
+                raise PatternGone("; ".join(f"{self.name}: {a[0]}: pattern {a[1]!r} not found"
+                                            for a in alts))
+            out.append(hit)
+        return out
 
 
 def M(name, where, *patches):  # noqa: N802
@@ -87,7 +103,8 @@ MUTANTS = [
     M("glsl: ambient uses kd", "glsl", AMBKD_GLSL),
     M("glsl: specular uses kd", "glsl", (GLSL, "* vlKs", "* vlKd")),
     M("glsl: directional light sign (l = direction of travel)", "glsl",
-      (GLSL, ": -vlLight.xyz", ": vlLight.xyz")),
+      ((GLSL, ": -vlLight.xyz", ": vlLight.xyz"),  # one light (main today)
+       (SHADER_PY, "geom[i, 0] = [*(-d), 0.0]", "geom[i, 0] = [*d, 0.0]"))),  # issue 15
     # the lecture model
     M("glsl: lecture normal re-normalised", "glsl",
       (GLSL, "(lecture || vlRenormalize < 0.5)", "(vlRenormalize < 0.5)")),
@@ -123,7 +140,8 @@ MUTANTS = [
     M("numpy: Phong reflect(l, n)", "numpy", REFL_NP),
     M("numpy: lecture exponent 16", "numpy", LECT16_NP),
     M("numpy: directional light sign", "numpy",
-      (NUMPY, "np.broadcast_to(-p.light_direction", "np.broadcast_to(p.light_direction")),
+      ((NUMPY, "np.broadcast_to(-p.light_direction", "np.broadcast_to(p.light_direction"),
+       (NUMPY, "np.broadcast_to(-light.direction", "np.broadcast_to(light.direction"))),
     # the same mistake in both
     M("both: Blinn-Phong exponent x 4", "both", BLINN4_GLSL, BLINN4_NP),
     M("both: specular not gated by n.l > 0", "both", UNGATED_GLSL, UNGATED_NP),
@@ -154,9 +172,10 @@ def check_patterns(mutants: list[Mutant]) -> None:
     """Every pattern must match the real tree: else the mutant would test nothing."""
     missing = []
     for m in mutants:
-        for path, pattern, _ in m.patches:
-            if pattern not in (ROOT / path).read_text():
-                missing.append(f"{m.name}: {path}: pattern {pattern!r} not found")
+        try:
+            m.resolved(ROOT)
+        except PatternGone as exc:
+            missing.append(str(exc))
     if missing:
         raise PatternGone("\n".join(missing))
 
@@ -167,12 +186,9 @@ def run_mutant(m: Mutant, tests: list[str], python: str, first: bool = False) ->
     with tempfile.TemporaryDirectory(prefix="vislight-mutant-") as tmp:
         copy = Path(tmp) / "repo"
         shutil.copytree(ROOT, copy, symlinks=True, ignore=IGNORE)
-        for path, pattern, repl in m.patches:
+        for path, pattern, repl in m.resolved(copy):
             f = copy / path
-            text = f.read_text()
-            if pattern not in text:
-                raise PatternGone(f"{m.name}: {path}: pattern {pattern!r} not found")
-            f.write_text(text.replace(pattern, repl))
+            f.write_text(f.read_text().replace(pattern, repl))
         env = dict(os.environ, PYTHONPATH=str(copy), PYTHONDONTWRITEBYTECODE="1")
         env.pop("CI", None)
         probe = subprocess.run([python, "-c", "import vislight; print(vislight.__file__)"],
