@@ -87,7 +87,10 @@ def _finish(scene, i: int) -> str:
 
 def scene_to_pov(scene) -> str:
     """Return the POV-Ray 3.7 source of a vislight scene (corrected models only)."""
-    li = scene.light
+    lights = getattr(scene, "lights", None)  # [[lights]] (issue 15) or the one [light]
+    if lights is not None and len(lights) != 1:
+        raise ValueError("the POV-Ray comparison takes one light")
+    li = lights[0] if lights is not None else scene.light
     if li.diffuse != li.specular:
         raise ValueError("POV-Ray has one colour per light: light.diffuse must equal specular")
     cam = PinholeCamera.from_scene(scene)

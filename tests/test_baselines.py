@@ -37,9 +37,10 @@ def test_the_same_render_twice_passes(render):
     assert np.array_equal(a, b)  # measured: renders here are bit-identical
 
 
+_LIGHT = "lights.0" if "lights" in type(_default()).model_fields else "light"
 TERMS = [("ka", "objects.0.material.ka"), ("kd", "objects.0.material.kd"),
-         ("ks", "objects.0.material.ks"), ("Ia", "light.ambient"), ("Id", "light.diffuse"),
-         ("Is", "light.specular")]
+         ("ks", "objects.0.material.ks"), ("Ia", f"{_LIGHT}.ambient"),
+         ("Id", f"{_LIGHT}.diffuse"), ("Is", f"{_LIGHT}.specular")]
 
 
 @pytest.mark.parametrize("name, key", TERMS, ids=[t[0] for t in TERMS])
@@ -47,9 +48,9 @@ def test_a_3_percent_change_of_any_term_fails(render, name, key):
     base = _default()
     ref, view = render(base)
     obj = base.objects[0]
+    light = base.lights[0] if _LIGHT != "light" else base.light
     value = {"ka": obj.material.ka, "kd": obj.material.kd, "ks": obj.material.ks,
-             "Ia": base.light.ambient, "Id": base.light.diffuse,
-             "Is": base.light.specular}[name]
+             "Ia": light.ambient, "Id": light.diffuse, "Is": light.specular}[name]
     img, _ = render(apply_override(base, key, [1.03 * v for v in value]))
     ok, summary = compare_images(img, ref, read_coverage(view.plotter.ren_win))
     assert not ok, f"a 3% change of {name} passed the baseline comparison: {summary}"
