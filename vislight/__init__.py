@@ -62,7 +62,7 @@ class CallablePackage(types.ModuleType):
         """Render a scene: :func:`vislight.api.render` (offscreen, ``(H, W, 3)`` uint8)."""
         import importlib
 
-        return importlib.import_module("vislight.api.scenes").render(scene_or_path, size)
+        return importlib.import_module("vislight.api.scenes")._render(scene_or_path, size, depth=1)
 
 
 def __getattr__(name: str):

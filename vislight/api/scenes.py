@@ -67,14 +67,18 @@ def _scene_and_dir(scene_or_path, size=None) -> tuple[Scene, str, Path | None]:
     return scene, name, base
 
 
-def _checked(scene_or_path, size=None) -> tuple[Scene, str, Path | None]:
-    """As :func:`_scene_and_dir`, with the checks ``vislight render`` makes (warnings)."""
+def _checked(scene_or_path, size=None, depth: int = 0) -> tuple[Scene, str, Path | None]:
+    """As :func:`_scene_and_dir`, with the checks ``vislight render`` makes (warnings).
+
+    The warnings name the caller's line: ``depth`` counts the frames between it and the
+    public function.
+    """
     from vislight.core.regimes import regime_warnings
     from vislight.render.preflight import check_scene
 
     scene, name, base = _scene_and_dir(scene_or_path, size)
     for w in [*check_scene(scene, name, base), *regime_warnings(scene)]:
-        warnings.warn(f"{name}: {w}", stacklevel=3)
+        warnings.warn(f"{name}: {w}", stacklevel=3 + depth)
     return scene, name, base
 
 
@@ -102,12 +106,16 @@ def render(scene_or_path, size: tuple[int, int] | None = None) -> np.ndarray:
     >>> image.shape, image.dtype
     ((120, 160, 3), dtype('uint8'))
     """
+    return _render(scene_or_path, size, depth=1)
+
+
+def _render(scene_or_path, size, depth: int) -> np.ndarray:
     _offscreen_default()
     from vislight.lab.autores import resolve_scene
     from vislight.render.readback import read_pixels
     from vislight.render.scene_view import SceneView
 
-    scene, _name, base = _checked(scene_or_path, size)
+    scene, _name, base = _checked(scene_or_path, size, depth)
     view = SceneView(resolve_scene(scene), base_dir=base)
     try:
         view.render()
