@@ -277,3 +277,20 @@ def test_examples_by_name():
         vl.examples.scene("three_sphere")
     with pytest.raises(ValueError, match="no shipped material"):
         vl.examples.material("unobtainium")
+
+
+def test_the_default_light_follows_the_camera_a_given_one_stays_put():
+    """A sphere under the camera light looks the same from every side; under a world light
+    it does not (a fine sphere, so the tessellation's own change stays far below)."""
+    def views(**light):
+        pl = _plotter((160, 160))
+        vl.add_lit_mesh(pl, _sphere(128), **light)
+        first = _shot(pl).astype(int)
+        pl.camera.azimuth = 120.0
+        second = _shot(pl).astype(int)
+        pl.close()
+        return np.abs(first - second).mean()
+
+    follows = views()
+    fixed = views(light={"type": "point", "position": [1.5, 1.2, 2.0]})
+    assert follows < 0.5 and fixed > 10 * max(follows, 0.1), (follows, fixed)
