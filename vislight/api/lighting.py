@@ -9,6 +9,7 @@ time it draws with it.
 
 from __future__ import annotations
 
+import warnings
 import weakref
 from typing import Any
 
@@ -320,7 +321,9 @@ def apply_lighting(actor, plotter, *, model: str = "phong", interpolation: str =
     (its replacements go through pyvista's ``Actor.add_shader_replacement``, under the
     feature name ``"vislight"``); its colour comes from the material, not from
     ``add_mesh``'s ``color`` or scalars. A mesh without point normals is drawn with normals
-    computed on a copy (sharp edges over 30 degrees kept).
+    computed on a copy (sharp edges over 30 degrees kept). ``show_edges`` is drawn by VTK's
+    own lighting, which ours replaces: the surface is lit, but its edges do not show (a
+    warning says so); add them as a mesh of their own.
 
     Parameters
     ----------
@@ -381,6 +384,10 @@ def apply_lighting(actor, plotter, *, model: str = "phong", interpolation: str =
     scene = lighting_scene(model=model, interpolation=interpolation, normal_matrix=normal_matrix,
                            terms=terms, ka=ka, kd=kd, ks=ks, shininess=shininess, preset=preset,
                            light=light, closed=_is_closed(actor) if actor.GetMapper() else False)
+    if actor.GetProperty().GetEdgeVisibility():
+        warnings.warn("apply_lighting: VTK draws show_edges into its own lighting, which ours "
+                      "replaces: the edges do not show; add them as a mesh of their own "
+                      "(plotter.add_mesh(mesh.extract_all_edges(), color='black'))", stacklevel=2)
     old = _HANDLES.get(actor)
     if old is not None:
         old.remove()

@@ -35,10 +35,15 @@ LIGHT_IMPL = "//VTK::Light::Impl"
 
 def _program(prefix: str) -> tuple:
     return (
-        ("vertex", "//VTK::Normal::Dec", False, (f"{prefix}_vs_dec.glsl", "lighting.glsl")),
+        ("vertex", "//VTK::Normal::Dec", False,
+         ("varyings.glsl", f"{prefix}_vs_dec.glsl", "lighting.glsl")),
         ("vertex", LIGHT_IMPL, False, (f"{prefix}_vs_impl.glsl",)),
-        ("fragment", "//VTK::Normal::Dec", False, (f"{prefix}_fs_dec.glsl", "lighting.glsl")),
+        ("fragment", "//VTK::Normal::Dec", False,
+         ("varyings.glsl", f"{prefix}_fs_dec.glsl", "lighting.glsl")),
         ("fragment", LIGHT_IMPL, True, (f"{prefix}_fs_impl.glsl",)),
+        # only used when VTK draws with a geometry shader (edges, wide lines)
+        ("geometry", "//VTK::Light::Dec", False, (f"{prefix}_gs_dec.glsl",)),
+        ("geometry", LIGHT_IMPL, False, (f"{prefix}_gs_impl.glsl",)),
     )
 
 
@@ -87,10 +92,10 @@ def remove_replacements(actor: vtk.vtkActor) -> None:
     else:
         sp = actor.GetShaderProperty()
         for stage, tag, first, _files in PROGRAMS["phong"]:  # both programs use these tags
-            if stage == "vertex":
-                sp.ClearVertexShaderReplacement(tag, first)
-            else:
-                sp.ClearFragmentShaderReplacement(tag, first)
+            clear = {"vertex": sp.ClearVertexShaderReplacement,
+                     "geometry": sp.ClearGeometryShaderReplacement}.get(
+                         stage, sp.ClearFragmentShaderReplacement)
+            clear(tag, first)
     _INSTALLED.pop(actor, None)
 
 
@@ -122,10 +127,11 @@ def install_replacements(
         if hasattr(actor, "add_shader_replacement"):
             actor.add_shader_replacement(stage, tag, code, replace_first=first,
                                          _feature_name=FEATURE)
-        elif stage == "vertex":
-            sp.AddVertexShaderReplacement(tag, first, code, False)
         else:
-            sp.AddFragmentShaderReplacement(tag, first, code, False)
+            add = {"vertex": sp.AddVertexShaderReplacement,
+                   "geometry": sp.AddGeometryShaderReplacement}.get(
+                       stage, sp.AddFragmentShaderReplacement)
+            add(tag, first, code, False)
     _INSTALLED[actor] = (program, extra_fragment)
     # VTK keeps lighting (and so the normal attribute) only with a light on and
     # non-flat interpolation; we choose flat/vertex/fragment ourselves.
