@@ -137,9 +137,14 @@ def test_the_installed_wheel_renders_every_shipped_scene_outside_the_repo(wheel,
     env = {k: v for k, v in os.environ.items() if k not in ("VISLIGHT_DATA", "PYTHONPATH")}
     # the wheel first; numpy, VTK, pyvista ... from this interpreter's environment
     env["PYTHONPATH"] = str(target)
-    where = subprocess.run([sys.executable, "-c", "import vislight; print(vislight.__file__)"],
-                           cwd=elsewhere, env=env, capture_output=True, text=True, check=True)
-    assert Path(where.stdout.strip()).is_relative_to(target)
+    where = subprocess.run(
+        [sys.executable, "-c", "import vislight, vislight_ui; print(vislight.__file__); "
+         "print(vislight_ui.__file__)"],
+        cwd=elsewhere, env=env, capture_output=True, text=True, check=True)
+    assert all(Path(p).is_relative_to(target) for p in where.stdout.split())
+    script = subprocess.run([str(target / "bin" / "vislight"), "--version"], cwd=elsewhere, env=env,
+                            capture_output=True, text=True, timeout=120)
+    assert script.returncode == 0 and script.stdout.startswith("vislight "), script.stderr
     res = subprocess.run([sys.executable, "-m", "vislight", "run", "--headless", "-o", "OUT"],
                          cwd=elsewhere, env=env, capture_output=True, text=True, timeout=600)
     assert res.returncode == 0, res.stderr
