@@ -287,7 +287,7 @@ def _is_closed(actor) -> bool:
     return pv.wrap(data).n_open_edges == 0
 
 
-def lighting_scene(*, model="phong", interpolation="fragment", normal_matrix="inverse-transpose",
+def _lighting_scene(*, model="phong", interpolation="fragment", normal_matrix="inverse-transpose",
                    terms=None, ka=None, kd=None, ks=None, shininess=None, preset=None,
                    light=None, closed=False) -> Scene:
     """The one-object scene that holds an actor's lighting (validated like a scene file)."""
@@ -381,7 +381,7 @@ def apply_lighting(actor, plotter, *, model: str = "phong", interpolation: str =
         raise ValueError(f"{_WHERE}: the plotter has no light switched on; vislight's shader needs "
                          "one VTK light (its values are not used): keep pyvista's default lighting "
                          "or add a pyvista.Light")
-    scene = lighting_scene(model=model, interpolation=interpolation, normal_matrix=normal_matrix,
+    scene = _lighting_scene(model=model, interpolation=interpolation, normal_matrix=normal_matrix,
                            terms=terms, ka=ka, kd=kd, ks=ks, shininess=shininess, preset=preset,
                            light=light, closed=_is_closed(actor) if actor.GetMapper() else False)
     if actor.GetProperty().GetEdgeVisibility():
