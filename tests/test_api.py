@@ -308,3 +308,21 @@ def test_show_edges_lights_the_surface_and_warns_that_the_edges_do_not_show():
     assert np.abs(_shot(pl).astype(int) - expected).max() <= 1
     plain.close()
     pl.close()
+
+
+def test_a_dropped_handle_keeps_lighting_and_a_closed_plotter_frees_everything():
+    import gc
+    import weakref
+
+    pl = _plotter()
+    actor = pl.add_mesh(_sphere())
+    vl.apply_lighting(actor, pl, kd=[1.0, 0.0, 0.0], ka=[0, 0, 0], ks=[0, 0, 0])  # handle dropped
+    gc.collect()
+    img = _shot(pl)
+    assert vl.lighting_of(actor) is not None
+    assert img[100, 100, 0] > 100 and img[100, 100, 1] == 0  # still our red lighting
+    handle = weakref.ref(vl.lighting_of(actor))
+    pl.close()
+    del pl, actor
+    gc.collect()
+    assert handle() is None

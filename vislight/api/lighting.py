@@ -20,7 +20,8 @@ from vislight.core.errors import VislightError
 from vislight.render.shader import LightingUniforms, install_replacements, remove_replacements
 from vislight.scene import Light, Material, Scene, apply_override, parse_scene
 
-#: actor -> its handle: one lighting per actor (a second apply_lighting replaces the first)
+#: actor -> a weak reference to its handle: one lighting per actor (a second apply_lighting
+#: replaces the first). The renderer's observer owns the handle, and the handle its actor.
 _HANDLES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 #: what the errors of this module name as their source
@@ -261,7 +262,7 @@ class LitActor:
                 mapper.SetInputConnection(what)
             else:
                 mapper.SetInputData(what)
-        if _HANDLES.get(self.actor) is self:
+        if lighting_of(self.actor) is self:
             del _HANDLES[self.actor]
 
     def __repr__(self) -> str:
@@ -388,11 +389,11 @@ def apply_lighting(actor, plotter, *, model: str = "phong", interpolation: str =
         warnings.warn("apply_lighting: VTK draws show_edges into its own lighting, which ours "
                       "replaces: the edges do not show; add them as a mesh of their own "
                       "(plotter.add_mesh(mesh.extract_all_edges(), color='black'))", stacklevel=2)
-    old = _HANDLES.get(actor)
+    old = lighting_of(actor)
     if old is not None:
         old.remove()
     handle = LitActor(actor, renderer, scene, follow_camera=light is None)
-    _HANDLES[actor] = handle
+    _HANDLES[actor] = weakref.ref(handle)
     return handle
 
 
@@ -412,7 +413,8 @@ def lighting_of(actor) -> LitActor | None:
     True
     >>> pl.close()
     """
-    return _HANDLES.get(actor)
+    ref = _HANDLES.get(actor)
+    return ref() if ref is not None else None
 
 
 def add_lit_mesh(plotter, mesh, *, model: str = "phong", interpolation: str = "fragment",
