@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import errno
-import os
 import signal
 import subprocess
 import sys
@@ -51,14 +50,14 @@ def test_failure_mid_write_keeps_the_old_file(tmp_path, scene, monkeypatch):
     path = tmp_path / "s.toml"
     save_scene(scene, path)
     before = path.read_bytes()
-    real_fdopen = os.fdopen
+    from vislight.core import atomic_write
 
-    def failing_fdopen(*args, **kwargs):
-        return _FailingFile(real_fdopen(*args, **kwargs))
+    def failing_open(*args, **kwargs):
+        return _FailingFile(open(*args, **kwargs))
 
-    monkeypatch.setattr(load_module.os, "fdopen", failing_fdopen)
+    monkeypatch.setattr(atomic_write, "open", failing_open, raising=False)
     bigger = parse_scene({"objects": [{"radius": 0.4}, {"shape": "cone"}]})
-    with pytest.raises(OSError, match="No space"):
+    with pytest.raises(OSError, match="s.toml: cannot write: no space left"):
         save_scene(bigger, path)
     assert path.read_bytes() == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["s.toml"], "a temporary file was left"

@@ -53,8 +53,8 @@ def make_window(scene_path: str | None = None, size=DEFAULT_SIZE, settings=None)
     return win
 
 
-def screenshot(win, out: str | Path) -> None:
-    """Render every view, let Qt paint, and save a grab of the whole window."""
+def screenshot(win, out: str | Path, inputs=()) -> None:
+    """Render every view, let Qt paint, and save a grab of the whole window (atomically)."""
     from PySide6 import QtCore, QtWidgets
 
     app = QtWidgets.QApplication.instance()
@@ -63,10 +63,9 @@ def screenshot(win, out: str | Path) -> None:
         app.processEvents(QtCore.QEventLoop.ProcessEventsFlag.AllEvents, 50)
     win.hide_stray_tab_bars()
     win.render_all()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    if not win.grab().save(str(out), "PNG"):
-        raise VislightError("cannot write the screenshot", str(out))
+    from vislight_ui.grab import save_widget
+
+    save_widget(win, out, inputs=inputs, option="--screenshot")
 
 
 def run_app(args: argparse.Namespace) -> int:
@@ -77,7 +76,12 @@ def run_app(args: argparse.Namespace) -> int:
     from PySide6 import QtCore
 
     settings = None
+    inputs: list = []
     if getattr(args, "screenshot", None):
+        from vislight.cli.outputs import check_output_file
+
+        inputs = [Path(args.scene)] if getattr(args, "scene", None) else []
+        check_output_file(args.screenshot, "--screenshot", inputs=inputs)
         # a screenshot uses the default layout, not the user's remembered one
         settings = QtCore.QSettings(QtCore.QSettings.Format.IniFormat,
                                     QtCore.QSettings.Scope.UserScope, "vislight", "screenshot")
@@ -90,8 +94,12 @@ def run_app(args: argparse.Namespace) -> int:
     win.render_all()
     win.statusBar().showMessage(f"first frame after {time.perf_counter() - t0:.2f} s", 8000)
     if getattr(args, "screenshot", None):
+        from vislight.cli.common import scene_inputs
+
+        if inputs:
+            inputs = scene_inputs(win.doc.scene, inputs[0])
         try:
-            screenshot(win, args.screenshot)
+            screenshot(win, args.screenshot, inputs)
         finally:
             win.close()
         print(f"wrote {args.screenshot}")

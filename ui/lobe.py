@@ -118,7 +118,10 @@ class QtLobePlot(QtPanel):
         for a in (self.line, self.label):
             a.set_animated(False)
         try:
-            self.figure.savefig(path, dpi=150)
+            from vislight.core.atomic_write import atomic_output
+
+            with atomic_output(path) as tmp:
+                self.figure.savefig(tmp, dpi=150)
         finally:
             for a in (self.line, self.label):
                 a.set_animated(True)

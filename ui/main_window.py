@@ -343,26 +343,36 @@ class QtMainWindow(QtWidgets.QMainWindow):
         save_png(Path(path), img)
 
     def export_window(self, path: str | Path) -> bool:
-        """Save a picture of the whole window as a PNG."""
+        """Save a picture of the whole window (PNG, JPEG or TIFF by the name), atomically."""
+        from vislight_ui.grab import save_widget
+
         self.render_all()
-        return self.grab().save(str(path), "PNG")
+        save_widget(self, path)
+        return True
 
     def _on_export_view_click(self) -> None:
         path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Export the view", "", PNG_FILTER)
         if path:
-            self.export_view(path)
+            self._export(self.export_view, path)
 
     def _on_export_window_click(self) -> None:
         path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Export the window", "",
                                                         PNG_FILTER)
         if path:
-            self.export_window(path)
+            self._export(self.export_window, path)
+
+    def _export(self, write, path) -> None:
+        """Write a picture; an output the writer refuses is shown, not raised in the slot."""
+        try:
+            write(path)
+        except (OSError, VislightError) as exc:
+            self.show_error(exc.one_line() if isinstance(exc, VislightError) else str(exc))
 
     def _on_export_chart_click(self) -> None:
         path, _ = QtWidgets.QFileDialog.getSaveFileName(
             self, "Export the chart", "", "PNG images (*.png);;SVG (*.svg);;PDF (*.pdf)")
         if path:
-            self.lobe.export(path)
+            self._export(self.lobe.export, path)
 
     # -- edit / view ----------------------------------------------------------------------
     def _on_undo_click(self) -> None:

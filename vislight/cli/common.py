@@ -86,9 +86,36 @@ def scene_from_args(args: argparse.Namespace) -> tuple[Scene, Path]:
     return scene, path
 
 
-def save_png(path: str | os.PathLike, image) -> None:
-    """Write an RGB uint8 array as PNG, atomically."""
+def scene_inputs(scene: Scene, path: str | os.PathLike) -> list[Path]:
+    """The files a command on ``scene`` (read from ``path``) reads: the scene and its meshes.
+
+    An output may be none of them (:func:`vislight.core.atomic_write.resolve_output`).
+    """
+    from vislight.mesh.read import resolve_path
+
+    base = Path(path).parent
+    files = [Path(path)]
+    files += [resolve_path(o.path, base) for o in scene.objects
+              if getattr(o, "shape", None) == "mesh" and getattr(o, "path", None)]
+    return files
+
+
+def save_image(path: str | os.PathLike, image, *, inputs=(), option: str | None = None) -> None:
+    """Write an RGB uint8 array atomically, in the format the name's extension says.
+
+    ``.png``, ``.jpg``/``.jpeg`` and ``.tif``/``.tiff``; another extension is refused with
+    one line listing these (:func:`vislight.cli.outputs.image_format`).
+    """
     from PIL import Image
 
-    with atomic_output(path) as tmp:
-        Image.fromarray(image).save(tmp, format="PNG")
+    from vislight.cli.outputs import image_format
+
+    fmt = image_format(path, option)
+    extra = {"quality": 95} if fmt == "JPEG" else {}
+    with atomic_output(path, inputs=inputs, option=option) as tmp:
+        Image.fromarray(image).save(tmp, format=fmt, **extra)
+
+
+def save_png(path: str | os.PathLike, image, **kwargs) -> None:
+    """Write an RGB uint8 array (PNG, or what the extension names), atomically."""
+    save_image(path, image, **kwargs)

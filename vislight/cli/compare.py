@@ -6,7 +6,7 @@ import argparse
 import json
 import sys
 
-from vislight.cli.common import add_scene_arguments, atomic_output, scene_from_args
+from vislight.cli.common import add_scene_arguments, atomic_output, scene_from_args, scene_inputs
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -21,7 +21,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="skip the per-term renders (faster; no per-term figures)")
 
 
-def save_heatmap(path, render, reference, error, title: str = "") -> None:
+def save_heatmap(path, render, reference, error, title: str = "", *, inputs=()) -> None:
     """Write render | reference | error (1/255, with a colour bar) as one PNG."""
     import matplotlib
 
@@ -49,9 +49,14 @@ def save_heatmap(path, render, reference, error, title: str = "") -> None:
     if title:
         fig.suptitle(title, fontsize=9)
     fig.tight_layout()
-    with atomic_output(path) as tmp:
-        fig.savefig(tmp, format="png")
-    plt.close(fig)
+    from vislight.cli.outputs import image_format
+
+    fmt = image_format(path, "--heatmap").lower()
+    try:
+        with atomic_output(path, inputs=inputs, option="--heatmap") as tmp:
+            fig.savefig(tmp, format=fmt)
+    finally:
+        plt.close(fig)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -62,8 +67,10 @@ def run(args: argparse.Namespace) -> int:
         raise VislightError(f"expected a band of 0 or more pixels, got {args.band}", "--band")
     from vislight.cli.outputs import check_output_file
 
-    check_output_file(args.heatmap, "--heatmap")
+    check_output_file(args.heatmap, "--heatmap", inputs=[args.scene])
     scene, path = scene_from_args(args)
+    inputs = scene_inputs(scene, path)
+    check_output_file(args.heatmap, "--heatmap", inputs=inputs)
     import numpy as np
 
     from vislight.core.metrics import compared_pixels, error_map
@@ -89,7 +96,7 @@ def run(args: argparse.Namespace) -> int:
         err = np.where(where, error_map(m.render, m.reference.image), np.nan)
         save_heatmap(args.heatmap, m.render, m.reference.as_uint8(), err,
                      f"{path.name}: mean {c.error.mean:.2f}, p99 {c.error.p99:.2f}, "
-                     f"max {c.error.max:.1f} (1/255)")
+                     f"max {c.error.max:.1f} (1/255)", inputs=inputs)
         out["heatmap"] = str(args.heatmap)
     if args.json:
         print(json.dumps(out))

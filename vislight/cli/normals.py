@@ -13,7 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from vislight.cli.common import add_scene_arguments, save_png, scene_from_args
+from vislight.cli.common import add_scene_arguments, save_image, scene_from_args, scene_inputs
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -75,8 +75,10 @@ def run(args: argparse.Namespace) -> int:
     """Diagnose every object; print text or JSON; render with the arrows if asked."""
     from vislight.cli.outputs import check_output_file
 
-    check_output_file(args.output, "-o")
+    check_output_file(args.output, "-o", inputs=[args.scene])
     scene, path = scene_from_args(args)
+    inputs = scene_inputs(scene, path)
+    check_output_file(args.output, "-o", inputs=inputs)
     from vislight.lab.autores import resolve_scene
 
     scene = resolve_scene(scene)
@@ -102,7 +104,7 @@ def run(args: argparse.Namespace) -> int:
                                 "color_range_deg": [0.0, ov.vmax], "select_ms": ov.select_ms}
         finally:
             view.close()
-        save_png(args.output, image)
+        save_image(args.output, image, inputs=inputs, option="-o")
         result["output"] = str(args.output)
     if args.json:
         print(json.dumps(result, allow_nan=False))

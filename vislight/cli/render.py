@@ -7,7 +7,7 @@ import json
 import statistics
 import sys
 
-from vislight.cli.common import add_scene_arguments, save_png, scene_from_args
+from vislight.cli.common import add_scene_arguments, save_image, scene_from_args, scene_inputs
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -41,8 +41,10 @@ def run(args: argparse.Namespace) -> int:
         raise VislightError(f"expected at least 1 frame, got {args.frames}", "--frames")
     from vislight.cli.outputs import check_output_file
 
-    check_output_file(args.output, "-o")
+    check_output_file(args.output, "-o", inputs=[args.scene])
     scene, path = scene_from_args(args)
+    inputs = scene_inputs(scene, path)
+    check_output_file(args.output, "-o", inputs=inputs)
     from vislight.core.regimes import regime_warnings
     from vislight.render.scene_view import SceneView, read_pixels
 
@@ -57,7 +59,7 @@ def run(args: argparse.Namespace) -> int:
     finally:
         view.close()
     if args.output:
-        save_png(args.output, image)
+        save_image(args.output, image, inputs=inputs, option="-o")
         stats["output"] = str(args.output)
     if any(o.resolution == "auto" for o in scene.objects):
         from vislight.lab.autores import auto_choices  # cached: the render chose them already

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from vislight.cli.common import save_png
+from vislight.cli.common import save_image, scene_inputs
 from vislight.core.resources import DEFAULT_SCENE, SCENES_DIR
 
 
@@ -41,7 +41,7 @@ def run(args: argparse.Namespace) -> int:
         finally:
             view.close()
         target = out / f"{path.stem}.png"
-        save_png(target, image)
+        save_image(target, image, inputs=scene_inputs(scene, path), option="-o")
         print(f"  {path.name:28s} {tris:>9,} triangles -> {target}")
     print(f"done: open {out / (scenes[0].stem + '.png')} to see the default scene")
     return 0

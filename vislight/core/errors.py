@@ -38,3 +38,7 @@ class MeshError(VislightError):
 
 class ShaderError(VislightError):
     """A shader that does not compile."""
+
+
+class OutputError(VislightError, OSError):
+    """A file that cannot or must not be written (also an ``OSError``, for callers that catch those)."""
