@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import os
+import re
 import sys
 import warnings
 
@@ -27,9 +28,32 @@ COMMANDS: dict[str, tuple[str, str]] = {
 }
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """argparse, with usage errors on one line like every other error (exit 2).
+
+    ``error: --frames: invalid int value: 'abc' (see vislight render --help)`` instead of
+    the usage block; a value that starts with a minus sign and a digit (``--size -5x10``)
+    is taken as the option's value, so the check of that value says what is wrong.
+    """
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        # argparse takes "-5x10" for an option ("expected one argument"); no option of
+        # ours starts with a digit, so anything like "-5..." is a value
+        self._negative_number_matcher = re.compile(r"^-\.?\d")
+
+    def error(self, message: str):
+        """Print one line, ``error: FIELD: what``, and exit with 2."""
+        m = re.match(r"argument ([^:]+): (.*)", " ".join(message.split()), re.S)
+        field, what = (m.group(1), m.group(2)) if m else (self.prog, " ".join(message.split()))
+        if len(what) > 300:  # an argument's value is echoed: keep the line a line
+            what = f"{what[:150]}...{what[-140:]}"
+        self.exit(2, f"error: {field}: {what} (see {self.prog} --help)\n")
+
+
 def build_parser(extra: dict[str, tuple[str, str]] | None = None) -> argparse.ArgumentParser:
     """Build the argument parser with every available subcommand."""
-    parser = argparse.ArgumentParser(
+    parser = OneLineParser(
         prog="vislight",
         description="A lab for the Phong illumination model (VTK + custom GLSL).",
     )

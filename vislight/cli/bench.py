@@ -28,6 +28,7 @@ def run(args: argparse.Namespace) -> int:
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
 
     from vislight.cli.common import parse_size
+    from vislight.cli.limits import BENCH_FRAMES, TOLERANCE, check_at_most, check_memory
     from vislight.cli.outputs import check_output_dir
     from vislight.core.errors import VislightError
     from vislight.lab.bench import BenchConfig, run_bench, write_results
@@ -43,9 +44,12 @@ def run(args: argparse.Namespace) -> int:
     if args.frames is not None:
         if args.frames < 2:
             raise VislightError("expected at least 2 frames (first + median)", "--frames")
+        check_at_most(args.frames, "--frames", BENCH_FRAMES, "frames")
         cfg.frames = args.frames
     if not args.tolerance > 0:
         raise VislightError("expected a tolerance > 0", "--tolerance")
+    check_at_most(args.tolerance, "--tolerance", TOLERANCE)
+    check_memory(cfg.size, "--size", reference=True)
     cfg.tolerance, cfg.metric = args.tolerance, args.metric
     console = Console(stderr=True)
     with Progress("[progress.description]{task.description}", BarColumn(),

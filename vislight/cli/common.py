@@ -61,10 +61,20 @@ def parse_size(text: str) -> tuple[int, int]:
     VislightError
         When ``text`` is not two integers joined by ``x``.
     """
-    try:
-        w, h = (int(x) for x in text.lower().split("x"))
-    except ValueError:
-        raise VislightError(f"expected WIDTHxHEIGHT, got {text!r}", "--size") from None
+    import re
+
+    from vislight.core.atomic_write import shown
+
+    m = re.fullmatch(r"\s*([-+]?\d+)\s*[xX]\s*([-+]?\d+)\s*", text)
+    if not m:
+        raise VislightError(f"expected WIDTHxHEIGHT, got {shown(text, 60)!r}", "--size")
+    if len(m.group(1)) > 9 or len(m.group(2)) > 9:
+        raise VislightError(f"expected WIDTHxHEIGHT in pixels, got {shown(text, 60)!r}: "
+                            "far too large", "--size")
+    w, h = int(m.group(1)), int(m.group(2))
+    if w < 0 or h < 0:
+        raise VislightError(f"expected WIDTHxHEIGHT in pixels, got {text.strip()!r}: a size "
+                            "cannot be negative", "--size")
     return w, h
 
 

@@ -65,12 +65,17 @@ def run(args: argparse.Namespace) -> int:
         from vislight.core.errors import VislightError
 
         raise VislightError(f"expected a band of 0 or more pixels, got {args.band}", "--band")
+    from vislight.cli.limits import BAND_PIXELS, check_at_most, check_memory
+
+    check_at_most(args.band, "--band", BAND_PIXELS, "pixels")
     from vislight.cli.outputs import check_output_file
 
     check_output_file(args.heatmap, "--heatmap", inputs=[args.scene])
     scene, path = scene_from_args(args)
     inputs = scene_inputs(scene, path)
     check_output_file(args.heatmap, "--heatmap", inputs=inputs)
+    check_memory(scene.window.size, "--size" if args.size else f"{path}: [window].size",
+                 reference=True, multisamples=scene.window.multisamples)
     import numpy as np
 
     from vislight.core.metrics import compared_pixels, error_map

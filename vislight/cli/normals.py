@@ -79,6 +79,11 @@ def run(args: argparse.Namespace) -> int:
     scene, path = scene_from_args(args)
     inputs = scene_inputs(scene, path)
     check_output_file(args.output, "-o", inputs=inputs)
+    if args.output:
+        from vislight.cli.limits import check_memory
+
+        check_memory(scene.window.size, "--size" if args.size else f"{path}: [window].size",
+                     multisamples=scene.window.multisamples)
     from vislight.lab.autores import resolve_scene
 
     scene = resolve_scene(scene)

@@ -39,12 +39,17 @@ def run(args: argparse.Namespace) -> int:
         from vislight.core.errors import VislightError
 
         raise VislightError(f"expected at least 1 frame, got {args.frames}", "--frames")
+    from vislight.cli.limits import RENDER_FRAMES, check_at_most, check_memory
+
+    check_at_most(args.frames, "--frames", RENDER_FRAMES, "frames")
     from vislight.cli.outputs import check_output_file
 
     check_output_file(args.output, "-o", inputs=[args.scene])
     scene, path = scene_from_args(args)
     inputs = scene_inputs(scene, path)
     check_output_file(args.output, "-o", inputs=inputs)
+    check_memory(scene.window.size, "--size" if args.size else f"{path}: [window].size",
+                 multisamples=scene.window.multisamples)
     from vislight.core.regimes import regime_warnings
     from vislight.render.scene_view import SceneView, read_pixels
 

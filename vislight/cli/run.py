@@ -20,6 +20,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Render the default scene (and the other shipped scenes) headless into ``out/``."""
+    from vislight.cli.limits import check_memory
     from vislight.cli.outputs import check_output_dir
     from vislight.lab.autores import resolve_scene
     from vislight.render.scene_view import SceneView
@@ -34,6 +35,8 @@ def run(args: argparse.Namespace) -> int:
     print(f"no display: rendering {len(scenes)} scene(s) headless into {out.resolve()}/")
     for path in scenes:
         scene = load_scene(path)
+        check_memory(scene.window.size, f"{path}: [window].size",
+                     multisamples=scene.window.multisamples)
         view = SceneView(resolve_scene(scene), base_dir=path.parent)
         try:
             image = view.image()

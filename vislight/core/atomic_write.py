@@ -110,8 +110,8 @@ def resolve_output(path: str | os.PathLike, *, inputs: Iterable[str | os.PathLik
     target = Path(os.path.realpath(os.fspath(path)))
     try:
         st = os.lstat(target)
-    except FileNotFoundError:
-        st = None
+    except (FileNotFoundError, NotADirectoryError):
+        st = None  # to be made; a file in the way of a folder shows when it is made
     except OSError as exc:
         raise OutputError(f"cannot write: {exc.strerror}", where) from None
     if st is not None and stat.S_ISLNK(st.st_mode):

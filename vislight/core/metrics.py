@@ -28,7 +28,8 @@ def erode(mask: np.ndarray, pixels: int) -> np.ndarray:
     (9, 1)
     """
     out = np.asarray(mask, bool).copy()
-    for _ in range(max(0, int(pixels))):
+    # after ceil(short side / 2) steps nothing is left: more steps change nothing
+    for _ in range(min(max(0, int(pixels)), (min(out.shape, default=0) + 1) // 2)):
         p = np.pad(out, 1, constant_values=False)
         acc = p[1:-1, 1:-1].copy()
         for dr in (0, 1, 2):
