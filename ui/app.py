@@ -87,6 +87,14 @@ def run_app(args: argparse.Namespace) -> int:
                                     QtCore.QSettings.Scope.UserScope, "vislight", "screenshot")
         settings.clear()
     win = make_window(getattr(args, "scene", None), size, settings)
+    from vislight.cli import signals
+    from vislight.scene import autosave
+
+    # Ctrl-C / SIGTERM: keep the unsaved scene first, then leave with one line
+    signals.on_signal(lambda: autosave.keep_document(win.doc))
+    wake = QtCore.QTimer(win)  # Python's handlers run only when Python runs: wake it
+    wake.timeout.connect(lambda: None)
+    wake.start(200)
     win.show()
     app.processEvents()
     if not getattr(args, "screenshot", None):

@@ -7,15 +7,20 @@ core's subcommands, and makes ``run`` open the GUI when there is a display.
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 
-from vislight import cli
+from vislight.cli import signals
+
+signals.install_for_console()  # first: a Ctrl-C during the imports is one line too
+
+from vislight import cli  # noqa: E402
 
 
 def has_display() -> bool:
-    """True when an X or Wayland display is available for a window."""
-    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+    """True when an X or Wayland display answers (a window can be opened)."""
+    from vislight.cli.display import display_problem
+
+    return display_problem() is None
 
 
 def add_gui_arguments(p: argparse.ArgumentParser) -> None:
@@ -28,11 +33,14 @@ def add_gui_arguments(p: argparse.ArgumentParser) -> None:
 
 def run_gui(args: argparse.Namespace) -> int:
     """Open the main window (imports Qt only now)."""
-    if not has_display():
+    from vislight.cli.display import display_problem
+
+    problem = display_problem()  # before Qt, which aborts the process on a dead display
+    if problem is not None:
         from vislight.core.errors import VislightError
 
         raise VislightError(
-            "no display (DISPLAY is not set): run it on a desktop, under xvfb-run, or use "
+            f"{problem}: run it on a desktop, under xvfb-run, or use "
             "`vislight run` to render headless", "gui"
         )
     from vislight_ui.app import run_app

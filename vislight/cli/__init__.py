@@ -70,12 +70,22 @@ def build_parser(extra: dict[str, tuple[str, str]] | None = None) -> argparse.Ar
 
 def main(argv: list[str] | None = None, extra: dict[str, tuple[str, str]] | None = None) -> int:
     """Run the command line; return the exit code."""
-    if sys.platform.startswith("linux") and not (
-        os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
-    ):
-        # no display: go straight to EGL, rather than have VTK try X first and print
-        # "bad X server connection" on stderr before falling back to it
+    from vislight.cli import signals
+    from vislight.cli.display import display_problem
+
+    if sys.platform.startswith("linux") and display_problem() is not None:
+        # no display, or one that does not answer: go straight to EGL, rather than have
+        # VTK try X first and print "bad X server connection" before falling back to it
         os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+
+    previous = signals.install()  # Ctrl-C / SIGTERM: one line, 130 / 143, no temp files
+    try:
+        return _main(argv, extra)
+    finally:
+        signals.restore(previous)
+
+
+def _main(argv: list[str] | None, extra: dict[str, tuple[str, str]] | None) -> int:
     parser = build_parser(extra)
     args = parser.parse_args(argv)
     if not getattr(args, "_run", None):

@@ -1,0 +1,106 @@
+"""Does the display answer? Asked before Qt (or VTK) is given a chance to abort on it.
+
+With ``DISPLAY`` naming a server that is not there, creating a ``QApplication`` aborts the
+process inside Qt (SIGABRT, five lines, "Reinstalling the application may fix this
+problem"), and VTK's X window prints "bad X server connection". So the GUI asks
+:func:`display_problem` first and says one line; ``vislight run`` falls back to the
+headless renders; the headless commands go straight to EGL.
+
+The check connects to the server's socket (the abstract and the file Unix socket, or TCP
+port 6000 + n with a one-second timeout), then, where ``libxcb`` loads, opens a real
+connection the way Qt's xcb plugin does (which also catches a refused authorisation).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import ctypes
+import ctypes.util
+import os
+import re
+import socket
+
+from vislight.core.atomic_write import shown
+
+_DISPLAY = re.compile(r"^(?P<host>[^:]*):(?P<num>\d+)(?:\.\d+)?$")
+#: what Qt platform plugins need no display server at all (or are the user's choice)
+_NO_SERVER = ("offscreen", "minimal", "vnc", "eglfs", "linuxfb", "vkkhrdisplay")
+
+
+def _connects(family: int, address, timeout: float = 1.0) -> str | None:
+    """None when a stream socket connects to ``address``; else the OS reason."""
+    s = socket.socket(family, socket.SOCK_STREAM)
+    s.settimeout(timeout)
+    try:
+        s.connect(address)
+        return None
+    except OSError as exc:
+        return exc.strerror or type(exc).__name__
+    finally:
+        s.close()
+
+
+def _x_socket_problem(display: str) -> str | None:
+    m = _DISPLAY.match(display)
+    if not m:
+        return f"{shown(display, 80)!r} is not of the form [host]:number"
+    host, num = m.group("host"), int(m.group("num"))
+    if host in ("", "unix") or host.startswith("/"):
+        path = host if host.startswith("/") else f"/tmp/.X11-unix/X{num}"
+        # Linux X servers also listen on the abstract name; either answering is enough
+        if _connects(socket.AF_UNIX, "\0" + path) is None:
+            return None
+        why = _connects(socket.AF_UNIX, path)
+        return None if why is None else f"no X server answers on {path} ({why})"
+    why = _connects(socket.AF_INET, (host, 6000 + num))
+    return None if why is None else f"no X server answers at {host}:{6000 + num} ({why})"
+
+
+def _xcb_problem(display: str) -> str | None:
+    """Open and close a real X connection through libxcb (None where it cannot be loaded)."""
+    name = ctypes.util.find_library("xcb") or "libxcb.so.1"
+    try:
+        xcb = ctypes.CDLL(name)
+    except OSError:
+        return None
+    xcb.xcb_connect.restype = ctypes.c_void_p
+    xcb.xcb_connect.argtypes = [ctypes.c_char_p, ctypes.c_void_p]
+    xcb.xcb_connection_has_error.argtypes = [ctypes.c_void_p]
+    xcb.xcb_disconnect.argtypes = [ctypes.c_void_p]
+    conn = xcb.xcb_connect(display.encode(), None)
+    try:
+        if conn and xcb.xcb_connection_has_error(conn) == 0:
+            return None
+        return "the X server refused the connection (no authorisation? see xauth)"
+    finally:
+        if conn:
+            with contextlib.suppress(Exception):
+                xcb.xcb_disconnect(conn)
+
+
+def display_problem(env: dict | None = None) -> str | None:
+    """Why no window can be opened here, in a few words; ``None`` when one can.
+
+    Parameters
+    ----------
+    env : dict, optional
+        The environment to read (``os.environ`` by default).
+    """
+    env = os.environ if env is None else env
+    platform = env.get("QT_QPA_PLATFORM", "").split(":")[0].strip()
+    if platform in _NO_SERVER:
+        return None
+    display = env.get("DISPLAY", "")
+    wayland = env.get("WAYLAND_DISPLAY", "")
+    if not display and not wayland:
+        return "no display (DISPLAY is not set)"
+    if wayland and platform.startswith("wayland") or (wayland and not display):
+        path = wayland if wayland.startswith("/") else os.path.join(
+            env.get("XDG_RUNTIME_DIR", f"/run/user/{os.getuid()}"), wayland)
+        why = _connects(socket.AF_UNIX, path)
+        return None if why is None else (f"WAYLAND_DISPLAY={wayland}: no compositor answers "
+                                         f"on {path} ({why})")
+    why = _x_socket_problem(display)
+    if why is None:
+        why = _xcb_problem(display)
+    return None if why is None else f"DISPLAY={shown(display, 80)}: {why}"
