@@ -119,7 +119,9 @@ def save_image(path: str | os.PathLike, image, *, inputs=(), option: str | None 
     from PIL import Image
 
     from vislight.cli.outputs import image_format
+    from vislight.core.atomic_write import resolve_output
 
+    resolve_output(path, inputs=inputs, option=option)  # a device or an input: say so first
     fmt = image_format(path, option)
     extra = {"quality": 95} if fmt == "JPEG" else {}
     with atomic_output(path, inputs=inputs, option=option) as tmp:
