@@ -5,7 +5,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.vislight-installed
 
-.PHONY: run test lint bench bench-quick screenshots api-images clean setup
+.PHONY: run test test-no-opengl mutants lint bench bench-quick screenshots api-images clean setup
 
 $(STAMP): pyproject.toml scripts/setup.sh
 	bash scripts/setup.sh
@@ -20,6 +20,17 @@ test: $(STAMP)
 	$(PY) -m ruff check vislight ui tests benchmarks examples
 	$(VENV)/bin/lint-imports
 	$(PY) -m pytest
+	$(MAKE) --no-print-directory test-no-opengl
+
+# the tests not marked render/gui, with every VTK render window made to fail (and no EGL,
+# no X): proves they need no OpenGL, and that tests/conftest.py marks every one that does
+test-no-opengl: $(STAMP)
+	env -u DISPLAY VISLIGHT_BLOCK_OPENGL=1 $(PY) -m pytest -q -p no:xvfb -m "not render and not gui"
+
+# mutation testing (not part of make test): plants 39 lighting mistakes in copies of the
+# tree and runs the oracle, render and reference tests against each; prints the table
+mutants: $(STAMP)
+	$(PY) scripts/mutants.py -j 2
 
 lint: $(STAMP)
 	$(PY) -m ruff check vislight ui tests benchmarks examples

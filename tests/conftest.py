@@ -12,10 +12,27 @@ import os
 
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 
+if os.environ.get("VISLIGHT_BLOCK_OPENGL") == "1":
+    # prove that the unmarked tests need no OpenGL: every VTK render window fails, here
+    # and (through sitecustomize on PYTHONPATH) in the subprocesses the tests start; EGL
+    # and X are taken away too, in case something reaches OpenGL another way
+    import sys
+
+    _block_dir = os.path.join(os.path.dirname(__file__), "_block_opengl")
+    sys.path.insert(0, _block_dir)
+    os.environ["PYTHONPATH"] = os.pathsep.join(
+        [_block_dir, *filter(None, [os.environ.get("PYTHONPATH")])])
+    os.environ["__EGL_VENDOR_LIBRARY_FILENAMES"] = "/nonexistent"
+    os.environ.pop("DISPLAY", None)
+    import no_opengl
+
+    no_opengl.block()
+
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
+from image_compare import compare_images  # noqa: E402
 
 TESTS = Path(__file__).parent
 BASELINES = TESTS / "baselines"
@@ -28,6 +45,43 @@ def pytest_addoption(parser):
     parser.addoption(
         "--regen-baselines", action="store_true", help="rewrite the image baselines"
     )
+
+
+#: fixtures that open an OpenGL window (marker "render") or a Qt window ("gui")
+RENDER_FIXTURES = {"render", "image_baseline"}
+GUI_FIXTURES = {"qtbot", "qapp"}
+#: tests that open a VTK window themselves (SceneView, measure, autores, the CLI's
+#: render/compare), by module and test-function name prefix ("" = every test there).
+#: Checked by running ``VISLIGHT_BLOCK_OPENGL=1 pytest -p no:xvfb -m "not render and not
+#: gui"``, which fails any render window: an unlisted test that renders fails that run.
+RENDER_TESTS = {
+    "test_autores.py": [""],
+    "test_bench.py": ["test_rows_cover", "test_failure_sweep", "test_files_and_charts",
+                      "test_charts_plot"],
+    "test_compare.py": ["test_render_terms", "test_measure_", "test_cli_compare_"],
+    "test_failure_regimes.py": ["test_gouraud_misses", "test_flat_never_converges",
+                                "test_naive_normal_matrix_fails",
+                                "test_lecture_diffuse_goes_negative"],
+    "test_reference.py": ["test_flattened_objects",
+                          "test_reference_agrees_with_vtk", "test_our_phong_shader",
+                          "test_fragment_error_converges", "test_fragment_beats_vertex",
+                          "test_fine_tessellations_converge", "test_mirrored_objects"],
+}
+
+
+def pytest_collection_modifyitems(config, items):
+    """Mark every test that opens an OpenGL window ``render`` (or ``gui``), so that
+    ``-m "not render and not gui"`` runs with no OpenGL at all."""
+    for item in items:
+        names = set(getattr(item, "fixturenames", ()))
+        own = item.get_closest_marker
+        if names & GUI_FIXTURES and not own("gui"):
+            item.add_marker(pytest.mark.gui)
+        prefixes = RENDER_TESTS.get(item.path.name, ())
+        func = getattr(item, "originalname", item.name)
+        listed = any(func.startswith(p) for p in prefixes)
+        if (names & RENDER_FIXTURES or listed) and not own("render") and not own("gui"):
+            item.add_marker(pytest.mark.render)
 
 
 @pytest.fixture(scope="session", autouse=True)
@@ -86,37 +140,35 @@ def _save(path: Path, img: np.ndarray) -> None:
 
 @pytest.fixture
 def image_baseline(request):
-    """Compare an image with ``tests/baselines/<name>.png``.
+    """Compare an image with ``tests/baselines/<name>.png`` (see :func:`compare_images`).
 
-    Fails when more than ``max_bad_fraction`` of the pixels differ by more than
-    ``pixel_tol`` (in 0..255, any channel), or the mean difference exceeds ``mean_tol``.
+    A missing baseline fails; ``pytest --regen-baselines`` writes it (as pytest-pyvista
+    does). ``covered``: the pixels to compare (e.g. the render's depth-buffer coverage);
+    default, those not black in either image.
     """
     from PIL import Image
 
     regen = request.config.getoption("--regen-baselines")
 
-    def _check(name, img, pixel_tol=8, max_bad_fraction=0.002, mean_tol=1.0):
+    def _check(name, img, covered=None):
         path = BASELINES / f"{name}.png"
-        if regen or not path.exists():
-            if not regen and os.environ.get("CI"):
-                pytest.fail(f"missing baseline {path}; run pytest --regen-baselines")
+        if regen:
             _save(path, img)
             return
-        ref = np.asarray(Image.open(path).convert("RGB"))
-        if ref.shape != img.shape:
+        if not path.exists():
             _save(FAILED / f"{name}.png", img)
-            pytest.fail(f"{name}: size {img.shape} differs from the baseline's {ref.shape}")
-        diff = np.abs(img.astype(int) - ref.astype(int))
-        bad = float(np.mean(diff.max(axis=2) > pixel_tol))
-        mean = float(diff.mean())
-        if bad > max_bad_fraction or mean > mean_tol:
+            pytest.fail(f"missing baseline {path}: look at {FAILED / (name + '.png')}, "
+                        "then run pytest --regen-baselines")
+        ref = np.asarray(Image.open(path).convert("RGB"))
+        if covered is not None and ref.shape == img.shape:
+            covered = covered | ref.any(-1)
+        ok, summary = compare_images(img, ref, covered)
+        if not ok:
             _save(FAILED / f"{name}.png", img)
             _save(FAILED / f"{name}-baseline.png", ref)
-            _save(FAILED / f"{name}-diff.png", np.clip(diff * 8, 0, 255).astype(np.uint8))
-            pytest.fail(
-                f"{name}: {bad:.2%} of pixels differ by more than {pixel_tol}/255 "
-                f"(allowed {max_bad_fraction:.2%}), mean difference {mean:.3f}/255; "
-                f"see {FAILED}"
-            )
+            if ref.shape == img.shape:
+                diff = np.abs(img.astype(int) - ref.astype(int))
+                _save(FAILED / f"{name}-diff.png", np.clip(diff * 8, 0, 255).astype(np.uint8))
+            pytest.fail(f"{name}: {summary}; see {FAILED}")
 
     return _check
