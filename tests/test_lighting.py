@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -25,9 +27,9 @@ def params(model="phong", terms=("ambient", "diffuse", "specular"), **material):
 def test_head_on_light_gives_every_term_in_full():
     p = params()
     t = shade(np.array([[0.0, 0, 1]]), np.zeros((1, 3)), p)
-    np.testing.assert_allclose(t.ambient[0], p.ia * p.ka)
-    np.testing.assert_allclose(t.diffuse[0], p.id * p.kd)
-    np.testing.assert_allclose(t.specular[0], p.is_ * p.ks)  # r == v: cos = 1
+    np.testing.assert_allclose(t.ambient[0], p.lights[0].ambient * p.ka)
+    np.testing.assert_allclose(t.diffuse[0], p.lights[0].diffuse * p.kd)
+    np.testing.assert_allclose(t.specular[0], p.lights[0].specular * p.ks)  # r == v: cos = 1
     np.testing.assert_allclose(t.total, np.clip(t.ambient + t.diffuse + t.specular, 0, 1))
 
 
@@ -36,9 +38,10 @@ def test_lambert_cosine_law_and_clamp():
     angles = np.radians([0, 30, 60, 89, 120])
     n = np.stack([np.sin(angles), np.zeros_like(angles), np.cos(angles)], 1)
     # a directional-like setup: light far away along +z
-    p = LightingParams(**{**p.__dict__, "light_position": np.array([0, 0, 1e9])})
+    far = replace(p.lights[0], position=np.array([0, 0, 1e9]))
+    p = replace(p, lights=(far,))
     t = shade(n, np.zeros_like(n), p)
-    expected = np.maximum(np.cos(angles), 0)[:, None] * p.id * p.kd
+    expected = np.maximum(np.cos(angles), 0)[:, None] * p.lights[0].diffuse * p.kd
     np.testing.assert_allclose(t.diffuse, expected, atol=1e-9)
     assert np.all(t.specular == 0)
     assert np.all(t.diffuse[-1] == 0)  # facing away: no diffuse, never negative
@@ -54,7 +57,7 @@ def test_phong_and_blinn_differ_off_mirror_and_agree_on_it():
     s_bl = shade(tilted, p0, bl).specular[0, 0]
     assert s_bl > s_ph  # the half vector turns half as fast: a wider highlight
     r = reflect(-np.array([0, 0, 1.0]), tilted[0])
-    assert s_ph == pytest.approx(ph.is_[0] * ph.ks[0] * max(r[2], 0) ** ph.shininess)
+    assert s_ph == pytest.approx(ph.lights[0].specular[0] * ph.ks[0] * max(r[2], 0) ** ph.shininess)
 
 
 def test_terms_switch_off_one_by_one():

@@ -14,7 +14,7 @@ from hypothesis import HealthCheck, given, reject, settings
 from hypothesis import strategies as st
 
 from vislight.core.errors import SceneError
-from vislight.core.lighting import LightingParams, reflect, shade
+from vislight.core.lighting import LightingParams, LightParams, reflect, shade
 from vislight.scene import Scene, load_scene, parse_scene, save_scene, scene_to_dict
 from vislight.scene.materials import preset_names
 from vislight.scene.schema import (
@@ -48,10 +48,11 @@ def params(model="phong", terms=TERMS, light_dir=(0.0, 0.0, -1.0), light_type="d
            shininess=20.0) -> LightingParams:
     a = np.asarray
     d = a(light_dir, float)
+    light = LightParams(type=light_type, position=a(light_pos, float),
+                        direction=d / np.linalg.norm(d), ambient=a(ia, float),
+                        diffuse=a(id_, float), specular=a(is_, float))
     return LightingParams(
-        model=model, terms=tuple(terms), light_type=light_type,
-        light_position=a(light_pos, float), light_direction=d / np.linalg.norm(d),
-        ia=a(ia, float), id=a(id_, float), is_=a(is_, float), ka=a(ka, float),
+        model=model, terms=tuple(terms), lights=(light,), ka=a(ka, float),
         kd=a(kd, float), ks=a(ks, float), shininess=float(shininess),
         camera_position=a(camera, float),
     )

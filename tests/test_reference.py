@@ -221,13 +221,18 @@ def test_edge_cases_are_finite(case):
 
 def test_zero_size_shapes_cover_nothing_and_camera_inside_sees_the_inside():
     assert not render_reference(scene_of({"shape": "sphere", "radius": 0.0})).mask.any()
-    inside = render_reference(scene_of({"shape": "sphere", "radius": 5.0}))
+    big = {"shape": "sphere", "radius": 5.0}
+    inside = render_reference(scene_of(big, lighting={"two_sided": True}))
     assert inside.mask.all()
     # two-sided: the inner face is lit with the flipped normal, pointing at the eye
     from vislight.core.camera import PinholeCamera
 
-    rays = PinholeCamera.from_scene(scene_of({"shape": "sphere", "radius": 5.0})).rays()
+    rays = PinholeCamera.from_scene(scene_of(big)).rays()
     assert np.all(np.sum(inside.normals * rays, -1) < 0)
+    # one-sided ("auto" for a closed sphere, as OpenGL without GL_LIGHT_MODEL_TWO_SIDE):
+    # the inner face keeps the outward normal, pointing away from the eye
+    one = render_reference(scene_of(big))
+    assert one.mask.all() and np.all(np.sum(one.normals * rays, -1) > 0)
 
 
 def test_grazing_silhouette_pixels_are_finite_and_defined():

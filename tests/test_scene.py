@@ -112,7 +112,7 @@ def test_override_of_a_missing_item_or_section_says_what_there_is():
     with pytest.raises(SceneError) as exc:
         apply_override(s, "objects.5.resolution", 16)
     assert exc.value.one_line().endswith("[[objects]][5]: no such item; there is one, index 0")
-    with pytest.raises(SceneError, match=r'lihgt: no such field; did you mean "light"\?'):
+    with pytest.raises(SceneError, match=r'lihgt: no such field; did you mean "lights"\?'):
         apply_override(s, "lihgt.position", [0, 1, 2])
     with pytest.raises(SceneError, match=r"no such item; there are 3, indices 0\.\.2"):
         apply_override(s, "light.position.3", 1.0)

@@ -16,10 +16,12 @@ The ray parameter is the world distance along the unit ray (an affine map keeps 
 the nearest hit over all objects wins. The object-space unit normal goes to world space by
 the scene's normal matrix (:func:`~vislight.core.transforms.normal_matrix`, the inverse
 transpose or the naive ``mat3(M)``), exactly as the shader does it: the lecture model sees
-that vector unnormalised, the corrected models normalise it. Lighting is two-sided like the
-shader: where the surface faces away from the eye (judged by the true, inverse-transpose
-normal, as ``gl_FrontFacing`` judges the triangle) the normal is negated. The equations
-are :func:`vislight.core.lighting.shade`, the numpy twin of the GLSL.
+that vector unnormalised, the corrected models normalise it. Where the surface faces away
+from the eye (judged by the true, inverse-transpose normal, as ``gl_FrontFacing`` judges
+the triangle) a two-sided surface (:func:`vislight.core.lighting.two_sided`: open ones
+by default) negates the normal; a one-sided one keeps it, as OpenGL does. The equations
+are :func:`vislight.core.lighting.shade`, the numpy twin of the GLSL, with every light
+of the scene (each light's share is kept too).
 
 Triangle meshes (``shape = "mesh"``) have no analytic surface: they raise
 :class:`~vislight.core.errors.VislightError`.
@@ -35,7 +37,7 @@ import numpy as np
 from vislight.core.camera import PinholeCamera
 from vislight.core.errors import VislightError
 from vislight.core.geometry import bounding_radius
-from vislight.core.lighting import LightingParams, shade
+from vislight.core.lighting import CLOSED_SHAPES, LightingParams, shade, two_sided
 from vislight.core.transforms import analyze, normal_matrix, object_matrix, unit
 
 #: rays start this far (world units) in front of the eye; hits closer are ignored
@@ -57,6 +59,7 @@ class ReferenceImage:
     image: np.ndarray
     """``unclamped`` clamped to [0, 1]: what the framebuffer would hold."""
     ambient: np.ndarray
+    """Emission, global ambient and every light's ambient term (what ``terms`` calls ambient)."""
     diffuse: np.ndarray
     specular: np.ndarray
     mask: np.ndarray
@@ -69,6 +72,9 @@ class ReferenceImage:
     """``(height, width, 3)``: the world normal the lighting used (after the two-sided flip)."""
     ms: float
     """Wall time of the ray cast and shading, in milliseconds."""
+    lights: list[np.ndarray] | None = None
+    """Each light of the scene alone (``(height, width, 3)``, unclamped, 0 off the
+    surface), in the scene's order; a disabled light's image is 0."""
 
     def term(self, name: str) -> np.ndarray:
         """Return the image of one term (``ambient``, ``diffuse`` or ``specular``)."""
@@ -446,6 +452,8 @@ def render_reference(scene, size: tuple[int, int] | None = None,
     unclamped = np.zeros((npx, 3))
     terms = {k: np.zeros((npx, 3)) for k in ("ambient", "diffuse", "specular")}
     used_normals = np.zeros((npx, 3))
+    per_light = [np.zeros((npx, 3)) for _ in scene.lights]
+    enabled = [j for j, li in enumerate(scene.lights) if li.enabled]
     for i in np.unique(oid[oid >= 0]):
         sel = np.nonzero(oid == i)[0]
         m = object_matrix(scene.objects[i])
@@ -453,12 +461,18 @@ def render_reference(scene, size: tuple[int, int] | None = None,
         n_o = obj_normal[sel]
         n_w = n_o @ normal_matrix(m, mode).T
         n_true = n_o @ normal_matrix(m, "inverse-transpose").T
-        back = np.einsum("ij,ij->i", n_true, rays[sel]) > 0.0
-        n_w = np.where(back[:, None], -n_w, n_w)
+        obj = scene.objects[i]
+        closed = obj.shape in CLOSED_SHAPES and not analyze(m).flattens
+        if two_sided(scene.lighting.two_sided, closed):
+            back = np.einsum("ij,ij->i", n_true, rays[sel]) > 0.0
+            n_w = np.where(back[:, None], -n_w, n_w)
         points = cam.position + best[sel, None] * rays[sel]
         lit = shade(n_w, points, LightingParams.from_scene(scene, int(i)))
         for k in terms:
             terms[k][sel] = getattr(lit, k)
+        terms["ambient"][sel] += lit.emission
+        for j, lt in zip(enabled, lit.lights):
+            per_light[j][sel] = lt.unclamped
         unclamped[sel] = lit.unclamped
         used_normals[sel] = n_w
     mask = oid >= 0
@@ -479,6 +493,7 @@ def render_reference(scene, size: tuple[int, int] | None = None,
         depth=depth.reshape(h, w),
         normals=img(used_normals),
         ms=0.0,
+        lights=[img(a) for a in per_light],
     )
     out.ms = (time.perf_counter() - t0) * 1e3
     return out

@@ -69,7 +69,7 @@ def lab_scene(base: Scene, transform: dict, size: tuple[int, int] = (320, 320)) 
     light = dist * LIGHT_DIR / np.linalg.norm(LIGHT_DIR)
     data["camera"] = {"position": eye.tolist(), "focal_point": [0.0, 0.0, 0.0],
                       "view_up": [0.0, 0.0, 1.0], "view_angle": view_angle}
-    data["light"] = {**data["light"], "type": "point", "position": light.tolist()}
+    data["lights"] = [{**data["lights"][0], "type": "point", "position": light.tolist()}]
     return parse_scene(data, "<transform lab>")
 
 

@@ -132,21 +132,21 @@ def surface_distance(obj, q: np.ndarray) -> float:
 
 
 def _check_light_on_surface(scene, obj, i: int, world: np.ndarray, file: str) -> None:
-    light = scene.light
-    if light.type != "point":
-        return
     m = world[:3, :3]
     if abs(np.linalg.det(m)) < 1e-300:
         return  # a flat transform; the light cannot be mapped back into object space
-    q = np.linalg.solve(m, np.asarray(light.position, float) - world[:3, 3])
-    size = max(obj.radius, obj.height, obj.tube_radius, *obj.size, 1e-300)
-    if surface_distance(obj, q) <= ON_SURFACE * size:
-        raise SceneError(
-            f"the point light lies on the surface of object {i} ({obj.shape}), where the "
-            "direction to the light is undefined; move it off the surface",
-            file,
-            "[light].position",
-        )
+    for j, light in enumerate(scene.lights):
+        if light.type == "directional" or not light.enabled:
+            continue
+        q = np.linalg.solve(m, np.asarray(light.position, float) - world[:3, 3])
+        size = max(obj.radius, obj.height, obj.tube_radius, *obj.size, 1e-300)
+        if surface_distance(obj, q) <= ON_SURFACE * size:
+            raise SceneError(
+                f"the {light.type} light lies on the surface of object {i} ({obj.shape}), "
+                "where the direction to the light is undefined; move it off the surface",
+                file,
+                "[light].position" if len(scene.lights) == 1 else f"[[lights]][{j}].position",
+            )
 
 
 def load_checked(path) -> tuple:

@@ -19,8 +19,9 @@ from vislight import _vtk as vtk
 from vislight.core.errors import VislightError
 from vislight.core.geometry import TriMesh, build
 from vislight.core.transforms import check_renderable, object_matrix
+from vislight.mesh.checks import is_closed
 from vislight.mesh.read import read_mesh, resolve_path
-from vislight.normals.computed import compute_normals
+from vislight.normals.computed import compute_normals, weld
 from vislight.render.readback import read_pixels
 from vislight.render.shader import (
     PROGRAMS,
@@ -57,6 +58,15 @@ def object_mesh(obj, base_dir: Path | None = None, resolution: int | None = None
     if obj.normals == "computed":
         mesh = compute_normals(mesh, "angle", obj.feature_angle)
     return mesh
+
+
+def mesh_is_closed(mesh: TriMesh) -> bool:
+    """Whether a mesh encloses a volume (``two_sided = "auto"`` lights it one-sided).
+
+    Closed: every edge has two faces, once coincident vertices (seams) are welded.
+    """
+    _, inverse = weld(np.asarray(mesh.points, float))
+    return is_closed(inverse[np.asarray(mesh.faces)])
 
 
 def fixed_resolution(obj) -> int:
@@ -225,7 +235,8 @@ class SceneView:
         actor.SetVisibility(bool(obj.visible))
         install_replacements(actor)
         uniforms = LightingUniforms(actor)
-        uniforms.set_all(self.scene, i, self.eye(), world)
+        closed = mesh_is_closed(mesh) if obj.shape == "mesh" else None
+        uniforms.set_all(self.scene, i, self.eye(), world, closed)
         self.builds.watch(mapper)
         self.renderer.AddActor(actor)
         return ObjectActor(i, mesh, mapper, actor, uniforms, res, world)
@@ -258,7 +269,8 @@ class SceneView:
         oa.mesh = object_mesh(obj, self.base_dir, res)
         oa.resolution = res
         oa.mapper.SetInputData(to_polydata(oa.mesh))
-        oa.uniforms.set_two_sided(obj.shape)
+        oa.uniforms.set_two_sided(
+            obj.shape, mesh_is_closed(oa.mesh) if obj.shape == "mesh" else None)
 
     def _update_transform(self, i: int) -> None:
         oa = self.objects[i]
@@ -288,10 +300,9 @@ class SceneView:
             self._setup_window()
         elif head == "camera":
             self.apply_camera()
-        elif head == "light":
+        elif head in ("light", "lights", "lighting"):
             for oa in self.objects:
-                oa.uniforms.set_light_colors(self.scene.light)
-                oa.uniforms.set_light_geometry(self.scene.light)
+                oa.uniforms.set_lights(self.scene.lights, self.scene.lighting, self.scene.camera)
         elif head == "shading":
             for oa in self.objects:
                 sh = self.scene.shading_for(oa.index)
@@ -312,7 +323,8 @@ class SceneView:
                 oa.actor.SetVisibility(bool(obj.visible))
             elif sub in GEOMETRY_KEYS:
                 self._update_geometry(i)
-        if head in ("quality", "objects", "shading", "light", "camera", "window"):
+        if head in ("quality", "objects", "shading", "light", "lights", "lighting", "camera",
+                    "window"):
             # an "auto" resolution depends on the object's shape, shading, material and view:
             # mark it stale; the owner re-chooses (the CLI resolves before building; the GUI
             # when the user pauses, as choosing takes a few tenths of a second)
@@ -361,8 +373,9 @@ class SceneView:
 
     def _on_render_start(self, *_args) -> None:
         eye = self.eye()
+        towards_viewer = -np.asarray(self.renderer.GetActiveCamera().GetDirectionOfProjection())
         for oa in self.objects:
-            oa.uniforms.set_eye(eye)
+            oa.uniforms.set_eye(eye, towards_viewer)
 
     # -- output ---------------------------------------------------------------------------
     @property

@@ -11,10 +11,11 @@ against 1.13x without it). So:
 * ``"phong"`` (interpolation = "fragment"): the normal interpolated and lit per fragment;
 * ``"gouraud_flat"`` (interpolation = "vertex" or "flat"): lit per vertex, or per face.
 
-Everything else (model, terms, normal matrix, material, light, flat vs vertex) is a
-uniform. Going from one program to the other swaps the replacements; the scene view has
-VTK build both in its first frame, and VTK's program cache (keyed by source) makes every
-swap free: :class:`ShaderBuildCounter` counts the distinct programs used, two per snippet.
+Everything else (model, terms, normal matrix, material, the lights, flat vs vertex) is a
+uniform. The lights are uniform arrays of :data:`MAX_LIGHTS` with a count, so adding,
+removing, enabling or editing a light never compiles a shader. Going from one program to
+the other swaps the replacements; the scene view has VTK build both in its first frame,
+and VTK's program cache (keyed by source) makes every swap free: :class:`ShaderBuildCounter` counts the distinct programs used, two per snippet.
 """
 
 from __future__ import annotations
@@ -25,11 +26,19 @@ import hashlib
 import numpy as np
 
 from vislight import _vtk as vtk
-from vislight.core.lighting import INTERPOLATION_CODES, MODEL_CODES
+from vislight.core.lighting import (
+    CLOSED_SHAPES,
+    INTERPOLATION_CODES,
+    MODEL_CODES,
+    NO_CONE,
+    two_sided,
+)
 from vislight.core.resources import SHADER_DIR
 from vislight.core.transforms import analyze, normal_matrix, orientation
 
 LIGHT_IMPL = "//VTK::Light::Impl"
+#: the lights' uniform arrays hold this many (OpenGL's GL_MAX_LIGHTS)
+MAX_LIGHTS = 8
 
 
 def _program(prefix: str) -> tuple:
@@ -114,10 +123,16 @@ class LightingUniforms:
         sp = actor.GetShaderProperty()
         self._stages = (sp.GetVertexCustomUniforms(), sp.GetFragmentCustomUniforms())
         self.world_matrix = np.eye(4)
-        self.light = np.array([0.0, 0.0, 1.0, 1.0])
-        self.open_shape = False
+        self.lights: list = []  # the enabled lights (schema Light), set by set_lights
+        self.local_viewer = True
+        self.view_direction = np.array([0.0, 0.0, 1.0])
+        self.two_sided_setting: bool | str = "auto"
+        self.closed = True
         self.flattens = False  # the model matrix has rank 2 (set_transform)
         self._eye_key: bytes | None = None  # the eye set_eye last set for (None: stale)
+        self._mat4v("vlLightGeom", np.zeros((MAX_LIGHTS, 4, 4)))
+        self._mat4v("vlLightColor", np.zeros((MAX_LIGHTS, 4, 4)))
+        self._int("vlLightCount", 0)
 
     def _vec3(self, name: str, v) -> None:
         v = [float(x) for x in v]
@@ -143,6 +158,12 @@ class LightingUniforms:
         for u in self._stages:
             u.SetUniformMatrix4x4(name, flat)
 
+    def _mat4v(self, name: str, columns: np.ndarray) -> None:
+        # (count, 4 columns, 4): each matrix given column by column, as GLSL stores it
+        flat = [float(x) for x in np.asarray(columns, float).ravel()]
+        for u in self._stages:
+            u.SetUniformMatrix4x4v(name, len(columns), flat)
+
     def set_shading(self, shading) -> None:
         """Model, interpolation and terms (and the program that draws the interpolation)."""
         use_program(self.actor, shading.interpolation)
@@ -151,17 +172,60 @@ class LightingUniforms:
         self._vec3("vlTerms", [float(t in shading.terms) for t in ("ambient", "diffuse", "specular")])
 
     def set_material(self, material) -> None:
-        """ka, kd, ks and shininess."""
+        """ka, kd, ks, shininess and emission."""
+        self._vec3("vlEmission", material.emission)
         self._vec3("vlKa", material.ka)
         self._vec3("vlKd", material.kd)
         self._vec3("vlKs", material.ks)
         self._float("vlShininess", material.shininess)
 
-    def set_light_colors(self, light) -> None:
-        """Ia, Id, Is."""
-        self._vec3("vlIa", light.ambient)
-        self._vec3("vlId", light.diffuse)
-        self._vec3("vlIs", light.specular)
+    def set_lights(self, lights, lighting=None, camera=None) -> None:
+        """The scene's lights (the enabled ones, packed), and ``[lighting]``.
+
+        Parameters
+        ----------
+        lights : list of Light
+            ``scene.lights``; disabled ones are left out. Only values change: the arrays
+            always hold :data:`MAX_LIGHTS`, so no shader is compiled.
+        lighting : Lighting, optional
+            Global ambient, local or infinite viewer, two-sided.
+        camera : Camera, optional
+            For the infinite viewer's direction.
+        """
+        self.lights = [li for li in lights if li.enabled][:MAX_LIGHTS]
+        colors = np.zeros((MAX_LIGHTS, 4, 4))
+        for i, li in enumerate(self.lights):
+            colors[i, 0, :3], colors[i, 1, :3], colors[i, 2, :3] = (
+                li.ambient, li.diffuse, li.specular)
+        self._mat4v("vlLightColor", colors)
+        self._int("vlLightCount", len(self.lights))
+        if lighting is not None:
+            self._vec3("vlGlobalAmbient", lighting.global_ambient)
+            self.local_viewer = bool(lighting.local_viewer)
+            self.two_sided_setting = lighting.two_sided
+            self._update_two_sided()
+        if camera is not None:
+            d = np.asarray(camera.position, float) - np.asarray(camera.focal_point, float)
+            self.view_direction = d / np.linalg.norm(d)
+        self._eye_key = None
+
+    def _light_geometry(self, eye: np.ndarray) -> np.ndarray:
+        """The vlLightGeom columns for an eye position (camera-relative positions)."""
+        geom = np.zeros((MAX_LIGHTS, 4, 4))
+        geom[:, 1, 3] = -2.0  # no cone
+        geom[:, 2, 0] = 1.0  # kc = 1: an unused slot is harmless
+        for i, li in enumerate(self.lights):
+            d = np.asarray(li.direction, float)
+            d = d / np.linalg.norm(d)
+            if li.type == "directional":
+                geom[i, 0] = [*(-d), 0.0]
+                continue
+            geom[i, 0] = [*(np.asarray(li.position, float) - eye), 1.0]
+            geom[i, 2, :3] = li.attenuation
+            if li.type == "spot" and li.spot_cutoff != NO_CONE:
+                geom[i, 1] = [*d, np.cos(np.radians(li.spot_cutoff))]
+                geom[i, 2, 3] = li.spot_exponent
+        return geom
 
     def set_transform(self, world: np.ndarray, mode: str) -> None:
         """The model matrix (kept for the per-frame camera-relative update) and normal matrix."""
@@ -183,57 +247,54 @@ class LightingUniforms:
         self._float("vlRenormalize", 0.0 if mode == "inverse-transpose-unnormalized" else 1.0)
         self._update_two_sided()
 
-    def set_light_geometry(self, light) -> None:
-        """Point light position (world) or directional light direction."""
-        if light.type == "point":
-            self.light = np.array([*light.position, 1.0], float)
-        else:
-            d = np.asarray(light.direction, float)
-            self.light = np.array([*(d / np.linalg.norm(d)), 0.0])
-        self._eye_key = None
-
-    def set_eye(self, eye: np.ndarray) -> None:
+    def set_eye(self, eye: np.ndarray, towards_viewer: np.ndarray | None = None) -> None:
         """Per frame: everything that is relative to the camera position (float64 here).
 
-        Does nothing when neither the eye nor the model matrix or light changed since the
-        last call (a still camera costs no uniform update).
+        ``towards_viewer`` (unit, from the focal point to the eye) is the infinite viewer's
+        ``v`` (``local_viewer = false``). Does nothing when neither the eye nor the model
+        matrix or lights changed since the last call (a still camera costs no update).
         """
         eye = np.asarray(eye, float)
-        key = eye.tobytes()
+        if towards_viewer is not None:
+            self.view_direction = np.asarray(towards_viewer, float)
+        key = eye.tobytes() + self.view_direction.tobytes()
         if key == self._eye_key:
             return
         self._eye_key = key
         rel = np.eye(4)
         rel[:3, 3] = -eye
         self._mat4("vlModelRel", rel @ self.world_matrix)
-        light = self.light.copy()
-        if light[3] > 0.5:
-            light[:3] -= eye
+        self._mat4v("vlLightGeom", self._light_geometry(eye))
+        viewer = [0.0, 0.0, 0.0, 1.0] if self.local_viewer else [*self.view_direction, 0.0]
         for u in self._stages:
-            u.SetUniform4f("vlLight", [float(x) for x in light])
+            u.SetUniform4f("vlViewer", [float(x) for x in viewer])
 
-    def set_two_sided(self, shape: str) -> None:
-        """Tell the Gouraud program whether the surface is open.
+    def set_two_sided(self, shape: str, closed: bool | None = None) -> None:
+        """Tell the programs whether the surface is closed (for ``two_sided = "auto"``).
 
-        Open surfaces (a plane, a mesh file) are lit on the side that faces the eye also in
-        Gouraud mode; closed shapes never show their back faces, and a vertex normal near the
-        silhouette must not be flipped.
+        Parameters
+        ----------
+        shape : str
+            The object's shape; the analytic closed ones are :data:`CLOSED_SHAPES`.
+        closed : bool, optional
+            For a mesh: whether every edge has two faces (default: open).
         """
-        self.open_shape = shape in ("plane", "mesh")
+        self.closed = bool(closed) if shape == "mesh" else shape in CLOSED_SHAPES
         self._update_two_sided()
 
     def _update_two_sided(self) -> None:
-        # a flattened object (rank 2: scale 0 on an axis) is an open, flat surface too:
-        # its vertex normals point to either side of the plane
-        self._float("vlTwoSided", 1.0 if self.open_shape or self.flattens else 0.0)
+        # a flattened object (rank 2: scale 0 on an axis) is an open, flat surface: both of
+        # its sides can face the eye
+        closed = self.closed and not self.flattens
+        self._float("vlTwoSided", 1.0 if two_sided(self.two_sided_setting, closed) else 0.0)
 
-    def set_all(self, scene, index: int, eye: np.ndarray, world: np.ndarray) -> None:
-        """Set every uniform of object ``index``."""
-        self.set_two_sided(scene.objects[index].shape)
+    def set_all(self, scene, index: int, eye: np.ndarray, world: np.ndarray,
+                closed: bool | None = None) -> None:
+        """Set every uniform of object ``index`` (``closed``: see :meth:`set_two_sided`)."""
+        self.set_two_sided(scene.objects[index].shape, closed)
         self.set_shading(scene.shading_for(index))
         self.set_material(scene.objects[index].material)
-        self.set_light_colors(scene.light)
-        self.set_light_geometry(scene.light)
+        self.set_lights(scene.lights, scene.lighting, scene.camera)
         self.set_transform(world, scene.shading_for(index).normal_matrix)
         self.set_eye(eye)
 

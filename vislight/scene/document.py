@@ -12,14 +12,20 @@ from typing import Any
 
 from psygnal import Signal
 
-from vislight.scene.load import apply_override, load_scene, save_scene, scene_to_dict
+from vislight.scene.load import (
+    apply_override,
+    canonical_key,
+    load_scene,
+    save_scene,
+    scene_to_dict,
+)
 from vislight.scene.schema import Scene
 
 
 def get_value(scene: Scene, key: str) -> Any:
     """Return the value at a dotted key (``objects.0.material.kd``) as plain data."""
     node: Any = scene_to_dict(scene)
-    for part in key.split("."):
+    for part in canonical_key(key).split("."):
         node = node[int(part)] if part.isdigit() else node.get(part)
     return node
 

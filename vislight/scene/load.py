@@ -21,7 +21,7 @@ from pydantic import BaseModel, ValidationError
 from vislight.core.atomic_write import write_text_atomic
 from vislight.core.errors import SceneError
 from vislight.scene.materials import load_presets
-from vislight.scene.schema import Scene
+from vislight.scene.schema import Scene, normalise_light_shorthand
 
 __all__ = [
     "load_scene",
@@ -31,6 +31,7 @@ __all__ = [
     "apply_override",
     "parse_override",
     "field_name",
+    "canonical_key",
 ]
 
 
@@ -56,8 +57,8 @@ def field_name(loc: tuple) -> str:
     if not loc:
         return "(top level)"
     head, *rest = loc
-    if head == "objects":
-        out = "[[objects]]"
+    if head in ("objects", "lights"):
+        out = f"[[{head}]]"
     elif rest:
         out = f"[{head}]"
     else:
@@ -83,9 +84,10 @@ def _check_unknown_keys(data: Any, model: type[BaseModel], loc: tuple, file: str
     if not isinstance(data, dict):
         return
     fields = model.model_fields
+    known = [*fields, "light"] if model is Scene else list(fields)  # [light]: the shorthand
     for key, value in data.items():
         if key not in fields:
-            near = difflib.get_close_matches(str(key), list(fields), n=1, cutoff=0.6)
+            near = difflib.get_close_matches(str(key), known, n=1, cutoff=0.6)
             hint = f'; did you mean "{near[0]}"?' if near else f"; known keys: {', '.join(fields)}"
             raise SceneError(f'unknown key "{key}"{hint}', file, field_name((*loc, key)))
         sub = _model_of(fields[key].annotation)
@@ -192,14 +194,30 @@ def parse_scene(data: dict, file: str = "<scene>") -> Scene:
     if not isinstance(data, dict):
         raise SceneError("expected a TOML table at the top level", file)
     data = copy.deepcopy(data)
-    _check_unknown_keys(data, Scene, (), file)
+    try:
+        data, shorthand = normalise_light_shorthand(data)
+    except ValueError as exc:
+        raise SceneError(str(exc).partition(": ")[2], file, "light") from None
+
+    def named(loc: tuple) -> str:
+        # a file that wrote the one-light [light] shorthand reads its errors that way
+        if shorthand and loc[:2] == ("lights", 0):
+            loc = ("light", *loc[2:])
+        return field_name(loc)
+
+    try:
+        _check_unknown_keys(data, Scene, (), file)
+    except SceneError as exc:
+        if shorthand and exc.field and exc.field.startswith("[[lights]][0]"):
+            exc = SceneError(exc.message, file, "[light]" + exc.field[len("[[lights]][0]"):])
+        raise exc from None
     data = _resolve_presets(data, file)
     try:
         return Scene.model_validate(data)
     except ValidationError as exc:
         err = exc.errors()[0]
         loc, msg = _loc_and_message(err)
-        raise SceneError(msg, file, field_name(loc)) from None
+        raise SceneError(msg, file, named(loc)) from None
 
 
 def load_scene(path: str | os.PathLike) -> Scene:
@@ -298,12 +316,32 @@ def _missing(node: Any, part: str | int) -> str:
     return "no such field"
 
 
+def canonical_key(key: str) -> str:
+    """The dotted key in the scene's one list of lights: ``light.x`` is ``lights.0.x``.
+
+    >>> canonical_key("light.position"), canonical_key("lights.2.diffuse")
+    ('lights.0.position', 'lights.2.diffuse')
+    """
+    if key == "light" or key.startswith("light."):
+        return "lights.0" + key[len("light"):]
+    return key
+
+
 def apply_override(scene: Scene, key: str, value: Any, file: str = "--set") -> Scene:
     """Return a new scene with ``key`` (dotted, list items by index) set to ``value``.
 
-    ``objects.0.material.shininess``, ``shading.interpolation``, ``light.position`` ...
-    The result is validated like a file.
+    ``objects.0.material.shininess``, ``shading.interpolation``, ``lights.1.position`` ...
+    ``light.x`` (the one-light shorthand) is ``lights.0.x``. The result is validated like a
+    file.
     """
+    if canonical_key(key) != key:
+        try:
+            return apply_override(scene, canonical_key(key), value, file)
+        except SceneError as exc:
+            f = exc.field or ""
+            if f.startswith("[[lights]][0]"):
+                f = "[light]" + f[len("[[lights]][0]"):]
+            raise SceneError(exc.message, exc.file, f) from None
     data = scene_to_dict(scene)
     parts: list[str | int] = [int(p) if p.isdigit() else p for p in key.split(".")]
     node: Any = data

@@ -155,21 +155,97 @@ class Camera(_Model):
         return self
 
 
-class Light(_Model):
-    """One light: a point light (position) or a directional light (direction)."""
+#: OpenGL's GL_MAX_LIGHTS: the most lights a scene may hold
+MAX_LIGHTS = 8
+LIGHT_TYPES = ("point", "directional", "spot")
 
-    type: Literal["point", "directional"] = "point"
+
+def _attenuation(value: object) -> list[float]:
+    v = _vector(3)(value)
+    for i, c in enumerate(v):
+        if c < 0:
+            raise ValueError(f"item {i}: expected a value >= 0, got {c:g}")
+    if not any(v):
+        raise ValueError("expected [kc, kl, kq] not all 0 (the light would be 1/0 bright)")
+    return v
+
+
+def _cutoff(value: object) -> float:
+    v = _number(value)
+    if v != 180.0 and not (0.0 <= v <= 90.0):
+        raise ValueError(f"expected degrees in 0..90, or 180 for no cone, got {v:g}")
+    return v
+
+
+class Light(_Model):
+    """One light of OpenGL's fixed-function model (GL_LIGHT0 .. GL_LIGHT7).
+
+    ``type`` is ``"point"`` (``position``), ``"directional"`` (``direction``, the way the
+    light travels) or ``"spot"`` (``position`` and ``direction``, the cone's axis, with
+    ``spot_cutoff`` and ``spot_exponent``). ``attenuation`` ``[kc, kl, kq]`` divides a point
+    or spot light by ``kc + kl d + kq d^2`` (directional lights are never attenuated).
+    """
+
+    type: Literal["point", "directional", "spot"] = "point"
     position: Vec3 = [1.5, 1.2, 2.0]
     direction: Vec3 = [-0.5, -0.4, -1.0]
     ambient: Color = [1.0, 1.0, 1.0]
     diffuse: Color = [1.0, 1.0, 1.0]
     specular: Color = [1.0, 1.0, 1.0]
+    attenuation: Annotated[list[float], BeforeValidator(_attenuation)] = [1.0, 0.0, 0.0]
+    spot_cutoff: Annotated[float, BeforeValidator(_cutoff)] = 180.0
+    spot_exponent: Finite = Field(0.0, ge=0.0, le=128.0)
+    enabled: bool = True
 
     @model_validator(mode="after")
     def _check_direction(self) -> Light:
-        if self.type == "directional" and sum(x * x for x in self.direction) < 1e-24:
-            raise ValueError("direction: expected a non-zero vector for a directional light")
+        if self.type == "spot" and "direction" not in self.model_fields_set:
+            raise ValueError("direction: a spot light needs a direction (the axis of its cone)")
+        if self.type != "point" and sum(x * x for x in self.direction) < 1e-24:
+            raise ValueError(f"direction: expected a non-zero vector for a {self.type} light")
         return self
+
+
+class Lighting(_Model):
+    """What every light shares: OpenGL's light model (glLightModel).
+
+    ``global_ambient`` is GL_LIGHT_MODEL_AMBIENT (OpenGL's default is 0.2; ours is 0, so
+    that a scene's one light, whose ambient is 1 here, looks as it always did);
+    ``local_viewer`` false puts the viewer at infinity (v is the view direction);
+    ``two_sided`` is GL_LIGHT_MODEL_TWO_SIDE, ``"auto"`` for open surfaces only.
+    """
+
+    global_ambient: Color = [0.0, 0.0, 0.0]
+    local_viewer: bool = True
+    two_sided: Annotated[bool | Literal["auto"], BeforeValidator(lambda v: _two_sided(v))] = "auto"
+
+
+def _two_sided(value: object) -> bool | str:
+    if value == "auto" or isinstance(value, bool):
+        return value
+    raise ValueError(f'expected true, false or "auto", got {_describe(value)}')
+
+
+def _light_list(value: object) -> object:
+    if isinstance(value, dict):
+        raise ValueError("expected a list of lights, got one table: write [[lights]] for each "
+                         "light, or one [light]")
+    return value
+
+
+def normalise_light_shorthand(data: object) -> tuple[object, bool]:
+    """Turn ``[light]`` (one light, the old format) into ``lights = [that light]``.
+
+    Returns the data (a copy where changed) and whether the shorthand was used; giving
+    both ``[light]`` and ``[[lights]]`` is an error.
+    """
+    if not isinstance(data, dict) or "light" not in data:
+        return data, False
+    if "lights" in data:
+        raise ValueError("light: give one [light] or a list of [[lights]], not both")
+    data = dict(data)
+    data["lights"] = [data.pop("light")]
+    return data, True
 
 
 Terms = Annotated[list[str], BeforeValidator(lambda v: _terms(v))]
@@ -217,6 +293,7 @@ class Material(_Model):
     kd: Color = [0.8, 0.3, 0.2]
     ks: Color = [0.6, 0.6, 0.6]
     shininess: Finite = Field(20.0, gt=0.0, le=10000.0)
+    emission: Color = [0.0, 0.0, 0.0]
 
 
 class Transform(_Model):
@@ -303,11 +380,33 @@ class Scene(_Model):
 
     window: Window = Field(default_factory=Window)
     camera: Camera = Field(default_factory=Camera)
-    light: Light = Field(default_factory=Light)
+    lights: Annotated[list[Light], BeforeValidator(_light_list)] = Field(
+        default_factory=lambda: [Light()])
+    lighting: Lighting = Field(default_factory=Lighting)
     shading: Shading = Field(default_factory=Shading)
     quality: Quality = Field(default_factory=Quality)
     arrows: Arrows = Field(default_factory=Arrows)
     objects: list[SceneObject] = Field(default_factory=lambda: [SceneObject()])
+
+    @model_validator(mode="before")
+    @classmethod
+    def _light_shorthand(cls, data: object) -> object:
+        return normalise_light_shorthand(data)[0]
+
+    @model_validator(mode="after")
+    def _check_lights(self) -> Scene:
+        if len(self.lights) > MAX_LIGHTS:
+            raise ValueError(f"lights: at most {MAX_LIGHTS} lights (OpenGL's GL_MAX_LIGHTS), "
+                             f"got {len(self.lights)}")
+        return self
+
+    @property
+    def light(self) -> Light:
+        """The first light (what the one-light ``[light]`` shorthand sets); read only.
+
+        A scene with no lights gives a disabled default light.
+        """
+        return self.lights[0] if self.lights else Light(enabled=False)
 
     def shading_for(self, index: int) -> Shading:
         """Return the effective shading of object ``index`` (scene defaults + overrides)."""

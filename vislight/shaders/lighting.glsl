@@ -1,25 +1,36 @@
 // vislight: the lighting equations, shared by the vertex and the fragment stage.
 //
-// Same formulas as vislight/lighting.py (the numpy reference), per RGB channel, in
-// camera-relative world space (world axes, origin at the eye: small numbers, so float32
-// stays precise for objects far from the world origin):
+// OpenGL's fixed-function lighting (OpenGL 2.1, section 2.14.1), the same formulas as
+// vislight/core/lighting.py (the numpy reference), per RGB channel, in camera-relative world
+// space (world axes, origin at the eye: small numbers, so float32 stays precise for objects
+// far from the world origin):
 //
 //   lambert, phong, blinn-phong:
-//     I = Ia*ka + Id*kd*max(n.l, 0) + Is*ks*S
+//     I   = e + Ga*ka + sum_i f_i * (Ia_i*ka + Id_i*kd*max(n.l_i, 0) + Is_i*ks*S_i)
+//     f_i = spot_i / (kc + kl*d + kq*d^2)     (directional lights: kc = 1, kl = kq = 0)
+//     spot_i = max(-l_i.s_i, 0)^exponent inside the cone, 0 outside (no cone: 1)
 //     S = max(r.v, 0)^shininess * [n.l > 0],   r = reflect(-l, n)      (phong)
 //     S = max(n.h, 0)^shininess * [n.l > 0],   h = normalize(l + v)    (blinn-phong)
-//   lecture (the lecture's vertex shader, flaws included):
+//   lecture (the lecture's vertex shader, flaws included, summed over the lights):
 //     b = dot(normalize(light - p), n)        n not re-normalised, b not clamped
-//     I = (0.5*b + 0.5*max(dot(reflect(-l, n), c), 0)^8) * kd
+//     I = sum_i f_i * (0.5*b + 0.5*max(dot(reflect(-l, n), c), 0)^8) * kd
 //
 // The uniforms are declared by VTK (custom uniforms, at the CustomUniforms::Dec tag):
 //   int  vlModel        0 lambert, 1 phong, 2 blinn-phong, 3 lecture
 //   int  vlInterp       0 flat, 1 vertex (Gouraud), 2 fragment (Phong shading)
-//   vec3 vlTerms        1 or 0 for the ambient, diffuse and specular terms
-//   vec4 vlLight        xyz: camera-relative position (w = 1) or unit direction of travel (w = 0)
-//   vec3 vlIa, vlId, vlIs, vlKa, vlKd, vlKs;  float vlShininess
+//   vec3 vlTerms        1 or 0 for the ambient (with emission), diffuse and specular terms
+//   int  vlLightCount   the enabled lights (0..8), packed at the front of the arrays:
+//   mat4 vlLightGeom[8] columns: [0] xyz camera-relative position (w = 1), or the unit
+//                       direction to the light (w = 0); [1] xyz spot axis (unit), w cos(cutoff)
+//                       (-2: no cone); [2] kc, kl, kq, spot exponent
+//   mat4 vlLightColor[8] columns: [0] Ia, [1] Id, [2] Is (xyz)
+//   vec4 vlViewer       w = 1: a local viewer (v = normalize(eye - p)); w = 0: xyz is v
+//   vec3 vlEmission, vlGlobalAmbient, vlKa, vlKd, vlKs;  float vlShininess
 //   float vlRenormalize  1: re-normalise n (always, but for the transform lab's
 //                        "inverse-transpose-unnormalized" experiment, 0)
+//
+// The loop runs to the uniform count; its body has no branch (a software rasteriser,
+// llvmpipe, runs both sides of every branch): the models share one reflect and one pow.
 
 vec3 vlSafeNormalize(vec3 v)
 {
@@ -27,39 +38,50 @@ vec3 vlSafeNormalize(vec3 v)
   return len2 > 1e-30 ? v * inversesqrt(len2) : vec3(0.0);
 }
 
-vec3 vlToLight(vec3 p)
-{
-  return vlLight.w > 0.5 ? vlSafeNormalize(vlLight.xyz - p) : -vlLight.xyz;
-}
-
 // n: the normal (as given), p: the camera-relative position. Returns the unclamped sum;
-// the three terms are written to amb, dif and spe.
-//
-// Written without branches: a software rasteriser (llvmpipe) runs both sides of a branch,
-// so the models share one reflect and one pow, and the results are selected.
+// the three terms are written to amb (emission included), dif and spe.
 vec3 vlShade(vec3 n, vec3 p, out vec3 amb, out vec3 dif, out vec3 spe)
 {
   bool lecture = vlModel == 3;
-  vec3 l = vlToLight(p);
-  vec3 v = vlSafeNormalize(-p);
+  bool blinn = vlModel == 2;
   // the lecture uses n with the length the matrix gave it, and so does the transform
   // lab's "inverse transpose without re-normalisation" (vlRenormalize = 0)
   n = (lecture || vlRenormalize < 0.5) ? n : vlSafeNormalize(n);
-  float ndl = dot(n, l);
-  float rv = dot(reflect(-l, n), v);
-  float c = vlModel == 2 ? dot(n, vlSafeNormalize(l + v)) : rv;
-  float s = pow(max(c, 0.0), lecture ? 8.0 : vlShininess);
+  vec3 v = vlViewer.w > 0.5 ? vlSafeNormalize(-p) : vlViewer.xyz;
+  float shininess = lecture ? 8.0 : vlShininess;
+  float specOn = vlModel > 0 ? 1.0 : 0.0;
+  vec3 sa = vec3(0.0), sd = vec3(0.0), ss = vec3(0.0);
+  for (int i = 0; i < vlLightCount; ++i)
+  {
+    mat4 g = vlLightGeom[i];
+    vec3 toL = g[0].xyz - g[0].w * p;
+    float d2 = dot(toL, toL);
+    float inv = inversesqrt(max(d2, 1e-30));
+    vec3 l = toL * inv;
+    float d = d2 * inv;
+    float cs = -dot(l, g[1].xyz);
+    float spot = cs >= g[1].w ? pow(max(cs, 1e-30), g[2].w) : 0.0;
+    float f = spot / (g[2].x + d * (g[2].y + d * g[2].z));
+    float ndl = dot(n, l);
+    float c = blinn ? dot(n, vlSafeNormalize(l + v)) : dot(reflect(-l, n), v);
+    float s = pow(max(c, 0.0), shininess) * ((lecture || ndl > 0.0) ? specOn : 0.0);
+    mat4 k = vlLightColor[i];
+    // the lecture ignores the light's colours
+    sa += f * k[0].xyz;
+    sd += f * (lecture ? vec3(ndl) : max(ndl, 0.0) * k[1].xyz);
+    ss += f * (lecture ? vec3(s) : s * k[2].xyz);
+  }
   if (lecture)
   {
     amb = vec3(0.0);
-    dif = vlTerms.y * 0.5 * ndl * vlKd;   // not clamped: negative on the dark side
-    spe = vlTerms.z * 0.5 * s * vlKd;
+    dif = vlTerms.y * 0.5 * sd * vlKd;   // not clamped: negative on the dark side
+    spe = vlTerms.z * 0.5 * ss * vlKd;
   }
   else
   {
-    amb = vlTerms.x * vlIa * vlKa;
-    dif = vlTerms.y * vlId * vlKd * max(ndl, 0.0);
-    spe = vlTerms.z * vlIs * vlKs * ((vlModel > 0 && ndl > 0.0) ? s : 0.0);
+    amb = vlTerms.x * (vlEmission + (vlGlobalAmbient + sa) * vlKa);
+    dif = vlTerms.y * sd * vlKd;
+    spe = vlTerms.z * ss * vlKs;
   }
   return amb + dif + spe;
 }
