@@ -15,7 +15,8 @@ Everything else (model, terms, normal matrix, material, the lights, flat vs vert
 uniform. The lights are uniform arrays of :data:`MAX_LIGHTS` with a count, so adding,
 removing, enabling or editing a light never compiles a shader. Going from one program to
 the other swaps the replacements; the scene view has VTK build both in its first frame,
-and VTK's program cache (keyed by source) makes every swap free: :class:`ShaderBuildCounter` counts the distinct programs used, two per snippet.
+and VTK's program cache (keyed by source) makes every swap free:
+:class:`ShaderBuildCounter` counts the distinct programs used, two per snippet.
 """
 
 from __future__ import annotations
