@@ -1,15 +1,20 @@
 """The same scene drawn with VTK's own built-in Phong lighting (no shaders of ours).
 
 An independent implementation to check ours against (and to time against): plain actors
-with the scene's meshes and matrices, one positional ``vtkLight`` at the scene light
-(cone angle 180, attenuation 1, 0, 0: a point light), and the material as VTK's property
-colours. VTK's equation (see ``/work/shared/VTK-NOTES.md``)::
+with the scene's meshes and matrices, one ``vtkLight`` per enabled scene light (a
+positional light with cone angle 180 for a point light; the spot's cutoff, exponent and
+axis for a spot; the attenuation values), and the material as VTK's property colours.
+VTK's equation (see ``/work/shared/VTK-NOTES.md``), summed over the lights::
 
-    ambientColor + df * diffuseColor * L + sign(df) * max(1e-5, r.v)^n * specularColor * L
+    ambientColor + sum_i att_i * (df * diffuseColor * L_i + sign(df) * max(1e-5, r.v)^n
+                                  * specularColor * L_i)
 
-with ``df = max(0, n.l)`` and ``L`` the light colour; the light's ambient colour is
-ignored, so ``Ia * ka`` is folded into the property's ambient colour, and ``Is / Id`` into
-the specular colour (VTK has one light colour for diffuse and specular).
+with ``df = max(0, n.l)``, ``L_i`` the light's colour and ``att_i`` its attenuation and
+spot factor (the same as OpenGL's). The lights' ambient colours are ignored, so
+``emission + (Ga + sum_i Ia_i) * ka`` is folded into the property's ambient colour (not
+attenuated: so the scene's attenuated and spot lights must have no ambient term there),
+and ``Is / Id`` into the specular colour (VTK has one colour per light for diffuse and
+specular, so that ratio must be the same for every light).
 
 Only the ``phong`` model with ``fragment`` or ``flat`` interpolation and the
 inverse-transpose normal matrix exists there; anything else raises VislightError.
@@ -49,18 +54,64 @@ def _check(scene) -> None:
                                 None, where + ".normal_matrix")
 
 
+def _shaped(li) -> bool:
+    """A light VTK attenuates (its ambient term would be wrong there)."""
+    return li.type != "directional" and (list(li.attenuation) != [1.0, 0.0, 0.0] or (
+        li.type == "spot" and li.spot_cutoff != 180.0))
+
+
 def material_colors(scene, index: int) -> dict[str, list[float]]:
     """VTK property colours (ambient, diffuse, specular) for object ``index``."""
-    m, li = scene.objects[index].material, scene.light
-    ia, idf, is_ = (np.asarray(v, float) for v in (li.ambient, li.diffuse, li.specular))
+    m = scene.objects[index].material
+    lights = [li for li in scene.lights if li.enabled] or [scene.light]
+    ka = np.asarray(m.ka, float)
+    for li in lights:
+        if _shaped(li) and np.any(np.asarray(li.ambient) * ka > 0):
+            raise VislightError("VTK does not attenuate ambient light: give attenuated and spot "
+                                "lights no ambient term (or the material ka = 0)", None,
+                                "[[lights]].ambient")
+    ia = sum(np.asarray(li.ambient, float) for li in lights if li.enabled)
+    ia = ia + np.asarray(scene.lighting.global_ambient, float)
+    ratios = {tuple(np.divide(np.asarray(li.specular, float), np.asarray(li.diffuse, float),
+                              out=np.zeros(3), where=np.asarray(li.diffuse) > 0))
+              for li in lights}
+    if len(ratios) > 1:
+        raise VislightError("VTK has one colour per light: specular / diffuse must be the "
+                            "same for every light", None, "[[lights]].specular")
+    ratio = np.asarray(ratios.pop())
     terms = scene.shading_for(index).terms
     on = {t: float(t in terms) for t in ("ambient", "diffuse", "specular")}
-    ratio = np.divide(is_, idf, out=np.zeros(3), where=idf > 0)
     return {
-        "ambient": list(on["ambient"] * ia * np.asarray(m.ka, float)),
+        "ambient": list(on["ambient"] * (ia * ka + np.asarray(m.emission, float))),
         "diffuse": list(on["diffuse"] * np.asarray(m.kd, float)),
         "specular": list(on["specular"] * ratio * np.asarray(m.ks, float)),
     }
+
+
+def vtk_light(li) -> vtk.vtkLight:
+    """A scene light as a VTK scene light (VTK's colour: the light's diffuse colour)."""
+    light = vtk.vtkLight()
+    light.SetLightTypeToSceneLight()
+    d = np.asarray(li.direction, float)
+    if li.type == "directional":
+        light.SetPositional(False)
+        light.SetPosition(*(-d))
+        light.SetFocalPoint(0.0, 0.0, 0.0)
+    else:
+        light.SetPositional(True)
+        light.SetPosition(*li.position)
+        light.SetAttenuationValues(*li.attenuation)
+        if li.type == "spot":
+            light.SetFocalPoint(*(np.asarray(li.position, float) + d))
+            light.SetConeAngle(float(li.spot_cutoff))
+            light.SetExponent(float(li.spot_exponent))
+        else:
+            light.SetFocalPoint(0.0, 0.0, 0.0)
+            light.SetConeAngle(180.0)
+    light.SetDiffuseColor(*li.diffuse)
+    light.SetSpecularColor(*li.specular)
+    light.SetIntensity(1.0)
+    return light
 
 
 class BuiltinView:
@@ -85,24 +136,9 @@ class BuiltinView:
         ren.SetBackground(*scene.window.background)
         self.plotter.remove_all_lights()
         ren.AutomaticLightCreationOff()
-        li = scene.light
-        light = vtk.vtkLight()
-        light.SetLightTypeToSceneLight()
-        if li.type == "point":
-            light.SetPositional(True)
-            light.SetPosition(*li.position)
-            light.SetConeAngle(180.0)
-            light.SetAttenuationValues(1.0, 0.0, 0.0)
-            light.SetFocalPoint(0.0, 0.0, 0.0)
-        else:
-            light.SetPositional(False)
-            d = np.asarray(li.direction, float)
-            light.SetPosition(*(-d))
-            light.SetFocalPoint(0.0, 0.0, 0.0)
-        light.SetDiffuseColor(*li.diffuse)
-        light.SetSpecularColor(*li.specular)
-        light.SetIntensity(1.0)
-        ren.AddLight(light)
+        for li in scene.lights:
+            if li.enabled:
+                ren.AddLight(vtk_light(li))
         self.triangles = 0
         for i, obj in enumerate(scene.objects):
             if not obj.visible:

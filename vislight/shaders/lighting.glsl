@@ -29,13 +29,37 @@
 //   float vlRenormalize  1: re-normalise n (always, but for the transform lab's
 //                        "inverse-transpose-unnormalized" experiment, 0)
 //
-// The loop runs to the uniform count; its body has no branch (a software rasteriser,
+// Light 0 is lit outside the loop, the others in a loop to the uniform count; the body
+// has no branch (a software rasteriser,
 // llvmpipe, runs both sides of every branch): the models share one reflect and one pow.
 
 vec3 vlSafeNormalize(vec3 v)
 {
   float len2 = dot(v, v);
   return len2 > 1e-30 ? v * inversesqrt(len2) : vec3(0.0);
+}
+
+// Light i's share at p (n, v as vlShade has them): added to sa, sd, ss (before the
+// material's coefficients). The lecture ignores the light's colours.
+void vlAddLight(int i, vec3 n, vec3 p, vec3 v, bool lecture, bool blinn, float shininess,
+                float specOn, inout vec3 sa, inout vec3 sd, inout vec3 ss)
+{
+  mat4 g = vlLightGeom[i];
+  vec3 toL = g[0].xyz - g[0].w * p;
+  float d2 = dot(toL, toL);
+  float inv = inversesqrt(max(d2, 1e-30));
+  vec3 l = toL * inv;
+  float d = d2 * inv;
+  float cs = -dot(l, g[1].xyz);
+  float spot = cs >= g[1].w ? pow(max(cs, 1e-30), g[2].w) : 0.0;
+  float f = spot / (g[2].x + d * (g[2].y + d * g[2].z));
+  float ndl = dot(n, l);
+  float c = blinn ? dot(n, vlSafeNormalize(l + v)) : dot(reflect(-l, n), v);
+  float s = pow(max(c, 0.0), shininess) * ((lecture || ndl > 0.0) ? specOn : 0.0);
+  mat4 k = vlLightColor[i];
+  sa += f * k[0].xyz;
+  sd += f * (lecture ? vec3(ndl) : max(ndl, 0.0) * k[1].xyz);
+  ss += f * (lecture ? vec3(s) : s * k[2].xyz);
 }
 
 // n: the normal (as given), p: the camera-relative position. Returns the unclamped sum;
@@ -51,26 +75,15 @@ vec3 vlShade(vec3 n, vec3 p, out vec3 amb, out vec3 dif, out vec3 spe)
   float shininess = lecture ? 8.0 : vlShininess;
   float specOn = vlModel > 0 ? 1.0 : 0.0;
   vec3 sa = vec3(0.0), sd = vec3(0.0), ss = vec3(0.0);
-  for (int i = 0; i < vlLightCount; ++i)
+  // a do-while: llvmpipe tests a loop's condition at its end, so a for loop would run
+  // its body once more with every lane masked off (measured: one light cost as two).
+  // With no light on, slot 0 holds zero colours and adds nothing.
+  int i = 0;
+  do
   {
-    mat4 g = vlLightGeom[i];
-    vec3 toL = g[0].xyz - g[0].w * p;
-    float d2 = dot(toL, toL);
-    float inv = inversesqrt(max(d2, 1e-30));
-    vec3 l = toL * inv;
-    float d = d2 * inv;
-    float cs = -dot(l, g[1].xyz);
-    float spot = cs >= g[1].w ? pow(max(cs, 1e-30), g[2].w) : 0.0;
-    float f = spot / (g[2].x + d * (g[2].y + d * g[2].z));
-    float ndl = dot(n, l);
-    float c = blinn ? dot(n, vlSafeNormalize(l + v)) : dot(reflect(-l, n), v);
-    float s = pow(max(c, 0.0), shininess) * ((lecture || ndl > 0.0) ? specOn : 0.0);
-    mat4 k = vlLightColor[i];
-    // the lecture ignores the light's colours
-    sa += f * k[0].xyz;
-    sd += f * (lecture ? vec3(ndl) : max(ndl, 0.0) * k[1].xyz);
-    ss += f * (lecture ? vec3(s) : s * k[2].xyz);
-  }
+    vlAddLight(i, n, p, v, lecture, blinn, shininess, specOn, sa, sd, ss);
+    ++i;
+  } while (i < vlLightCount);
   if (lecture)
   {
     amb = vec3(0.0);
