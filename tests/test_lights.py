@@ -268,3 +268,45 @@ def test_two_sided_lights_the_back_of_an_open_surface(render, interpolation):
     centre = (45, 60)
     assert two[centre].max() > 0.7 * 255 * 0.9
     assert abs(int(one[centre].max()) - round(0.1 * 255)) <= 1
+
+
+@pytest.mark.render
+def test_bench_sweeps_the_number_of_lights():
+    from vislight.lab.bench import BenchConfig, run_bench
+
+    cfg = BenchConfig(shapes=(), interpolations=("vertex", "fragment"), failure_shininess=(),
+                      light_counts=(1, 8), size=(120, 90), frames=2)
+    rows = [r for r in run_bench(cfg).rows if r["sweep"] == "lights"]
+    assert [(r["interpolation"], r["lights"]) for r in rows] == [
+        ("vertex", 1), ("vertex", 8), ("fragment", 1), ("fragment", 8)]
+    for r in rows:
+        assert r["median_frame_ms"] > 0 and r["pixels"] > 1000
+        if r["interpolation"] == "fragment":  # every light is right per fragment
+            assert r["error_mean"] < 1.0, r
+
+
+def test_failure_regime_warns_of_a_spot_cone_narrower_than_the_triangles():
+    from vislight.core.regimes import regime_warnings
+
+    def scene(interpolation, resolution, cutoff=6.0, aim=(0.0, 0.0, -1.0)):
+        # a spot 1.5 above a 1.1 x 1.1 plane: its cone is 2 * 1.5 * tan(6 deg) = 0.315 wide
+        return parse_scene({
+            "lights": [{"type": "spot", "position": [0, 0, 1.5], "direction": list(aim),
+                        "spot_cutoff": cutoff}],
+            "shading": {"interpolation": interpolation},
+            "objects": [{"shape": "plane", "size": [1.1, 1.1], "resolution": resolution}]})
+
+    def spot(ws):
+        return [w for w in ws if "spot light" in w]
+
+    # 12 cells: 0.0917 a triangle, the cone spans 3.4 of them: blocky
+    (w,) = spot(regime_warnings(scene("vertex", 12)))
+    assert "spans 3.4 triangles" in w and "blocky" in w
+    # 64 cells: 0.0172 each, 18 across: fine; per fragment: never a problem
+    assert not spot(regime_warnings(scene("vertex", 64)))
+    assert not spot(regime_warnings(scene("fragment", 12)))
+    # 1 degree: 0.052 wide, under one 0.0917 triangle: it can vanish
+    (w,) = spot(regime_warnings(scene("vertex", 12, cutoff=1.0)))
+    assert "vanish" in w
+    # a cone aimed away from the plane lights nothing there: no warning
+    assert not spot(regime_warnings(scene("vertex", 12, aim=(1.0, 0.0, 0.0))))

@@ -101,6 +101,10 @@ def run(args: argparse.Namespace) -> int:
     for name, t in c.terms.items():
         print(f"  {name:9s} mean {t.mean:6.2f}  rmse {t.rmse:6.2f}  p99 {t.p99:6.2f}  "
               f"max {t.max:6.1f}")
+    for j, t in c.lights.items():
+        li = scene.lights[j]
+        print(f"  light {j} ({li.type:11s}) alone: mean {t.mean:6.2f}  rmse {t.rmse:6.2f}  "
+              f"p99 {t.p99:6.2f}  max {t.max:6.1f}")
     for a in out["auto"]:
         print(f"  auto, object {a['object']}: {a['summary']}")
     for hl in c.highlights:

@@ -163,6 +163,8 @@ class Comparison:
 
     error: ErrorStats
     terms: dict[str, ErrorStats] = field(default_factory=dict)
+    lights: dict[int, ErrorStats] = field(default_factory=dict)
+    """Each light alone (index into the scene's lights) against its share of the reference."""
     highlights: list[Highlight] = field(default_factory=list)
     band: int = 2
     covered_render: int = 0
@@ -180,6 +182,7 @@ class Comparison:
             "covered_render": self.covered_render,
             "covered_reference": self.covered_reference,
             "terms": {k: asdict(v) for k, v in self.terms.items()},
+            "lights": {str(k): asdict(v) for k, v in self.lights.items()},
             "highlights": [asdict(h) for h in self.highlights],
         }
 
@@ -219,3 +222,14 @@ def compare(render: np.ndarray, render_mask: np.ndarray, reference, band: int = 
     spec_ref = reference.specular if "specular" in term_renders else reference.image
     out.highlights = highlights(spec_render, spec_ref, reference.object_id, where)
     return out
+
+
+def compare_lights(light_renders: dict[int, np.ndarray], render_mask: np.ndarray, reference,
+                   band: int = 2) -> dict[int, ErrorStats]:
+    """Each light alone against its share of the reference (``reference.lights[j]``).
+
+    ``light_renders[j]``: a render with only light ``j`` on, no emission or global ambient.
+    """
+    where = compared_pixels(render_mask, reference.mask, band)
+    return {j: error_stats(img, np.clip(reference.lights[j], 0.0, 1.0), where)
+            for j, img in light_renders.items()}

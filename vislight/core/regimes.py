@@ -11,6 +11,7 @@ import math
 import numpy as np
 
 from vislight.core.errors import VislightError
+from vislight.core.geometry import bounding_radius
 from vislight.core.transforms import analyze, object_matrix
 
 
@@ -30,12 +31,90 @@ def segment_angle_deg(resolution: int) -> float:
     return 360.0 / max(3, int(resolution))
 
 
+#: a spot light's cone narrower than this many triangles draws badly under Gouraud shading
+SPOT_TRIANGLES = 4.0
+
+
+def spot_width_deg(cutoff: float, exponent: float, level: float = 0.5) -> float:
+    """Full angular width (degrees) of a spot light's lit cone.
+
+    The cone is cut off at ``cutoff``; inside it the spot factor ``cos(a)^exponent`` falls
+    below ``level`` at ``a = acos(level^(1/exponent))``, so the narrower of the two wins.
+
+    >>> spot_width_deg(30.0, 0.0), round(spot_width_deg(90.0, 1.0), 6)
+    (60.0, 120.0)
+    """
+    a = float(cutoff)
+    if exponent > 0:
+        a = min(a, math.degrees(math.acos(level ** (1.0 / exponent))))
+    return 2.0 * a
+
+
+def triangle_size(obj) -> float | None:
+    """The object-space edge length of one of its triangles (None for meshes and "auto")."""
+    if obj.shape == "mesh" or obj.resolution == "auto":
+        return None
+    res = max(3, int(obj.resolution))
+    if obj.shape == "plane":
+        return max(obj.size) / res
+    if obj.shape == "torus":
+        return 2.0 * math.pi * (obj.radius + obj.tube_radius) / res
+    return 2.0 * math.pi * obj.radius / res
+
+
+def _spot_warnings(scene, i: int, obj, sh) -> list[str]:
+    """Vertex interpolation of a spot light whose cone spans few triangles.
+
+    Gouraud shading lights the vertices only: a cone less than :data:`SPOT_TRIANGLES`
+    triangles across is drawn as the blocky shape of the few vertices it catches, and one
+    narrower than a triangle can fall between the vertices and vanish.
+    """
+    out: list[str] = []
+    if sh.interpolation != "vertex" or sh.model == "lecture":
+        return out
+    edge = triangle_size(obj)
+    if edge is None:
+        return out
+    try:
+        m = object_matrix(obj)
+    except VislightError:
+        return out
+    scale = float(np.linalg.svd(m[:3, :3], compute_uv=False)[0])
+    centre = m[:3, 3]
+    for j, li in enumerate(scene.lights):
+        if not li.enabled or li.type != "spot" or li.spot_cutoff == 180.0:
+            continue
+        to_obj = centre - np.asarray(li.position, float)
+        dist = float(np.linalg.norm(to_obj))
+        width = spot_width_deg(li.spot_cutoff, li.spot_exponent)
+        if width >= 180.0 or dist <= 0.0:
+            continue
+        axis = np.asarray(li.direction, float) / np.linalg.norm(li.direction)
+        off_axis = math.degrees(math.acos(max(-1.0, min(1.0, float(to_obj @ axis) / dist))))
+        reach = math.degrees(math.atan2(bounding_radius(obj) * scale, dist))
+        if off_axis > width / 2.0 + reach:
+            continue  # the cone misses the object
+        footprint = 2.0 * dist * math.tan(math.radians(width / 2.0))
+        across = footprint / (edge * scale)
+        if across < SPOT_TRIANGLES:
+            what = ("narrower than a triangle: it can fall between the vertices and vanish"
+                    if across < 1.0 else "expect a blocky spot, the shape of the vertices it "
+                    "catches")
+            out.append(
+                f"object {i} ({obj.shape}): vertex interpolation of spot light {j}: its cone "
+                f"({width:.1f} deg, {footprint:.3g} wide at the object) spans {across:.1f} "
+                f"triangles ({edge * scale:.3g} each); {what}"
+            )
+    return out
+
+
 def regime_warnings(scene) -> list[str]:
     """Return human-readable warnings for each object in a known failure regime."""
     out: list[str] = []
     for i, obj in enumerate(scene.objects):
         sh = scene.shading_for(i)
         out.extend(_model_warnings(i, obj, sh))
+        out.extend(_spot_warnings(scene, i, obj, sh))
         if obj.shape in ("mesh", "plane") or obj.resolution == "auto":
             continue
         res = int(obj.resolution)

@@ -6,6 +6,8 @@ shaders (fixed window, MSAA off) and measured against the exact reference
 depend on the tessellation or the interpolation). A second, smaller sweep (the sphere, the
 Phong model, several shininess values, the whole ladder) gives the failure map: for each
 interpolation, the coarsest resolution that meets a tolerance as the highlight narrows.
+A third sweep takes the number of lights as its axis (the sphere, each interpolation, 1 to
+8 point lights around it): what each light costs a frame, and the error it leaves.
 
 Results: ``results.csv`` and ``results.json`` (one row per point; columns named as in the
 scene file and the render JSON) and three charts (:mod:`vislight.lab.bench_charts`).
@@ -18,6 +20,8 @@ import statistics
 import time
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from vislight.lab.autores import LADDER
 
 SHAPES = ("sphere", "cylinder", "cone", "ellipsoid")
@@ -25,13 +29,15 @@ INTERPOLATIONS = ("flat", "vertex", "fragment")
 MODELS = ("lambert", "phong", "blinn-phong", "lecture")
 SHININESS = (10.0, 200.0)
 FAILURE_SHININESS = (5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0)
+LIGHT_COUNTS = (1, 2, 4, 8)
+LIGHTS_RESOLUTION = 128
 
 #: the columns of results.csv, in order
 COLUMNS = (
     "sweep", "shape", "model", "interpolation", "resolution", "shininess", "triangles",
     "first_frame_ms", "median_frame_ms", "frames", "error_mean", "error_rmse", "error_p99",
     "error_max", "pixels", "highlight_ratio", "highlight_distance_px", "reference_ms",
-    "width", "height",
+    "width", "height", "lights",
 )
 
 
@@ -46,6 +52,8 @@ class BenchConfig:
     shininess: tuple[float, ...] = SHININESS
     failure_shininess: tuple[float, ...] = FAILURE_SHININESS
     failure_resolutions: tuple[int, ...] = LADDER
+    #: the lights sweep: numbers of lights (an empty tuple skips it)
+    light_counts: tuple[int, ...] = LIGHT_COUNTS
     size: tuple[int, int] = (400, 300)
     frames: int = 5
     #: the failure map's criterion: ``error_<metric> <= tolerance`` (1/255); the max error
@@ -60,6 +68,7 @@ class BenchConfig:
             resolutions=(8, 24, 64, 160),
             failure_shininess=(10.0, 100.0, 1000.0),
             failure_resolutions=(8, 16, 32, 64, 128, 256, 512),
+            light_counts=(1, 8),
             size=(240, 180),
             frames=3,
         )
@@ -70,11 +79,27 @@ class BenchConfig:
                 * len(self.resolutions) * len(self.shininess))
         fail = len(self.interpolations) * len(self.failure_shininess) * len(
             self.failure_resolutions)
-        return main + fail
+        return main + fail + len(self.interpolations) * len(self.light_counts)
+
+
+def bench_lights(n: int) -> list[dict]:
+    """``n`` point lights on a ring above the scene; one is the sweeps' usual light.
+
+    Each has ``1/n`` of the colour, so the sum stays in range as lights are added.
+    """
+    if n == 1:
+        return [{"position": [2.0, 1.0, 3.0]}]
+    k = 1.0 / n
+    out = []
+    for a in np.linspace(0.0, 2.0 * np.pi, n, endpoint=False):
+        p = [2.2 * np.cos(a + 0.46), 2.2 * np.sin(a + 0.46), 3.0]
+        out.append({"position": [float(x) for x in p], "ambient": [k] * 3,
+                    "diffuse": [k] * 3, "specular": [k] * 3})
+    return out
 
 
 def shape_scene(shape: str, size=(400, 300), shininess: float = 10.0, model: str = "phong",
-                interpolation: str = "fragment", resolution: int = 32):
+                interpolation: str = "fragment", resolution: int = 32, lights: int = 1):
     """The bench scene of one shape (``ellipsoid`` = a sphere scaled 1, 1, 2)."""
     from vislight.scene import parse_scene
 
@@ -89,7 +114,7 @@ def shape_scene(shape: str, size=(400, 300), shininess: float = 10.0, model: str
         "window": {"size": list(size), "multisamples": 0},
         "camera": {"position": [1.8, 1.2, 1.9], "focal_point": [0, 0, 0],
                    "view_up": [0, 0, 1], "view_angle": 30.0},
-        "light": {"position": [2.0, 1.0, 3.0]},
+        "lights": bench_lights(lights),
         "shading": {"model": model, "interpolation": interpolation},
         "objects": [obj],
     })
@@ -154,7 +179,8 @@ class _Runner:
         view.apply("objects.0.resolution")  # fresh geometry: first frame includes the upload
         times = [view.render() for _ in range(max(2, self.config.frames))]
         img, mask = read_frame(view.plotter.ren_win)
-        rkey = (shape, sh.model, obj.material.shininess)
+        rkey = (shape, sh.model, obj.material.shininess, scene.lights[0].position[0],
+                 len(scene.lights))
         if rkey not in self.refs:
             self.refs[rkey] = render_reference(scene)
         ref = self.refs[rkey]
@@ -174,6 +200,7 @@ class _Runner:
             "highlight_distance_px": round(hl.distance_px, 3) if hl else None,
             "reference_ms": round(ref.ms, 1),
             "width": scene.window.size[0], "height": scene.window.size[1],
+            "lights": sum(li.enabled for li in scene.lights),
         }
 
     def _tick(self):
@@ -223,6 +250,28 @@ class _Runner:
             view.close()
 
 
+    def lights_sweep(self, rows: list[dict]) -> None:
+        """The sphere, each interpolation, with 1 .. 8 lights (uniforms only)."""
+        from vislight.render.scene_view import SceneView
+
+        cfg = self.config
+        if not cfg.light_counts:
+            return
+        view = SceneView(shape_scene("sphere", cfg.size))
+        try:
+            view.render()
+            for interp in cfg.interpolations:
+                for n in cfg.light_counts:
+                    s = shape_scene("sphere", cfg.size, 20.0, "phong", interp,
+                                    LIGHTS_RESOLUTION, lights=n)
+                    rows.append(self.measure_point(
+                        view, s, ("shading", "objects.0.material", "lights"), "lights",
+                        "sphere"))
+                    self._tick()
+        finally:
+            view.close()
+
+
 def run_bench(config: BenchConfig, progress=None) -> BenchResult:
     """Run both sweeps; ``progress()`` is called once per point (skipped ones too)."""
     from vislight.render.scene_view import SceneView
@@ -238,6 +287,7 @@ def run_bench(config: BenchConfig, progress=None) -> BenchResult:
     rows: list[dict] = []
     runner.main_sweep(rows)
     runner.failure_sweep(rows)
+    runner.lights_sweep(rows)
     return BenchResult(rows, vers, time.perf_counter() - t0, config)
 
 

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from vislight.core.metrics import TERMS, Comparison, compare
+from vislight.core.metrics import TERMS, Comparison, compare, compare_lights
 from vislight.core.reference import ReferenceImage, render_reference
 from vislight.render.readback import (
     read_coverage,  # noqa: F401  (imported from here too)
@@ -32,6 +32,36 @@ def term_keys(scene) -> list[str]:
     keys += [f"objects.{i}.shading" for i, o in enumerate(scene.objects)
              if o.shading.terms is not None]
     return keys
+
+
+def with_light_alone(scene, j: int):
+    """The scene lit by light ``j`` only: the others off, no global ambient or emission."""
+    data = scene.model_dump()
+    for k, li in enumerate(data["lights"]):
+        li["enabled"] = k == j
+    data["lighting"]["global_ambient"] = [0.0, 0.0, 0.0]
+    for obj in data["objects"]:
+        obj["material"]["emission"] = [0.0, 0.0, 0.0]
+    return type(scene).model_validate(data)
+
+
+def render_lights(view) -> dict[int, np.ndarray]:
+    """Render the view's scene once per enabled light, alone (uniforms only); restore it."""
+    scene = view.scene
+    keys = ["lights", "lighting", *(f"objects.{i}.material" for i in range(len(scene.objects)))]
+    out = {}
+    for j, li in enumerate(scene.lights):
+        if not li.enabled:
+            continue
+        view.scene = with_light_alone(scene, j)
+        for k in keys:
+            view.apply(k)
+        view.render()
+        out[j] = read_pixels(view.plotter.ren_win)
+    view.scene = scene
+    for k in keys:
+        view.apply(k)
+    return out
 
 
 @dataclass
@@ -75,7 +105,8 @@ def measure(scene, base_dir: Path | None = None, view=None, terms: bool = True,
     view : SceneView, optional
         Reuse this view (its scene is replaced by ``scene``); a new offscreen one otherwise.
     terms : bool
-        Also render each term alone and measure it.
+        Also render each term alone and measure it, and (with more than one light on)
+        each light alone.
     band : int
         Silhouette band left out, pixels.
     file : str, optional
@@ -93,8 +124,11 @@ def measure(scene, base_dir: Path | None = None, view=None, terms: bool = True,
         view.render()
         image, mask = read_frame(view.plotter.ren_win)
         term_images = render_terms(view) if terms else {}
+        several = sum(li.enabled for li in scene.lights) > 1
+        light_images = render_lights(view) if terms and several else {}
     finally:
         if own:
             view.close()
     comp = compare(image, mask, reference, band, term_images)
+    comp.lights = compare_lights(light_images, mask, reference, band)
     return Measurement(image, mask, term_images, reference, comp)
