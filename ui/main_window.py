@@ -10,6 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from PySide6 import QtCore, QtGui, QtWidgets
+from vislight_ui.light_handles import LightHandles
 from vislight_ui.lobe import QtLobePlot
 from vislight_ui.panels.base import QtSelection
 from vislight_ui.panels.light import QtLightPanel
@@ -22,7 +23,7 @@ from vislight_ui.panels.transform import QtTransformPanel
 from vislight_ui.probe import QtProbePanel
 from vislight_ui.shader_inspector import QtShaderInspector
 from vislight_ui.split_view import SPLIT_MODES, QtSplitView
-from vislight_ui.viewport import LightHandle, QtViewport
+from vislight_ui.viewport import QtViewport
 
 from vislight.core.errors import VislightError
 from vislight.render.arrows import NormalArrows
@@ -64,12 +65,10 @@ class QtMainWindow(QtWidgets.QMainWindow):
         # every SceneView carries its normals overlay, driven by the scene's [arrows] table
         self.arrows = NormalArrows.of(self.viewport.view)
 
-        self._light_drag_start = None
         self._view_ok = True
         self._good_scene = doc.scene
         self._first_frame_done = False
-        self.light_handle = LightHandle(self.viewport, self._on_light_handle_move)
-        self.light_handle.place(doc.scene.light)
+        self.light_handles = LightHandles(self.viewport, doc, self.show_error)
 
         self.panels = []
         self.docks: dict[str, QtWidgets.QDockWidget] = {}
@@ -231,8 +230,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
             return
         if self.split is not None:
             self.split.set_scene(self.doc.scene, key, self.doc.base_dir)
-        if not key or key.startswith("light"):
-            self.light_handle.place(self.doc.scene.light)
+        if not key or key.startswith("light") or key.startswith("camera"):
+            self.light_handles.place(self.doc.scene.lights)
         if ok and not key:
             self.selection.set(min(self.selection.index, len(self.doc.scene.objects) - 1))
         self._update_title()
@@ -386,18 +385,10 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.probe.set_active(on)
         self.docks["Probe"].raise_()
 
-    def _on_light_handle_move(self, position: list[float], final: bool) -> None:
-        if self._light_drag_start is None:
-            self._light_drag_start = list(self.doc.scene.light.position)
-        try:
-            if final:
-                start, self._light_drag_start = self._light_drag_start, None
-                self.doc.set("light.position", start, record=False)
-                self.doc.set("light.position", position)
-            else:
-                self.doc.set("light.position", position, record=False)
-        except VislightError as exc:
-            self.show_error(exc.one_line())
+    @property
+    def light_handle(self):
+        """The handle of the first light (``light_handles`` holds one per light)."""
+        return self.light_handles.handles[0]
 
     def set_split_mode(self, mode: str) -> None:
         """Show one view (``"single"``) or a split view of ``SPLIT_MODES``."""
@@ -504,7 +495,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
             p.detach()
         if self.split is not None:
             self.split.close_views()
-        self.light_handle.close()
+        self.light_handles.close()
         self.viewport.close_view()
 
 

@@ -4,9 +4,12 @@ A ``vtkCellPicker`` finds the triangle and the point under the mouse. The normal
 the shader uses there: the mesh's object-space vertex normals interpolated with the pick's
 barycentric weights (or the face normal for flat shading) and taken to world space by the
 scene's normal matrix. The numbers are :func:`vislight.core.lighting.shade` at that point, the
-numpy twin of the GLSL, per RGB channel, as the lecture writes them::
+numpy twin of the GLSL, per RGB channel, as the lecture writes them, for every light::
 
-    I = Ia ka + Id kd (n.l) + Is ks (r.v)^n
+    I = e + Ga ka + sum_i att_i spot_i (Ia_i ka + Id_i kd (n.l_i) + Is_i ks (r_i.v)^n)
+
+Each enabled light's terms are listed with its attenuation and spot factor; the arrows
+show l and r for the first enabled light.
 
 For Gouraud (vertex) interpolation the shader lit the triangle's three vertices and
 interpolated the colours, so the probe does the same.
@@ -14,7 +17,7 @@ interpolated the colours, so the probe does the same.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pyvista as pv
@@ -24,7 +27,7 @@ from vislight_ui.widgets import mono_label
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkRenderingCore import vtkCellPicker
 
-from vislight.core.lighting import LightingParams, light_vectors, reflect, shade
+from vislight.core.lighting import LightingParams, light_vectors, reflect, shade, two_sided
 from vislight.core.transforms import normal_matrix, transform_points, unit
 
 ARROW_COLORS = {"n": (1.0, 1.0, 1.0), "l": (1.0, 0.85, 0.2), "r": (0.3, 0.9, 1.0),
@@ -45,11 +48,30 @@ class ProbeResult:
     diffuse: np.ndarray
     specular: np.ndarray
     interpolation: str
+    emission: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    """Emission plus global ambient times ka (what no light brings)."""
+    lights: list[LightProbe] = field(default_factory=list)
+    """Each enabled light's share, in the scene's order."""
 
     @property
     def total(self) -> np.ndarray:
         """The colour on screen: the sum clamped to [0, 1]."""
-        return np.clip(self.ambient + self.diffuse + self.specular, 0.0, 1.0)
+        return np.clip(self.emission + self.ambient + self.diffuse + self.specular, 0.0, 1.0)
+
+
+@dataclass
+class LightProbe:
+    """One light's terms at the probed point (its attenuation and spot factor applied)."""
+
+    index: int
+    type: str
+    l: np.ndarray  # noqa: E741
+    ndl: float
+    attenuation: float
+    spot: float
+    ambient: np.ndarray
+    diffuse: np.ndarray
+    specular: np.ndarray
 
 
 def _weights(picker: vtkCellPicker) -> np.ndarray:
@@ -77,7 +99,7 @@ def probe_point(scene, view, index: int, cell: int, weights: np.ndarray,
     oa = view.objects[index]
     sh = scene.shading_for(index)
     params = LightingParams.from_scene(scene, index)
-    params = _with_camera(params, view.eye())
+    params = _with_camera(params, view.eye(), oa.uniforms.view_direction)
     tri = oa.mesh.faces[cell]
     nm = normal_matrix(oa.world, sh.normal_matrix)
     if sh.interpolation == "flat":
@@ -94,35 +116,59 @@ def probe_point(scene, view, index: int, cell: int, weights: np.ndarray,
     if sh.model != "lecture":
         n_w = unit(n_w)
     true_n = unit(normal_matrix(oa.world, "inverse-transpose") @ (weights @ oa.mesh.normals[tri]))
-    if np.dot(true_n, params.camera_position - point) < 0:  # a back face: two-sided lighting
+    back = np.dot(true_n, params.camera_position - point) < 0
+    # a back face of a two-sided surface is lit with the negated normal (one-sided: as is)
+    flip = back and two_sided(scene.lighting.two_sided, oa.uniforms.closed and not
+                              oa.uniforms.flattens)
+    if flip:
         n_w = -n_w
     if sh.interpolation == "vertex":
         pts = transform_points(oa.world, oa.mesh.points[tri])
         normals = oa.mesh.normals[tri] @ nm.T
         if sh.model != "lecture":
             normals = unit(normals)
-        if np.dot(true_n, params.camera_position - point) < 0:
+        if flip:
             normals = -normals
         t = shade(normals, pts, params)
-        terms = [weights @ getattr(t, k) for k in ("ambient", "diffuse", "specular")]
+
+        def at(a):
+            return weights @ a
     else:
         t = shade(n_w[None], point[None], params)
-        terms = [getattr(t, k)[0] for k in ("ambient", "diffuse", "specular")]
-    l_vec, v = light_vectors(point[None], params)
-    r = reflect(-l_vec, unit(n_w[None]))
-    return ProbeResult(index, point, n_w, l_vec[0], r[0], v[0], *terms, sh.interpolation)
+
+        def at(a):
+            return a[0]
+    terms = [at(getattr(t, k)) for k in ("ambient", "diffuse", "specular")]
+    _, v = light_vectors(point[None], params)
+    enabled = [j for j, li in enumerate(scene.lights) if li.enabled]
+    per_light = []
+    for k, (j, lt) in enumerate(zip(enabled, t.lights)):
+        l_k, _ = light_vectors(point[None], params, k)
+        per_light.append(LightProbe(
+            j, scene.lights[j].type, l_k[0], float(np.dot(unit(n_w), l_k[0])),
+            float(at(lt.attenuation)[0]), float(at(lt.spot)[0]),
+            at(lt.ambient), at(lt.diffuse), at(lt.specular)))
+    l0 = per_light[0].l if per_light else np.zeros(3)
+    r = reflect(-l0[None], unit(n_w[None]))
+    # the lights' ambient terms, and what no light brings: e + Ga ka
+    light_ambient = sum((lp.ambient for lp in per_light), np.zeros(3))
+    constant = at(t.emission + t.ambient) - light_ambient
+    return ProbeResult(index, point, n_w, l0, r[0], v[0], light_ambient, terms[1], terms[2],
+                       sh.interpolation, constant, per_light)
 
 
-def _with_camera(params: LightingParams, eye: np.ndarray) -> LightingParams:
-    from dataclasses import replace
-
-    return replace(params, camera_position=np.asarray(eye, float))
+def _with_camera(params: LightingParams, eye: np.ndarray,
+                 towards_viewer: np.ndarray | None = None) -> LightingParams:
+    out = replace(params, camera_position=np.asarray(eye, float))
+    if towards_viewer is not None:
+        out = replace(out, view_direction=np.asarray(towards_viewer, float))
+    return out
 
 
 def format_result(res: ProbeResult, scene) -> str:
-    """The probe's numbers as the lecture writes the equation, per channel."""
+    """The probe's numbers as the lecture writes the equation, per channel and per light."""
     obj = scene.objects[res.index]
-    m, li = obj.material, scene.light
+    m = obj.material
     ndl = float(np.dot(unit(res.normal), res.l))
     rdv = float(np.dot(res.r, res.v))
 
@@ -133,13 +179,27 @@ def format_result(res: ProbeResult, scene) -> str:
         f"object {res.index} ({obj.shape}) at p = {vec(res.point)}   [{res.interpolation}]",
         f"n = {vec(res.normal)}   l = {vec(res.l)}",
         f"r = {vec(res.r)}   v = {vec(res.v)}",
-        f"n.l = {ndl:.4f}   r.v = {rdv:.4f}   shininess n = {m.shininess:g}",
+        f"n.l = {ndl:.4f}   r.v = {rdv:.4f}   shininess n = {m.shininess:g}"
+        + ("" if scene.lighting.local_viewer else "   (infinite viewer)"),
         "",
         f"{'':14}{'R':>9}{'G':>9}{'B':>9}",
-        f"{'Ia ka':14}{_row(res.ambient)}    Ia = {vec(li.ambient)}  ka = {vec(m.ka)}",
-        f"{'Id kd (n.l)':14}{_row(res.diffuse)}    Id = {vec(li.diffuse)}  kd = {vec(m.kd)}",
-        f"{'Is ks (r.v)^n':14}{_row(res.specular)}    Is = {vec(li.specular)}  ks = {vec(m.ks)}",
-        f"{'sum':14}{_row(res.ambient + res.diffuse + res.specular)}",
+        f"{'e + Ga ka':14}{_row(res.emission)}    e = {vec(m.emission)}  "
+        f"Ga = {vec(scene.lighting.global_ambient)}",
+    ]
+    for lp in res.lights:
+        li = scene.lights[lp.index]
+        lines += [
+            f"light {lp.index} ({lp.type}): n.l = {lp.ndl:.4f}  att = {lp.attenuation:.4f}  "
+            f"spot = {lp.spot:.4f}",
+            f"{'  Ia ka':14}{_row(lp.ambient)}    Ia = {vec(li.ambient)}  ka = {vec(m.ka)}",
+            f"{'  Id kd (n.l)':14}{_row(lp.diffuse)}    Id = {vec(li.diffuse)}  kd = {vec(m.kd)}",
+            f"{'  Is ks (r.v)^n':14}{_row(lp.specular)}    Is = {vec(li.specular)}  "
+            f"ks = {vec(m.ks)}",
+        ]
+    if not res.lights:
+        lines.append("(no light on)")
+    lines += [
+        f"{'sum':14}{_row(res.emission + res.ambient + res.diffuse + res.specular)}",
         f"{'on screen':14}{_row(res.total)}    = "
         f"{tuple(int(round(255 * x)) for x in res.total)} / 255",
     ]

@@ -210,7 +210,7 @@ class QtViewport(QtWidgets.QWidget):
 
 
 class LightHandle:
-    """A draggable sphere in the 3D view at the point light's position.
+    """A draggable sphere in the 3D view at a point or spot light's position.
 
     Dragging it calls ``on_move(position)``; :meth:`place` moves it when the model changes.
     """
@@ -237,8 +237,8 @@ class LightHandle:
         self.dragging = False
 
     def place(self, light) -> None:
-        """Put the handle at the light (hidden for a directional light)."""
-        if light.type != "point":
+        """Put the handle at the light (hidden for a directional or disabled light)."""
+        if light.type == "directional" or not light.enabled:
             self.widget.Off()
             return
         self._placing = True

@@ -1,63 +1,210 @@
-"""The Light panel: type, position or direction, and the Ia, Id, Is colours.
+"""The Light panel: the scene's lights (up to 8), the selected one, and ``[lighting]``.
 
-The position can also be dragged with the handle in the 3D view (see
-:class:`ui.viewport.LightHandle`); both edit ``light.position`` on the document.
+A list shows every light with a check box (``enabled``); Add and Remove change the list.
+The form below edits the selected light: type (point, directional, spot), position,
+direction, the Ia, Id, Is colours, attenuation ``[kc, kl, kq]``, spot cutoff and exponent.
+The ``[lighting]`` group holds the global ambient light, the local or infinite viewer and
+two-sided lighting. Every edit is a uniform: adding or removing a light compiles nothing.
+
+Each point or spot light's position can also be dragged with its handle in the 3D view
+(:class:`vislight_ui.light_handles.LightHandles`); both edit ``lights.<j>.position``.
 """
 
 from __future__ import annotations
 
+from PySide6 import QtCore, QtWidgets
 from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.widgets import QtColorEdit, QtVectorEdit, combo, set_combo
 
-LIGHT_TYPES = ("point", "directional")
+from vislight.scene.schema import LIGHT_TYPES, MAX_LIGHTS, Light
+
+TWO_SIDED = ("auto", "on", "off")
+_TWO_SIDED_VALUE = {"auto": "auto", "on": True, "off": False}
+
+
+def describe(j: int, light) -> str:
+    """One line of the light list: index, type and where it is."""
+    where = (f"from {_vec(light.direction)}" if light.type == "directional"
+             else f"at {_vec(light.position)}")
+    return f"{j}: {light.type} {where}"
+
+
+def _vec(v) -> str:
+    return "(" + ", ".join(f"{x:.2g}" for x in v) + ")"
 
 
 class QtLightPanel(QtPanel):
-    """The scene's light."""
+    """The scene's lights and light model."""
 
     title = "Light"
-    watches = ("light",)
+    watches = ("light", "lighting")
 
     def __init__(self, doc, selection, parent=None):
         super().__init__(doc, selection, parent)
-        f = form(self)
+        self.current = 0  # the light the form edits
+        outer = QtWidgets.QVBoxLayout(self)
+        outer.setContentsMargins(0, 0, 0, 0)
+        self.list = QtWidgets.QListWidget()
+        self.list.setMaximumHeight(110)
+        self.list.currentRowChanged.connect(self._on_row_change)
+        self.list.itemChanged.connect(self._on_item_change)
+        outer.addWidget(self.list)
+        row = QtWidgets.QHBoxLayout()
+        self.add_button = QtWidgets.QPushButton("Add")
+        self.add_button.clicked.connect(self.add_light)
+        self.remove_button = QtWidgets.QPushButton("Remove")
+        self.remove_button.clicked.connect(self.remove_light)
+        row.addWidget(self.add_button)
+        row.addWidget(self.remove_button)
+        outer.addLayout(row)
+
+        box = QtWidgets.QWidget()
+        f = form(box)
         self.type = combo(LIGHT_TYPES)
         self.type.currentTextChanged.connect(self._on_type_change)
         f.addRow("type", self.type)
         self.position = QtVectorEdit(3, -1000, 1000, 0.1)
-        self.position.value_changed.connect(self._on_position_change)
+        self.position.value_changed.connect(lambda v: self._edit_light("position", v))
         f.addRow("position", self.position)
         self.direction = QtVectorEdit(3, -1, 1, 0.05)
-        self.direction.value_changed.connect(self._on_direction_change)
+        self.direction.value_changed.connect(lambda v: self._edit_light("direction", v))
         f.addRow("direction", self.direction)
         self.colors = {}
         for name, label in (("ambient", "Ia ambient"), ("diffuse", "Id diffuse"),
                             ("specular", "Is specular")):
             edit = QtColorEdit(hi=4.0)
-            edit.value_changed.connect(lambda v, n=name: self._on_color_change(n, v))
+            edit.value_changed.connect(lambda v, n=name: self._edit_light(n, v))
             f.addRow(label, edit)
             self.colors[name] = edit
+        self.attenuation = QtVectorEdit(3, 0, 100, 0.05)
+        self.attenuation.value_changed.connect(lambda v: self._edit_light("attenuation", v))
+        f.addRow("attenuation kc kl kq", self.attenuation)
+        self.cutoff = QtWidgets.QDoubleSpinBox()
+        self.cutoff.setRange(0.0, 90.0)
+        self.cutoff.setDecimals(1)
+        self.cutoff.setSuffix(" deg")
+        self.cutoff.valueChanged.connect(lambda v: self._edit_light("spot_cutoff", float(v)))
+        f.addRow("spot cutoff", self.cutoff)
+        self.exponent = QtWidgets.QDoubleSpinBox()
+        self.exponent.setRange(0.0, 128.0)
+        self.exponent.setDecimals(1)
+        self.exponent.valueChanged.connect(lambda v: self._edit_light("spot_exponent", float(v)))
+        f.addRow("spot exponent", self.exponent)
+        outer.addWidget(box)
+        self.light_form = box
+
+        model = QtWidgets.QGroupBox("light model")
+        g = form(model)
+        self.global_ambient = QtColorEdit(hi=4.0)
+        self.global_ambient.value_changed.connect(
+            lambda v: self.edit("lighting.global_ambient", v))
+        g.addRow("global ambient", self.global_ambient)
+        self.local_viewer = QtWidgets.QCheckBox("local viewer (off: at infinity)")
+        self.local_viewer.toggled.connect(lambda on: self.edit("lighting.local_viewer", on))
+        g.addRow(self.local_viewer)
+        self.two_sided = combo(TWO_SIDED)
+        self.two_sided.currentTextChanged.connect(
+            lambda v: self.edit("lighting.two_sided", _TWO_SIDED_VALUE[v]))
+        g.addRow("two-sided", self.two_sided)
+        outer.addWidget(model)
+        outer.addStretch(1)
         self.refresh()
 
+    # -- model -> widgets -------------------------------------------------------------
     def refresh(self) -> None:
-        """Show the light."""
-        li = self.doc.scene.light
-        set_combo(self.type, li.type)
-        self.position.set_value(li.position)
-        self.direction.set_value(li.direction)
-        self.position.setEnabled(li.type == "point")
-        self.direction.setEnabled(li.type == "directional")
-        for name, edit in self.colors.items():
-            edit.set_value(getattr(li, name))
+        """Show the lights, the selected one, and the light model."""
+        lights = self.doc.scene.lights
+        self.current = max(0, min(self.current, len(lights) - 1))
+        widgets = [self.list, self.type, self.position, self.direction, self.attenuation,
+                   self.cutoff, self.exponent, self.global_ambient, self.local_viewer,
+                   self.two_sided, *self.colors.values()]
+        blocked = [w.blockSignals(True) for w in widgets]
+        try:
+            self.list.clear()
+            for j, li in enumerate(lights):
+                item = QtWidgets.QListWidgetItem(describe(j, li))
+                item.setFlags(item.flags() | QtCore.Qt.ItemFlag.ItemIsUserCheckable)
+                item.setCheckState(QtCore.Qt.CheckState.Checked if li.enabled
+                                   else QtCore.Qt.CheckState.Unchecked)
+                self.list.addItem(item)
+            if lights:
+                self.list.setCurrentRow(self.current)
+            self.add_button.setEnabled(len(lights) < MAX_LIGHTS)
+            self.remove_button.setEnabled(bool(lights))
+            self.light_form.setEnabled(bool(lights))
+            if lights:
+                li = lights[self.current]
+                set_combo(self.type, li.type)
+                self.position.set_value(li.position)
+                self.direction.set_value(li.direction)
+                self.attenuation.set_value(li.attenuation)
+                self.cutoff.setValue(min(li.spot_cutoff, 90.0))
+                self.exponent.setValue(li.spot_exponent)
+                for name, edit in self.colors.items():
+                    edit.set_value(getattr(li, name))
+                self.position.setEnabled(li.type != "directional")
+                self.direction.setEnabled(li.type != "point")
+                self.attenuation.setEnabled(li.type != "directional")
+                self.cutoff.setEnabled(li.type == "spot")
+                self.exponent.setEnabled(li.type == "spot")
+            lm = self.doc.scene.lighting
+            self.global_ambient.set_value(lm.global_ambient)
+            self.local_viewer.setChecked(lm.local_viewer)
+            set_combo(self.two_sided, {True: "on", False: "off"}.get(lm.two_sided, "auto"))
+        finally:
+            for w, b in zip(widgets, blocked):
+                w.blockSignals(b)
+
+    # -- widgets -> model -------------------------------------------------------------
+    def _key(self, name: str) -> str:
+        return f"lights.{self.current}.{name}"
+
+    def _edit_light(self, name: str, value) -> None:
+        if self.doc.scene.lights:
+            self.edit(self._key(name), value)
 
     def _on_type_change(self, v: str) -> None:
-        self.edit("light.type", v)
+        if not self.doc.scene.lights:
+            return
+        li = self.doc.scene.lights[self.current]
+        if v == "spot" and li.spot_cutoff == 180.0:
+            # a spot needs a cone: give it a 30 degree one with its type, as one edit
+            data = [x.model_dump() for x in self.doc.scene.lights]
+            data[self.current] |= {"type": "spot", "spot_cutoff": 30.0}
+            self.edit("lights", data)
+        else:
+            self._edit_light("type", v)
 
-    def _on_position_change(self, v: list) -> None:
-        self.edit("light.position", v)
+    def _on_row_change(self, row: int) -> None:
+        if row >= 0 and row != self.current:
+            self.current = row
+            self.refresh()
 
-    def _on_direction_change(self, v: list) -> None:
-        self.edit("light.direction", v)
+    def _on_item_change(self, item) -> None:
+        j = self.list.row(item)
+        on = item.checkState() == QtCore.Qt.CheckState.Checked
+        if 0 <= j < len(self.doc.scene.lights) and self.doc.scene.lights[j].enabled != on:
+            self.edit(f"lights.{j}.enabled", on)
 
-    def _on_color_change(self, name: str, v: list) -> None:
-        self.edit(f"light.{name}", v)
+    def add_light(self) -> None:
+        """Add a point light (a copy of the selected one's colours), and select it."""
+        lights = [li.model_dump() for li in self.doc.scene.lights]
+        if len(lights) >= MAX_LIGHTS:
+            return
+        new = Light().model_dump()
+        if lights:
+            new |= {k: lights[self.current][k] for k in ("ambient", "diffuse", "specular")}
+            new["position"] = [-x for x in new["position"][:2]] + [new["position"][2]]
+        if self.edit("lights", [*lights, new]):
+            self.current = len(lights)
+            self.refresh()
+
+    def remove_light(self) -> None:
+        """Remove the selected light."""
+        lights = [li.model_dump() for li in self.doc.scene.lights]
+        if not lights:
+            return
+        del lights[self.current]
+        if self.edit("lights", lights):
+            self.current = max(0, self.current - 1)
+            self.refresh()
