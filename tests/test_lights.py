@@ -143,7 +143,7 @@ def test_several_lights_add_and_disabled_ones_do_not():
     ({"lights": [{"spot_exponent": 200}]}, "[[lights]][0].spot_exponent", "128"),
     ({"lighting": {"two_sided": "sometimes"}}, "[lighting].two_sided", '"auto"'),
     ({"objects": [{"material": {"emission": [0, -1, 0]}}]},
-     "[[objects]][0].material.emission", ">= 0"),
+     "[[objects]][0].material.emission", "0..1e+06"),
 ])
 def test_light_errors_are_one_line_naming_the_field(data, field, words):
     with pytest.raises(SceneError) as info:
