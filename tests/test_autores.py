@@ -1,8 +1,9 @@
 """resolution = "auto": the choice meets the tolerance with few triangles, for every shipped scene.
 
 The shipped scenes are checked at a window whose longer side is 320 px (the "full size" of
-this test), with the choice probed at half that; ``benchmarks/autores_targets.py`` reports
-the same figures at the scenes' own window sizes.
+this test), with the choice probed at half that and confirmed at full size;
+``benchmarks/autores_targets.py`` reports the same figures at the scenes' own window sizes,
+against a full integer search, for every shape and interpolation.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ def _cases():
 
 @pytest.mark.slow
 @pytest.mark.parametrize(("path", "index"), list(_cases()))
-def test_auto_meets_tolerance_with_at_most_125_percent_of_the_ladder_minimum(path, index):
+def test_auto_meets_tolerance_within_110_percent_of_the_integer_minimum(path, index):
     scene = load_scene(path)
     full = probe_size(scene, 320)
     scene = apply_override(scene, "window.size", list(full))
@@ -36,18 +37,18 @@ def test_auto_meets_tolerance_with_at_most_125_percent_of_the_ladder_minimum(pat
     probe = ObjectProbe(scene, index, full)
     try:
         stats, tris = probe.error(choice.resolution)
-        ladder_min = None
-        for res in LADDER:  # exhaustive, from the coarsest: the first that meets is smallest
+        # every resolution with fewer than 1/1.10 of the choice's triangles, down to 0.7x
+        # the resolution (the error is not monotone, so each one, not a bisection)
+        cheaper = []
+        for res in range(max(LADDER[0], int(0.7 * choice.resolution)), choice.resolution):
             s, n = probe.error(res)
-            if s.metric(metric) <= tol:
-                ladder_min = (res, n)
-                break
+            if n * 1.10 < tris and s.metric(metric) <= tol:
+                cheaper.append((res, n, round(s.metric(metric), 3)))
     finally:
         probe.close()
-    assert ladder_min is not None, "no ladder step meets the tolerance at full size"
     assert choice.met
     assert stats.metric(metric) <= tol, (choice.summary(), stats)
-    assert tris <= 1.25 * ladder_min[1], (choice.summary(), ladder_min)
+    assert not cheaper, (choice.summary(), cheaper)
 
 
 def test_choice_follows_tolerance_and_shininess():
@@ -122,3 +123,44 @@ def test_mesh_auto_is_an_error(tmp_path):
 def test_shipped_scene_uses_auto():
     s = load_scene(SCENES_DIR / "auto_resolution.toml")
     assert all(o.resolution == "auto" for o in s.objects)
+
+
+class _FakeProbe:
+    """An object whose error is a given function of the resolution (no rendering)."""
+
+    curve = staticmethod(lambda res: 1.0)
+
+    def __init__(self, scene, index, size=None, band=None):
+        from types import SimpleNamespace
+
+        import numpy as np
+
+        self.metric = "mean"
+        self.reference = SimpleNamespace(mask=np.ones((2, 2), bool))
+
+    def error(self, res):
+        from types import SimpleNamespace
+
+        e = self.curve(res)
+        return SimpleNamespace(pixels=1, metric=lambda _m, e=e: e), res * res
+
+    def close(self):
+        pass
+
+
+def test_search_finds_the_integer_minimum_of_a_non_monotone_error(monkeypatch):
+    import vislight.lab.autores as autores
+
+    # meets from 40 up, and also at 37 (a dip: the parity of the rings, say), not at 38, 39
+    def curve(res):
+        return 0.9 if res >= 40 or res == 37 else 1.2
+
+    monkeypatch.setattr(_FakeProbe, "curve", staticmethod(curve))
+    monkeypatch.setattr(autores, "ObjectProbe", _FakeProbe)
+    s = parse_scene({"window": {"size": [160, 120]},
+                     "objects": [{"shape": "sphere", "resolution": "auto",
+                                  "material": {"shininess": 33.0}}]})
+    c = choose_resolution(s, 0, confirm=False)
+    assert c.met and c.resolution == 37, c.tried
+    # the bisection alone lands on 40 (ladder 32 fails, 48 meets); the look below finds 37
+    assert (40, 0.9) in c.tried

@@ -8,8 +8,11 @@ barely depend on the pixel count) and compared with the reference ray-cast once 
 size. The resolution ladder
 (:data:`LADDER`) is scanned from the coarsest step up until one meets
 ``tolerance * margin``; then the segments between that step and the one below are
-bisected, so the choice can fall between ladder steps. When no step meets it (flat
-shading of a highlight never converges), the finest step is chosen and ``met`` is false.
+bisected down to neighbours, and the :data:`LOOK_BELOW` resolutions below the answer are
+probed too (the error is not monotone in the resolution). Last, the choice is checked at
+the window's own size and stepped up while it misses there (``confirm``). When no step
+meets it (flat shading of a highlight never converges), the finest step is chosen and
+``met`` is false.
 
 Choices are cached by everything they depend on, so a scene view can call
 :func:`choose_resolution` on every rebuild.
@@ -25,13 +28,15 @@ from dataclasses import dataclass, field
 from vislight.core.errors import VislightError
 
 #: the resolution ladder (segments around), about 4 to 512
-LADDER = (4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512)
+LADDER = (3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512)
 #: the longer side of the probe window, pixels
 PROBE_SIZE = 400
 #: the silhouette band of the metrics at the window's size, pixels
 BAND = 2
-#: aim this far below the tolerance on the probe (the full-size render differs slightly)
-MARGIN = 0.85
+#: aim this far below the tolerance on the probe (the full-size check corrects the rest)
+MARGIN = 1.0
+#: how many resolutions below the bisection's answer are probed too
+LOOK_BELOW = 3
 
 _CACHE: OrderedDict[str, Choice] = OrderedDict()
 _CACHE_SIZE = 64
@@ -147,7 +152,30 @@ def _cache_key(scene, index: int, size, margin: float) -> str:
     return json.dumps([single, margin], sort_keys=True, default=str)
 
 
-def choose_resolution(scene, index: int, size=None, margin: float = MARGIN) -> Choice:
+def _confirm(scene, index: int, chosen: int, tol: float, tried: list, tris: dict):
+    """Check ``chosen`` at the window's own size; step up until it meets ``tol`` there.
+
+    The probe predicts the full-size error closely but not exactly (within about 2 % here),
+    and the search stops at the last resolution that meets the goal, so a full-size miss is
+    a few resolutions away at most. Returns (resolution, full-size error, met).
+    """
+    full = ObjectProbe(scene, index, tuple(scene.window.size))
+    try:
+        res = chosen
+        while True:
+            stats, n = full.error(res)
+            e = stats.metric(full.metric) if stats.pixels else 0.0
+            tried.append((res, e))
+            tris[res] = n
+            if e <= tol or res >= LADDER[-1]:
+                return res, e, e <= tol
+            res += max(1, res // 32)
+    finally:
+        full.close()
+
+
+def choose_resolution(scene, index: int, size=None, margin: float = MARGIN,
+                      confirm: bool = True) -> Choice:
     """Choose the coarsest resolution of object ``index`` that meets ``[quality]``.
 
     Parameters
@@ -160,6 +188,9 @@ def choose_resolution(scene, index: int, size=None, margin: float = MARGIN) -> C
         Probe window size (default: the window scaled to :data:`PROBE_SIZE`).
     margin : float
         Aim for ``tolerance * margin`` on the probe.
+    confirm : bool
+        Check the choice at the window's own size and step up while it misses there (one
+        reference ray-cast at full size; the error is then the full-size one).
 
     Returns
     -------
@@ -170,7 +201,7 @@ def choose_resolution(scene, index: int, size=None, margin: float = MARGIN) -> C
         raise VislightError('resolution = "auto" needs an analytic shape, not a mesh',
                             None, f"[[objects]][{index}].resolution")
     size = tuple(size or probe_size(scene))
-    key = _cache_key(scene, index, size, margin)
+    key = _cache_key(scene, index, size, margin) + str(confirm)
     if key in _CACHE:
         _CACHE.move_to_end(key)
         return _CACHE[key]
@@ -203,14 +234,27 @@ def choose_resolution(scene, index: int, size=None, margin: float = MARGIN) -> C
                 below = res
                 chosen_err = e
             if met and below is not None:
-                lo, hi = below, chosen  # lo fails, hi meets
-                while hi - lo > 1 and hi > 1.1 * lo:
+                lo, hi = below, chosen  # lo fails, hi meets: bisect to neighbours
+                while hi - lo > 1:
                     mid = (lo + hi) // 2
                     e = err(mid)
                     if e <= goal:
                         hi, chosen, chosen_err = mid, mid, e
                     else:
                         lo = mid
+            if met:
+                # the error is not monotone in the resolution (the parity of the rings, where
+                # the vertices fall under the highlight): look a few steps below the choice,
+                # and again below any that meets
+                known = dict(tried)
+                res = chosen - 1
+                while res >= max(LADDER[0], chosen - LOOK_BELOW):
+                    e = known[res] if res in known else err(res)
+                    if e <= goal:
+                        chosen, chosen_err = res, e
+                    res -= 1
+            if met and confirm and tuple(size) != tuple(scene.window.size):
+                chosen, chosen_err, met = _confirm(scene, index, chosen, tol, tried, tris)
     finally:
         probe.close()
     choice = Choice(
