@@ -9,7 +9,8 @@ DEB_PACKAGES=(xvfb xauth libegl1 libgl1 libegl-mesa0 libgl1-mesa-dri libglib2.0-
   libfontconfig1 libdbus-1-3
   libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0 libxcb-xinerama0
   libxcb-xkb1 libxkbcommon-x11-0 libxcb-cursor0 libxcb-shape0 libxcb-randr0 libxrender1
-  libxi6 libsm6 libice6 libxkbcommon0)
+  libxi6 libsm6 libice6 libxkbcommon0
+  paraview)  # pvbatch/pvpython/pvserver + Open MPI: tests/test_paraview.py
 
 missing=()
 if command -v dpkg >/dev/null 2>&1; then

@@ -23,6 +23,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "normals": ("vislight.cli.normals", "normals diagnostics and a render with the normals as arrows"),
     "transforms": ("vislight.cli.transforms", "normal-matrix error against anisotropy and shear"),
     "bench": ("vislight.cli.bench", "sweep shapes x shading x resolution: frame time against error"),
+    "paraview": ("vislight.cli.paraview", "write a pvbatch script: the scene in ParaView, our lighting"),
     "run": ("vislight.cli.run", "the main job without a display: render the shipped scenes to out/"),
 }
 

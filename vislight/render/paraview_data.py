@@ -1,0 +1,91 @@
+"""A scene object's triangles for ParaView: world-space pieces of a ``.pvtp`` file.
+
+The points are written in world coordinates (the object's model matrix applied here, in
+float64, as VTK applies the actor's matrix) and the normals in object space: the shader
+replacements of :mod:`vislight.render.paraview_shaders` take them through the scene's own
+normal matrix, as vislight's renderer does. The triangles are split into ``pieces``
+contiguous runs, each with only the points it uses, so that ``mpiexec -n K pvbatch`` reads
+one share per rank (ParaView's parallel reader hands the pieces out) and IceT composites.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from vislight import _vtk as vtk
+from vislight.core.atomic_write import atomic_output, write_text_atomic
+from vislight.core.geometry import TriMesh
+
+
+def world_points(mesh: TriMesh, world: np.ndarray) -> np.ndarray:
+    """The mesh's points through the 4x4 model matrix ``world`` (float64)."""
+    p = np.asarray(mesh.points, float)
+    return p @ np.asarray(world, float)[:3, :3].T + np.asarray(world, float)[:3, 3]
+
+
+def split_faces(n_faces: int, pieces: int) -> list[slice]:
+    """``pieces`` contiguous runs of faces, as even as can be (never an empty one)."""
+    pieces = max(1, min(int(pieces), n_faces))
+    edges = np.linspace(0, n_faces, pieces + 1).round().astype(int)
+    return [slice(a, b) for a, b in zip(edges[:-1], edges[1:])]
+
+
+def _piece_polydata(points, normals, faces) -> vtk.vtkPolyData:
+    numpy_to_vtk, numpy_to_vtkIdTypeArray = vtk.numpy_to_vtk, vtk.numpy_to_vtkIdTypeArray
+    used, local = np.unique(faces, return_inverse=True)
+    local = local.reshape(faces.shape)
+    poly = vtk.vtkPolyData()
+    pts = vtk.vtkPoints()
+    pts.SetData(numpy_to_vtk(np.ascontiguousarray(points[used], float), deep=True))
+    poly.SetPoints(pts)
+    conn = np.hstack([np.full((len(local), 1), 3), local]).astype(np.int64).ravel()
+    cells = vtk.vtkCellArray()
+    cells.SetCells(len(local), numpy_to_vtkIdTypeArray(conn, deep=True))
+    poly.SetPolys(cells)
+    if normals is not None:
+        arr = numpy_to_vtk(np.ascontiguousarray(normals[used], np.float32), deep=True)
+        arr.SetName("Normals")
+        poly.GetPointData().SetNormals(arr)
+    return poly
+
+
+def write_pieces(path: Path, mesh: TriMesh, world: np.ndarray, pieces: int = 2) -> Path:
+    """Write ``path`` (``.pvtp``) and its pieces ``path.stem_K.vtp`` beside it.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
+    path = Path(path)
+    points = world_points(mesh, world)
+    normals = None if mesh.normals is None else np.asarray(mesh.normals, np.float32)
+    faces = np.asarray(mesh.faces, np.int64)
+    sources = []
+    for k, run in enumerate(split_faces(len(faces), pieces)):
+        name = f"{path.stem}_{k}.vtp"
+        writer = vtk.vtkXMLPolyDataWriter()
+        writer.SetInputData(_piece_polydata(points, normals, faces[run]))
+        writer.SetDataModeToBinary()
+        with atomic_output(path.parent / name) as tmp:
+            writer.SetFileName(str(tmp))
+            if not writer.Write():
+                raise OSError(f"{path.parent / name}: VTK could not write it")
+        sources.append(name)
+    normals_xml = ('    <PPointData Normals="Normals">\n'
+                   '      <PDataArray type="Float32" Name="Normals" NumberOfComponents="3"/>\n'
+                   '    </PPointData>\n') if normals is not None else ""
+    text = ('<?xml version="1.0"?>\n'
+            '<VTKFile type="PPolyData" version="1.0" byte_order="LittleEndian" '
+            'header_type="UInt64">\n'
+            '  <PPolyData GhostLevel="0">\n'
+            f'{normals_xml}'
+            '    <PPoints>\n'
+            '      <PDataArray type="Float64" NumberOfComponents="3"/>\n'
+            '    </PPoints>\n'
+            + "".join(f'    <Piece Source="{s}"/>\n' for s in sources)
+            + '  </PPolyData>\n</VTKFile>\n')
+    write_text_atomic(path, text)
+    return path

@@ -1,0 +1,211 @@
+"""Our lighting as ParaView shader replacements: the same GLSL, with the uniforms baked in.
+
+ParaView (5.11) takes shader replacements on a representation as JSON (its
+``ShaderReplacements`` property, read only with ``UseShaderReplacements = 1``) but has no
+way to set custom uniforms. So the replacements are assembled exactly as
+:mod:`vislight.render.shader` assembles them for VTK (:data:`PROGRAMS`,
+:func:`replacement_code`: the same ``vislight/shaders/*.glsl`` files, no second copy of the
+equations), with a generated prelude that turns each uniform into a constant:
+
+* the values are the ones :class:`LightingUniforms` would set, recorded by giving it a
+  recorder in place of VTK's uniform tables (so every uniform the GLSL reads is covered,
+  whatever its name);
+* the uniforms it sets per frame, relative to the eye (the camera-relative model matrix
+  and light), become expressions of VTK's own matrices, so the lighting stays right when
+  the ParaView user turns the camera: the data are written in world coordinates, the
+  position is ``MCVCMatrix * vertexMC`` (view space: the eye at the origin, the same
+  lighting as camera-relative world space up to a rotation), the light is the world light
+  through ``MCVCMatrix``, and the normal matrices are composed with VTK's
+  ``normalMatrix`` (the rotation of world into view space for data in world coordinates).
+
+The fragment stage gets the view-space light and rotation from the vertex stage (``flat``
+varyings), as ParaView sets no uniform there either.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from vislight import _vtk as vtk
+from vislight.render.shader import (
+    LIGHT_IMPL,
+    PROGRAMS,
+    LightingUniforms,
+    install_replacements,
+    program_for,
+    replacement_code,
+)
+
+#: mat3 uniforms that take a vector into world space: composed with world -> view
+TO_WORLD = ("vlNormalMatrix", "vlFaceNormalMatrix")
+#: mat3 uniforms that take a world-space vector elsewhere: composed with view -> world
+FROM_WORLD = ("vlFaceToObject",)
+#: what the generated code calls the view rotation and the view-space light
+VIEW_ROT = "vlPvViewRot"
+
+_GLSL_TYPES = {"i": "int", "f": "float", "2f": "vec2", "3f": "vec3", "4f": "vec4",
+               "Matrix3x3": "mat3", "Matrix4x4": "mat4"}
+_ARRAY_TYPES = {"1iv": "int", "1fv": "float", "2fv": "vec2", "3fv": "vec3", "4fv": "vec4"}
+_WIDTH = {"int": 1, "float": 1, "vec2": 2, "vec3": 3, "vec4": 4, "mat3": 9, "mat4": 16}
+
+
+class UniformRecorder:
+    """Stands in for VTK's ``vtkUniforms``: keeps the last value of each ``SetUniform*``."""
+
+    def __init__(self):
+        self.values: dict[str, tuple[str, tuple]] = {}
+
+    def __getattr__(self, method: str):
+        if not method.startswith("SetUniform"):
+            raise AttributeError(method)
+        kind = method[len("SetUniform"):]
+
+        def setter(name, *args):
+            self.values[name] = (kind, args)
+
+        return setter
+
+
+def _float(x: float) -> str:
+    s = f"{float(x):.9g}"
+    return s if any(c in s for c in ".en") else s + ".0"
+
+
+def _literal(glsl_type: str, values) -> str:
+    flat = [float(v) for v in np.ravel(values)]
+    if glsl_type == "int":
+        return str(int(flat[0]))
+    if glsl_type == "float":
+        return _float(flat[0])
+    return f"{glsl_type}({', '.join(_float(v) for v in flat)})"
+
+
+def _declaration(name: str, kind: str, args: tuple) -> tuple[str, str]:
+    """``(glsl type, "const TYPE NAME = VALUE;")`` for one recorded uniform."""
+    if kind in _GLSL_TYPES:
+        t = _GLSL_TYPES[kind]
+        return t, f"const {t} {name} = {_literal(t, args[0])};"
+    if kind in _ARRAY_TYPES:  # SetUniform3fv(name, count, values)
+        t = _ARRAY_TYPES[kind]
+        count, values = int(args[0]), np.ravel(args[1])
+        w = _WIDTH[t]
+        items = ", ".join(_literal(t, values[k * w:(k + 1) * w]) for k in range(count))
+        return f"{t}[{count}]", f"const {t} {name}[{count}] = {t}[{count}]({items});"
+    raise ValueError(f"uniform {name}: SetUniform{kind} has no GLSL constant form here")
+
+
+def record_uniforms(scene, index: int, world: np.ndarray):
+    """What :class:`LightingUniforms` sets for object ``index``, and which of it is per eye.
+
+    Returns
+    -------
+    values : dict
+        Uniform name -> (setter kind, args), with the eye at the world origin (so the
+        eye-relative uniforms hold their world-space values).
+    per_eye : set of str
+        The uniforms :meth:`LightingUniforms.set_eye` sets (they change with the camera).
+    program : str
+        The program (``PROGRAMS`` key) that draws the object.
+    """
+    actor = vtk.vtkActor()
+    install_replacements(actor)
+    lu = LightingUniforms(actor)
+    rec = UniformRecorder()
+    lu._stages = (rec,)  # the two stages get the same values; record them once
+    lu.set_all(scene, index, np.zeros(3), world)
+    at_origin = dict(rec.values)
+    moved = UniformRecorder()
+    lu._stages = (moved,)
+    lu.set_eye(np.array([1.0, 2.0, 3.0]))
+    return at_origin, set(moved.values), actor.vislight_program
+
+
+def _check_model_rel(name: str, kind: str, args: tuple, world: np.ndarray) -> None:
+    got = np.asarray(args[0], float).reshape(4, 4).T  # column-major
+    if kind != "Matrix4x4" or not np.allclose(got, world):
+        raise ValueError(f"per-frame uniform {name} is not the camera-relative model matrix: "
+                         "the ParaView generator does not know how to replace it")
+
+
+def view_matrix(camera) -> np.ndarray:
+    """VTK's world-to-view matrix for the scene's ``[camera]`` (as ``set_camera`` sets it)."""
+    cam = vtk.vtkCamera()
+    cam.SetPosition(*camera.position)
+    cam.SetFocalPoint(*camera.focal_point)
+    cam.SetViewUp(*camera.view_up)
+    cam.OrthogonalizeViewUp()
+    m = cam.GetViewTransformMatrix()
+    return np.array([[m.GetElement(i, j) for j in range(4)] for i in range(4)])
+
+
+def preludes(scene, index: int, world: np.ndarray) -> tuple[str, str, str, str]:
+    """The generated GLSL of one object: (vertex decl, vertex impl, fragment decl, program)."""
+    values, per_eye, program = record_uniforms(scene, index, world)
+    view = view_matrix(scene.camera)
+    consts, vs_defs, fs_defs, vs_impl = [], [], [], []
+    # the rotation of world into view space: the columns of VTK's MCVCMatrix normalised
+    # (ParaView's mapper may shift and scale the coordinates per axis, which MCVCMatrix
+    # undoes, so neither it nor normalMatrix is the bare rotation)
+    vs_defs.append(f"#define {VIEW_ROT}_of(m) mat3(normalize(m[0].xyz), normalize(m[1].xyz), "
+                   "normalize(m[2].xyz))")
+    vs_defs.append(f"#define {VIEW_ROT}VS {VIEW_ROT}_of(MCVCMatrix)")
+    vs_out, fs_in = [f"flat out mat3 {VIEW_ROT};"], [f"flat in mat3 {VIEW_ROT};"]
+    vs_impl.append(f"{VIEW_ROT} = {VIEW_ROT}VS;")
+    for name in sorted(values):
+        kind, args = values[name]
+        t, decl = _declaration(name, kind, args)
+        if name in per_eye and t == "mat4":
+            _check_model_rel(name, kind, args, world)
+            vs_defs.append(f"#define {name} MCVCMatrix")
+        elif name in per_eye and t.startswith("vec4"):
+            # a light, position (w = 1) or direction (w = 0): into the view space of the
+            # scene's camera, baked (ParaView can tell the shader no world position)
+            n = t[len("vec4"):]  # "" or "[N]"
+            lights = np.asarray(args[-1], float).reshape(-1, 4) @ view.T
+            kind_vc = "4fv" if n else "4f"
+            vc_args = (len(lights), lights.ravel()) if n else (lights[0],)
+            consts.append(_declaration(name, kind_vc, vc_args)[1])
+        elif name in per_eye:
+            raise ValueError(f"per-frame uniform {name} ({t}) has no ParaView form here")
+        elif name in TO_WORLD:
+            consts.append(decl.replace(f" {name}", f" {name}_w", 1))
+            vs_defs.append(f"#define {name} ({VIEW_ROT}VS * {name}_w)")
+            fs_defs.append(f"#define {name} ({VIEW_ROT} * {name}_w)")
+        elif name in FROM_WORLD:
+            consts.append(decl.replace(f" {name}", f" {name}_w", 1))
+            vs_defs.append(f"#define {name} ({name}_w * transpose({VIEW_ROT}VS))")
+            fs_defs.append(f"#define {name} ({name}_w * transpose({VIEW_ROT}))")
+        elif t == "mat3" or t == "mat4":
+            raise ValueError(f"uniform {name} ({t}): is it a world-space matrix? The ParaView "
+                             "generator must be told (TO_WORLD / FROM_WORLD)")
+        else:
+            consts.append(decl)
+    head = ("// generated by `vislight paraview`: the uniforms of vislight/shaders baked in "
+            f"for object {index}")
+    vs_dec = "\n".join([head, *consts, *vs_out, *vs_defs]) + "\n"
+    fs_dec = "\n".join([head, *consts, *fs_in, *fs_defs]) + "\n"
+    vs_set = "  " + "\n  ".join(vs_impl) + "\n"
+    return vs_dec, vs_set, fs_dec, program
+
+
+def paraview_replacements(scene, index: int, world: np.ndarray) -> list[dict]:
+    """ParaView's ``ShaderReplacements`` (as a list) that light object ``index`` our way.
+
+    Each replacement keeps VTK's tag at its start where VTK must still put its own code
+    there (ParaView applies a replacement before VTK's substitution of the tag), and
+    leaves it out at the fragment stage's ``Light::Impl``, which ours replaces.
+    """
+    vs_dec, vs_set, fs_dec, program = preludes(scene, index, world)
+    if program != program_for(scene.shading_for(index).interpolation):
+        raise ValueError("program mismatch")  # pragma: no cover - a LightingUniforms change
+    out = []
+    for stage, tag, _first, files in PROGRAMS[program]:
+        code = replacement_code(files)
+        if tag == LIGHT_IMPL and stage == "fragment":
+            text = code
+        elif tag == LIGHT_IMPL:
+            text = f"{tag}\n{vs_set}{code}"
+        else:
+            text = f"{tag}\n{vs_dec if stage == 'vertex' else fs_dec}{code}"
+        out.append({"type": stage, "original": tag, "replacement": text})
+    return out
