@@ -40,9 +40,10 @@ def _piece_polydata(points, normals, faces) -> vtk.vtkPolyData:
     pts = vtk.vtkPoints()
     pts.SetData(numpy_to_vtk(np.ascontiguousarray(points[used], float), deep=True))
     poly.SetPoints(pts)
-    conn = np.hstack([np.full((len(local), 1), 3), local]).astype(np.int64).ravel()
+    offsets = np.arange(0, 3 * len(local) + 1, 3, dtype=np.int64)
     cells = vtk.vtkCellArray()
-    cells.SetCells(len(local), numpy_to_vtkIdTypeArray(conn, deep=True))
+    cells.SetData(numpy_to_vtkIdTypeArray(offsets, deep=True),
+                  numpy_to_vtkIdTypeArray(local.astype(np.int64).ravel(), deep=True))
     poly.SetPolys(cells)
     if normals is not None:
         arr = numpy_to_vtk(np.ascontiguousarray(normals[used], np.float32), deep=True)
