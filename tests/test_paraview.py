@@ -197,3 +197,32 @@ def test_transforms_lights_and_models_stay_lit_our_way(variant, tmp_path):
     assert cli_main(["render", str(scene_path), "-o", str(ours), *sets]) == 0
     err, pixels = _interior_error(tmp_path / "pv.png", ours)
     assert pixels > 20000 and err <= 0.5, f"{variant}: mean {err:.3f}/255"
+
+
+@needs_paraview
+@pytest.mark.slow
+def test_a_pvpython_client_renders_through_a_pvserver(tmp_path):
+    # pvserver cannot be bound to loopback only: server and client run in a private
+    # network namespace (no one else can reach the port); the server renders, as on a
+    # cluster, and exits when the client disconnects
+    unshare, pvserver = shutil.which("unshare"), shutil.which("pvserver")
+    if unshare is None or pvserver is None:
+        pytest.skip("needs unshare and pvserver")
+    if subprocess.run([unshare, "-n", "true"], capture_output=True).returncode != 0:
+        pytest.skip("unshare -n is not permitted here (needs root or user namespaces)")
+    script = _generate(SCENES_DIR / "default.toml", tmp_path)
+    log = tmp_path / "server.log"
+    shell = (
+        "ip link set lo up; "
+        f"{pvserver} --server-port=11171 > {log} 2>&1 & "
+        f"for i in $(seq 200); do grep -q Accepting {log} && break; sleep 0.1; done; "
+        f"pvpython {script} --server localhost:11171 --screenshot {tmp_path / 'remote.png'}; "
+        "rc=$?; wait; exit $rc"
+    )
+    out = _pvbatch([unshare, "-n", "sh", "-c", shell], tmp_path)
+    assert "Client connected" in log.read_text()
+    ours = tmp_path / "ours.png"
+    assert cli_main(["render", str(SCENES_DIR / "default.toml"), "-o", str(ours)]) == 0
+    err, pixels = _interior_error(tmp_path / "remote.png", ours)
+    assert pixels > 100000 and err <= 0.5, err
+    print(f"\npvserver + pvpython client, default scene: {out['seconds']:.2f} s", file=sys.stderr)
