@@ -43,9 +43,14 @@ def make_window(scene_path: str | None = None, size=DEFAULT_SIZE, settings=None)
     from vislight_ui.main_window import QtMainWindow
 
     from vislight.core.resources import DEFAULT_SCENE
+    from vislight.render.preflight import load_checked
     from vislight.scene import SceneDocument
 
-    doc = SceneDocument.open(scene_path or DEFAULT_SCENE)
+    path = scene_path or DEFAULT_SCENE
+    scene, warnings = load_checked(path)  # the one load path: what `vislight render` accepts
+    for warning in warnings:
+        print(f"warning: {path}: {warning}", file=sys.stderr)
+    doc = SceneDocument(scene, path)
     if scene_path is None:
         doc.path = None  # edits of the default scene are saved somewhere else
     win = QtMainWindow(doc, settings=settings)
@@ -53,8 +58,8 @@ def make_window(scene_path: str | None = None, size=DEFAULT_SIZE, settings=None)
     return win
 
 
-def screenshot(win, out: str | Path) -> None:
-    """Render every view, let Qt paint, and save a grab of the whole window."""
+def screenshot(win, out: str | Path, inputs=()) -> None:
+    """Render every view, let Qt paint, and save a grab of the whole window (atomically)."""
     from PySide6 import QtCore, QtWidgets
 
     app = QtWidgets.QApplication.instance()
@@ -63,10 +68,9 @@ def screenshot(win, out: str | Path) -> None:
         app.processEvents(QtCore.QEventLoop.ProcessEventsFlag.AllEvents, 50)
     win.hide_stray_tab_bars()
     win.render_all()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    if not win.grab().save(str(out), "PNG"):
-        raise VislightError("cannot write the screenshot", str(out))
+    from vislight_ui.grab import save_widget
+
+    save_widget(win, out, inputs=inputs, option="--screenshot")
 
 
 def run_app(args: argparse.Namespace) -> int:
@@ -77,12 +81,25 @@ def run_app(args: argparse.Namespace) -> int:
     from PySide6 import QtCore
 
     settings = None
+    inputs: list = []
     if getattr(args, "screenshot", None):
+        from vislight.cli.outputs import check_output_file
+
+        inputs = [Path(args.scene)] if getattr(args, "scene", None) else []
+        check_output_file(args.screenshot, "--screenshot", inputs=inputs)
         # a screenshot uses the default layout, not the user's remembered one
         settings = QtCore.QSettings(QtCore.QSettings.Format.IniFormat,
                                     QtCore.QSettings.Scope.UserScope, "vislight", "screenshot")
         settings.clear()
     win = make_window(getattr(args, "scene", None), size, settings)
+    from vislight.cli import signals
+    from vislight.scene import autosave
+
+    # Ctrl-C / SIGTERM: keep the unsaved scene first, then leave with one line
+    signals.on_signal(lambda: autosave.keep_document(win.doc))
+    wake = QtCore.QTimer(win)  # Python's handlers run only when Python runs: wake it
+    wake.timeout.connect(lambda: None)
+    wake.start(200)
     win.show()
     app.processEvents()
     if not getattr(args, "screenshot", None):
@@ -90,8 +107,12 @@ def run_app(args: argparse.Namespace) -> int:
     win.render_all()
     win.statusBar().showMessage(f"first frame after {time.perf_counter() - t0:.2f} s", 8000)
     if getattr(args, "screenshot", None):
+        from vislight.cli.common import scene_inputs
+
+        if inputs:
+            inputs = scene_inputs(win.doc.scene, inputs[0])
         try:
-            screenshot(win, args.screenshot)
+            screenshot(win, args.screenshot, inputs)
         finally:
             win.close()
         print(f"wrote {args.screenshot}")
