@@ -73,8 +73,16 @@ def run_app(args: argparse.Namespace) -> int:
     """Open the main window; with ``--screenshot`` render, save and exit."""
     t0 = time.perf_counter()
     size = parse_size(getattr(args, "size", None))
+    lesson = getattr(args, "lesson", None)
+    if lesson is not None:
+        from vislight.lessons import lesson_by_number
+
+        lesson_by_number(lesson)  # a lesson that does not exist: one line, before any window
     app = application()
     from PySide6 import QtCore
+    from vislight_ui import translation
+
+    translation.install(app, getattr(args, "lang", None))
 
     settings = None
     if getattr(args, "screenshot", None):
@@ -85,6 +93,8 @@ def run_app(args: argparse.Namespace) -> int:
     win = make_window(getattr(args, "scene", None), size, settings)
     win.show()
     app.processEvents()
+    if lesson is not None:
+        win.show_lessons(lesson)
     if not getattr(args, "screenshot", None):
         win.offer_recovery()  # unsaved work a previous session kept on exit
     win.render_all()

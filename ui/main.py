@@ -24,6 +24,10 @@ def add_gui_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--screenshot", metavar="OUT.png",
                    help="render the window, save it to OUT.png and exit")
     p.add_argument("--size", metavar="WxH", default=None, help="window size (default 1400x900)")
+    p.add_argument("--lesson", metavar="N", type=int, default=None,
+                   help="open the Lessons dock on lesson N (Help > Lessons)")
+    p.add_argument("--lang", choices=("en", "hr"), default=None,
+                   help="the GUI's language (default: the system locale's, else English)")
 
 
 def run_gui(args: argparse.Namespace) -> int:
@@ -55,7 +59,10 @@ def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if wants_gui(argv):
         argv = ["gui", *argv[1:2]] if len(argv) > 1 and not argv[1].startswith("-") else ["gui"]
-    return cli.main(argv, extra={"gui": ("vislight_ui.main_gui_command", "open the desktop GUI")})
+    return cli.main(argv, extra={
+        "gui": ("vislight_ui.main_gui_command", "open the desktop GUI"),
+        "lesson": ("vislight_ui.lesson_command", "open the GUI on a lesson (or --screenshot it)"),
+    })
 
 
 if __name__ == "__main__":

@@ -211,6 +211,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         for dock in self.docks.values():
             v.addAction(dock.toggleViewAction())
         h = bar.addMenu("&Help")
+        self._action(h, "&Lessons", lambda: self.show_lessons(), "F1")
         self._action(h, "&About", self._on_about_click)
         self._update_recent_menu()
 
@@ -431,6 +432,12 @@ class QtMainWindow(QtWidgets.QMainWindow):
             if flush:
                 flush()
         QtWidgets.QApplication.processEvents()
+
+    def show_lessons(self, number: int | None = None) -> bool:
+        """Open the Lessons dock on lesson ``number`` (the last one seen when None)."""
+        from vislight_ui.lessons import attach
+
+        return attach(self).show_lesson(number)
 
     def _on_about_click(self) -> None:
         QtWidgets.QMessageBox.about(

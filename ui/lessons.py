@@ -1,0 +1,369 @@
+"""The Lessons dock: the lecture step by step, each step a scene to change and tasks to do.
+
+A lesson (:mod:`vislight.lessons`) puts its scene into the window's document (edit it
+freely; *Reset* brings the lesson's back), shows its text and formula, the formula with
+the numbers of the probed point filled in (or of the object's middle when nothing is
+probed), and its "try this" tasks, ticked while met: the checks are evaluated on the
+document after every change. Tasks once done are remembered in QSettings, with the lesson
+last open.
+
+The window's hooks are small: Help > Lessons and ``vislight gui --lesson N`` call
+:func:`attach` (the dock is built on first use).
+"""
+
+from __future__ import annotations
+
+from PySide6 import QtCore, QtWidgets
+from vislight_ui import translation
+
+from vislight.core.errors import VislightError
+from vislight.lessons import Lesson, fill, formula_values, light_at_view_point, load_lessons
+
+DONE_KEY = "lessons/done"
+CURRENT_KEY = "lessons/current"
+
+
+def tr(text: str) -> str:
+    """Translate a string of this module (context ``Lessons``)."""
+    return QtCore.QCoreApplication.translate("Lessons", text)
+
+
+class QtLessonsPanel(QtWidgets.QWidget):
+    """The lesson browser: text, live formula, tasks, next / previous / reset.
+
+    Parameters
+    ----------
+    doc : SceneDocument
+        The window's document; a lesson's scene replaces its scene.
+    settings : QSettings
+        Where the progress is kept.
+    probe : QtProbePanel, optional
+        Its ``result`` (the probed point) feeds the live formula.
+    rendered : Signal, optional
+        Emitted after each frame (the probe draws after a pick): the formula follows it.
+    confirm : callable, optional
+        ``confirm() -> bool`` before a lesson replaces unsaved edits of another scene.
+
+    Signals
+    -------
+    error(str)
+        A one-line problem (shown in the status bar).
+    """
+
+    error = QtCore.Signal(str)
+
+    def __init__(self, doc, settings: QtCore.QSettings, probe=None, rendered=None, confirm=None,
+                 lessons: list[Lesson] | None = None, parent=None):
+        super().__init__(parent)
+        self.doc = doc
+        self.settings = settings
+        self.probe = probe
+        self.confirm = confirm
+        self.lessons = lessons if lessons is not None else load_lessons()
+        self.lesson: Lesson | None = None
+        self.met: list[bool] = []
+        self._ours = False  # the document holds a lesson's scene (edited or not)
+        self._replacing = False
+        self._probe_seen = None  # the probe result the formula shows
+        self._build()
+        self._timer = QtCore.QTimer(self, singleShot=True, interval=120)
+        self._timer.timeout.connect(self.evaluate)
+        doc.changed.connect(self._on_doc_change)
+        self._rendered = rendered
+        if rendered is not None:
+            rendered.connect(self._on_frame)
+
+    # -- building -----------------------------------------------------------------------
+    def _build(self) -> None:
+        lay = QtWidgets.QVBoxLayout(self)
+        lay.setContentsMargins(6, 6, 6, 6)
+        row = QtWidgets.QHBoxLayout()
+        self.prev_button = QtWidgets.QPushButton(tr("◀ Previous"))
+        self.prev_button.setToolTip(tr("The previous lesson"))
+        self.prev_button.clicked.connect(self.previous)
+        self.chooser = QtWidgets.QComboBox()
+        self.chooser.setToolTip(tr("Choose a lesson"))
+        self.chooser.setSizeAdjustPolicy(
+            QtWidgets.QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
+        self.chooser.setMinimumContentsLength(12)
+        self.chooser.activated.connect(lambda i: self.show_lesson(i + 1))
+        self.next_button = QtWidgets.QPushButton(tr("Next ▶"))
+        self.next_button.setToolTip(tr("The next lesson"))
+        self.next_button.clicked.connect(self.next)
+        row.addWidget(self.prev_button)
+        row.addWidget(self.chooser, 1)
+        row.addWidget(self.next_button)
+        lay.addLayout(row)
+        self.text = QtWidgets.QTextBrowser()
+        self.text.setOpenExternalLinks(False)
+        self.text.setMinimumHeight(160)
+        lay.addWidget(self.text, 3)
+        self.live_title = QtWidgets.QLabel()
+        self.live_title.setWordWrap(True)
+        lay.addWidget(self.live_title)
+        self.live = QtWidgets.QLabel()
+        self.live.setTextFormat(QtCore.Qt.TextFormat.RichText)
+        self.live.setWordWrap(True)
+        self.live.setTextInteractionFlags(QtCore.Qt.TextInteractionFlag.TextSelectableByMouse)
+        lay.addWidget(self.live)
+        self.tasks_box = QtWidgets.QGroupBox(tr("Try this"))
+        self.tasks_layout = QtWidgets.QGridLayout(self.tasks_box)
+        self.tasks_layout.setColumnStretch(1, 1)
+        lay.addWidget(self.tasks_box)
+        self.task_boxes: list[QtWidgets.QCheckBox] = []
+        self.task_labels: list[QtWidgets.QLabel] = []
+        bottom = QtWidgets.QHBoxLayout()
+        self.progress = QtWidgets.QLabel()
+        self.reset_button = QtWidgets.QPushButton(tr("Reset the scene"))
+        self.reset_button.setToolTip(tr("Bring back the lesson's own scene"))
+        self.reset_button.clicked.connect(self.reset)
+        bottom.addWidget(self.progress, 1)
+        bottom.addWidget(self.reset_button)
+        lay.addLayout(bottom)
+        self._fill_chooser()
+
+    def _fill_chooser(self) -> None:
+        done = self.done_tasks()
+        lang = translation.language()
+        self.chooser.blockSignals(True)
+        current = self.chooser.currentIndex()
+        self.chooser.clear()
+        for les in self.lessons:
+            mark = " ✓" if all(t.id in done for t in les.tasks) else ""
+            self.chooser.addItem(f"{les.number}. {les.title[lang]}{mark}")
+        if current >= 0:
+            self.chooser.setCurrentIndex(current)
+        self.chooser.blockSignals(False)
+
+    # -- progress -------------------------------------------------------------------------
+    def done_tasks(self) -> set[str]:
+        """Ids of the tasks done at some time (kept in the settings)."""
+        value = self.settings.value(DONE_KEY, [])
+        if isinstance(value, str):
+            value = [value]
+        return {str(v) for v in (value or [])}
+
+    def _remember(self, ids: set[str]) -> None:
+        done = self.done_tasks()
+        if ids - done:
+            self.settings.setValue(DONE_KEY, sorted(done | ids))
+            self.settings.sync()
+            self._fill_chooser()
+
+    def remembered_lesson(self) -> int:
+        """The lesson open last time (1 when none)."""
+        try:
+            n = int(self.settings.value(CURRENT_KEY, 1))
+        except (TypeError, ValueError):
+            n = 1
+        return n if 1 <= n <= len(self.lessons) else 1
+
+    # -- lessons --------------------------------------------------------------------------
+    def show_lesson(self, number: int | None = None, *, load_scene: bool = True) -> bool:
+        """Open lesson ``number`` (1-based; the remembered one when None).
+
+        The lesson's scene replaces the document's (after ``confirm`` when there are unsaved
+        edits of another scene). Returns False when the user kept their scene.
+        """
+        number = self.remembered_lesson() if number is None else int(number)
+        if not 1 <= number <= len(self.lessons):
+            self.error.emit(f"no lesson {number}; there are lessons 1..{len(self.lessons)}")
+            return False
+        lesson = self.lessons[number - 1]
+        if load_scene and not self._load(lesson):
+            return False
+        self.lesson = lesson
+        self.settings.setValue(CURRENT_KEY, number)
+        self._show_text()
+        self.evaluate()
+        return True
+
+    def _load(self, lesson: Lesson) -> bool:
+        if self.doc.dirty and not self._ours and self.confirm is not None and not self.confirm():
+            return False
+        try:
+            scene = lesson.scene()
+        except VislightError as exc:
+            self.error.emit(exc.one_line())
+            return False
+        self.doc.path = None  # Save asks where: a lesson file is not a plain scene file
+        self._replacing = True
+        try:
+            self.doc.replace(scene)
+        finally:
+            self._replacing = False
+        self._ours = True
+        return True
+
+    def reset(self) -> None:
+        """Bring back the lesson's scene (the edits are dropped)."""
+        if self.lesson is not None:
+            self._ours = True  # no question: the user asked for it
+            self._load(self.lesson)
+            self.evaluate()
+
+    def next(self) -> None:
+        """Open the next lesson."""
+        if self.lesson is not None and self.lesson.number < len(self.lessons):
+            self.show_lesson(self.lesson.number + 1)
+
+    def previous(self) -> None:
+        """Open the previous lesson."""
+        if self.lesson is not None and self.lesson.number > 1:
+            self.show_lesson(self.lesson.number - 1)
+
+    # -- showing --------------------------------------------------------------------------
+    def _show_text(self) -> None:
+        les, lang = self.lesson, translation.language()
+        self.chooser.setCurrentIndex(les.number - 1)
+        self.prev_button.setEnabled(les.number > 1)
+        self.next_button.setEnabled(les.number < len(self.lessons))
+        self.text.setHtml(
+            f"<h3>{les.number}. {les.title[lang]}</h3>{les.text[lang]}"
+            f"<p align='center' style='font-size: large'>{les.formula}</p>")
+        for w in (*self.task_boxes, *self.task_labels):
+            self.tasks_layout.removeWidget(w)
+            w.deleteLater()
+        self.task_boxes, self.task_labels = [], []
+        for i, task in enumerate(les.tasks):
+            box = QtWidgets.QCheckBox()
+            box.setAttribute(QtCore.Qt.WidgetAttribute.WA_TransparentForMouseEvents)
+            box.setFocusPolicy(QtCore.Qt.FocusPolicy.NoFocus)
+            box.setToolTip(tr("Ticked while the task is met"))
+            label = QtWidgets.QLabel(task.text[lang])
+            label.setWordWrap(True)
+            label.setTextFormat(QtCore.Qt.TextFormat.RichText)
+            self.tasks_layout.addWidget(box, i, 0, QtCore.Qt.AlignmentFlag.AlignTop)
+            self.tasks_layout.addWidget(label, i, 1)
+            self.task_boxes.append(box)
+            self.task_labels.append(label)
+
+    def evaluate(self) -> list[bool]:
+        """Check every task on the document now; tick them and remember the ones met."""
+        if self.lesson is None:
+            return []
+        scene = self.doc.scene
+        self.met = [task.met(scene) for task in self.lesson.tasks]
+        done = self.done_tasks()
+        lang = translation.language()
+        for task, box, label, met in zip(self.lesson.tasks, self.task_boxes, self.task_labels,
+                                         self.met):
+            box.setChecked(met)
+            before = (not met and task.id in done)
+            label.setText(task.text[lang] + (f" <i>({tr('done before')})</i>" if before else ""))
+        self._remember({t.id for t, m in zip(self.lesson.tasks, self.met) if m})
+        done = self.done_tasks()
+        n_done = sum(t.id in done for t in self.lesson.tasks)
+        n_lessons = sum(all(t.id in done for t in les.tasks) for les in self.lessons)
+        self.progress.setText(
+            tr("Tasks done: {0} of {1}. Lessons done: {2} of {3}.")
+            .format(n_done, len(self.lesson.tasks), n_lessons, len(self.lessons)))
+        self.update_formula()
+        return self.met
+
+    def update_formula(self) -> None:
+        """Fill the live formula from the probed point, or from the object's middle."""
+        if self.lesson is None:
+            return
+        scene = self.doc.scene
+        res = self.probed()
+        self._probe_seen = res
+        if res is not None and res.index < len(scene.objects):
+            point = res
+            where = tr("At the probed point of object {0}:").format(res.index)
+        else:
+            index = min(self.lesson.object, len(scene.objects) - 1)
+            try:
+                point = light_at_view_point(scene, index)
+            except (VislightError, ValueError, ArithmeticError):
+                point = None
+            where = tr("At the middle of object {0} (probe a point: View > Probe):").format(index)
+        values = None
+        if point is not None:
+            try:
+                values = formula_values(scene, point)
+            except (VislightError, ValueError, ArithmeticError, IndexError):
+                values = None
+        self.live_title.setText(where)
+        self.live.setText(fill(self.lesson.live, values))
+
+    # -- following the document -----------------------------------------------------------
+    def _on_doc_change(self, key: str) -> None:
+        if not key and not self._replacing:
+            self._ours = False  # another scene was opened
+        self._timer.start()
+
+    def probed(self):
+        """The probe's result while probe mode is on (else None)."""
+        if self.probe is None or not getattr(self.probe, "active", False):
+            return None
+        return self.probe.result
+
+    def _on_frame(self, *_args) -> None:
+        if self.probed() is not self._probe_seen:
+            self.update_formula()
+
+    def flush(self) -> None:
+        """Evaluate now if a change is pending (before a screenshot)."""
+        if self._timer.isActive():
+            self._timer.stop()
+            self.evaluate()
+
+    def detach(self) -> None:
+        """Stop following the document and the frames."""
+        self._timer.stop()
+        self.doc.changed.disconnect(self._on_doc_change)
+        if self._rendered is not None:
+            self._rendered.disconnect(self._on_frame)
+            self._rendered = None
+
+
+def _make_room(win, dock) -> None:
+    """Room for the text: wider than the panels, most of the column's height."""
+    win.resizeDocks([dock], [440], QtCore.Qt.Orientation.Horizontal)
+    column = win.centralWidget().height() if win.centralWidget() is not None else win.height()
+    probe = win.docks.get("Probe")
+    if probe is not None and probe.isVisible() and not probe.isFloating():
+        win.resizeDocks([probe], [190], QtCore.Qt.Orientation.Vertical)
+    win.resizeDocks([dock], [int(column * 0.75)], QtCore.Qt.Orientation.Vertical)
+
+
+def attach(win) -> QtLessonsPanel:
+    """The window's Lessons panel, built and docked on first use (right, over Transform)."""
+    panel = getattr(win, "lessons", None)
+    if panel is not None:
+        win.lessons_dock.show()
+        win.lessons_dock.raise_()
+        return panel
+
+    def confirm() -> bool:
+        answer = QtWidgets.QMessageBox.question(
+            win, "vislight",
+            tr("Replace the unsaved scene with the lesson's? A copy is kept for recovery."))
+        if answer != QtWidgets.QMessageBox.StandardButton.Yes:
+            return False
+        win.keep_unsaved()
+        return True
+
+    panel = QtLessonsPanel(win.doc, win.settings, probe=getattr(win, "probe", None),
+                           rendered=win.viewport.rendered, confirm=confirm)
+    panel.error.connect(win.show_error)
+    dock = QtWidgets.QDockWidget(tr("Lessons"), win)
+    dock.setObjectName("dock-lessons")
+    scroll = QtWidgets.QScrollArea()
+    scroll.setWidgetResizable(True)
+    scroll.setHorizontalScrollBarPolicy(QtCore.Qt.ScrollBarPolicy.ScrollBarAlwaysOff)
+    scroll.setWidget(panel)
+    dock.setWidget(scroll)
+    right = QtCore.Qt.DockWidgetArea.RightDockWidgetArea
+    win.addDockWidget(right, dock)
+    beside = win.docks.get("Transform")
+    if beside is not None and not beside.isFloating():
+        win.tabifyDockWidget(beside, dock)
+    dock.show()
+    dock.raise_()
+    _make_room(win, dock)
+    QtCore.QTimer.singleShot(0, lambda: _make_room(win, dock))  # again once laid out
+    win.lessons, win.lessons_dock = panel, dock
+    win.panels.append(panel)
+    return panel

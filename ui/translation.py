@@ -1,0 +1,55 @@
+"""The GUI's language: English, or Croatian (the lecture's), through Qt's translations.
+
+The Croatian strings live in ``ui/i18n/vislight_hr.ts`` (Qt Linguist's format, edited by
+hand or in Linguist) and ship compiled as ``vislight_hr.qm`` (``make translations`` runs
+``pyside6-lrelease``). :func:`install` loads it, with Qt's own Croatian strings (the
+buttons of standard dialogs), into the application. The language is ``--lang`` when given,
+else the system locale's when it is one of :data:`LANGUAGES`, else English.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from PySide6 import QtCore
+
+LANGUAGES = ("en", "hr")
+I18N_DIR = Path(__file__).resolve().parent / "i18n"
+_state = {"lang": "en", "translators": []}
+
+
+def choose(lang: str | None = None) -> str:
+    """The language to use: ``lang`` if given, else the system locale's, else ``"en"``."""
+    if lang:
+        return lang
+    system = QtCore.QLocale.system().name().split("_")[0].lower()
+    return system if system in LANGUAGES else "en"
+
+
+def install(app: QtCore.QCoreApplication, lang: str | None = None) -> str:
+    """Load the translations of ``lang`` (see :func:`choose`) into ``app``; return it.
+
+    Installing again replaces the previous language.
+    """
+    lang = choose(lang)
+    if lang not in LANGUAGES:
+        raise ValueError(f"unknown language {lang!r}; expected one of {', '.join(LANGUAGES)}")
+    for t in _state["translators"]:
+        app.removeTranslator(t)
+    _state["translators"] = []
+    if lang != "en":
+        ours = QtCore.QTranslator(app)
+        if not ours.load(str(I18N_DIR / f"vislight_{lang}.qm")):
+            raise FileNotFoundError(f"missing translation {I18N_DIR / f'vislight_{lang}.qm'}")
+        qt = QtCore.QTranslator(app)
+        qt_dir = QtCore.QLibraryInfo.path(QtCore.QLibraryInfo.LibraryPath.TranslationsPath)
+        for t in (ours, qt) if qt.load(f"qtbase_{lang}", qt_dir) else (ours,):
+            app.installTranslator(t)
+            _state["translators"].append(t)
+    _state["lang"] = lang
+    return lang
+
+
+def language() -> str:
+    """The language installed last (``"en"`` before any)."""
+    return _state["lang"]
