@@ -223,6 +223,8 @@ class QtLessonsPanel(QtWidgets.QWidget):
             f"<p align='center' style='font-size: large'>{les.formula}</p>")
         for w in (*self.task_boxes, *self.task_labels):
             self.tasks_layout.removeWidget(w)
+            w.hide()
+            w.setParent(None)
             w.deleteLater()
         self.task_boxes, self.task_labels = [], []
         for i, task in enumerate(les.tasks):
