@@ -5,7 +5,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.vislight-installed
 
-.PHONY: run test lint bench bench-quick screenshots clean setup
+.PHONY: run test lint bench bench-quick screenshots lessons translations clean setup
 
 $(STAMP): pyproject.toml scripts/setup.sh
 	bash scripts/setup.sh
@@ -35,6 +35,14 @@ screenshots: $(STAMP)
 	xvfb-run -a -s "-screen 0 1600x1000x24" $(VENV)/bin/vislight gui \
 		data/scenes/lecture_vs_corrected.toml --screenshot docs/images/gui_main.png
 	xvfb-run -a -s "-screen 0 1600x1000x24" $(PY) -m vislight_ui.screenshots docs/images
+
+# docs/lessons: a page per lesson with its screenshots in English and Croatian
+lessons: $(STAMP)
+	xvfb-run -a -s "-screen 0 1600x1000x24" $(PY) -m vislight_ui.lesson_docs docs/lessons
+
+# the GUI's tr() strings into ui/i18n/vislight_hr.ts, and its compiled .qm
+translations: $(STAMP)
+	$(PY) scripts/translations.py update release missing
 
 clean:
 	rm -rf out .pytest_cache

@@ -15,17 +15,13 @@ from __future__ import annotations
 
 from PySide6 import QtCore, QtWidgets
 from vislight_ui import translation
+from vislight_ui.translation import tr
 
 from vislight.core.errors import VislightError
 from vislight.lessons import Lesson, fill, formula_values, light_at_view_point, load_lessons
 
 DONE_KEY = "lessons/done"
 CURRENT_KEY = "lessons/current"
-
-
-def tr(text: str) -> str:
-    """Translate a string of this module (context ``Lessons``)."""
-    return QtCore.QCoreApplication.translate("Lessons", text)
 
 
 class QtLessonsPanel(QtWidgets.QWidget):
@@ -252,7 +248,8 @@ class QtLessonsPanel(QtWidgets.QWidget):
                                          self.met):
             box.setChecked(met)
             before = (not met and task.id in done)
-            label.setText(task.text[lang] + (f" <i>({tr('done before')})</i>" if before else ""))
+            note = tr("done before")
+            label.setText(task.text[lang] + (f" <i>({note})</i>" if before else ""))
         self._remember({t.id for t, m in zip(self.lesson.tasks, self.met) if m})
         done = self.done_tasks()
         n_done = sum(t.id in done for t in self.lesson.tasks)

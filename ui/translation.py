@@ -1,8 +1,9 @@
 """The GUI's language: English, or Croatian (the lecture's), through Qt's translations.
 
-The Croatian strings live in ``ui/i18n/vislight_hr.ts`` (Qt Linguist's format, edited by
-hand or in Linguist) and ship compiled as ``vislight_hr.qm`` (``make translations`` runs
-``pyside6-lrelease``). :func:`install` loads it, with Qt's own Croatian strings (the
+Every GUI string goes through :func:`tr`. The Croatian strings live in
+``ui/i18n/vislight_hr.ts`` (Qt Linguist's format, edited by hand or in ``pyside6-linguist``)
+and ship compiled as ``vislight_hr.qm``: ``make translations`` runs ``pyside6-lupdate``
+(new strings of the sources into the .ts) and ``pyside6-lrelease`` (the .qm). :func:`install` loads it, with Qt's own Croatian strings (the
 buttons of standard dialogs), into the application. The language is ``--lang`` when given,
 else the system locale's when it is one of :data:`LANGUAGES`, else English.
 """
@@ -16,6 +17,15 @@ from PySide6 import QtCore
 LANGUAGES = ("en", "hr")
 I18N_DIR = Path(__file__).resolve().parent / "i18n"
 _state = {"lang": "en", "translators": []}
+
+
+def tr(text: str) -> str:
+    """Translate one GUI string (Qt's ``QCoreApplication.translate``, one context for all).
+
+    Write the literal inside the call, ``tr("Open...")``, so that ``pyside6-lupdate`` finds
+    it; a string chosen at run time is marked with ``QT_TR_NOOP("...")`` where it is written.
+    """
+    return QtCore.QCoreApplication.translate("", text)
 
 
 def choose(lang: str | None = None) -> str:

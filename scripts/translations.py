@@ -1,0 +1,106 @@
+"""Keep the GUI's translations in step with its sources (``make translations``).
+
+    .venv/bin/python scripts/translations.py update    # new tr() strings into the .ts
+    .venv/bin/python scripts/translations.py release   # compile the .ts into the shipped .qm
+    .venv/bin/python scripts/translations.py missing   # list strings not yet translated
+    .venv/bin/python scripts/translations.py fill=hr.tsv  # set translations: "en<TAB>hr" lines
+
+``update`` runs PySide6's ``pyside6-lupdate`` over every ``ui/**/*.py`` (without line
+numbers, so a moved string changes nothing); ``release`` its ``pyside6-lrelease``.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+UI = ROOT / "ui"
+TS = UI / "i18n" / "vislight_hr.ts"
+QM = TS.with_suffix(".qm")
+
+
+def tool(name: str) -> str:
+    """A Qt tool PySide6 ships in its package folder (``lupdate``, ``lrelease``)."""
+    import PySide6
+
+    here = Path(PySide6.__file__).parent / name
+    if here.exists():
+        return str(here)
+    found = shutil.which(f"pyside6-{name}") or shutil.which(name)
+    if not found:
+        raise SystemExit(f"error: {name} not found (it comes with PySide6)")
+    return found
+
+
+def sources() -> list[str]:
+    """The GUI's Python files, relative to the repository."""
+    return sorted(str(p.relative_to(ROOT)) for p in UI.rglob("*.py"))
+
+
+def update(ts: Path = TS) -> None:
+    """Add the sources' new strings to ``ts`` (translations kept, vanished ones dropped)."""
+    subprocess.run([tool("lupdate"), "-locations", "none", "-no-obsolete",
+                    "-target-language", "hr_HR", *sources(), "-ts", str(ts)],
+                   cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+
+
+def release(ts: Path = TS, qm: Path = QM) -> None:
+    """Compile ``ts`` into ``qm``."""
+    subprocess.run([tool("lrelease"), str(ts), "-qm", str(qm)], check=True,
+                   stdout=subprocess.DEVNULL)
+
+
+def messages(ts: Path = TS) -> dict[str, str | None]:
+    """Source -> translation (None where unfinished) of a .ts file."""
+    out = {}
+    for m in ET.parse(ts).getroot().iter("message"):
+        t = m.find("translation")
+        done = t is not None and t.get("type") not in ("unfinished", "vanished", "obsolete")
+        out[m.findtext("source")] = (t.text or "") if done else None
+    return out
+
+
+def fill(mapping: dict[str, str], ts: Path = TS) -> int:
+    """Write translations (source -> Croatian) into ``ts``; return how many were set."""
+    tree = ET.parse(ts)
+    n = 0
+    for m in tree.getroot().iter("message"):
+        src = m.findtext("source")
+        if src in mapping:
+            t = m.find("translation")
+            t.text = mapping[src]
+            t.attrib.pop("type", None)
+            n += 1
+    text = ET.tostring(tree.getroot(), encoding="unicode")
+    ts.write_text('<?xml version="1.0" encoding="utf-8"?>\n<!DOCTYPE TS>\n' + text + "\n",
+                  encoding="utf-8")
+    return n
+
+
+def main(argv: list[str]) -> int:
+    """Run the subcommands given."""
+    for cmd in argv or ["update", "release"]:
+        if cmd == "update":
+            update()
+        elif cmd == "release":
+            release()
+        elif cmd.startswith("fill="):
+            # fill=FILE.tsv: lines "English<TAB>Croatian"
+            rows = Path(cmd[5:]).read_text(encoding="utf-8").splitlines()
+            pairs = dict(r.split("\t", 1) for r in rows if "\t" in r)
+            print(f"{fill(pairs)} translations set", file=sys.stderr)
+        elif cmd == "missing":
+            missing = [s for s, t in messages().items() if t is None]
+            print("\n".join(missing))
+            print(f"{len(missing)} untranslated", file=sys.stderr)
+        else:
+            raise SystemExit(f"error: unknown command {cmd!r}; expected update, release, missing")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,160 @@
+"""Languages: the Croatian translation is complete, shipped compiled, and leaves nothing English.
+
+The walk looks at every text a user can read in the window (menus and their actions, dock
+titles, labels, buttons, check boxes, group boxes, tabs, tool tips, combo box items) with
+the Croatian translation installed; each must be a Croatian translation from
+``ui/i18n/vislight_hr.ts``, the lesson's own Croatian text, or made only of numbers,
+symbols and the scene format's own words (``sphere``, ``phong``, ``fragment``: the values a
+scene file holds, which stay as they are written).
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import re
+import shutil
+import sys
+from pathlib import Path
+
+import pytest
+from gui_support import gui_window  # noqa: F401 - the fixture
+
+ROOT = Path(__file__).resolve().parent.parent
+spec = importlib.util.spec_from_file_location("translations", ROOT / "scripts" / "translations.py")
+translations = importlib.util.module_from_spec(spec)
+sys.modules["translations"] = translations
+spec.loader.exec_module(translations)
+
+pytestmark = pytest.mark.gui
+
+
+def test_every_string_has_its_croatian_translation():
+    msgs = translations.messages()
+    assert len(msgs) > 10
+    missing = [s for s, t in msgs.items() if not t]
+    assert missing == [], f"untranslated: {missing[:10]}"
+
+
+def test_the_ts_holds_every_tr_string_of_the_sources(tmp_path):
+    ts = tmp_path / "check.ts"
+    shutil.copy(translations.TS, ts)
+    translations.update(ts)
+    assert set(translations.messages(ts)) == set(translations.messages()), \
+        "run `make translations`: the sources' strings and the .ts differ"
+
+
+def test_the_shipped_qm_is_the_compiled_ts(tmp_path):
+    qm = tmp_path / "check.qm"
+    translations.release(translations.TS, qm)
+    assert qm.read_bytes() == translations.QM.read_bytes(), "run `make translations`"
+
+
+# -- the walk -----------------------------------------------------------------------------
+
+def _format_words() -> set[str]:
+    from vislight.lessons import QUANTITIES
+    from vislight.scene import schema
+    from vislight.scene.materials import load_presets
+
+    words = set()
+    for name in ("SHAPES", "MODELS", "INTERPOLATIONS", "TERMS", "NORMAL_MATRICES",
+                 "NORMAL_SOURCES", "APEX_MODES"):
+        for v in getattr(schema, name, ()):
+            words.update(re.findall(r"[A-Za-z]+", v))
+    for v in load_presets():
+        words.update(re.findall(r"[A-Za-z]+", v))
+    words.update(QUANTITIES)
+    # symbols of the lecture's equations and units
+    words.update({"R", "G", "B", "x", "y", "z", "n", "l", "r", "v", "c", "f", "p", "ka", "kd", "ks",
+                  "Ia", "Id", "Is", "M", "ms", "px", "deg", "Gouraud", "Phong", "Blinn", "GLSL",
+                  "VTK", "vislight", "cos", "RGB", "PNG", "toml", "max", "min"})
+    return words
+
+
+def readable_texts(win) -> list[tuple[str, str]]:
+    """(where, text) for every text a user can read in the window."""
+    from PySide6 import QtGui, QtWidgets
+
+    out = [("window title", win.windowTitle().split(" - ")[-1])]
+    for w in win.findChildren(QtWidgets.QWidget):
+        kind = type(w).__name__
+        if isinstance(w, QtWidgets.QLabel):
+            out.append((kind, w.text()))
+        elif isinstance(w, QtWidgets.QAbstractButton):
+            out.append((kind, w.text()))
+        elif isinstance(w, QtWidgets.QGroupBox):
+            out.append((kind, w.title()))
+        elif isinstance(w, QtWidgets.QDockWidget):
+            out.append((kind, w.windowTitle()))
+        elif isinstance(w, QtWidgets.QMenu):
+            out.append((kind, w.title()))
+        elif isinstance(w, QtWidgets.QTabBar):
+            out += [(kind, w.tabText(i)) for i in range(w.count())]
+        elif isinstance(w, QtWidgets.QComboBox):
+            out += [(kind, w.itemText(i)) for i in range(w.count())]
+        elif isinstance(w, QtWidgets.QLineEdit):
+            out.append((kind, w.placeholderText()))
+        if w.toolTip():
+            out.append((f"{kind} tooltip", w.toolTip()))
+    for a in win.findChildren(QtGui.QAction):
+        out.append(("action", a.text()))
+        if a.toolTip() and a.toolTip() != a.text().replace("&", ""):
+            out.append(("action tooltip", a.toolTip()))
+    return [(k, t) for k, t in out if t and t.strip()]
+
+
+def _plain(text: str) -> str:
+    text = re.sub(r"<[^>]+>", " ", text)
+    return text.replace("&nbsp;", " ").replace("&amp;", "&").replace("&lt;", "<").replace("&gt;", ">")
+
+
+def untranslated(win, lesson_texts: list[str]) -> list[tuple[str, str]]:
+    """The texts that are neither Croatian translations nor format words."""
+    hr = {t for t in translations.messages().values() if t}
+    patterns = [re.compile("^" + re.sub(r"\\\{\d+\\\}", ".*?", re.escape(t)) + "$", re.S)
+                for t in hr if "{" in t]
+    words = _format_words()
+    bad = []
+    for where, text in readable_texts(win):
+        if text in hr or text.replace("&", "") in {h.replace("&", "") for h in hr}:
+            continue
+        if any(p.match(text) for p in patterns):
+            continue
+        if any(text in lt or _plain(text).strip() in _plain(lt) for lt in lesson_texts):
+            continue
+        letters = re.findall(r"[A-Za-zČčĆćĐđŠšŽž]+", _plain(text).replace("&", ""))
+        if all(w in words for w in letters):
+            continue
+        bad.append((where, text))
+    return bad
+
+
+@pytest.mark.xfail(strict=True, reason="the GUI's own strings are wrapped in tr() after the merge")
+def test_no_english_left_in_the_croatian_window(gui_window, qtbot):  # noqa: F811
+    from PySide6 import QtWidgets
+    from vislight_ui import translation
+
+    from vislight.lessons import load_lessons
+
+    app = QtWidgets.QApplication.instance()
+    translation.install(app, "hr")
+    try:
+        win = gui_window()
+        win.show_lessons(6)
+        win.render_all()
+        les = load_lessons()
+        lesson_texts = [les[5].text["hr"], les[5].formula, les[5].live, les[5].title["hr"],
+                        *[t.text["hr"] for t in les[5].tasks],
+                        *[f"{x.number}. {x.title['hr']}" for x in les]]
+        bad = untranslated(win, lesson_texts)
+        assert bad == [], f"{len(bad)} English texts: {bad[:15]}"
+        assert win.lessons.tasks_box.title() == "Pokušaj"
+    finally:
+        translation.install(app, "en")
+
+
+def test_the_english_window_is_english(gui_window):  # noqa: F811
+    win = gui_window()
+    win.show_lessons(6)
+    assert win.lessons.tasks_box.title() == "Try this"
+    assert win.lessons.lesson.title["en"] in win.lessons.text.toPlainText()
