@@ -45,7 +45,8 @@ def page(lesson: Lesson, count: int) -> str:
     out = [f"# {lesson.number}. {lesson.title['en']} / {lesson.title['hr']}", "",
            " · ".join(nav), "",
            f"`vislight lesson {lesson.number}` (Croatian: `vislight lesson {lesson.number} --lang hr`);"
-           f" the scene and tasks: [`data/lessons/{lesson.path.name}`](../../data/lessons/{lesson.path.name}).",
+           f" the scene and tasks: [`data/lessons/{lesson.path.name}`]"
+           f"(../../data/lessons/{lesson.path.name}).",
            "", f"<p align=\"center\">{lesson.formula}</p>", ""]
     for lang in ("en", "hr"):
         out += [f"## {LANG_NAMES[lang]}", "", f"![lesson {lesson.number}, {LANG_NAMES[lang]}]"

@@ -3,8 +3,9 @@
 Every GUI string goes through :func:`tr`. The Croatian strings live in
 ``ui/i18n/vislight_hr.ts`` (Qt Linguist's format, edited by hand or in ``pyside6-linguist``)
 and ship compiled as ``vislight_hr.qm``: ``make translations`` runs ``pyside6-lupdate``
-(new strings of the sources into the .ts) and ``pyside6-lrelease`` (the .qm). :func:`install` loads it, with Qt's own Croatian strings (the
-buttons of standard dialogs), into the application. The language is ``--lang`` when given,
+(new strings of the sources into the .ts) and ``pyside6-lrelease`` (the .qm).
+:func:`install` loads it, with Qt's own Croatian strings (the buttons of standard
+dialogs), into the application. The language is ``--lang`` when given,
 else the system locale's when it is one of :data:`LANGUAGES`, else English.
 """
 
