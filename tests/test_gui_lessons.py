@@ -116,3 +116,30 @@ def test_lesson_number_out_of_range_is_one_line(capsys):
     assert main(["lesson", "13"]) == 2
     err = capsys.readouterr().err.strip()
     assert err == "error: --lesson: no lesson 13; there are lessons 1..12"
+
+
+def test_lesson_screenshots_in_both_languages(tmp_path):
+    """``vislight lesson N --screenshot`` (as the docs make them), English and Croatian."""
+    import os
+    import subprocess
+    import sys
+
+    import numpy as np
+    from PIL import Image
+
+    shots = {}
+    for lang in ("en", "hr"):
+        out = tmp_path / f"lesson4.{lang}.png"
+        cmd = [sys.executable, "-m", "vislight_ui.main", "lesson", "4", "--screenshot", str(out),
+               "--lang", lang, "--size", "1200x800"]
+        env = {**os.environ, "HOME": str(tmp_path)}  # the user's settings stay untouched
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120, env=env)
+        assert proc.returncode == 0, proc.stderr
+        assert proc.stdout.strip() == f"wrote {out}"
+        shots[lang] = np.asarray(Image.open(out).convert("RGB"))
+    en, hr = shots["en"], shots["hr"]
+    assert en.shape == hr.shape == (800, 1200, 3)
+    for img in (en, hr):
+        assert img.std() > 20, "a window, not a blank picture"
+    assert (np.abs(en.astype(int) - hr.astype(int)).max(axis=2) > 40).mean() > 0.005, \
+        "the Croatian window reads differently"
