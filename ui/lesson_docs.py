@@ -15,7 +15,9 @@ import subprocess
 import sys
 from pathlib import Path
 
-from vislight.lessons import Lesson, load_lessons
+from vislight.lessons import QUANTITIES, Lesson, load_lessons
+from vislight.lessons.checks import OPS
+from vislight.lessons.formula import VALUE_NAMES
 
 WIDTH = 1000
 LANG_NAMES = {"en": "English", "hr": "Hrvatski"}
@@ -73,6 +75,22 @@ def index(lessons: list[Lesson]) -> str:
            "| # | lesson | lekcija |", "|---|---|---|"]
     out += [f"| {les.number} | [{les.title['en']}]({les.path.stem}.md) | {les.title['hr']} |"
             for les in lessons]
+    out += ["", "## Writing a lesson", "",
+            "A lesson is `data/lessons/NN-name.toml`: an ordinary scene file (everything but "
+            "`[lesson]` goes through the scene loader) plus a `[lesson]` table with `title` and "
+            "`text` in `en` and `hr` (rich text: `<b>`, `<i>`, `<sub>`, `<sup>`, `<p>`), the "
+            "`formula`, the `live` formula (`{name}` is a number of the probed point: "
+            + ", ".join(f"`{n}`" for n in VALUE_NAMES) + "), the `object` it follows, and two or "
+            "three `[[lesson.tasks]]`, each a `text` per language, a `check` and the `solution` "
+            "edits the tests perform. A bad file is one line naming the file and the field.", "",
+            "A check is `{ key = \"objects.0.material.shininess\", op = \">\", value = 45 }` (a "
+            "scene value), `{ quantity = \"...\", object = 0, channel = \"r\", op, value }` (a "
+            "measured quantity; `channel` r, g, b, max, min or sum for per-channel ones), or "
+            "`{ all = [...] }` / `{ any = [...] }`. Operators: "
+            + ", ".join(f"`{o}`" for o in OPS) + ". Nothing is evaluated as code.", "",
+            "| quantity | unit | what |", "|---|---|---|"]
+    out += [f"| `{q.name}` | {q.unit or ('RGB' if q.rgb else '')} | {q.doc} |"
+            for q in QUANTITIES.values()]
     return "\n".join(out) + "\n"
 
 

@@ -165,6 +165,18 @@ def chord_error_pct(scene, index: int) -> float | None:
     return None if res is None else 100.0 * (1.0 - math.cos(math.pi / max(3, res)))
 
 
+_AT_VIEW_DOCS = {
+    "n_dot_l": "n . l at the object's middle: the cosine of Lambert's law (negative: unlit).",
+    "r_dot_v": "r . v at the object's middle: the reflected ray against the camera direction.",
+    "brightness": "The lecture's v_svjetlina at the object's middle: dot(l, n), n as the "
+                  "normal matrix leaves it (not re-normalised).",
+    "ambient": "The ambient term Ia ka at the object's middle, per channel.",
+    "diffuse": "The diffuse term Id kd max(n . l, 0) at the object's middle, per channel.",
+    "specular": "The specular term Is ks (r . v)^n at the object's middle, per channel.",
+    "color": "The sum of the three terms at the object's middle, before the clamp, per channel.",
+}
+
+
 def _at_view(term: str) -> Callable:
     def q(scene, index: int):
         pl = light_at_view_point(scene, index)
@@ -178,7 +190,7 @@ def _at_view(term: str) -> Callable:
             return float(np.dot(pl.l, pl.normal))
         return getattr(pl, term)
 
-    q.__doc__ = f"``{term}`` at the object's point (see the module docstring)."
+    q.__doc__ = _AT_VIEW_DOCS[term]
     return q
 
 
