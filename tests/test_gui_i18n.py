@@ -158,3 +158,18 @@ def test_the_english_window_is_english(gui_window):  # noqa: F811
     win.show_lessons(6)
     assert win.lessons.tasks_box.title() == "Try this"
     assert win.lessons.lesson.title["en"] in win.lessons.text.toPlainText()
+
+
+def test_language_is_chosen_by_option_then_locale(qapp):
+    from PySide6 import QtCore
+    from vislight_ui import translation
+
+    assert translation.choose("hr") == "hr"
+    system = QtCore.QLocale.system().name().split("_")[0]
+    assert translation.choose(None) == (system if system in ("en", "hr") else "en")
+    with pytest.raises(ValueError, match="unknown language 'de'"):
+        translation.install(qapp, "de")
+    assert translation.install(qapp, "hr") == "hr" == translation.language()
+    assert translation.tr("Try this") == "Pokušaj"
+    assert translation.install(qapp, "en") == "en"
+    assert translation.tr("Try this") == "Try this"
