@@ -4,8 +4,8 @@
 
 (``make lessons``). Each language is one process (Qt's translations are chosen at start):
 ``--lang en`` or ``--lang hr`` writes that language's screenshots ``NN-name.LANG.png``
-(the window at 1400x900, scaled to 1000 px wide, 256 colours); the pages are written after
-both. ``--pages-only`` rewrites the pages alone.
+(the window at 1400x900, cut to the view and the Lessons dock, at most 900 px wide, 256
+colours dithered); the pages are written after both. ``--pages-only`` rewrites the pages alone.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from vislight.lessons import QUANTITIES, Lesson, load_lessons
 from vislight.lessons.checks import OPS
 from vislight.lessons.formula import VALUE_NAMES
 
-WIDTH = 1000
+WIDTH = 900
 LANG_NAMES = {"en": "English", "hr": "Hrvatski"}
 
 
@@ -94,14 +94,38 @@ def index(lessons: list[Lesson]) -> str:
     return "\n".join(out) + "\n"
 
 
+def _box(win) -> tuple[int, int, int, int]:
+    """The view and the Lessons dock, in window pixels: (left, top, right, bottom)."""
+    view = win.centralWidget()
+    dock = win.lessons_dock
+    tl = view.mapTo(win, view.rect().topLeft())
+    dtl = dock.mapTo(win, dock.rect().topLeft())
+    bottom = max(tl.y() + view.height(), dtl.y() + dock.height())
+    return tl.x(), 0, max(tl.x() + view.width(), dtl.x() + dock.width()), bottom
+
+
+def crop(path: Path, box: tuple[int, int, int, int]) -> None:
+    """Keep the part of a screenshot a lesson is about (the view and the dock)."""
+    from PIL import Image
+
+    img = Image.open(path)
+    scale = img.width / max(box[2], 1) if box[2] > img.width else 1.0
+    img.crop(tuple(round(v * scale) for v in box)).save(path)
+
+
 def shrink(path: Path, width: int = WIDTH) -> None:
-    """Scale a screenshot to ``width`` and keep 256 colours (small PNGs for the docs)."""
+    """Scale a screenshot to ``width`` and keep 256 colours, dithered.
+
+    Small PNGs for the docs (about 60 KB); a palette without dithering bands the shading
+    into rings that look like a coarse mesh.
+    """
     from PIL import Image
 
     img = Image.open(path).convert("RGB")
     if img.width > width:
         img = img.resize((width, round(img.height * width / img.width)), Image.Resampling.LANCZOS)
-    img.quantize(colors=256, method=Image.Quantize.MEDIANCUT).save(path, optimize=True)
+    palette = img.quantize(256)
+    img.quantize(palette=palette, dither=Image.Dither.FLOYDSTEINBERG).save(path, optimize=True)
 
 
 def screenshots(folder: Path, lang: str) -> list[Path]:
@@ -125,6 +149,7 @@ def screenshots(folder: Path, lang: str) -> list[Path]:
             win.show_lessons(lesson.number)
             path = folder / f"{lesson.path.stem}.{lang}.png"
             screenshot(win, path)
+            crop(path, _box(win))
             shrink(path)
             out.append(path)
     finally:
