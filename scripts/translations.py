@@ -1,9 +1,9 @@
-"""Keep the GUI's translations in step with its sources (``make translations``).
+r"""Keep the GUI's translations in step with its sources (``make translations``).
 
     .venv/bin/python scripts/translations.py update    # new tr() strings into the .ts
     .venv/bin/python scripts/translations.py release   # compile the .ts into the shipped .qm
     .venv/bin/python scripts/translations.py missing   # list strings not yet translated
-    .venv/bin/python scripts/translations.py fill=hr.tsv  # set translations: "en<TAB>hr" lines
+    .venv/bin/python scripts/translations.py fill=hr.tsv  # "en<TAB>hr" lines, \n for newlines
 
 ``update`` runs PySide6's ``pyside6-lupdate`` over every ``ui/**/*.py`` (without line
 numbers, so a moved string changes nothing); ``release`` its ``pyside6-lrelease``.
@@ -91,7 +91,8 @@ def main(argv: list[str]) -> int:
         elif cmd.startswith("fill="):
             # fill=FILE.tsv: lines "English<TAB>Croatian"
             rows = Path(cmd[5:]).read_text(encoding="utf-8").splitlines()
-            pairs = dict(r.split("\t", 1) for r in rows if "\t" in r)
+            pairs = {a.replace("\\n", "\n"): b.replace("\\n", "\n")
+                     for a, b in (r.split("\t", 1) for r in rows if "\t" in r)}
             print(f"{fill(pairs)} translations set", file=sys.stderr)
         elif cmd == "missing":
             missing = [s for s, t in messages().items() if t is None]

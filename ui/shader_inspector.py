@@ -14,6 +14,7 @@ import re
 
 from PySide6 import QtGui, QtWidgets
 from vislight_ui.panels.base import QtPanel
+from vislight_ui.translation import tr
 
 from vislight.core.errors import ShaderError
 from vislight.core.resources import SHADER_DIR
@@ -58,9 +59,9 @@ class QtShaderInspector(QtPanel):
         self.snippet.setFont(font)
         el.addWidget(self.snippet, 1)
         row = QtWidgets.QHBoxLayout()
-        self.apply_button = QtWidgets.QPushButton("Apply snippet")
+        self.apply_button = QtWidgets.QPushButton(tr("Apply snippet"))
         self.apply_button.clicked.connect(lambda: self.apply_snippet(self.snippet.toPlainText()))
-        self.clear_button = QtWidgets.QPushButton("Remove snippet")
+        self.clear_button = QtWidgets.QPushButton(tr("Remove snippet"))
         self.clear_button.clicked.connect(lambda: self.apply_snippet(""))
         row.addWidget(self.apply_button)
         row.addWidget(self.clear_button)
@@ -68,10 +69,10 @@ class QtShaderInspector(QtPanel):
         self.status = QtWidgets.QLabel("")
         self.status.setWordWrap(True)
         el.addWidget(self.status)
-        self.tabs.addTab(editor, "Snippet")
-        self.tabs.addTab(self.ours, "Our GLSL")
-        self.tabs.addTab(self.vtk_vertex, "VTK vertex")
-        self.tabs.addTab(self.vtk_fragment, "VTK fragment")
+        self.tabs.addTab(editor, tr("Snippet"))
+        self.tabs.addTab(self.ours, tr("Our GLSL"))
+        self.tabs.addTab(self.vtk_vertex, tr("VTK vertex"))
+        self.tabs.addTab(self.vtk_fragment, tr("VTK fragment"))
         self.tabs.currentChanged.connect(lambda _i: self.show_assembled())
         self.last_error: tuple[int | None, str] | None = None
 
@@ -86,8 +87,8 @@ class QtShaderInspector(QtPanel):
     def show_assembled(self) -> None:
         """Show the last program VTK compiled and drew with."""
         b = self.viewport.view.builds
-        self.vtk_vertex.setPlainText(b.last_vertex or "(not rendered yet)")
-        self.vtk_fragment.setPlainText(b.last_fragment or "(not rendered yet)")
+        self.vtk_vertex.setPlainText(b.last_vertex or tr("(not rendered yet)"))
+        self.vtk_fragment.setPlainText(b.last_fragment or tr("(not rendered yet)"))
 
     @property
     def good_snippet(self) -> str:
@@ -102,15 +103,16 @@ class QtShaderInspector(QtPanel):
             m = _LINE.search(exc.field or "")
             line = int(m.group(1)) if m else None
             self.last_error = (line, exc.message)
-            where = f"line {line} of the snippet" if line is not None else "the shader"
-            self.status.setText(f"compile error at {where}: {exc.message}\n"
-                                "(the last good shader stays)")
+            where = (tr("line {0} of the snippet").format(line) if line is not None
+                     else tr("the shader"))
+            self.status.setText(tr("compile error at {0}: {1}\n(the last good shader stays)")
+                                .format(where, exc.message))
             self.status.setStyleSheet("color: #c33;")
             self.error.emit(exc.one_line())
             self.viewport.request_render()
             return False
         self.last_error = None
-        self.status.setText("compiled and applied" if snippet.strip() else "no snippet")
+        self.status.setText(tr("compiled and applied") if snippet.strip() else tr("no snippet"))
         self.status.setStyleSheet("")
         self.viewport.request_render()
         self.show_assembled()

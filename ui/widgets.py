@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 
 from PySide6 import QtCore, QtGui, QtWidgets
+from vislight_ui.translation import tr
 
 #: slider positions between the ends of a QtSliderEdit's range
 SLIDER_STEPS = 1000
@@ -117,7 +118,7 @@ class QtColorEdit(QtWidgets.QWidget):
         lay.setSpacing(2)
         self.swatch = QtWidgets.QPushButton()
         self.swatch.setFixedSize(28, 22)
-        self.swatch.setToolTip("pick a colour")
+        self.swatch.setToolTip(tr("pick a colour"))
         self.swatch.clicked.connect(self._on_swatch_click)
         lay.addWidget(self.swatch)
         self.channels = QtVectorEdit(3, 0.0, hi, 0.02, 3, labels="RGB")

@@ -63,5 +63,323 @@
         <source>Lessons</source>
         <translation>Lekcije</translation>
     </message>
+    <message>
+        <source>(custom)</source>
+        <translation>(vlastiti)</translation>
+    </message>
+    <message>
+        <source>preset</source>
+        <translation>gotovi materijal</translation>
+    </message>
+    <message>
+        <source>ka ambient</source>
+        <translation>ka okolno</translation>
+    </message>
+    <message>
+        <source>kd diffuse</source>
+        <translation>kd difuzno</translation>
+    </message>
+    <message>
+        <source>ks specular</source>
+        <translation>ks zrcalno</translation>
+    </message>
+    <message>
+        <source>shininess n</source>
+        <translation>sjajnost n</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Known failure regimes&lt;/b&gt;</source>
+        <extracomment>the largest view (pixels) for which the error is recomputed after every change</extracomment>
+        <translation>&lt;b&gt;Poznati slučajevi neuspjeha&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Error against the exact reference&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Pogreška u odnosu na točnu referencu&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Compare now</source>
+        <translation>Usporedi sada</translation>
+    </message>
+    <message>
+        <source>live (views up to {0}k px)</source>
+        <translation>uživo (prikazi do {0}k px)</translation>
+    </message>
+    <message>
+        <source>over the view</source>
+        <translation>preko prikaza</translation>
+    </message>
+    <message>
+        <source>draw the heatmap over the 3D view (until it changes)</source>
+        <translation>iscrtaj toplinsku kartu preko 3D prikaza (dok se ne promijeni)</translation>
+    </message>
+    <message>
+        <source>frame time     {0} ms
+  mean of {1}   {2} ms
+triangles      {3}
+shader builds  {4}</source>
+        <translation>vrijeme slike  {0} ms
+  prosjek {1}    {2} ms
+trokuti        {3}
+prevođenja     {4}</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>nema</translation>
+    </message>
+    <message>
+        <source>view {0}x{1} is large: press Compare now</source>
+        <translation>prikaz {0}x{1} je velik: pritisni Usporedi sada</translation>
+    </message>
+    <message>
+        <source>no reference: {0}</source>
+        <translation>nema reference: {0}</translation>
+    </message>
+    <message>
+        <source>mean {0}  rmse {1}
+p99  {2}   max {3}   (1/255, {4} px)</source>
+        <translation>sred. {0}  rmse {1}
+p99  {2}   max {3}   (1/255, {4} px)</translation>
+    </message>
+    <message>
+        <source>show normals as arrows</source>
+        <translation>prikaži normale kao strelice</translation>
+    </message>
+    <message>
+        <source>which</source>
+        <translation>koje</translation>
+    </message>
+    <message>
+        <source>at</source>
+        <translation>na</translation>
+    </message>
+    <message>
+        <source>all (no thinning)</source>
+        <translation>sve (bez prorjeđivanja)</translation>
+    </message>
+    <message>
+        <source>pixels between arrows on screen</source>
+        <translation>piksela između strelica na zaslonu</translation>
+    </message>
+    <message>
+        <source>spacing (px)</source>
+        <translation>razmak (px)</translation>
+    </message>
+    <message>
+        <source>length</source>
+        <translation>duljina</translation>
+    </message>
+    <message>
+        <source>colour by angle error</source>
+        <translation>boja prema pogrešci kuta</translation>
+    </message>
+    <message>
+        <source>(the arrows overlay, vislight/render/arrows.py, is not installed yet: these settings are saved with the scene)</source>
+        <translation>(prikaz strelica, vislight/render/arrows.py, još nije instaliran: ove se postavke spremaju sa scenom)</translation>
+    </message>
+    <message>
+        <source>drawn</source>
+        <translation>iscrtano</translation>
+    </message>
+    <message>
+        <source>{0} arrows</source>
+        <translation>{0} strelica</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>Dodaj</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Ukloni</translation>
+    </message>
+    <message>
+        <source>Load mesh...</source>
+        <translation>Učitaj mrežu...</translation>
+    </message>
+    <message>
+        <source>shape</source>
+        <translation>oblik</translation>
+    </message>
+    <message>
+        <source>visible</source>
+        <translation>vidljiv</translation>
+    </message>
+    <message>
+        <source>center</source>
+        <translation>središte</translation>
+    </message>
+    <message>
+        <source>radius</source>
+        <translation>polumjer</translation>
+    </message>
+    <message>
+        <source>height</source>
+        <translation>visina</translation>
+    </message>
+    <message>
+        <source>tube radius</source>
+        <translation>polumjer cijevi</translation>
+    </message>
+    <message>
+        <source>size</source>
+        <translation>veličina</translation>
+    </message>
+    <message>
+        <source>auto</source>
+        <translation>auto</translation>
+    </message>
+    <message>
+        <source>resolution</source>
+        <translation>broj segmenata</translation>
+    </message>
+    <message>
+        <source>normals</source>
+        <translation>normale</translation>
+    </message>
+    <message>
+        <source>cone apex</source>
+        <translation>vrh stošca</translation>
+    </message>
+    <message>
+        <source>mesh file</source>
+        <translation>datoteka mreže</translation>
+    </message>
+    <message>
+        <source>(hidden)</source>
+        <translation>(skriven)</translation>
+    </message>
+    <message>
+        <source>(chose {0})</source>
+        <translation>(odabrano {0})</translation>
+    </message>
+    <message>
+        <source>Load a mesh</source>
+        <translation>Učitaj mrežu</translation>
+    </message>
+    <message>
+        <source>all objects</source>
+        <translation>svi objekti</translation>
+    </message>
+    <message>
+        <source>this object</source>
+        <translation>ovaj objekt</translation>
+    </message>
+    <message>
+        <source>edit the scene&apos;s [shading], or the current object&apos;s override</source>
+        <translation>uređuj [shading] scene ili vlastitu postavku odabranog objekta</translation>
+    </message>
+    <message>
+        <source>applies to</source>
+        <translation>odnosi se na</translation>
+    </message>
+    <message>
+        <source>model</source>
+        <translation>model</translation>
+    </message>
+    <message>
+        <source>interpolation</source>
+        <translation>interpolacija</translation>
+    </message>
+    <message>
+        <source>terms</source>
+        <translation>članovi</translation>
+    </message>
+    <message>
+        <source>normal matrix</source>
+        <translation>matrica normala</translation>
+    </message>
+    <message>
+        <source>objects {0} override some of these</source>
+        <translation>objekti {0} neke od ovih postavki zadaju sami</translation>
+    </message>
+    <message>
+        <source>scale</source>
+        <translation>skaliranje</translation>
+    </message>
+    <message>
+        <source>shear</source>
+        <translation>smicanje</translation>
+    </message>
+    <message>
+        <source>rotate {0}</source>
+        <translation>rotacija {0}</translation>
+    </message>
+    <message>
+        <source>translate</source>
+        <translation>pomak</translation>
+    </message>
+    <message>
+        <source>Reset transform</source>
+        <translation>Vrati transformaciju</translation>
+    </message>
+    <message>
+        <source>angle error: {0}</source>
+        <translation>pogreška kuta: {0}</translation>
+    </message>
+    <message>
+        <source>max angle error of the normals
+(vs the exact surface; vislight normals)
+  model matrix M      {0} deg
+  inverse transpose   {1} deg</source>
+        <translation>najveća pogreška kuta normala
+(prema točnoj plohi; vislight normals)
+  matrica modela M    {0} deg
+  inverzna transp.    {1} deg</translation>
+    </message>
+    <message>
+        <source>Apply snippet</source>
+        <translation>Primijeni isječak</translation>
+    </message>
+    <message>
+        <source>Remove snippet</source>
+        <translation>Ukloni isječak</translation>
+    </message>
+    <message>
+        <source>Snippet</source>
+        <translation>Isječak</translation>
+    </message>
+    <message>
+        <source>Our GLSL</source>
+        <translation>Naš GLSL</translation>
+    </message>
+    <message>
+        <source>VTK vertex</source>
+        <translation>VTK vrh</translation>
+    </message>
+    <message>
+        <source>VTK fragment</source>
+        <translation>VTK fragment</translation>
+    </message>
+    <message>
+        <source>(not rendered yet)</source>
+        <translation>(još nije iscrtano)</translation>
+    </message>
+    <message>
+        <source>line {0} of the snippet</source>
+        <translation>redak {0} isječka</translation>
+    </message>
+    <message>
+        <source>the shader</source>
+        <translation>program za sjenčanje</translation>
+    </message>
+    <message>
+        <source>compile error at {0}: {1}
+(the last good shader stays)</source>
+        <translation>pogreška prevođenja: {0}: {1}
+(ostaje zadnji ispravni program)</translation>
+    </message>
+    <message>
+        <source>compiled and applied</source>
+        <translation>preveden i primijenjen</translation>
+    </message>
+    <message>
+        <source>no snippet</source>
+        <translation>nema isječka</translation>
+    </message>
+    <message>
+        <source>pick a colour</source>
+        <extracomment>slider positions between the ends of a QtSliderEdit&apos;s range</extracomment>
+        <translation>odaberi boju</translation>
+    </message>
 </context>
 </TS>

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+from PySide6.QtCore import QT_TR_NOOP
 from vislight_ui.panels.base import QtPanel, form
+from vislight_ui.translation import tr
 from vislight_ui.widgets import QtColorEdit, QtSliderEdit, combo, set_combo
 
 from vislight.scene.materials import load_presets
 
-CUSTOM = "(custom)"
+CUSTOM = QT_TR_NOOP("(custom)")  # shown through tr()
 
 
 class QtMaterialPanel(QtPanel):
@@ -25,18 +27,19 @@ class QtMaterialPanel(QtPanel):
         super().__init__(doc, selection, parent)
         f = form(self)
         self.presets = load_presets()
-        self.preset = combo([CUSTOM, *self.presets])
+        self.preset = combo([tr(CUSTOM), *self.presets])
         self.preset.currentTextChanged.connect(self._on_preset_change)
-        f.addRow("preset", self.preset)
+        f.addRow(tr("preset"), self.preset)
         self.colors = {}
-        for name, label in (("ka", "ka ambient"), ("kd", "kd diffuse"), ("ks", "ks specular")):
+        for name, label in (("ka", tr("ka ambient")), ("kd", tr("kd diffuse")),
+                            ("ks", tr("ks specular"))):
             edit = QtColorEdit(hi=1.0)
             edit.value_changed.connect(lambda v, n=name: self._on_coefficient_change(n, v))
             f.addRow(label, edit)
             self.colors[name] = edit
         self.shininess = QtSliderEdit(1.0, 10000.0, log=True, decimals=1)
         self.bind_slider(self.shininess, lambda: f"{self.obj_key}.material.shininess")
-        f.addRow("shininess n", self.shininess)
+        f.addRow(tr("shininess n"), self.shininess)
         self.refresh()
 
     def refresh(self) -> None:
@@ -46,7 +49,7 @@ class QtMaterialPanel(QtPanel):
             edit.set_value(getattr(m, name))
         self.shininess.set_value(m.shininess)
         set_combo(self.preset, m.preset if m.preset in self.presets and self._is_preset(m)
-                  else CUSTOM)
+                  else tr(CUSTOM))
 
     def _is_preset(self, m) -> bool:
         p = self.presets[m.preset]

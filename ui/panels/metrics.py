@@ -9,6 +9,7 @@ from collections import deque
 
 from PySide6 import QtCore, QtWidgets
 from vislight_ui.panels.base import QtPanel
+from vislight_ui.translation import tr
 from vislight_ui.widgets import mono_label
 
 from vislight.core.errors import VislightError
@@ -32,18 +33,18 @@ class QtMetricsPanel(QtPanel):
         lay.setContentsMargins(6, 6, 6, 6)
         self.numbers = mono_label()
         lay.addWidget(self.numbers)
-        lay.addWidget(QtWidgets.QLabel("<b>Known failure regimes</b>"))
+        lay.addWidget(QtWidgets.QLabel(tr("<b>Known failure regimes</b>")))
         self.warnings = QtWidgets.QLabel("")
         self.warnings.setWordWrap(True)
         lay.addWidget(self.warnings)
-        lay.addWidget(QtWidgets.QLabel("<b>Error against the exact reference</b>"))
+        lay.addWidget(QtWidgets.QLabel(tr("<b>Error against the exact reference</b>")))
         row = QtWidgets.QHBoxLayout()
-        self.compare_button = QtWidgets.QPushButton("Compare now")
+        self.compare_button = QtWidgets.QPushButton(tr("Compare now"))
         self.compare_button.clicked.connect(self.compare_now)
-        self.live = QtWidgets.QCheckBox(f"live (views up to {LIVE_PIXELS // 1000}k px)")
+        self.live = QtWidgets.QCheckBox(tr("live (views up to {0}k px)").format(LIVE_PIXELS // 1000))
         self.live.toggled.connect(lambda on: on and self._error_timer.start())
-        self.overlay_box = QtWidgets.QCheckBox("over the view")
-        self.overlay_box.setToolTip("draw the heatmap over the 3D view (until it changes)")
+        self.overlay_box = QtWidgets.QCheckBox(tr("over the view"))
+        self.overlay_box.setToolTip(tr("draw the heatmap over the 3D view (until it changes)"))
         self.overlay_box.toggled.connect(self._on_overlay_change)
         row.addWidget(self.compare_button)
         row.addWidget(self.overlay_box)
@@ -70,16 +71,16 @@ class QtMetricsPanel(QtPanel):
         mean = sum(self.frames) / len(self.frames) if self.frames else 0.0
         last = self.frames[-1] if self.frames else 0.0
         self.numbers.setText(
-            f"frame time     {last:7.1f} ms\n"
-            f"  mean of {len(self.frames):2d}   {mean:7.1f} ms\n"
-            f"triangles      {view.triangles:>10,}\n"
-            f"shader builds  {view.builds.builds:>10}"
+            tr("frame time     {0} ms\n  mean of {1}   {2} ms\ntriangles      {3}\n"
+               "shader builds  {4}").format(f"{last:7.1f}", f"{len(self.frames):2d}",
+                                            f"{mean:7.1f}", f"{view.triangles:>10,}",
+                                            f"{view.builds.builds:>10}")
         )
 
     def refresh(self) -> None:
         """Recompute the warnings (cheap) and schedule the live error."""
         warns = regime_warnings(self.doc.scene)
-        self.warnings.setText("\n".join(f"- {w}" for w in warns) if warns else "none")
+        self.warnings.setText("\n".join(f"- {w}" for w in warns) if warns else tr("none"))
         self._show_numbers()
         if self.live.isChecked():
             self._error_timer.start()
@@ -89,7 +90,7 @@ class QtMetricsPanel(QtPanel):
         if w * h <= LIVE_PIXELS:
             self.compare_now()
         else:
-            self.error_text.setText(f"view {w}x{h} is large: press Compare now")
+            self.error_text.setText(tr("view {0}x{1} is large: press Compare now").format(w, h))
 
     def compare_now(self) -> bool:
         """Measure the view against the reference and show the heatmap."""
@@ -104,13 +105,13 @@ class QtMetricsPanel(QtPanel):
             err, comp = measure_view(self.viewport.view)
         except (VislightError, ValueError) as exc:
             msg = exc.one_line() if isinstance(exc, VislightError) else str(exc)
-            self.error_text.setText(f"no reference: {msg}")
+            self.error_text.setText(tr("no reference: {0}").format(msg))
             return False
         e = comp.error
         self.comparison = comp
         self.error_text.setText(
-            f"mean {e.mean:.2f}  rmse {e.rmse:.2f}\np99  {e.p99:.1f}   max {e.max:.0f}"
-            f"   (1/255, {e.pixels:,} px)")
+            tr("mean {0}  rmse {1}\np99  {2}   max {3}   (1/255, {4} px)").format(
+                f"{e.mean:.2f}", f"{e.rmse:.2f}", f"{e.p99:.1f}", f"{e.max:.0f}", f"{e.pixels:,}"))
         self.error_map.show_map(err, "max over channels")
         if self.overlay_box.isChecked():
             self._show_overlay(err)

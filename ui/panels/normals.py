@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from PySide6 import QtWidgets
 from vislight_ui.panels.base import QtPanel, form
+from vislight_ui.translation import tr
 from vislight_ui.widgets import QtSliderEdit, combo, set_combo, set_silently
 
 WHICH = ("model", "inverse-transpose", "both")
@@ -19,40 +20,40 @@ class QtNormalsPanel(QtPanel):
     def __init__(self, doc, selection, available: bool = True, parent=None):
         super().__init__(doc, selection, parent)
         f = form(self)
-        self.show_arrows = QtWidgets.QCheckBox("show normals as arrows")
+        self.show_arrows = QtWidgets.QCheckBox(tr("show normals as arrows"))
         self.show_arrows.toggled.connect(self._on_show_change)
         f.addRow(self.show_arrows)
         self.which = combo(WHICH)
         self.which.currentTextChanged.connect(self._on_which_change)
-        f.addRow("which", self.which)
+        f.addRow(tr("which"), self.which)
         self.at = combo(AT)
         self.at.currentTextChanged.connect(self._on_at_change)
-        f.addRow("at", self.at)
-        self.all = QtWidgets.QCheckBox("all (no thinning)")
+        f.addRow(tr("at"), self.at)
+        self.all = QtWidgets.QCheckBox(tr("all (no thinning)"))
         self.all.toggled.connect(self._on_all_change)
         f.addRow(self.all)
         self.density = QtSliderEdit(2.0, 200.0, log=True, decimals=1)
-        self.density.setToolTip("pixels between arrows on screen")
+        self.density.setToolTip(tr("pixels between arrows on screen"))
         self.bind_slider(self.density, lambda: "arrows.density")
-        f.addRow("spacing (px)", self.density)
+        f.addRow(tr("spacing (px)"), self.density)
         self.length = QtSliderEdit(0.01, 2.0, log=True, decimals=3)
         self.bind_slider(self.length, lambda: "arrows.length")
-        f.addRow("length", self.length)
-        self.color_by_error = QtWidgets.QCheckBox("colour by angle error")
+        f.addRow(tr("length"), self.length)
+        self.color_by_error = QtWidgets.QCheckBox(tr("colour by angle error"))
         self.color_by_error.toggled.connect(self._on_color_by_error_change)
         f.addRow(self.color_by_error)
         self.note = QtWidgets.QLabel(
-            "" if available else "(the arrows overlay, vislight/render/arrows.py, is not "
-            "installed yet: these settings are saved with the scene)")
+            "" if available else tr("(the arrows overlay, vislight/render/arrows.py, is not "
+                                    "installed yet: these settings are saved with the scene)"))
         self.note.setWordWrap(True)
         f.addRow(self.note)
         self.count = QtWidgets.QLabel("")
-        f.addRow("drawn", self.count)
+        f.addRow(tr("drawn"), self.count)
         self.refresh()
 
     def show_count(self, n: int) -> None:
         """Show how many arrows the overlay drew in the last frame."""
-        self.count.setText(f"{n:,} arrows" if self.doc.scene.arrows.show else "")
+        self.count.setText(tr("{0} arrows").format(f"{n:,}") if self.doc.scene.arrows.show else "")
 
     def refresh(self) -> None:
         """Show the arrows settings."""

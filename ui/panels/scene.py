@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from PySide6 import QtWidgets
 from vislight_ui.panels.base import QtPanel, form
+from vislight_ui.translation import tr
 from vislight_ui.widgets import QtVectorEdit, combo, set_combo, set_silently, spin_box
 
 from vislight.scene.load import scene_to_dict
@@ -38,11 +39,11 @@ class QtScenePanel(QtPanel):
         self.objects.currentRowChanged.connect(self._on_current_change)
         lay.addWidget(self.objects)
         row = QtWidgets.QHBoxLayout()
-        self.add_button = QtWidgets.QPushButton("Add")
+        self.add_button = QtWidgets.QPushButton(tr("Add"))
         self.add_button.clicked.connect(self._on_add_click)
-        self.remove_button = QtWidgets.QPushButton("Remove")
+        self.remove_button = QtWidgets.QPushButton(tr("Remove"))
         self.remove_button.clicked.connect(self._on_remove_click)
-        self.mesh_button = QtWidgets.QPushButton("Load mesh...")
+        self.mesh_button = QtWidgets.QPushButton(tr("Load mesh..."))
         self.mesh_button.clicked.connect(self._on_mesh_click)
         for b in (self.add_button, self.remove_button, self.mesh_button):
             row.addWidget(b)
@@ -52,46 +53,46 @@ class QtScenePanel(QtPanel):
         f = form(box)
         self.shape = combo(SHAPES)
         self.shape.currentTextChanged.connect(self._on_shape_change)
-        f.addRow("shape", self.shape)
-        self.visible = QtWidgets.QCheckBox("visible")
+        f.addRow(tr("shape"), self.shape)
+        self.visible = QtWidgets.QCheckBox(tr("visible"))
         self.visible.toggled.connect(self._on_visible_change)
         f.addRow("", self.visible)
         self.center = QtVectorEdit(3, -100, 100, 0.05)
         self.center.value_changed.connect(self._on_center_change)
-        f.addRow("center", self.center)
+        f.addRow(tr("center"), self.center)
         self.radius = spin_box(0.0, 1e6, 0.05)
         self.radius.valueChanged.connect(self._on_radius_change)
-        f.addRow("radius", self.radius)
+        f.addRow(tr("radius"), self.radius)
         self.height = spin_box(0.0, 1e6, 0.05)
         self.height.valueChanged.connect(self._on_height_change)
-        f.addRow("height", self.height)
+        f.addRow(tr("height"), self.height)
         self.tube_radius = spin_box(0.0, 1e6, 0.02)
         self.tube_radius.valueChanged.connect(self._on_tube_radius_change)
-        f.addRow("tube radius", self.tube_radius)
+        f.addRow(tr("tube radius"), self.tube_radius)
         self.size = QtVectorEdit(2, 0.0, 1e6, 0.1, labels="wh")
         self.size.value_changed.connect(self._on_size_change)
-        f.addRow("size", self.size)
+        f.addRow(tr("size"), self.size)
         res_row = QtWidgets.QHBoxLayout()
         self.resolution = QtWidgets.QSpinBox()
         self.resolution.setRange(3, 2048)
         self.resolution.setKeyboardTracking(False)
         self.resolution.valueChanged.connect(self._on_resolution_change)
-        self.auto = QtWidgets.QCheckBox("auto")
+        self.auto = QtWidgets.QCheckBox(tr("auto"))
         self.auto.toggled.connect(self._on_auto_change)
         self.chosen = QtWidgets.QLabel("")
         res_row.addWidget(self.resolution)
         res_row.addWidget(self.auto)
         res_row.addWidget(self.chosen, 1)
-        f.addRow("resolution", res_row)
+        f.addRow(tr("resolution"), res_row)
         self.normals = combo(NORMAL_SOURCES)
         self.normals.currentTextChanged.connect(self._on_normals_change)
-        f.addRow("normals", self.normals)
+        f.addRow(tr("normals"), self.normals)
         self.apex = combo(APEX_MODES)
         self.apex.currentTextChanged.connect(self._on_apex_change)
-        f.addRow("cone apex", self.apex)
+        f.addRow(tr("cone apex"), self.apex)
         self.path = QtWidgets.QLabel("")
         self.path.setWordWrap(True)
-        f.addRow("mesh file", self.path)
+        f.addRow(tr("mesh file"), self.path)
         lay.addWidget(box)
         lay.addStretch(1)
         self.refresh()
@@ -100,7 +101,8 @@ class QtScenePanel(QtPanel):
     def refresh(self) -> None:
         """Show the object list and the current object."""
         scene = self.doc.scene
-        names = [f"{i}: {o.shape}" + ("" if o.visible else " (hidden)")
+        hidden = " " + tr("(hidden)")
+        names = [f"{i}: {o.shape}" + ("" if o.visible else hidden)
                  for i, o in enumerate(scene.objects)]
         if [self.objects.item(i).text() for i in range(self.objects.count())] != names:
             set_silently(self.objects, self.objects.clear)
@@ -123,7 +125,7 @@ class QtScenePanel(QtPanel):
             set_silently(self.resolution, self.resolution.setValue, int(o.resolution))
         elif chosen:
             set_silently(self.resolution, self.resolution.setValue, int(chosen))
-        self.chosen.setText(f"(chose {chosen})" if auto and chosen else "")
+        self.chosen.setText(tr("(chose {0})").format(chosen) if auto and chosen else "")
         set_combo(self.normals, o.normals)
         set_combo(self.apex, o.apex)
         self.apex.setEnabled(o.shape == "cone")
@@ -153,7 +155,7 @@ class QtScenePanel(QtPanel):
             self.edit("objects", objs)
 
     def _on_mesh_click(self) -> None:
-        path, _ = QtWidgets.QFileDialog.getOpenFileName(self, "Load a mesh", "", MESH_FILTER)
+        path, _ = QtWidgets.QFileDialog.getOpenFileName(self, tr("Load a mesh"), "", MESH_FILTER)
         if path:
             self.load_mesh(path)
 

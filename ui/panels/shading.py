@@ -7,12 +7,14 @@ to that object's override (``[[objects]].shading``), as the scene file allows.
 from __future__ import annotations
 
 from PySide6 import QtWidgets
+from PySide6.QtCore import QT_TR_NOOP
 from vislight_ui.panels.base import QtPanel, form
+from vislight_ui.translation import tr
 from vislight_ui.widgets import combo, set_combo, set_silently
 
 from vislight.scene.schema import INTERPOLATIONS, MODELS, NORMAL_MATRICES, TERMS
 
-SCOPES = ("all objects", "this object")
+SCOPES = (QT_TR_NOOP("all objects"), QT_TR_NOOP("this object"))  # shown through tr()
 
 
 class QtShadingPanel(QtPanel):
@@ -24,16 +26,16 @@ class QtShadingPanel(QtPanel):
     def __init__(self, doc, selection, parent=None):
         super().__init__(doc, selection, parent)
         f = form(self)
-        self.scope = combo(SCOPES)
-        self.scope.setToolTip("edit the scene's [shading], or the current object's override")
+        self.scope = combo([tr(s) for s in SCOPES])
+        self.scope.setToolTip(tr("edit the scene's [shading], or the current object's override"))
         self.scope.currentTextChanged.connect(lambda _t: self.refresh())
-        f.addRow("applies to", self.scope)
+        f.addRow(tr("applies to"), self.scope)
         self.model = combo(MODELS)
         self.model.currentTextChanged.connect(self._on_model_change)
-        f.addRow("model", self.model)
+        f.addRow(tr("model"), self.model)
         self.interpolation = combo(INTERPOLATIONS)
         self.interpolation.currentTextChanged.connect(self._on_interpolation_change)
-        f.addRow("interpolation", self.interpolation)
+        f.addRow(tr("interpolation"), self.interpolation)
         self.terms = {}
         row = QtWidgets.QHBoxLayout()
         for t in TERMS:
@@ -41,10 +43,10 @@ class QtShadingPanel(QtPanel):
             cb.toggled.connect(self._on_terms_change)
             row.addWidget(cb)
             self.terms[t] = cb
-        f.addRow("terms", row)
+        f.addRow(tr("terms"), row)
         self.normal_matrix = combo(NORMAL_MATRICES)
         self.normal_matrix.currentTextChanged.connect(self._on_normal_matrix_change)
-        f.addRow("normal matrix", self.normal_matrix)
+        f.addRow(tr("normal matrix"), self.normal_matrix)
         self.note = QtWidgets.QLabel("")
         self.note.setWordWrap(True)
         f.addRow(self.note)
@@ -53,7 +55,7 @@ class QtShadingPanel(QtPanel):
     @property
     def per_object(self) -> bool:
         """True when edits go to the current object's override."""
-        return self.scope.currentText() == SCOPES[1]
+        return self.scope.currentIndex() == 1
 
     def refresh(self) -> None:
         """Show the effective shading (of the current object in object scope)."""
@@ -66,7 +68,8 @@ class QtShadingPanel(QtPanel):
         overridden = [i for i, o in enumerate(self.doc.scene.objects)
                       if o.shading.model_dump(exclude_none=True)]
         self.note.setText(
-            f"objects {overridden} override some of these" if overridden and not self.per_object
+            tr("objects {0} override some of these").format(overridden)
+            if overridden and not self.per_object
             else ""
         )
 

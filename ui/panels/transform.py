@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 from PySide6 import QtCore, QtWidgets
 from vislight_ui.panels.base import QtPanel, form
+from vislight_ui.translation import tr
 from vislight_ui.widgets import QtSliderEdit, QtVectorEdit, mono_label
 
 from vislight.core.transforms import analyze, normal_matrix, object_matrix
@@ -76,21 +77,21 @@ class QtTransformPanel(QtPanel):
         f = form(self)
         self.scale = QtVectorEdit(3, -20, 20, 0.1)
         self.scale.value_changed.connect(self._on_scale_change)
-        f.addRow("scale", self.scale)
+        f.addRow(tr("scale"), self.scale)
         self.shear = QtVectorEdit(3, -10, 10, 0.1, labels=("xy", "xz", "yz"))
         self.shear.value_changed.connect(self._on_shear_change)
-        f.addRow("shear", self.shear)
+        f.addRow(tr("shear"), self.shear)
         self.rotate = []
         for axis in range(3):
             s = QtSliderEdit(-180.0, 180.0, decimals=1)
             self.bind_slider(s, lambda: f"{self.obj_key}.transform.rotate",
                              lambda v, a=axis: self._on_rotate_change(a, v))
-            f.addRow(f"rotate {'xyz'[axis]}", s)
+            f.addRow(tr("rotate {0}").format("xyz"[axis]), s)
             self.rotate.append(s)
         self.translate = QtVectorEdit(3, -100, 100, 0.05)
         self.translate.value_changed.connect(self._on_translate_change)
-        f.addRow("translate", self.translate)
-        self.reset_button = QtWidgets.QPushButton("Reset transform")
+        f.addRow(tr("translate"), self.translate)
+        self.reset_button = QtWidgets.QPushButton(tr("Reset transform"))
         self.reset_button.clicked.connect(self._on_reset_click)
         f.addRow(self.reset_button)
         self.readout = mono_label()
@@ -137,12 +138,12 @@ class QtTransformPanel(QtPanel):
             obj = self.doc.scene.objects[self.index]
             err = max_angle_errors(mesh, object_matrix(obj), obj)
         except Exception as exc:  # noqa: BLE001
-            self.errors.setText(f"angle error: {exc}")
+            self.errors.setText(tr("angle error: {0}").format(exc))
             return
         self.errors.setText(
-            "max angle error of the normals\n(vs the exact surface; vislight normals)\n"
-            f"  model matrix M      {err['model']:9.4f} deg\n"
-            f"  inverse transpose   {err['inverse-transpose']:9.4f} deg"
+            tr("max angle error of the normals\n(vs the exact surface; vislight normals)\n"
+               "  model matrix M      {0} deg\n  inverse transpose   {1} deg").format(
+                f"{err['model']:9.4f}", f"{err['inverse-transpose']:9.4f}")
         )
         self.last_errors = err
 
