@@ -51,23 +51,34 @@ def test_the_shipped_qm_is_the_compiled_ts(tmp_path):
 
 # -- the walk -----------------------------------------------------------------------------
 
+def _literals(annotation) -> list[str]:
+    import typing
+
+    if typing.get_origin(annotation) is typing.Literal:
+        return [a for a in typing.get_args(annotation) if isinstance(a, str)]
+    return [v for a in typing.get_args(annotation) for v in _literals(a)]
+
+
 def _format_words() -> set[str]:
+    """The scene format's own words (every Literal value of the schema), presets, symbols."""
+    from pydantic import BaseModel
+
     from vislight.lessons import QUANTITIES
     from vislight.scene import schema
     from vislight.scene.materials import load_presets
 
-    words = set()
-    for name in ("SHAPES", "MODELS", "INTERPOLATIONS", "TERMS", "NORMAL_MATRICES",
-                 "NORMAL_SOURCES", "APEX_MODES"):
-        for v in getattr(schema, name, ()):
-            words.update(re.findall(r"[A-Za-z]+", v))
-    for v in load_presets():
-        words.update(re.findall(r"[A-Za-z]+", v))
-    words.update(QUANTITIES)
+    values = []
+    for obj in vars(schema).values():
+        if isinstance(obj, type) and issubclass(obj, BaseModel):
+            for f in obj.model_fields.values():
+                values += _literals(f.annotation)
+    values += list(load_presets()) + list(QUANTITIES)
+    words = {w for v in values for w in re.findall(r"[A-Za-z]+", v)}
     # symbols of the lecture's equations and units
-    words.update({"R", "G", "B", "x", "y", "z", "n", "l", "r", "v", "c", "f", "p", "ka", "kd", "ks",
-                  "Ia", "Id", "Is", "M", "ms", "px", "deg", "Gouraud", "Phong", "Blinn", "GLSL",
-                  "VTK", "vislight", "cos", "RGB", "PNG", "toml", "max", "min"})
+    words.update({"R", "G", "B", "x", "y", "z", "n", "l", "r", "v", "c", "f", "p", "ka", "kd",
+                  "ks", "Ia", "Id", "Is", "M", "N", "det", "ms", "px", "deg", "rmse", "Gouraud",
+                  "Phong", "Blinn", "GLSL", "VTK", "vislight", "cos", "RGB", "PNG", "toml", "max",
+                  "min"})
     return words
 
 
@@ -108,22 +119,50 @@ def _plain(text: str) -> str:
     return text.replace("&nbsp;", " ").replace("&amp;", "&").replace("&lt;", "<").replace("&gt;", ">")
 
 
+def core_messages(scene) -> set[str]:
+    """Lines the GUI shows as the core (and the CLI) writes them: they stay English."""
+    from vislight.core.regimes import regime_warnings
+    from vislight.core.transforms import analyze, object_matrix
+
+    out = set(regime_warnings(scene))
+    for obj in scene.objects:
+        try:
+            out.add(analyze(object_matrix(obj)).summary())
+        except Exception:  # noqa: BLE001 - a matrix the panel reports another way
+            pass
+    return out
+
+
 def untranslated(win, lesson_texts: list[str]) -> list[tuple[str, str]]:
     """The texts that are neither Croatian translations nor format words."""
     hr = {t for t in translations.messages().values() if t}
+    bare = {h.replace("&", "") for h in hr}
     patterns = [re.compile("^" + re.sub(r"\\\{\d+\\\}", ".*?", re.escape(t)) + "$", re.S)
                 for t in hr if "{" in t]
     words = _format_words()
+    core = core_messages(win.doc.scene)
+    # a live formula: its template with the numbers filled in
+    live = [re.compile("^" + re.sub(r"\\\{[a-z_]+\\\}", ".*?", re.escape(lt)) + "$", re.S)
+            for lt in lesson_texts if "{" in lt]
+
+    def ok(text: str) -> bool:
+        if text in hr or text.replace("&", "") in bare or any(p.match(text) for p in patterns):
+            return True
+        if any(text in lt or _plain(text).strip() in _plain(lt) for lt in lesson_texts):
+            return True
+        if any(p.match(text) for p in live):
+            return True
+        letters = re.findall(r"[A-Za-zČčĆćĐđŠšŽž]+", _plain(text).replace("&", ""))
+        return all(w in words for w in letters)
+
     bad = []
     for where, text in readable_texts(win):
-        if text in hr or text.replace("&", "") in {h.replace("&", "") for h in hr}:
+        if ok(text):
             continue
-        if any(p.match(text) for p in patterns):
+        lines = [ln.strip() for ln in _plain(text).splitlines() if ln.strip()]
+        if len(lines) > 1 and all(ok(ln) or ln.removeprefix("- ") in core for ln in lines):
             continue
-        if any(text in lt or _plain(text).strip() in _plain(lt) for lt in lesson_texts):
-            continue
-        letters = re.findall(r"[A-Za-zČčĆćĐđŠšŽž]+", _plain(text).replace("&", ""))
-        if all(w in words for w in letters):
+        if text.removeprefix("- ") in core:
             continue
         bad.append((where, text))
     return bad
