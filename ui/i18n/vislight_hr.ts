@@ -53,7 +53,7 @@
     </message>
     <message>
         <source>At the middle of object {0} (probe a point: View &gt; Probe):</source>
-        <translation>U sredini objekta {0} (odaberi točku sondom: View &gt; Probe):</translation>
+        <translation>U sredini objekta {0} (odaberi točku sondom: Prikaz &gt; Sonda):</translation>
     </message>
     <message>
         <source>Replace the unsaved scene with the lesson&apos;s? A copy is kept for recovery.</source>
