@@ -241,7 +241,8 @@ class QtLessonsPanel(QtWidgets.QWidget):
         if self.lesson is None:
             return []
         scene = self.doc.scene
-        self.met = [task.met(scene) for task in self.lesson.tasks]
+        cache: dict = {}  # each quantity measured once for all the tasks
+        self.met = [task.met(scene, cache) for task in self.lesson.tasks]
         done = self.done_tasks()
         lang = translation.language()
         for task, box, label, met in zip(self.lesson.tasks, self.task_boxes, self.task_labels,

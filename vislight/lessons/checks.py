@@ -43,8 +43,11 @@ class Check:
     all: tuple[Check, ...] = ()
     any: tuple[Check, ...] = ()
 
-    def measure(self, scene) -> Any:
-        """The value the check compares: the scene value or the measured quantity."""
+    def measure(self, scene, cache: dict | None = None) -> Any:
+        """The value the check compares: the scene value or the measured quantity.
+
+        ``cache`` (a dict kept for one scene) measures each quantity of an object once.
+        """
         if self.key is not None:
             try:
                 return get_value(scene, self.key)
@@ -53,19 +56,27 @@ class Check:
         if self.object >= len(scene.objects):
             return None
         q = QUANTITIES[self.quantity]
-        try:
-            value = q(scene, self.object)
-        except (ValueError, ArithmeticError):  # a degenerate state: not met
+        memo = (self.quantity, self.object)
+        if cache is not None and memo in cache:
+            value = cache[memo]
+        else:
+            try:
+                value = q(scene, self.object)
+            except (ValueError, ArithmeticError):  # a degenerate state: not met
+                value = None
+            if cache is not None:
+                cache[memo] = value
+        if value is None:
             return None
         return pick_channel(value, self.channel) if q.rgb else value
 
-    def met(self, scene) -> bool:
-        """Whether the check holds for ``scene``."""
+    def met(self, scene, cache: dict | None = None) -> bool:
+        """Whether the check holds for ``scene`` (``cache``: see :meth:`measure`)."""
         if self.all:
-            return all(c.met(scene) for c in self.all)
+            return all(c.met(scene, cache) for c in self.all)
         if self.any:
-            return any(c.met(scene) for c in self.any)
-        return compare(self.measure(scene), self.op, self.value)
+            return any(c.met(scene, cache) for c in self.any)
+        return compare(self.measure(scene, cache), self.op, self.value)
 
     def leaves(self) -> list[Check]:
         """The simple checks inside (itself when it is one)."""

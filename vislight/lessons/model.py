@@ -49,9 +49,13 @@ class Task:
     solution: tuple[tuple[str, object], ...] = ()
     """Edits (dotted key, value) that do the task: the tests perform them, and "show me"."""
 
-    def met(self, scene: Scene) -> bool:
-        """Whether the task is done in ``scene``."""
-        return self.check.met(scene)
+    def met(self, scene: Scene, cache: dict | None = None) -> bool:
+        """Whether the task is done in ``scene``.
+
+        ``cache``, one dict for one scene shared by the lesson's tasks, measures each
+        quantity once.
+        """
+        return self.check.met(scene, cache)
 
 
 @dataclass(frozen=True)
