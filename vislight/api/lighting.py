@@ -74,6 +74,8 @@ class LitActor:
     light : vislight.scene.Light or None
         The light; ``None`` is the camera light (over the camera's right shoulder,
         following the camera).
+    lights : list of vislight.scene.Light or None
+        All the lights (up to 8); ``None`` is the camera light.
     actor : pyvista.Actor or vtk.vtkActor
         The actor lit.
     renderer : pyvista.Renderer
@@ -93,7 +95,7 @@ class LitActor:
     >>> pl.close()
     """
 
-    def __init__(self, actor, renderer, scene: Scene, follow_camera: bool):
+    def __init__(self, actor, renderer, scene: Scene, follow_camera: bool, closed: bool):
         # The renderer's observer owns the handle (the lighting follows the camera even if
         # the handle is dropped); the handle holds the renderer weakly, so no cycle keeps
         # VTK objects alive.
@@ -101,6 +103,7 @@ class LitActor:
         self._renderer = weakref.ref(renderer)
         self._scene = scene
         self._follow_camera = follow_camera
+        self._closed = closed  # no open edges: two-sided "auto" lights the front only
         self._removed = False
         self._key: bytes | None = None  # the camera and model matrix the uniforms were set for
         prop = actor.GetProperty()
@@ -164,18 +167,28 @@ class LitActor:
 
     @property
     def light(self) -> Light | None:
-        """The light, or None for the camera light."""
+        """The (first) light, or None for the camera light."""
         return None if self._follow_camera else self._scene.light.model_copy(deep=True)
 
     @light.setter
     def light(self, value) -> None:
+        self.lights = None if value is None else [value]
+
+    @property
+    def lights(self) -> list[Light] | None:
+        """All the lights (up to 8, as a scene's ``[[lights]]``), or None for the camera light."""
+        if self._follow_camera:
+            return None
+        return [li.model_copy(deep=True) for li in self._scene.lights]
+
+    @lights.setter
+    def lights(self, value) -> None:
         if value is None:
             self._follow_camera = True
             self._key = None
             self._push()
             return
-        data = value.model_dump() if isinstance(value, Light) else dict(value)
-        self._set("light", data)
+        self._set("lights", _light_dicts(value))
         self._follow_camera = False
         self._push()
 
@@ -214,9 +227,9 @@ class LitActor:
             return
         camera = self.renderer.GetActiveCamera()
         if self._follow_camera:
-            scene = apply_override(scene, "light", _camera_light(camera), file=_WHERE)
+            scene = apply_override(scene, "lights", [_camera_light(camera)], file=_WHERE)
         eye = np.asarray(camera.GetPosition(), float)
-        self._uniforms.set_all(scene, 0, eye, self._world())
+        self._uniforms.set_all(scene, 0, eye, self._world(), closed=self._closed)
 
     def _on_render(self, *_args) -> None:
         camera = self.renderer.GetActiveCamera()
@@ -270,6 +283,13 @@ class LitActor:
         return f"<LitActor {state}, shininess {self.shininess:g}>"
 
 
+def _light_dicts(value) -> list[dict]:
+    """A light (Light or dict) or a list of them, as a scene's ``lights`` list."""
+    if isinstance(value, (Light, dict)):
+        value = [value]
+    return [li.model_dump() if isinstance(li, Light) else dict(li) for li in value]
+
+
 def _material_dict(value) -> dict:
     if isinstance(value, str):
         return {"preset": value}
@@ -290,7 +310,7 @@ def _is_closed(actor) -> bool:
 
 def _lighting_scene(*, model="phong", interpolation="fragment", normal_matrix="inverse-transpose",
                    terms=None, ka=None, kd=None, ks=None, shininess=None, preset=None,
-                   light=None, closed=False) -> Scene:
+                   light=None) -> Scene:
     """The one-object scene that holds an actor's lighting (validated like a scene file)."""
     material: dict[str, Any] = {}
     if preset is not None:
@@ -302,11 +322,10 @@ def _lighting_scene(*, model="phong", interpolation="fragment", normal_matrix="i
                                "normal_matrix": normal_matrix}
     if terms is not None:
         shading["terms"] = list(terms)
-    # a closed surface never shows its back faces: Gouraud must not flip its normals
-    obj = {"shape": "sphere"} if closed else {"shape": "mesh", "path": "<your mesh>"}
-    data: dict[str, Any] = {"shading": shading, "objects": [{**obj, "material": material}]}
+    obj = {"shape": "mesh", "path": "<your mesh>", "material": material}
+    data: dict[str, Any] = {"shading": shading, "objects": [obj]}
     if light is not None:
-        data["light"] = light.model_dump() if isinstance(light, Light) else dict(light)
+        data["lights"] = _light_dicts(light)
     try:
         return parse_scene(data, _WHERE)
     except VislightError as exc:
@@ -349,10 +368,10 @@ def apply_lighting(actor, plotter, *, model: str = "phong", interpolation: str =
         The specular exponent.
     preset : str, optional
         A material of ``vl.examples.materials()`` (``"gold"``); explicit values win.
-    light : vislight.scene.Light or dict, optional
+    light : vislight.scene.Light or dict, or a list of them, optional
         A light as a scene file's ``[light]`` table, in world coordinates
-        (``{"type": "point", "position": [2, 2, 3]}``); by default a light over the
-        camera's right shoulder that follows the camera.
+        (``{"type": "point", "position": [2, 2, 3]}``), or up to 8 (``[[lights]]``); by
+        default a light over the camera's right shoulder that follows the camera.
 
     Returns
     -------
@@ -384,7 +403,7 @@ def apply_lighting(actor, plotter, *, model: str = "phong", interpolation: str =
                          "or add a pyvista.Light")
     scene = _lighting_scene(model=model, interpolation=interpolation, normal_matrix=normal_matrix,
                            terms=terms, ka=ka, kd=kd, ks=ks, shininess=shininess, preset=preset,
-                           light=light, closed=_is_closed(actor) if actor.GetMapper() else False)
+                           light=light)
     if actor.GetProperty().GetEdgeVisibility():
         warnings.warn("apply_lighting: VTK draws show_edges into its own lighting, which ours "
                       "replaces: the edges do not show; add them as a mesh of their own "
@@ -392,7 +411,8 @@ def apply_lighting(actor, plotter, *, model: str = "phong", interpolation: str =
     old = lighting_of(actor)
     if old is not None:
         old.remove()
-    handle = LitActor(actor, renderer, scene, follow_camera=light is None)
+    handle = LitActor(actor, renderer, scene, follow_camera=light is None,
+                      closed=_is_closed(actor) if actor.GetMapper() else False)
     _HANDLES[actor] = weakref.ref(handle)
     return handle
 

@@ -5,3 +5,4 @@
 #define vlPos vlPosVSOut
 #define vlNormal vlNormalVSOut
 #define vlPosOrColor vlPosOrColorVSOut
+#define vlBackColor vlBackColorVSOut
