@@ -300,15 +300,16 @@ def test_the_default_light_follows_the_camera_a_given_one_stays_put():
     assert follows < 0.5 and fixed > 10 * max(follows, 0.1), (follows, fixed)
 
 
-def test_show_edges_lights_the_surface_and_warns_that_the_edges_do_not_show():
+@pytest.mark.parametrize("interpolation", ["fragment", "vertex", "flat"])
+def test_show_edges_lights_the_surface_and_warns_that_the_edges_do_not_show(interpolation):
     """With show_edges VTK adds a geometry shader; our varyings pass through it."""
     plain = _plotter()
-    vl.add_lit_mesh(plain, _sphere(), preset="gold")
+    vl.add_lit_mesh(plain, _sphere(), preset="gold", interpolation=interpolation)
     expected = _shot(plain)
     pl = _plotter()
     with pytest.warns(UserWarning, match="edges do not show"):
-        vl.add_lit_mesh(pl, _sphere(), preset="gold", show_edges=True)
-    # the same lit surface (measured: one pixel differs, by 1/255)
+        vl.add_lit_mesh(pl, _sphere(), preset="gold", interpolation=interpolation, show_edges=True)
+    # the same lit surface (measured: at most 4 pixels differ, by 1/255)
     assert np.abs(_shot(pl).astype(int) - expected).max() <= 1
     plain.close()
     pl.close()
