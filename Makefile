@@ -5,7 +5,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.vislight-installed
 
-.PHONY: run test test-no-opengl mutants lint bench bench-quick screenshots api-images clean setup
+.PHONY: run test test-no-opengl mutants lint bench bench-quick screenshots api-images lessons translations clean setup
 
 $(STAMP): pyproject.toml scripts/setup.sh
 	bash scripts/setup.sh
@@ -50,6 +50,14 @@ screenshots: $(STAMP)
 # the pictures of docs/python-api.md: every example of examples/, saved into docs/images
 api-images: $(STAMP)
 	for f in examples/[a-z]*.py; do $(PY) $$f docs/images || exit 1; done
+
+# docs/lessons: a page per lesson with its screenshots in English and Croatian
+lessons: $(STAMP)
+	xvfb-run -a -s "-screen 0 1600x1000x24" $(PY) -m vislight_ui.lesson_docs docs/lessons
+
+# the GUI's tr() strings into ui/i18n/vislight_hr.ts, and its compiled .qm
+translations: $(STAMP)
+	$(PY) scripts/translations.py update release missing
 
 clean:
 	rm -rf out .pytest_cache

@@ -58,8 +58,8 @@ def make_window(scene_path: str | None = None, size=DEFAULT_SIZE, settings=None)
     return win
 
 
-def screenshot(win, out: str | Path) -> None:
-    """Render every view, let Qt paint, and save a grab of the whole window."""
+def screenshot(win, out: str | Path, inputs=()) -> None:
+    """Render every view, let Qt paint, and save a grab of the whole window (atomically)."""
     from PySide6 import QtCore, QtWidgets
 
     app = QtWidgets.QApplication.instance()
@@ -68,35 +68,61 @@ def screenshot(win, out: str | Path) -> None:
         app.processEvents(QtCore.QEventLoop.ProcessEventsFlag.AllEvents, 50)
     win.hide_stray_tab_bars()
     win.render_all()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    if not win.grab().save(str(out), "PNG"):
-        raise VislightError("cannot write the screenshot", str(out))
+    from vislight_ui.grab import save_widget
+
+    save_widget(win, out, inputs=inputs, option="--screenshot")
 
 
 def run_app(args: argparse.Namespace) -> int:
     """Open the main window; with ``--screenshot`` render, save and exit."""
     t0 = time.perf_counter()
     size = parse_size(getattr(args, "size", None))
+    lesson = getattr(args, "lesson", None)
+    if lesson is not None:
+        from vislight.lessons import lesson_by_number
+
+        lesson_by_number(lesson)  # a lesson that does not exist: one line, before any window
     app = application()
     from PySide6 import QtCore
+    from vislight_ui import translation
+
+    translation.install(app, getattr(args, "lang", None))
 
     settings = None
+    inputs: list = []
     if getattr(args, "screenshot", None):
+        from vislight.cli.outputs import check_output_file
+
+        inputs = [Path(args.scene)] if getattr(args, "scene", None) else []
+        check_output_file(args.screenshot, "--screenshot", inputs=inputs)
         # a screenshot uses the default layout, not the user's remembered one
         settings = QtCore.QSettings(QtCore.QSettings.Format.IniFormat,
                                     QtCore.QSettings.Scope.UserScope, "vislight", "screenshot")
         settings.clear()
     win = make_window(getattr(args, "scene", None), size, settings)
+    from vislight.cli import signals
+    from vislight.scene import autosave
+
+    # Ctrl-C / SIGTERM: keep the unsaved scene first, then leave with one line
+    signals.on_signal(lambda: autosave.keep_document(win.doc))
+    wake = QtCore.QTimer(win)  # Python's handlers run only when Python runs: wake it
+    wake.timeout.connect(lambda: None)
+    wake.start(200)
     win.show()
     app.processEvents()
+    if lesson is not None:
+        win.show_lessons(lesson)
     if not getattr(args, "screenshot", None):
         win.offer_recovery()  # unsaved work a previous session kept on exit
     win.render_all()
     win.statusBar().showMessage(f"first frame after {time.perf_counter() - t0:.2f} s", 8000)
     if getattr(args, "screenshot", None):
+        from vislight.cli.common import scene_inputs
+
+        if inputs:
+            inputs = scene_inputs(win.doc.scene, inputs[0])
         try:
-            screenshot(win, args.screenshot)
+            screenshot(win, args.screenshot, inputs)
         finally:
             win.close()
         print(f"wrote {args.screenshot}")

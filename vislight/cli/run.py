@@ -6,7 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from vislight.cli.common import save_png
+from vislight.cli.common import save_image, scene_inputs
 from vislight.core.resources import DEFAULT_SCENE, SCENES_DIR
 
 
@@ -21,6 +21,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Render the default scene (and the other shipped scenes) headless into ``out/``."""
+    from vislight.cli.limits import check_memory
     from vislight.cli.outputs import check_output_dir
     from vislight.lab.autores import resolve_scene
     from vislight.render.preflight import load_checked
@@ -40,6 +41,8 @@ def run(args: argparse.Namespace) -> int:
         loaded.append((path, scene))
     print(f"no display: rendering {len(scenes)} scene(s) headless into {out.resolve()}/")
     for path, scene in loaded:
+        check_memory(scene.window.size, f"{path}: [window].size",
+                     multisamples=scene.window.multisamples)
         view = SceneView(resolve_scene(scene), base_dir=path.parent)
         try:
             image = view.image()
@@ -47,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
         finally:
             view.close()
         target = out / f"{path.stem}.png"
-        save_png(target, image)
+        save_image(target, image, inputs=scene_inputs(scene, path), option="-o")
         print(f"  {path.name:28s} {tris:>9,} triangles -> {target}")
     print(f"done: open {out / (scenes[0].stem + '.png')} to see the default scene")
     return 0
