@@ -57,13 +57,16 @@ def is_closed(faces: np.ndarray) -> bool:
     One sort of the edges as single int64 keys (``lo * n + hi``): sorted, a closed mesh's
     keys come in pairs, equal within each pair and different from the next pair.
     """
-    faces = np.asarray(faces, np.int64)
+    faces = np.asarray(faces)
     if len(faces) == 0:
         return False
-    a = faces.ravel()
-    b = faces[:, [1, 2, 0]].ravel()
     n = int(faces.max()) + 1
-    keys = np.minimum(a, b) * n + np.maximum(a, b)
+    m = len(faces)
+    keys = np.empty(faces.size, np.int64)
+    for j in range(3):  # one column at a time, into its own block: no big temporaries
+        lo, hi = faces[:, j], faces[:, (j + 1) % 3]
+        np.multiply(np.minimum(lo, hi), n, out=keys[j * m:(j + 1) * m], dtype=np.int64)
+        keys[j * m:(j + 1) * m] += np.maximum(lo, hi)
     keys.sort()
     if len(keys) % 2:
         return False

@@ -127,6 +127,7 @@ def _read(resolved: str, file: str, _mtime: int, _size: int, limit: int) -> TriM
     del data
     poly = _vtk_read(resolved, suffix, file)
     points, faces, normals, warnings = _triangles(poly, file)
+    del poly  # VTK's copy of the arrays: freed before the checks allocate theirs
     try:
         points, faces, normals, more = check_mesh(points, faces, normals, file, limit)
     except MeshError as exc:

@@ -129,7 +129,7 @@ def _components(n: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     already share a root are dropped (they stay settled), and the jumps only visit the
     nodes that still move, so a pole's long fan does not cost passes over the whole mesh.
     """
-    lab = np.arange(n)
+    lab = np.arange(n, dtype=np.int32 if n < 2**31 else np.int64)
     while len(a):
         la, lb = lab[a], lab[b]
         open_ = la != lb
@@ -156,21 +156,29 @@ def edge_pairs(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     same_direction : ndarray of bool, shape (E,)
         True where both faces run the edge the same way: their windings disagree.
     """
-    faces = np.asarray(faces)
-    a = faces.ravel()
-    b = faces[:, [1, 2, 0]].ravel()
+    faces = np.ascontiguousarray(faces)
+    a = faces.ravel()  # corner i = 3 * face + k starts the edge k -> k + 1 (a view)
+    m = len(faces)
     n = int(faces.max()) + 1 if faces.size else 1
-    key = np.minimum(a, b).astype(np.int64) * n + np.maximum(a, b)
+    key = np.empty(a.size, np.int64)  # edge k of every face in block k: contiguous writes
+    for j in range(3):  # one column at a time: no (3M,) temporaries of both ends
+        lo, hi = faces[:, j], faces[:, (j + 1) % 3]
+        np.multiply(np.minimum(lo, hi), n, out=key[j * m:(j + 1) * m], dtype=np.int64)
+        key[j * m:(j + 1) * m] += np.maximum(lo, hi)
     order = np.argsort(key)
-    key_s = key[order]
-    start = np.ones(len(order), bool)
-    start[1:] = key_s[1:] != key_s[:-1]
-    gid = np.cumsum(start) - 1
-    size = np.bincount(gid)
-    two = size[gid] == 2
-    first = start & two
-    i0 = order[first]
-    i1 = order[np.flatnonzero(first) + 1]
+    key = key[order]
+    start = np.ones(len(order) + 2, bool)  # start[i]: sorted edge i opens a group
+    start[1:len(order)] = key[1:] != key[:-1]
+    del key
+    # groups of exactly two: a start, a non-start, then a start (or the end)
+    first = np.flatnonzero(start[:-2] & ~start[1:-1] & start[2:])
+    del start
+    # block position p = k * m + face back to the corner 3 * face + k
+    p0, p1 = order[first], order[first + 1]
+    del order
+    i0 = (p0 % m) * 3 + p0 // m
+    i1 = (p1 % m) * 3 + p1 // m
+    del p0, p1
     f = np.stack([i0 // 3, i1 // 3], 1)
     k = np.stack([i0 % 3, i1 % 3], 1)
     same = a[i0] == a[i1]
@@ -215,11 +223,14 @@ def compute_normals(
     (54, 50, 34)
     """
     points = np.asarray(mesh.points, float)
-    faces = np.asarray(mesh.faces, np.int64)
+    # 32-bit indices where they fit: half the memory traffic of the gathers below
+    small = len(points) < 2**31 and 3 * len(mesh.faces) < 2**31
+    index = np.int32 if small else np.int64
+    faces = np.asarray(mesh.faces).astype(index, copy=False)
     if weld_vertices:
         first, inverse = weld(points)
         src = first
-        faces_w = inverse[faces]
+        faces_w = inverse.astype(index, copy=False)[faces]
     else:
         src = np.arange(len(points))
         faces_w = faces
@@ -245,6 +256,7 @@ def compute_normals(
     del smooth, same
     # the edge runs k -> k+1 in face 0 and k' -> k'+1 in face 1, opposite ways: corner k of
     # face 0 is the vertex at corner k'+1 of face 1, and the other way round
+    f, k = f.astype(index, copy=False), k.astype(index, copy=False)
     ca = np.concatenate([f[:, 0] * 3 + k[:, 0], f[:, 0] * 3 + (k[:, 0] + 1) % 3])
     cb = np.concatenate([f[:, 1] * 3 + (k[:, 1] + 1) % 3, f[:, 1] * 3 + k[:, 1]])
     del f, k
@@ -252,9 +264,9 @@ def compute_normals(
     del ca, cb
     # each label is the smallest corner of its component, which holds it itself: the roots,
     # ascending, are np.unique(lab) and its first occurrences; no sort needed
-    rep = np.flatnonzero(lab == np.arange(corners))
-    relabel = np.empty(corners, np.int64)
-    relabel[rep] = np.arange(len(rep))
+    rep = np.flatnonzero(lab == np.arange(corners, dtype=lab.dtype))
+    relabel = np.empty(corners, index)
+    relabel[rep] = np.arange(len(rep), dtype=index)
     inv = relabel[lab]
     del lab, relabel
     corner_vertex = faces_w.ravel()
