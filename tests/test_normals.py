@@ -243,3 +243,72 @@ def test_mesh_file_diagnostics(tmp_path, capsys):
     assert main(["normals", str(scene2)]) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and "broken.ply" in err and len(err.strip().splitlines()) == 1
+
+
+def _reference_edges(faces):
+    """Edges -> list of (face, corner) by a plain dict (the oracle for the sorted version)."""
+    edges: dict = {}
+    for fi, f in enumerate(faces.tolist()):
+        for k in range(3):
+            a, b = f[k], f[(k + 1) % 3]
+            edges.setdefault((min(a, b), max(a, b)), []).append((fi, k, a))
+    return edges
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_sorted_edge_helpers_agree_with_a_dictionary(seed):
+    """is_closed, edge_pairs and _components (vectorised for 5M-triangle meshes) against
+    plain-Python versions on random meshes, open, closed and non-manifold."""
+    from vislight.core.geometry import sphere
+    from vislight.mesh.checks import is_closed
+    from vislight.normals.computed import _components, edge_pairs, weld
+
+    rng = np.random.default_rng(seed)
+    if seed % 2:
+        m = sphere(resolution=8)
+        first, inverse = weld(m.points)
+        faces = inverse[m.faces]
+        if seed == 3:
+            faces = faces[1:]  # a hole: open
+        if seed == 5:
+            faces = np.vstack([faces, faces[:1]])  # an edge of three faces
+    else:
+        faces = rng.integers(0, 12, size=(40, 3))
+        faces = faces[(faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2])
+                      & (faces[:, 0] != faces[:, 2])]
+    edges = _reference_edges(faces)
+    assert is_closed(faces) == all(len(v) == 2 for v in edges.values())
+    f, k, same = edge_pairs(faces)
+    got = {tuple(sorted([(int(a), int(b)), (int(c), int(d))])): bool(s)
+           for (a, c), (b, d), s in zip(f, k, same)}
+    want = {tuple(sorted([(v[0][0], v[0][1]), (v[1][0], v[1][1])])): v[0][2] == v[1][2]
+            for v in edges.values() if len(v) == 2}
+    assert got == want
+    n = 30
+    a, b = rng.integers(0, n, 20), rng.integers(0, n, 20)
+    lab = _components(n, a, b)
+    parent = list(range(n))
+
+    def root(x):
+        while parent[x] != x:
+            x = parent[x]
+        return x
+
+    for x, y in zip(a.tolist(), b.tolist()):
+        parent[root(x)] = root(y)
+    for x in range(n):
+        for y in range(n):
+            assert (lab[x] == lab[y]) == (root(x) == root(y))
+
+
+def test_weld_by_hash_gives_the_same_groups_as_the_ordered_weld():
+    from vislight.normals.computed import weld
+
+    rng = np.random.default_rng(1)
+    p = rng.random((1000, 3))
+    p = np.vstack([p, p[:300] + 1e-12, p[:50]])
+    ordered, fast = weld(p), weld(p, ordered=False)
+    groups = [{tuple(np.flatnonzero(w[1] == g)) for g in range(len(w[0]))} for w in (ordered, fast)]
+    assert groups[0] == groups[1] and len(groups[0]) == 1000
+    assert sorted(ordered[0].tolist()) == sorted(fast[0].tolist())
+    assert np.all(fast[0] == [min(g) for g in sorted(groups[1], key=lambda g: fast[1][g[0]])])

@@ -22,6 +22,9 @@ import numpy as np
 from vislight.core.geometry import PART_BOTTOM, PART_SURFACE, PART_TOP, TriMesh
 from vislight.core.transforms import unit
 
+#: rows handled at once by the chunked loops (2-3x faster than whole 5M-row arrays)
+CHUNK = 1 << 18
+
 
 def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Row-wise cross product of ``(N, 3)`` arrays (several times faster than ``np.cross``)."""
@@ -36,8 +39,11 @@ def face_normals(points: np.ndarray, faces: np.ndarray, normalize: bool = True) 
     """Face normals ``(e1 x e2)``; un-normalised their length is twice the face area."""
     points = np.asarray(points, float)
     faces = np.asarray(faces)
-    p0 = points[faces[:, 0]]
-    n = cross(points[faces[:, 1]] - p0, points[faces[:, 2]] - p0)
+    n = np.empty((len(faces), 3))
+    for i in range(0, len(faces), CHUNK):  # in chunks: the gathers stay in cache
+        f = faces[i:i + CHUNK]
+        p0 = points[f[:, 0]]
+        n[i:i + CHUNK] = cross(points[f[:, 1]] - p0, points[f[:, 2]] - p0)
     return unit(n) if normalize else n
 
 
@@ -92,8 +98,13 @@ def vertex_normals(points: np.ndarray, faces: np.ndarray, weighting: str = "area
     return unit(acc)
 
 
-def weld(points: np.ndarray, tolerance: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+def weld(points: np.ndarray, tolerance: float | None = None,
+         ordered: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """Merge vertices closer than ``tolerance`` (default 1e-9 of the bounding box diagonal).
+
+    ``ordered``: the welded vertices in lexicographic order of position (as
+    ``np.unique(axis=0)``); without it, in an order of a hash of the position (one sort of
+    one key, faster; the groups and each group's first vertex are the same).
 
     Returns
     -------
@@ -109,6 +120,10 @@ def weld(points: np.ndarray, tolerance: float | None = None) -> tuple[np.ndarray
         diag = float(np.linalg.norm(points.max(0) - points.min(0)))
         tolerance = max(diag, 1e-300) * 1e-9
     key = np.round((points - points.min(0)) / tolerance).astype(np.int64)
+    if not ordered:
+        found = _weld_by_hash(key)
+        if found is not None:
+            return found
     # rows in lexicographic order (x, then y, then z), ties in index order: the same groups
     # and order as np.unique(key, axis=0), several times faster than its structured sort
     order = np.lexsort((key[:, 2], key[:, 1], key[:, 0]))
@@ -119,6 +134,23 @@ def weld(points: np.ndarray, tolerance: float | None = None) -> tuple[np.ndarray
     inverse = np.empty(len(order), np.int64)
     inverse[order] = np.cumsum(start) - 1
     return first, inverse
+
+
+def _weld_by_hash(key: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """Groups of equal rows of ``key`` by one stable sort of a hash; None on a collision."""
+    with np.errstate(over="ignore"):
+        h = (key[:, 0] * np.int64(-7046029254386353131)) ^ (key[:, 1] * np.int64(
+            0x9E3779B97F4A7C15 - 2**64)) ^ (key[:, 2] * np.int64(0x632BE59BD9B4E019))
+    order = np.argsort(h, kind="stable")  # stable: each group's first is its lowest index
+    hs = h[order]
+    start = np.ones(len(order), bool)
+    start[1:] = hs[1:] != hs[:-1]
+    ks = key[order]
+    if np.any(~start[1:] & np.any(ks[1:] != ks[:-1], axis=1)):
+        return None  # two positions share a hash: the ordered path decides
+    inverse = np.empty(len(order), np.int64)
+    inverse[order] = np.cumsum(start) - 1
+    return order[start], inverse
 
 
 def _components(n: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -228,7 +260,7 @@ def compute_normals(
     index = np.int32 if small else np.int64
     faces = np.asarray(mesh.faces).astype(index, copy=False)
     if weld_vertices:
-        first, inverse = weld(points)
+        first, inverse = weld(points, ordered=False)
         src = first
         faces_w = inverse.astype(index, copy=False)[faces]
     else:
@@ -248,7 +280,10 @@ def compute_normals(
         smooth = ~same
     else:
         fn = unit(fn_raw)
-        cosang = np.einsum("ij,ij->i", fn[f[:, 0]], fn[f[:, 1]])
+        cosang = np.empty(len(f))
+        for i in range(0, len(f), CHUNK):
+            fi = f[i:i + CHUNK]
+            cosang[i:i + CHUNK] = np.einsum("ij,ij->i", fn[fi[:, 0]], fn[fi[:, 1]])
         del fn
         smooth = (cosang >= np.cos(np.radians(feature_angle)) - 1e-12) & ~same
         del cosang
