@@ -162,6 +162,12 @@ def _components(n: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     nodes that still move, so a pole's long fan does not cost passes over the whole mesh.
     """
     lab = np.arange(n, dtype=np.int32 if n < 2**31 else np.int64)
+    if len(a):  # the first round: every label is its node, every edge open
+        np.minimum.at(lab, np.maximum(a, b), np.minimum(a, b))
+        moving = np.flatnonzero(lab != lab[lab])
+        while len(moving):
+            lab[moving] = lab[lab[moving]]
+            moving = moving[lab[moving] != lab[lab[moving]]]
     while len(a):
         la, lb = lab[a], lab[b]
         open_ = la != lb
@@ -189,6 +195,19 @@ def edge_pairs(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         True where both faces run the edge the same way: their windings disagree.
     """
     faces = np.ascontiguousarray(faces)
+    i0, i1, same = _edge_corners(faces)
+    f = np.stack([i0 // 3, i1 // 3], 1)
+    k = np.stack([i0 % 3, i1 % 3], 1)
+    return f, k, same
+
+
+def _edge_corners(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`edge_pairs` as corners: ``i0, i1`` (``3 * face + k``) start each shared edge.
+
+    One sort of the edges as int64 keys ``lo * n + hi``, written a column at a time; groups
+    of exactly two found from the group starts alone (no counting). Indices come back as
+    32-bit integers where they fit.
+    """
     a = faces.ravel()  # corner i = 3 * face + k starts the edge k -> k + 1 (a view)
     m = len(faces)
     n = int(faces.max()) + 1 if faces.size else 1
@@ -205,16 +224,19 @@ def edge_pairs(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     # groups of exactly two: a start, a non-start, then a start (or the end)
     first = np.flatnonzero(start[:-2] & ~start[1:-1] & start[2:])
     del start
+    index = np.int32 if a.size < 2**31 else np.int64
+    p0 = order[first].astype(index)
+    p1 = order[first + 1].astype(index)
+    del order, first
     # block position p = k * m + face back to the corner 3 * face + k
-    p0, p1 = order[first], order[first + 1]
-    del order
     i0 = (p0 % m) * 3 + p0 // m
     i1 = (p1 % m) * 3 + p1 // m
-    del p0, p1
-    f = np.stack([i0 // 3, i1 // 3], 1)
-    k = np.stack([i0 % 3, i1 % 3], 1)
-    same = a[i0] == a[i1]
-    return f, k, same
+    return i0, i1, a[i0] == a[i1]
+
+
+def _next_corner(c: np.ndarray) -> np.ndarray:
+    """The next corner of the same face: ``3f + k`` -> ``3f + (k + 1) % 3``."""
+    return c + 1 - 3 * (c % 3 == 2)
 
 
 def compute_normals(
@@ -275,26 +297,25 @@ def compute_normals(
     if feature_angle is None or feature_angle >= 180.0:
         feature_angle = 180.0
     corners = len(faces_w) * 3
-    f, k, same = edge_pairs(faces_w)
+    i0, i1, same = _edge_corners(np.ascontiguousarray(faces_w))
     if feature_angle >= 180.0:
         smooth = ~same
     else:
         fn = unit(fn_raw)
-        cosang = np.empty(len(f))
-        for i in range(0, len(f), CHUNK):
-            fi = f[i:i + CHUNK]
-            cosang[i:i + CHUNK] = np.einsum("ij,ij->i", fn[fi[:, 0]], fn[fi[:, 1]])
+        cosang = np.empty(len(i0))
+        for i in range(0, len(i0), CHUNK):
+            cosang[i:i + CHUNK] = np.einsum("ij,ij->i", fn[i0[i:i + CHUNK] // 3],
+                                            fn[i1[i:i + CHUNK] // 3])
         del fn
         smooth = (cosang >= np.cos(np.radians(feature_angle)) - 1e-12) & ~same
         del cosang
-    f, k = f[smooth], k[smooth]
+    i0, i1 = i0[smooth], i1[smooth]
     del smooth, same
     # the edge runs k -> k+1 in face 0 and k' -> k'+1 in face 1, opposite ways: corner k of
     # face 0 is the vertex at corner k'+1 of face 1, and the other way round
-    f, k = f.astype(index, copy=False), k.astype(index, copy=False)
-    ca = np.concatenate([f[:, 0] * 3 + k[:, 0], f[:, 0] * 3 + (k[:, 0] + 1) % 3])
-    cb = np.concatenate([f[:, 1] * 3 + (k[:, 1] + 1) % 3, f[:, 1] * 3 + k[:, 1]])
-    del f, k
+    ca = np.concatenate([i0, _next_corner(i0)])
+    cb = np.concatenate([_next_corner(i1), i1])
+    del i0, i1
     lab = _components(corners, ca, cb)
     del ca, cb
     # each label is the smallest corner of its component, which holds it itself: the roots,
