@@ -19,8 +19,8 @@ from vislight.core.errors import MeshError
 ZERO_AREA = 1e-14
 
 
-#: faces handled at once by the chunked loops (bounds their temporary arrays to ~100 MB)
-CHUNK = 1 << 20
+#: faces handled at once by the chunked loops (cache-sized gathers, small temporaries)
+CHUNK = 1 << 18
 
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -31,14 +31,22 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return out
 
 
-def face_vectors(points: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """``(p1 - p0) x (p2 - p0)`` per face (twice the area, along the normal), in chunks."""
+def face_vectors(points: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(p1 - p0) x (p2 - p0)`` per face (twice the area, along the normal), in chunks.
+
+    Also returns ``p0 . ((p1 - p0) x (p2 - p0))`` per face, which equals
+    ``p0 . (p1 x p2)``: six times the signed volume of the tetrahedron with the origin,
+    so the enclosed volume comes without gathering the points again.
+    """
     out = np.empty((len(faces), 3))
+    vol6 = np.empty(len(faces))
     for i in range(0, len(faces), CHUNK):
         f = faces[i:i + CHUNK]
         p0 = points[f[:, 0]]
-        out[i:i + CHUNK] = _cross(points[f[:, 1]] - p0, points[f[:, 2]] - p0)
-    return out
+        fv = _cross(points[f[:, 1]] - p0, points[f[:, 2]] - p0)
+        out[i:i + CHUNK] = fv
+        vol6[i:i + CHUNK] = np.einsum("ij,ij->i", p0, fv)
+    return out, vol6
 
 
 def signed_volume(points: np.ndarray, faces: np.ndarray) -> float:
@@ -132,7 +140,7 @@ def _check_mesh(points, faces, normals, file, max_triangles):
             f"{bad} faces refer to vertices that do not exist (the file has {len(points)})", file
         )
     extent = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
-    fv = face_vectors(points, faces)
+    fv, vol6 = face_vectors(points, faces)
     area2 = np.sqrt(np.einsum("ij,ij->i", fv, fv))
     zero = area2 <= ZERO_AREA * max(extent, 1e-300) ** 2
     if np.all(zero):
@@ -140,7 +148,7 @@ def _check_mesh(points, faces, normals, file, max_triangles):
     if np.any(zero):
         warnings.append(f"dropped {int(zero.sum()):,} of {len(faces):,} faces with zero area")
         faces = faces[~zero]
-        fv = fv[~zero]
+        fv, vol6 = fv[~zero], vol6[~zero]
     if normals is not None:
         normals = np.asarray(normals, dtype=float)
         if normals.shape != points.shape:
@@ -152,7 +160,7 @@ def _check_mesh(points, faces, normals, file, max_triangles):
         elif not np.all(np.isfinite(normals)):
             warnings.append("the file's normals hold NaN or Inf; ignored")
             normals = None
-    if is_closed(faces) and signed_volume(points, faces) < 0:
+    if is_closed(faces) and np.sum(vol6) < 0:  # six times the signed volume
         faces = faces[:, [0, 2, 1]]
         warnings.append("the faces are wound inward (negative signed volume); flipped outward")
         if normals is not None:

@@ -280,10 +280,6 @@ def _triangles(poly, file: str):
     if n_polys + n_strips == 0:
         raise MeshError("the mesh has no faces (a point cloud cannot be lit)", file)
     n = poly.GetNumberOfPoints()
-    for cells in (poly.GetPolys(), poly.GetStrips()):
-        ids = vtk_to_numpy(cells.GetConnectivityArray()) if cells.GetNumberOfCells() else None
-        if ids is not None and len(ids) and (ids.min() < 0 or ids.max() >= n):
-            raise MeshError(f"faces refer to vertices that do not exist (the file has {n})", file)
     more = less = 0
     if n_polys:
         offsets = vtk_to_numpy(poly.GetPolys().GetOffsetsArray())
@@ -293,12 +289,17 @@ def _triangles(poly, file: str):
             warnings.append(f"triangulated {more:,} polygons with more than 3 sides")
         if less:
             warnings.append(f"dropped {less:,} faces with fewer than 3 corners")
-    if n_polys and not n_strips and not more and not less:  # all triangles already
+    if n_polys and not n_strips and not more and not less:  # all triangles already: the
+        # indices are checked by check_mesh, VTK's triangle filter is not needed
         cells = vtk_to_numpy(poly.GetPolys().GetConnectivityArray()).astype(np.int64)
         points = vtk_to_numpy(poly.GetPoints().GetData()).astype(float)
         normals = poly.GetPointData().GetNormals()
         normals = None if normals is None else vtk_to_numpy(normals).astype(float)
         return points, cells.reshape(-1, 3), normals, warnings
+    for cells in (poly.GetPolys(), poly.GetStrips()):  # before the filter walks them
+        ids = vtk_to_numpy(cells.GetConnectivityArray()) if cells.GetNumberOfCells() else None
+        if ids is not None and len(ids) and (ids.min() < 0 or ids.max() >= n):
+            raise MeshError(f"faces refer to vertices that do not exist (the file has {n})", file)
     tri = vtk.vtkTriangleFilter()
     tri.SetInputData(poly)
     tri.PassVertsOff()

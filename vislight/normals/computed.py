@@ -301,13 +301,21 @@ def compute_normals(
     if feature_angle >= 180.0:
         smooth = ~same
     else:
-        fn = unit(fn_raw)
-        cosang = np.empty(len(i0))
+        # the angle test in float32 (half the memory traffic of the gathers); edges within
+        # 1e-5 of the threshold are decided again in float64
+        fn = unit(fn_raw).astype(np.float32)
+        cosang = np.empty(len(i0), np.float32)
         for i in range(0, len(i0), CHUNK):
             cosang[i:i + CHUNK] = np.einsum("ij,ij->i", fn[i0[i:i + CHUNK] // 3],
                                             fn[i1[i:i + CHUNK] // 3])
         del fn
-        smooth = (cosang >= np.cos(np.radians(feature_angle)) - 1e-12) & ~same
+        threshold = np.cos(np.radians(feature_angle)) - 1e-12
+        near = np.flatnonzero(np.abs(cosang - threshold) < 1e-5)
+        smooth = cosang >= threshold
+        if len(near):
+            n0, n1 = unit(fn_raw[i0[near] // 3]), unit(fn_raw[i1[near] // 3])
+            smooth[near] = np.einsum("ij,ij->i", n0, n1) >= threshold
+        smooth &= ~same
         del cosang
     i0, i1 = i0[smooth], i1[smooth]
     del smooth, same
