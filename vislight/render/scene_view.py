@@ -210,6 +210,10 @@ class SceneView:
         for oa in self.objects:
             self.renderer.RemoveActor(oa.actor)
         self.objects = []
+        count = len(self.scene.objects)
+        # a scene with fewer objects: choices and stale marks of the ones gone go with them
+        self.auto_stale = {i for i in self.auto_stale if i < count}
+        self.resolutions = {i: r for i, r in self.resolutions.items() if i < count}
         for i, obj in enumerate(self.scene.objects):
             self.objects.append(self._make_object(i, obj))
         self.apply_camera()
