@@ -42,9 +42,16 @@ def parse_size(text: str) -> tuple[int, int]:
     VislightError
         When ``text`` is not two integers joined by ``x``.
     """
-    try:
-        w, h = (int(x) for x in text.lower().split("x"))
-    except ValueError:
-        raise VislightError(f"expected WIDTHxHEIGHT, got {show(repr(text), 60)}",
-                            "--size") from None
+    import re
+
+    m = re.fullmatch(r"\s*([-+]?\d+)\s*[xX]\s*([-+]?\d+)\s*", text)
+    if not m:
+        raise VislightError(f"expected WIDTHxHEIGHT, got {show(repr(text), 60)}", "--size")
+    if len(m.group(1)) > 9 or len(m.group(2)) > 9:
+        raise VislightError(f"expected WIDTHxHEIGHT in pixels, got {show(repr(text), 60)}: "
+                            "far too large", "--size")
+    w, h = int(m.group(1)), int(m.group(2))
+    if w < 0 or h < 0:
+        raise VislightError(f"expected WIDTHxHEIGHT in pixels, got {text.strip()!r}: a size "
+                            "cannot be negative", "--size")
     return w, h
