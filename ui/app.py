@@ -72,16 +72,17 @@ def run_app(args: argparse.Namespace) -> int:
     """Open the main window; with ``--screenshot`` render, save and exit."""
     t0 = time.perf_counter()
     size = parse_size(getattr(args, "size", None))
+    shot = getattr(args, "screenshot", None)
+    inputs: list = [Path(args.scene)] if getattr(args, "scene", None) else []
+    if shot:  # refused before any window is made: a device, a FIFO, the scene itself...
+        from vislight.cli.outputs import check_output_file
+
+        check_output_file(shot, "--screenshot", inputs=inputs)
     app = application()
     from PySide6 import QtCore
 
     settings = None
-    inputs: list = []
-    if getattr(args, "screenshot", None):
-        from vislight.cli.outputs import check_output_file
-
-        inputs = [Path(args.scene)] if getattr(args, "scene", None) else []
-        check_output_file(args.screenshot, "--screenshot", inputs=inputs)
+    if shot:
         # a screenshot uses the default layout, not the user's remembered one
         settings = QtCore.QSettings(QtCore.QSettings.Format.IniFormat,
                                     QtCore.QSettings.Scope.UserScope, "vislight", "screenshot")
@@ -91,25 +92,28 @@ def run_app(args: argparse.Namespace) -> int:
     from vislight.scene import autosave
 
     # Ctrl-C / SIGTERM: keep the unsaved scene first, then leave with one line
-    signals.on_signal(lambda: autosave.keep_document(win.doc))
+    forget = signals.on_signal(lambda: autosave.keep_document(win.doc))
     wake = QtCore.QTimer(win)  # Python's handlers run only when Python runs: wake it
     wake.timeout.connect(lambda: None)
     wake.start(200)
-    win.show()
-    app.processEvents()
-    if not getattr(args, "screenshot", None):
-        win.offer_recovery()  # unsaved work a previous session kept on exit
-    win.render_all()
-    win.statusBar().showMessage(f"first frame after {time.perf_counter() - t0:.2f} s", 8000)
-    if getattr(args, "screenshot", None):
+    try:
+        win.show()
+        app.processEvents()
+        if not shot:
+            win.offer_recovery()  # unsaved work a previous session kept on exit
+        win.render_all()
+        win.statusBar().showMessage(f"first frame after {time.perf_counter() - t0:.2f} s",
+                                    8000)
+        if not shot:
+            return int(app.exec())
         from vislight.cli.common import scene_inputs
 
-        if inputs:
-            inputs = scene_inputs(win.doc.scene, inputs[0])
         try:
-            screenshot(win, args.screenshot, inputs)
+            screenshot(win, shot, scene_inputs(win.doc.scene, inputs[0]) if inputs else [])
         finally:
             win.close()
-        print(f"wrote {args.screenshot}")
+        print(f"wrote {shot}")
         return 0
-    return int(app.exec())
+    finally:
+        wake.stop()
+        forget()
