@@ -1,7 +1,8 @@
 """A display that does not answer: one line for the GUI, headless renders for ``run``.
 
 ``DISPLAY`` is pointed at an X display number nobody serves (none of the sockets exists),
-and at a stale socket file nobody listens on; ``vislight`` runs as a real subprocess.
+at a stale socket file nobody listens on, and at a real Xvfb that wants an authorisation
+we do not have; ``vislight`` runs as a real subprocess.
 Without the check, Qt aborts the process (SIGABRT, five lines).
 """
 
@@ -34,11 +35,21 @@ def _served(n: int) -> bool:
         s.close()
 
 
+def _free_display() -> int:
+    """A display number nobody serves, far from the ones Xvfb and xvfb-run pick (0.., 99..)."""
+    import random
+
+    rng = random.Random()
+    while True:
+        n = rng.randrange(2000, 60000)
+        if not _served(n) and not os.path.exists(f"/tmp/.X{n}-lock"):
+            return n
+
+
 @pytest.fixture
 def dead_display() -> str:
-    """``:N`` for a display number with no server (from 99 up)."""
-    n = next(n for n in range(99, 400) if not _served(n))
-    return f":{n}"
+    """``:N`` for a display number with no server."""
+    return f":{_free_display()}"
 
 
 def vislight(*args, cwd, display, **env) -> subprocess.CompletedProcess:
@@ -108,3 +119,35 @@ def test_a_platform_without_a_server_is_not_probed():
 @pytest.mark.skipif(not os.environ.get("DISPLAY"), reason="needs the X server of pytest-xvfb")
 def test_a_live_display_answers():
     assert display_problem() is None
+
+
+def test_a_server_that_refuses_us_is_one_line(tmp_path, monkeypatch):
+    """An X server with an authorisation file we do not have (as ``xvfb-run`` starts one)."""
+    import shutil
+    import time
+
+    if not shutil.which("Xvfb") or not shutil.which("xauth"):
+        pytest.skip("needs Xvfb and xauth")
+    n = _free_display()
+    auth = tmp_path / "Xauthority"
+    subprocess.run(["xauth", "-f", str(auth), "add", f":{n}", ".", "0" * 32], check=True,
+                   capture_output=True)
+    server = subprocess.Popen(["Xvfb", f":{n}", "-nolisten", "tcp", "-auth", str(auth)],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 20
+        while not _served(n) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert _served(n), "Xvfb did not start"
+        why = display_problem({"DISPLAY": f":{n}"})
+        assert why.startswith(f"DISPLAY=:{n}: the X server did not accept a connection (")
+        r = vislight("gui", cwd=tmp_path, display=f":{n}", XAUTHORITY=str(tmp_path / "none"))
+        assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
+        assert "did not accept a connection" in r.stderr
+        # with the right authorisation file the same server answers (libxcb reads the
+        # process environment)
+        monkeypatch.setenv("XAUTHORITY", str(auth))
+        assert display_problem({"DISPLAY": f":{n}"}) is None
+    finally:
+        server.terminate()
+        server.wait(timeout=10)

@@ -19,11 +19,14 @@ import ctypes.util
 import os
 import re
 import socket
+import time
 
 from vislight.core.atomic_write import shown
 
 _DISPLAY = re.compile(r"^(?P<host>[^:]*):(?P<num>\d+)(?:\.\d+)?$")
 #: what Qt platform plugins need no display server at all (or are the user's choice)
+_XCB_ERRORS = {1: "the connection failed", 2: "an extension is missing", 3: "out of memory",
+               5: "the display name does not parse", 6: "no such screen"}
 _NO_SERVER = ("offscreen", "minimal", "vnc", "eglfs", "linuxfb", "vkkhrdisplay")
 
 
@@ -67,15 +70,44 @@ def _xcb_problem(display: str) -> str | None:
     xcb.xcb_connect.argtypes = [ctypes.c_char_p, ctypes.c_void_p]
     xcb.xcb_connection_has_error.argtypes = [ctypes.c_void_p]
     xcb.xcb_disconnect.argtypes = [ctypes.c_void_p]
-    conn = xcb.xcb_connect(display.encode(), None)
-    try:
-        if conn and xcb.xcb_connection_has_error(conn) == 0:
+    def attempt() -> int:
+        conn = xcb.xcb_connect(display.encode(), None)
+        try:
+            return xcb.xcb_connection_has_error(conn) if conn else -1
+        finally:
+            if conn:
+                with contextlib.suppress(Exception):
+                    xcb.xcb_disconnect(conn)
+
+    code, said = -1, ""
+    for i in range(2):  # a server that is starting or busy: once more after a pause
+        if i:
+            time.sleep(0.2)
+        code, said = _quietly(attempt)  # libxcb prints the server's refusal on stderr
+        if code == 0:
             return None
-        return "the X server refused the connection (no authorisation? see xauth)"
-    finally:
-        if conn:
-            with contextlib.suppress(Exception):
-                xcb.xcb_disconnect(conn)
+    said = " ".join(said.split())
+    return (f"the X server did not accept a connection ({said or _XCB_ERRORS.get(code, 'error')};"
+            f" xcb error {code})")
+
+
+def _quietly(fn):
+    """``fn()`` with file descriptor 2 captured; returns (its result, what it printed)."""
+    import sys
+    import tempfile
+
+    with tempfile.TemporaryFile() as buf:
+        with contextlib.suppress(Exception):
+            sys.stderr.flush()
+        saved = os.dup(2)
+        os.dup2(buf.fileno(), 2)
+        try:
+            result = fn()
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+        buf.seek(0)
+        return result, buf.read(2000).decode("utf-8", "replace")
 
 
 def display_problem(env: dict | None = None) -> str | None:
