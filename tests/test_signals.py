@@ -160,3 +160,35 @@ def test_ctrl_c_in_the_gui_event_loop(tmp_path):
     rc, err = finish(proc, signal.SIGINT, timeout=30)
     assert (rc, err.splitlines()[-1:]) == (130, ["interrupted"]), err
     assert time.monotonic() - t0 < 5.0, "the Qt loop should wake Python within a second"
+
+
+GUI_EDIT_THEN_SIGNAL = """
+import os, signal, sys
+from PySide6 import QtCore, QtWidgets
+from vislight_ui.app import application
+from vislight_ui.main import main
+
+def edit_then_signal():
+    app = QtWidgets.QApplication.instance()
+    win = next(w for w in app.topLevelWidgets() if hasattr(w, "doc"))
+    win.doc.set("window.background", [0.25, 0.5, 0.75])  # unsaved work
+    os.kill(os.getpid(), signal.SIGTERM)
+
+application()
+QtCore.QTimer.singleShot(3000, edit_then_signal)
+sys.exit(main(["gui", sys.argv[1], "--size", "400x300"]))
+"""
+
+
+@pytest.mark.skipif(not os.environ.get("DISPLAY"), reason="needs the X server of pytest-xvfb")
+def test_sigterm_in_the_gui_keeps_the_unsaved_scene(tmp_path):
+    scene = tmp_path / "s.toml"
+    scene.write_text(SCENE)
+    rec = tmp_path / "rec"
+    r = subprocess.run([sys.executable, "-c", GUI_EDIT_THEN_SIGNAL, scene], cwd=tmp_path,
+                       capture_output=True, text=True, timeout=120,
+                       env={**os.environ, "VISLIGHT_RECOVERY_DIR": str(rec)})
+    assert (r.returncode, r.stderr.splitlines()[-1:]) == (143, ["interrupted (SIGTERM)"]), r.stderr
+    kept = list(rec.glob("*.toml"))
+    assert len(kept) == 1 and "0.75" in kept[0].read_text(), kept
+    assert scene.read_text() == SCENE  # the user's file itself is untouched
