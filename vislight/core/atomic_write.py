@@ -198,6 +198,15 @@ def live_temporaries() -> list[str]:
     return sorted(_LIVE)
 
 
+def _chmod(path: str, mode: int) -> None:
+    """chmod, where the filesystem keeps modes (vfat, some network mounts refuse or ignore)."""
+    try:
+        os.chmod(path, mode)
+    except OSError as exc:
+        if exc.errno not in (errno.EPERM, errno.ENOTSUP, errno.EOPNOTSUPP, errno.EINVAL):
+            raise
+
+
 def _finish(tmp: str, target: Path, where: str) -> None:
     """Give ``tmp`` the mode (and owner) it should have, sync it, rename it over ``target``."""
     try:
@@ -210,9 +219,9 @@ def _finish(tmp: str, target: Path, where: str) -> None:
             raise OutputError(f"{kind}, not a regular file: it is left alone", where)
         with contextlib.suppress(OSError):
             os.chown(tmp, st.st_uid if os.geteuid() == 0 else -1, st.st_gid)
-        os.chmod(tmp, stat.S_IMODE(st.st_mode))
+        _chmod(tmp, stat.S_IMODE(st.st_mode))
     else:
-        os.chmod(tmp, 0o666 & ~umask())
+        _chmod(tmp, 0o666 & ~umask())
     fd = os.open(tmp, os.O_RDONLY)
     try:
         os.fsync(fd)  # a full disk shows here at the latest, while the old file is whole
