@@ -29,7 +29,7 @@ import stat
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
-from vislight.core.errors import OutputError
+from vislight.core.errors import MAX_ECHO, OutputError, show
 
 #: temporary files being written now (str paths); removed on success, failure or signal
 _LIVE: set[str] = set()
@@ -45,15 +45,10 @@ _KINDS = (
 )
 
 
-def shown(path: str | os.PathLike, limit: int = 200) -> str:
-    """``path`` as text for a message, at most ``limit`` characters (middle elided)."""
+def shown(path: str | os.PathLike, limit: int = MAX_ECHO) -> str:
+    """``path`` as text for a message (:func:`vislight.core.errors.show`: escaped, clipped)."""
     text = os.fspath(path)
-    text = text if isinstance(text, str) else os.fsdecode(text)
-    text = text.encode("unicode_escape").decode("ascii") if not text.isprintable() else text
-    if len(text) <= limit:
-        return text
-    half = (limit - 3) // 2
-    return f"{text[:half]}...{text[-half:]}"
+    return show(text if isinstance(text, str) else os.fsdecode(text), limit)
 
 
 def _where(path, option: str | None) -> str:
