@@ -83,8 +83,16 @@ def run_app(args: argparse.Namespace) -> int:
         from vislight.cli.outputs import check_output_file
 
         check_output_file(shot, "--screenshot", inputs=inputs)
+    lesson = getattr(args, "lesson", None)
+    if lesson is not None:
+        from vislight.lessons import lesson_by_number
+
+        lesson_by_number(lesson)  # a lesson that does not exist: one line, before any window
     app = application()
     from PySide6 import QtCore
+    from vislight_ui import translation
+
+    translation.install(app, getattr(args, "lang", None))
 
     settings = None
     if shot:
@@ -104,6 +112,8 @@ def run_app(args: argparse.Namespace) -> int:
     try:
         win.show()
         app.processEvents()
+        if lesson is not None:
+            win.show_lessons(lesson)
         if not shot:
             win.offer_recovery()  # unsaved work a previous session kept on exit
         win.render_all()
