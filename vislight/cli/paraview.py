@@ -157,7 +157,6 @@ def run(args: argparse.Namespace) -> int:
 
     if args.pieces < 1:
         raise VislightError(f"expected at least 1 piece, got {args.pieces}", "--pieces")
-    from vislight.cli.common import scene_inputs
     from vislight.cli.limits import PARAVIEW_PIECES, check_at_most
     from vislight.cli.outputs import check_output_file
 
@@ -167,7 +166,7 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.output or f"{path.stem}_paraview.py")
     if out.suffix != ".py":
         raise VislightError(f"expected a .py file to write, got {out.name!r}", "-o")
-    check_output_file(out, "-o", inputs=scene_inputs(scene, path), image=False)
+    check_output_file(out, "-o", inputs=[path], image=False)
     written = write_paraview(scene, path.parent, out, args.pieces)
     tris = sum(o["triangles"] for o in written["objects"])
     print(f"{out}: {len(written['objects'])} objects, {tris:,} triangles in "
