@@ -161,7 +161,6 @@ def run(args: argparse.Namespace) -> int:
     from vislight.cli.outputs import check_output_file
 
     check_at_most(args.pieces, "--pieces", PARAVIEW_PIECES, "pieces")
-
     scene, path = scene_from_args(args)
     out = Path(args.output or f"{path.stem}_paraview.py")
     if out.suffix != ".py":
