@@ -165,6 +165,7 @@ class LightingUniforms:
         self._stages = (sp.GetVertexCustomUniforms(), sp.GetFragmentCustomUniforms())
         self.world_matrix = np.eye(4)
         self.lights: list = []  # the enabled lights (schema Light), set by set_lights
+        self.model = "phong"  # set_shading: the lecture model gets colourless lights
         self.local_viewer = True
         self.view_direction = np.array([0.0, 0.0, 1.0])
         self.two_sided_setting: bool | str = "auto"
@@ -208,6 +209,10 @@ class LightingUniforms:
     def set_shading(self, shading) -> None:
         """Model, interpolation and terms (and the program that draws the interpolation)."""
         use_program(self.actor, shading.interpolation)
+        if (shading.model == "lecture") != (self.model == "lecture"):
+            self.model = shading.model
+            self._upload_colors()
+        self.model = shading.model
         self._int("vlModel", MODEL_CODES[shading.model])
         self._int("vlInterp", INTERPOLATION_CODES[shading.interpolation])
         self._vec3("vlTerms", [float(t in shading.terms) for t in ("ambient", "diffuse", "specular")])
@@ -234,11 +239,7 @@ class LightingUniforms:
             For the infinite viewer's direction.
         """
         self.lights = [li for li in lights if li.enabled][:MAX_LIGHTS]
-        colors = np.zeros((MAX_LIGHTS, 4, 4))
-        for i, li in enumerate(self.lights):
-            colors[i, 0, :3], colors[i, 1, :3], colors[i, 2, :3] = (
-                li.ambient, li.diffuse, li.specular)
-        self._mat4v("vlLightColor", colors)
+        self._upload_colors()
         self._int("vlLightCount", len(self.lights))
         if lighting is not None:
             self._vec3("vlGlobalAmbient", lighting.global_ambient)
@@ -249,6 +250,17 @@ class LightingUniforms:
             d = np.asarray(camera.position, float) - np.asarray(camera.focal_point, float)
             self.view_direction = d / np.linalg.norm(d)
         self._eye_key = None
+
+    def _upload_colors(self) -> None:
+        """vlLightColor: Ia, Id, Is per light (all 1 for the lecture model, which has none)."""
+        colors = np.zeros((MAX_LIGHTS, 4, 4))
+        for i, li in enumerate(self.lights):
+            if self.model == "lecture":
+                colors[i, :3, :3] = 1.0
+            else:
+                colors[i, 0, :3], colors[i, 1, :3], colors[i, 2, :3] = (
+                    li.ambient, li.diffuse, li.specular)
+        self._mat4v("vlLightColor", colors)
 
     def _light_geometry(self, eye: np.ndarray) -> np.ndarray:
         """The vlLightGeom columns for an eye position (camera-relative positions)."""

@@ -23,7 +23,8 @@
 //   mat4 vlLightGeom[8] columns: [0] xyz camera-relative position (w = 1), or the unit
 //                       direction to the light (w = 0); [1] xyz spot axis (unit), w cos(cutoff)
 //                       (-2: no cone); [2] kc, kl, kq, spot exponent
-//   mat4 vlLightColor[8] columns: [0] Ia, [1] Id, [2] Is (xyz)
+//   mat4 vlLightColor[8] columns: [0] Ia, [1] Id, [2] Is (xyz); all 1 for the lecture model,
+//                       which ignores the lights' colours (one select fewer per light)
 //   vec4 vlViewer       w = 1: a local viewer (v = normalize(eye - p)); w = 0: xyz is v
 //   vec3 vlEmission, vlGlobalAmbient, vlKa, vlKd, vlKs;  float vlShininess
 //   float vlRenormalize  1: re-normalise n (always, but for the transform lab's
@@ -40,7 +41,7 @@ vec3 vlSafeNormalize(vec3 v)
 }
 
 // Light i's share at p (n, v as vlShade has them): added to sa, sd, ss (before the
-// material's coefficients). The lecture ignores the light's colours.
+// material's coefficients).
 void vlAddLight(int i, vec3 n, vec3 p, vec3 v, bool lecture, bool blinn, float shininess,
                 float specOn, inout vec3 sa, inout vec3 sd, inout vec3 ss)
 {
@@ -56,10 +57,12 @@ void vlAddLight(int i, vec3 n, vec3 p, vec3 v, bool lecture, bool blinn, float s
   float ndl = dot(n, l);
   float c = blinn ? dot(n, vlSafeNormalize(l + v)) : dot(reflect(-l, n), v);
   float s = pow(max(c, 0.0), shininess) * ((lecture || ndl > 0.0) ? specOn : 0.0);
+  // the lecture does not clamp n.l (and ignores the lights' colours: Python uploads 1s)
+  float dn = lecture ? ndl : max(ndl, 0.0);
   mat4 k = vlLightColor[i];
   sa += f * k[0].xyz;
-  sd += f * (lecture ? vec3(ndl) : max(ndl, 0.0) * k[1].xyz);
-  ss += f * (lecture ? vec3(s) : s * k[2].xyz);
+  sd += (f * dn) * k[1].xyz;
+  ss += (f * s) * k[2].xyz;
 }
 
 // n: the normal (as given), p: the camera-relative position. Returns the unclamped sum;
