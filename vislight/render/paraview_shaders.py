@@ -92,6 +92,10 @@ def _declaration(name: str, kind: str, args: tuple) -> tuple[str, str]:
         w = _WIDTH[t]
         items = ", ".join(_literal(t, values[k * w:(k + 1) * w]) for k in range(count))
         return f"{t}[{count}]", f"const {t} {name}[{count}] = {t}[{count}]({items});"
+    if kind == "Matrix4x4v":  # SetUniformMatrix4x4v(name, count, values): column by column
+        count, values = int(args[0]), np.ravel(args[1])
+        items = ", ".join(_literal("mat4", values[k * 16:(k + 1) * 16]) for k in range(count))
+        return f"mat4[{count}]", f"const mat4 {name}[{count}] = mat4[{count}]({items});"
     raise ValueError(f"uniform {name}: SetUniform{kind} has no GLSL constant form here")
 
 
@@ -166,6 +170,15 @@ def preludes(scene, index: int, world: np.ndarray) -> tuple[str, str, str, str]:
             kind_vc = "4fv" if n else "4f"
             vc_args = (len(lights), lights.ravel()) if n else (lights[0],)
             consts.append(_declaration(name, kind_vc, vc_args)[1])
+        elif name in per_eye and kind == "Matrix4x4v":
+            # the lights' geometry (vlLightGeom, see lighting.glsl): column 0 a position
+            # (w = 1) or direction (w = 0), column 1 a spot axis (xyz) and cos(cutoff),
+            # column 2 attenuation and exponent: into the scene camera's view space, baked
+            count = int(args[0])
+            geom = np.asarray(args[1], float).reshape(count, 4, 4).copy()
+            geom[:, 0] = geom[:, 0] @ view.T
+            geom[:, 1, :3] = geom[:, 1, :3] @ view[:3, :3].T
+            consts.append(_declaration(name, kind, (count, geom.ravel()))[1])
         elif name in per_eye:
             raise ValueError(f"per-frame uniform {name} ({t}) has no ParaView form here")
         elif name in TO_WORLD:
