@@ -20,6 +20,8 @@ BENCH_FRAMES = (2, 1_000)
 #: ``vislight compare --band`` in pixels: half the largest window side (8192); past
 #: half the window's short side the band leaves nothing to compare anyway
 BAND_PIXELS = (0, 4_096)
+#: ``vislight paraview --pieces``: pieces per object (one per MPI rank)
+PARAVIEW_PIECES = (1, 1_024)
 #: ``vislight bench --tolerance`` in 1/255 (an error cannot exceed 255)
 TOLERANCE = (0.0, 255.0)
 

@@ -32,6 +32,7 @@ from vislight.render.shader import (
     PROGRAMS,
     LightingUniforms,
     install_replacements,
+    installed,
     program_for,
     replacement_code,
 )
@@ -91,6 +92,10 @@ def _declaration(name: str, kind: str, args: tuple) -> tuple[str, str]:
         w = _WIDTH[t]
         items = ", ".join(_literal(t, values[k * w:(k + 1) * w]) for k in range(count))
         return f"{t}[{count}]", f"const {t} {name}[{count}] = {t}[{count}]({items});"
+    if kind == "Matrix4x4v":  # SetUniformMatrix4x4v(name, count, values): column by column
+        count, values = int(args[0]), np.ravel(args[1])
+        items = ", ".join(_literal("mat4", values[k * 16:(k + 1) * 16]) for k in range(count))
+        return f"mat4[{count}]", f"const mat4 {name}[{count}] = mat4[{count}]({items});"
     raise ValueError(f"uniform {name}: SetUniform{kind} has no GLSL constant form here")
 
 
@@ -117,7 +122,7 @@ def record_uniforms(scene, index: int, world: np.ndarray):
     moved = UniformRecorder()
     lu._stages = (moved,)
     lu.set_eye(np.array([1.0, 2.0, 3.0]))
-    return at_origin, set(moved.values), actor.vislight_program
+    return at_origin, set(moved.values), installed(actor)[0]
 
 
 def _check_model_rel(name: str, kind: str, args: tuple, world: np.ndarray) -> None:
@@ -165,6 +170,15 @@ def preludes(scene, index: int, world: np.ndarray) -> tuple[str, str, str, str]:
             kind_vc = "4fv" if n else "4f"
             vc_args = (len(lights), lights.ravel()) if n else (lights[0],)
             consts.append(_declaration(name, kind_vc, vc_args)[1])
+        elif name in per_eye and kind == "Matrix4x4v":
+            # the lights' geometry (vlLightGeom, see lighting.glsl): column 0 a position
+            # (w = 1) or direction (w = 0), column 1 a spot axis (xyz) and cos(cutoff),
+            # column 2 attenuation and exponent: into the scene camera's view space, baked
+            count = int(args[0])
+            geom = np.asarray(args[1], float).reshape(count, 4, 4).copy()
+            geom[:, 0] = geom[:, 0] @ view.T
+            geom[:, 1, :3] = geom[:, 1, :3] @ view[:3, :3].T
+            consts.append(_declaration(name, kind, (count, geom.ravel()))[1])
         elif name in per_eye:
             raise ValueError(f"per-frame uniform {name} ({t}) has no ParaView form here")
         elif name in TO_WORLD:
@@ -200,6 +214,8 @@ def paraview_replacements(scene, index: int, world: np.ndarray) -> list[dict]:
         raise ValueError("program mismatch")  # pragma: no cover - a LightingUniforms change
     out = []
     for stage, tag, _first, files in PROGRAMS[program]:
+        if stage == "geometry":  # pass-throughs for a geometry shader, which pvbatch draws without
+            continue
         code = replacement_code(files)
         if tag == LIGHT_IMPL and stage == "fragment":
             text = code
