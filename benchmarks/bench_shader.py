@@ -1,10 +1,14 @@
 """Frame time of our fragment Phong shader against VTK's built-in Phong lighting.
 
-Same 1M-triangle sphere, same window, MSAA off; the two actors are rendered in
+A sweep of sphere sizes, 10k to 4M triangles; at each, the same mesh drawn by our actor
+and by a plain VTK actor (VTK's own Phong, one point light), same window, MSAA off, in
 alternating blocks in one run (this machine is shared and noisy), and the ratio of the
-medians is printed. Target: at most 1.10.
+medians is printed: of the wall time of a frame, and of the CPU time this process (llvmpipe's
+threads included) spent on it, which other jobs on the machine disturb less. Target: at
+most 1.05 at every size.
 
-    .venv/bin/python benchmarks/bench_shader.py [--frames 40] [--size 800x600] [--resolution 1000]
+    .venv/bin/python benchmarks/bench_shader.py [--blocks 6] [--per 2] [--size 800x600]
+        [--resolution N ...]
 """
 
 from __future__ import annotations
@@ -45,16 +49,16 @@ def builtin_actor(view: SceneView) -> vtk.vtkActor:
     return actor
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--frames", type=int, default=40)
-    ap.add_argument("--size", default="800x600")
-    ap.add_argument("--resolution", type=int, default=1000, help="sphere segments around")
-    args = ap.parse_args()
-    w, h = (int(x) for x in args.size.split("x"))
+def measure(resolution: int, w: int, h: int, blocks: int, per: int,
+            floor: bool = False) -> dict:
+    """Median frame times of ours and VTK's Phong on one sphere, alternating blocks.
+
+    With ``floor``, a third actor too: the same mesh unlit (no normals, one colour), the
+    cost of the frame without any lighting.
+    """
     scene = parse_scene({
         "window": {"size": [w, h], "multisamples": 0},
-        "objects": [{"shape": "sphere", "resolution": args.resolution}],
+        "objects": [{"shape": "sphere", "resolution": resolution}],
     })
     view = SceneView(scene)
     ours = view.objects[0].actor
@@ -66,41 +70,80 @@ def main() -> None:
     light.SetAttenuationValues(1, 0, 0)
     light.SetLightTypeToSceneLight()
 
+    unlit = builtin_actor(view)
+    unlit.GetProperty().LightingOff()
+    unlit.GetMapper().GetInput().GetPointData().SetNormals(None)
+    actors = {"ours": ours, "vtk": builtin, "unlit": unlit}
+
     def use(which: str) -> None:
         view.renderer.RemoveAllLights()
+        for actor in actors.values():
+            view.renderer.RemoveActor(actor)
+        view.renderer.AddActor(actors[which])
         if which == "ours":
-            view.renderer.RemoveActor(builtin)
-            view.renderer.AddActor(ours)
             view._setup_light()
         else:
-            view.renderer.RemoveActor(ours)
-            view.renderer.AddActor(builtin)
             view.renderer.AddLight(light)
 
-    times = {"ours": [], "vtk": []}
-    for which in times:  # warm up: compile both programs
+    times = {"ours": [], "vtk": [], **({"unlit": []} if floor else {})}
+    cpu = {k: [] for k in times}
+
+    def frame(which: str) -> None:
+        c0 = time.process_time()  # all threads of this process (llvmpipe's included)
+        times[which].append(view.render())
+        cpu[which].append((time.process_time() - c0) * 1e3)
+
+    for which in times:  # warm up: compile both programs, upload both meshes
         use(which)
-        for _ in range(3):
+        for _ in range(2):
             view.render()
-    blocks = 8
-    per = max(1, args.frames // blocks)
     t0 = time.perf_counter()
-    for _ in range(blocks):
-        for which in ("ours", "vtk"):
+    for b in range(blocks):
+        order = tuple(times) if b % 2 == 0 else tuple(reversed(tuple(times)))
+        for which in order:
             use(which)
-            view.render()  # the first frame after a switch re-uploads nothing, but skip it
-            times[which] += [view.render() for _ in range(per)]
-    total = time.perf_counter() - t0
-    tri = view.triangles
-    med = {k: statistics.median(v) for k, v in times.items()}
-    print(f"renderer: {view.plotter.ren_win.ReportCapabilities().splitlines()[0:1]}")
-    print(f"mesh: sphere, {tri:,} triangles; window {w}x{h}; MSAA 0; "
-          f"{len(times['ours'])} frames each in {blocks} alternating blocks ({total:.1f} s)")
-    print(f"vislight fragment phong : median {med['ours']:.2f} ms")
-    print(f"VTK built-in phong      : median {med['vtk']:.2f} ms")
-    print(f"ratio ours / VTK        : {med['ours'] / med['vtk']:.3f}   (target <= 1.10)")
+            view.render()  # the first frame after a switch is not counted
+            for _ in range(per):
+                frame(which)
+    out = {"triangles": view.triangles, "seconds": time.perf_counter() - t0,
+           "frames": len(times["ours"]),
+           **{k: statistics.median(v) for k, v in times.items()},
+           **{f"{k}_cpu": statistics.median(v) for k, v in cpu.items()}}
     view.close()
     pv.close_all()
+    return out
+
+
+#: sphere segments around for about 10k, 40k, 100k, 250k, 1M, 2M and 4M triangles
+SWEEP = (100, 200, 317, 500, 1000, 1415, 2000)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--blocks", type=int, default=6, help="alternating blocks per size")
+    ap.add_argument("--per", type=int, default=2, help="frames per block")
+    ap.add_argument("--size", default="800x600")
+    ap.add_argument("--floor", action="store_true",
+                    help="also time the mesh unlit: the frame without lighting (profile)")
+    ap.add_argument("--resolution", type=int, action="append",
+                    help="sphere segments around (repeatable; default: the 10k..4M sweep)")
+    args = ap.parse_args()
+    w, h = (int(x) for x in args.size.split("x"))
+    print(f"window {w}x{h}, MSAA 0; per size {args.blocks} alternating blocks of "
+          f"{args.per} frames each (medians)")
+    print(f"{'triangles':>10s} {'ours ms':>9s} {'VTK ms':>9s} {'ours/VTK':>9s}   "
+          f"{'ours cpu':>9s} {'VTK cpu':>9s} {'cpu ratio':>9s}")
+    worst = worst_cpu = 0.0
+    for res in args.resolution or SWEEP:
+        r = measure(res, w, h, args.blocks, args.per, args.floor)
+        ratio = r["ours"] / r["vtk"]
+        cpu_ratio = r["ours_cpu"] / r["vtk_cpu"]
+        worst, worst_cpu = max(worst, ratio), max(worst_cpu, cpu_ratio)
+        print(f"{r['triangles']:10,d} {r['ours']:9.2f} {r['vtk']:9.2f} {ratio:9.3f}   "
+              f"{r['ours_cpu']:9.1f} {r['vtk_cpu']:9.1f} {cpu_ratio:9.3f}"
+              + (f"   unlit {r['unlit']:.2f} ms, cpu {r['unlit_cpu']:.1f} ms" if args.floor else ""),
+              flush=True)
+    print(f"worst ratio: wall {worst:.3f}, CPU {worst_cpu:.3f} (target <= 1.05)")
 
 
 if __name__ == "__main__":

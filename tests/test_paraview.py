@@ -34,27 +34,71 @@ PVBATCH = shutil.which("pvbatch")
 needs_paraview = pytest.mark.skipif(
     PVBATCH is None, reason="ParaView is not installed (Debian: apt-get install paraview)")
 TIMES: dict[str, float] = {}
+#: a pvbatch whose GLX window could not open the display ("bad X server connection",
+#: before any of our code runs) is started again, at most this many times
+X_RETRIES = 2
+
+
+_DISPLAY: list[str] = []  # the private X server of this module, once started
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _private_xvfb():
+    """One Xvfb for ParaView's GLX windows, on a display number no one else uses.
+
+    This machine's displays are shared with other jobs that start and stop their own
+    servers (pytest-xvfb's included), and a pvbatch on one of them now and then lost its
+    connection; a server of our own, on a free number, does not go away under us.
+    """
+    xvfb = shutil.which("Xvfb")
+    if PVBATCH is None or xvfb is None:
+        yield
+        return
+    proc = None
+    for n in range(400 + os.getpid() % 300, 1000):
+        if os.path.exists(f"/tmp/.X{n}-lock") or os.path.exists(f"/tmp/.X11-unix/X{n}"):
+            continue
+        proc = subprocess.Popen([xvfb, f":{n}", "-screen", "0", "1280x1024x24", "-nolisten",
+                                 "tcp"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        for _ in range(100):
+            if os.path.exists(f"/tmp/.X11-unix/X{n}") or proc.poll() is not None:
+                break
+            time.sleep(0.05)
+        if proc.poll() is None:
+            _DISPLAY.append(f":{n}")
+            break
+    try:
+        yield
+    finally:
+        _DISPLAY.clear()
+        if proc is not None and proc.poll() is None:
+            proc.terminate()
+            proc.wait(timeout=10)
 
 
 def _pv_env() -> dict:
     env = dict(os.environ)
     env.pop("VTK_DEFAULT_OPENGL_WINDOW", None)  # ours asks for EGL; ParaView's is GLX
+    if _DISPLAY:
+        env["DISPLAY"] = _DISPLAY[0]
+        env.pop("XAUTHORITY", None)
     return env
 
 
 def _pvbatch(cmd: list[str], tmp_path, timeout: int = 240) -> dict:
     """Run a pvbatch command line (under Xvfb); return the JSON line the script prints."""
-    if not os.environ.get("DISPLAY"):
+    if not _DISPLAY and not os.environ.get("DISPLAY"):
         cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", *cmd]
-    for attempt in range(2):
+    for _attempt in range(X_RETRIES + 1):
         t0 = time.perf_counter()
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
                               env=_pv_env(), cwd=tmp_path)
         wall = time.perf_counter() - t0
-        if proc.returncode == 0 or "bad X server connection" not in proc.stderr or attempt:
-            break  # retried once only when the X server refused the connection
+        if proc.returncode == 0 or "bad X server connection" not in proc.stderr:
+            break  # retried only when XOpenDisplay failed
     # a GLSL error makes pvbatch crash with no picture: the exit code says so
-    assert proc.returncode == 0, (cmd, proc.returncode, proc.stderr[-3000:])
+    errors = [ln for ln in proc.stderr.splitlines() if "ERR|" in ln or "rror" in ln]
+    assert proc.returncode == 0, (cmd, proc.returncode, errors[:20] or proc.stderr[-3000:])
     lines = [ln for ln in proc.stdout.splitlines() if ln.startswith("{")]
     assert lines, proc.stdout[-2000:]
     out = json.loads(lines[-1])

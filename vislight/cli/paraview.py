@@ -163,7 +163,7 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.output or f"{path.stem}_paraview.py")
     if out.suffix != ".py":
         raise VislightError(f"expected a .py file to write, got {out.name!r}", "-o")
-    check_output_file(out, "-o")
+    check_output_file(out, "-o", inputs=[path], image=False)
     written = write_paraview(scene, path.parent, out, args.pieces)
     tris = sum(o["triangles"] for o in written["objects"])
     print(f"{out}: {len(written['objects'])} objects, {tris:,} triangles in "

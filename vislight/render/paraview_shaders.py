@@ -32,6 +32,7 @@ from vislight.render.shader import (
     PROGRAMS,
     LightingUniforms,
     install_replacements,
+    installed,
     program_for,
     replacement_code,
 )
@@ -117,7 +118,7 @@ def record_uniforms(scene, index: int, world: np.ndarray):
     moved = UniformRecorder()
     lu._stages = (moved,)
     lu.set_eye(np.array([1.0, 2.0, 3.0]))
-    return at_origin, set(moved.values), actor.vislight_program
+    return at_origin, set(moved.values), installed(actor)[0]
 
 
 def _check_model_rel(name: str, kind: str, args: tuple, world: np.ndarray) -> None:
