@@ -25,7 +25,12 @@ from vtkmodules.vtkCommonCore import (
 )
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkDataSet, vtkPolyData
 from vtkmodules.vtkCommonMath import vtkMatrix4x4
-from vtkmodules.vtkFiltersCore import vtkGlyph3D, vtkPolyDataNormals, vtkTriangleFilter
+from vtkmodules.vtkFiltersCore import (
+    vtkGlyph3D,
+    vtkPolyDataNormals,
+    vtkQuadricDecimation,
+    vtkTriangleFilter,
+)
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkFiltersSources import vtkArrowSource
 from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
