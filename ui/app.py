@@ -77,8 +77,16 @@ def run_app(args: argparse.Namespace) -> int:
     """Open the main window; with ``--screenshot`` render, save and exit."""
     t0 = time.perf_counter()
     size = parse_size(getattr(args, "size", None))
+    lesson = getattr(args, "lesson", None)
+    if lesson is not None:
+        from vislight.lessons import lesson_by_number
+
+        lesson_by_number(lesson)  # a lesson that does not exist: one line, before any window
     app = application()
     from PySide6 import QtCore
+    from vislight_ui import translation
+
+    translation.install(app, getattr(args, "lang", None))
 
     settings = None
     inputs: list = []
@@ -102,6 +110,8 @@ def run_app(args: argparse.Namespace) -> int:
     wake.start(200)
     win.show()
     app.processEvents()
+    if lesson is not None:
+        win.show_lessons(lesson)
     if not getattr(args, "screenshot", None):
         win.offer_recovery()  # unsaved work a previous session kept on exit
     win.render_all()
