@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -128,7 +129,7 @@ def test_replacements_are_our_glsl_files_with_the_uniforms_baked_in():
     world = object_matrix(scene.objects[0])
     reps = paraview_replacements(scene, 0, world)
     values, per_eye, program = record_uniforms(scene, 0, world)
-    assert per_eye == {"vlModelRel", "vlLight"}
+    assert per_eye == {"vlModelRel", "vlLightGeom", "vlViewer"}
     assert len(reps) == len(PROGRAMS[program])
     for rep, (stage, tag, _first, files) in zip(reps, PROGRAMS[program]):
         assert rep["type"] == stage and rep["original"] == tag
@@ -137,11 +138,11 @@ def test_replacements_are_our_glsl_files_with_the_uniforms_baked_in():
     text = "\n".join(r["replacement"] for r in reps)
     for name in values:  # no uniform is left for ParaView to set
         assert f"uniform {name}" not in text
-        assert f"const float {name} =" in text or f" {name}_w =" in text or \
-            f"#define {name} " in text or f" {name} =" in text, name
+        baked = rf"const \w+ {name}(_w)?(\[\d+\])? = |#define {name} "
+        assert re.search(baked, text), name
     # the shininess and the normal matrix of the (1, 1, 3) scale are baked in
     assert "const float vlShininess = 30.0;" in text
-    assert "vec4 vlLight = vec4(" in text
+    assert "const mat4 vlLightGeom[8] = mat4[8](" in text
 
 
 def test_vertex_and_flat_scenes_use_the_gouraud_flat_program():

@@ -10,16 +10,19 @@ equations), with a generated prelude that turns each uniform into a constant:
 * the values are the ones :class:`LightingUniforms` would set, recorded by giving it a
   recorder in place of VTK's uniform tables (so every uniform the GLSL reads is covered,
   whatever its name);
-* the uniforms it sets per frame, relative to the eye (the camera-relative model matrix
-  and light), become expressions of VTK's own matrices, so the lighting stays right when
-  the ParaView user turns the camera: the data are written in world coordinates, the
-  position is ``MCVCMatrix * vertexMC`` (view space: the eye at the origin, the same
-  lighting as camera-relative world space up to a rotation), the light is the world light
-  through ``MCVCMatrix``, and the normal matrices are composed with VTK's
-  ``normalMatrix`` (the rotation of world into view space for data in world coordinates).
+* of the uniforms it sets per frame, relative to the eye (:data:`PER_EYE`), the
+  camera-relative model matrix becomes VTK's ``MCVCMatrix`` (the data are written in world
+  coordinates, so ``MCVCMatrix * vertexMC`` is the view-space position: the eye at the
+  origin, the same lighting as camera-relative world space up to a rotation); the normal
+  matrices are composed with the world-to-view rotation (the normalised columns of
+  ``MCVCMatrix``: ParaView's mapper may shift and scale coordinates per axis, so neither
+  it nor VTK's ``normalMatrix`` is the bare rotation); the lights (and an infinite
+  viewer's direction) are baked in the view space of the scene's camera, as the shader
+  cannot learn the eye's world position: exact for the scene's camera, and a camera the
+  user turns in ParaView carries the lights with it.
 
-The fragment stage gets the view-space light and rotation from the vertex stage (``flat``
-varyings), as ParaView sets no uniform there either.
+The fragment stage gets the rotation from the vertex stage (a ``flat`` varying), as
+ParaView sets no uniform there either.
 """
 
 from __future__ import annotations
@@ -86,6 +89,10 @@ def _declaration(name: str, kind: str, args: tuple) -> tuple[str, str]:
     if kind in _GLSL_TYPES:
         t = _GLSL_TYPES[kind]
         return t, f"const {t} {name} = {_literal(t, args[0])};"
+    if kind == "Matrix4x4v":  # SetUniformMatrix4x4v(name, count, column-major values)
+        count, values = int(args[0]), np.ravel(args[1])
+        items = ", ".join(_literal("mat4", values[k * 16:(k + 1) * 16]) for k in range(count))
+        return f"mat4[{count}]", f"const mat4 {name}[{count}] = mat4[{count}]({items});"
     if kind in _ARRAY_TYPES:  # SetUniform3fv(name, count, values)
         t = _ARRAY_TYPES[kind]
         count, values = int(args[0]), np.ravel(args[1])
@@ -128,6 +135,34 @@ def _check_model_rel(name: str, kind: str, args: tuple, world: np.ndarray) -> No
                          "the ParaView generator does not know how to replace it")
 
 
+def _light_geometry_in_view(name: str, kind: str, args: tuple, view: np.ndarray) -> str:
+    """``vlLightGeom[N]`` with its positions and directions in the camera's view space.
+
+    Per light, the columns are: position (w = 1) or direction (w = 0); spot axis and cos
+    cutoff; attenuation and spot exponent.
+    """
+    count, flat = int(args[0]), np.asarray(args[1], float).reshape(-1, 4, 4).copy()
+    rot = view[:3, :3]
+    for g in flat[:count]:
+        g[0] = view @ g[0]  # a position (w = 1) moves and turns; a direction (w = 0) turns
+        g[1, :3] = rot @ g[1, :3]
+    return _declaration(name, "Matrix4x4v", (count, flat.ravel()))[1]
+
+
+def _viewer_in_view(name: str, kind: str, args: tuple, view: np.ndarray) -> str:
+    """``vlViewer``: w = 1 is a flag (a local viewer, v from the eye), w = 0 a direction."""
+    v = np.asarray(args[0], float).copy()
+    if v[3] < 0.5:
+        v[:3] = view[:3, :3] @ v[:3]
+    return _declaration(name, "4f", (v,))[1]
+
+
+#: the uniforms ``LightingUniforms.set_eye`` sets, and how each goes into view space (the
+#: camera-relative model matrix becomes VTK's MCVCMatrix, separately); a new one fails
+#: loudly in the generator (and its test) until it is added here
+PER_EYE = {"vlLightGeom": _light_geometry_in_view, "vlViewer": _viewer_in_view}
+
+
 def view_matrix(camera) -> np.ndarray:
     """VTK's world-to-view matrix for the scene's ``[camera]`` (as ``set_camera`` sets it)."""
     cam = vtk.vtkCamera()
@@ -158,14 +193,8 @@ def preludes(scene, index: int, world: np.ndarray) -> tuple[str, str, str, str]:
         if name in per_eye and t == "mat4":
             _check_model_rel(name, kind, args, world)
             vs_defs.append(f"#define {name} MCVCMatrix")
-        elif name in per_eye and t.startswith("vec4"):
-            # a light, position (w = 1) or direction (w = 0): into the view space of the
-            # scene's camera, baked (ParaView can tell the shader no world position)
-            n = t[len("vec4"):]  # "" or "[N]"
-            lights = np.asarray(args[-1], float).reshape(-1, 4) @ view.T
-            kind_vc = "4fv" if n else "4f"
-            vc_args = (len(lights), lights.ravel()) if n else (lights[0],)
-            consts.append(_declaration(name, kind_vc, vc_args)[1])
+        elif name in per_eye and name in PER_EYE:
+            consts.append(PER_EYE[name](name, kind, args, view))
         elif name in per_eye:
             raise ValueError(f"per-frame uniform {name} ({t}) has no ParaView form here")
         elif name in TO_WORLD:
