@@ -130,8 +130,10 @@ def test_replacements_are_our_glsl_files_with_the_uniforms_baked_in():
     reps = paraview_replacements(scene, 0, world)
     values, per_eye, program = record_uniforms(scene, 0, world)
     assert per_eye == {"vlModelRel", "vlLightGeom", "vlViewer"}
-    assert len(reps) == len(PROGRAMS[program])
-    for rep, (stage, tag, _first, files) in zip(reps, PROGRAMS[program]):
+    # pvbatch draws surfaces without a geometry shader: that stage's pass-throughs stay out
+    drawn = [p for p in PROGRAMS[program] if p[0] != "geometry"]
+    assert len(reps) == len(drawn)
+    for rep, (stage, tag, _first, files) in zip(reps, drawn):
         assert rep["type"] == stage and rep["original"] == tag
         for f in files:  # every shipped GLSL file, verbatim: one set of sources
             assert glsl(f) in rep["replacement"]
@@ -142,7 +144,8 @@ def test_replacements_are_our_glsl_files_with_the_uniforms_baked_in():
         assert re.search(baked, text), name
     # the shininess and the normal matrix of the (1, 1, 3) scale are baked in
     assert "const float vlShininess = 30.0;" in text
-    assert "const mat4 vlLightGeom[8] = mat4[8](" in text
+    assert "const mat4 vlLightGeom[8] = mat4[8](mat4(" in text  # the lights, view space
+    assert "const vec4 vlViewer = vec4(0.0, 0.0, 0.0, 1.0);" in text  # a local viewer: a flag
 
 
 def test_vertex_and_flat_scenes_use_the_gouraud_flat_program():

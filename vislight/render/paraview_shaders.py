@@ -99,6 +99,10 @@ def _declaration(name: str, kind: str, args: tuple) -> tuple[str, str]:
         w = _WIDTH[t]
         items = ", ".join(_literal(t, values[k * w:(k + 1) * w]) for k in range(count))
         return f"{t}[{count}]", f"const {t} {name}[{count}] = {t}[{count}]({items});"
+    if kind == "Matrix4x4v":  # SetUniformMatrix4x4v(name, count, values): column by column
+        count, values = int(args[0]), np.ravel(args[1])
+        items = ", ".join(_literal("mat4", values[k * 16:(k + 1) * 16]) for k in range(count))
+        return f"mat4[{count}]", f"const mat4 {name}[{count}] = mat4[{count}]({items});"
     raise ValueError(f"uniform {name}: SetUniform{kind} has no GLSL constant form here")
 
 
@@ -230,6 +234,8 @@ def paraview_replacements(scene, index: int, world: np.ndarray) -> list[dict]:
         raise ValueError("program mismatch")  # pragma: no cover - a LightingUniforms change
     out = []
     for stage, tag, _first, files in PROGRAMS[program]:
+        if stage == "geometry":  # pass-throughs for a geometry shader; pvbatch draws none
+            continue
         code = replacement_code(files)
         if tag == LIGHT_IMPL and stage == "fragment":
             text = code
