@@ -23,6 +23,7 @@ import numpy as np
 import pyvista as pv
 from PySide6 import QtCore, QtWidgets
 from vislight_ui.panels.base import QtPanel
+from vislight_ui.translation import tr
 from vislight_ui.widgets import mono_label
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkRenderingCore import vtkCellPicker
@@ -175,12 +176,15 @@ def format_result(res: ProbeResult, scene) -> str:
     def vec(a) -> str:
         return "(" + ", ".join(f"{x:6.3f}" for x in np.asarray(a, float)) + ")"
 
+    total_label, screen_label = tr("sum"), tr("on screen")
     lines = [
-        f"object {res.index} ({obj.shape}) at p = {vec(res.point)}   [{res.interpolation}]",
+        tr("object {0} ({1}) at p = {2}   [{3}]").format(res.index, obj.shape, vec(res.point),
+                                                       res.interpolation),
         f"n = {vec(res.normal)}   l = {vec(res.l)}",
         f"r = {vec(res.r)}   v = {vec(res.v)}",
-        f"n.l = {ndl:.4f}   r.v = {rdv:.4f}   shininess n = {m.shininess:g}"
-        + ("" if scene.lighting.local_viewer else "   (infinite viewer)"),
+        tr("n.l = {0}   r.v = {1}   shininess n = {2}").format(f"{ndl:.4f}", f"{rdv:.4f}",
+                                                               f"{m.shininess:g}")
+        + ("" if scene.lighting.local_viewer else "   " + tr("(infinite viewer)")),
         "",
         f"{'':14}{'R':>9}{'G':>9}{'B':>9}",
         f"{'e + Ga ka':14}{_row(res.emission)}    e = {vec(m.emission)}  "
@@ -189,22 +193,22 @@ def format_result(res: ProbeResult, scene) -> str:
     for lp in res.lights:
         li = scene.lights[lp.index]
         lines += [
-            f"light {lp.index} ({lp.type}): n.l = {lp.ndl:.4f}  att = {lp.attenuation:.4f}  "
-            f"spot = {lp.spot:.4f}",
+            tr("light {0} ({1}): n.l = {2}  att = {3}  spot = {4}").format(
+                lp.index, lp.type, f"{lp.ndl:.4f}", f"{lp.attenuation:.4f}", f"{lp.spot:.4f}"),
             f"{'  Ia ka':14}{_row(lp.ambient)}    Ia = {vec(li.ambient)}  ka = {vec(m.ka)}",
             f"{'  Id kd (n.l)':14}{_row(lp.diffuse)}    Id = {vec(li.diffuse)}  kd = {vec(m.kd)}",
             f"{'  Is ks (r.v)^n':14}{_row(lp.specular)}    Is = {vec(li.specular)}  "
             f"ks = {vec(m.ks)}",
         ]
     if not res.lights:
-        lines.append("(no light on)")
+        lines.append(tr("(no light on)"))
     lines += [
-        f"{'sum':14}{_row(res.emission + res.ambient + res.diffuse + res.specular)}",
-        f"{'on screen':14}{_row(res.total)}    = "
+        f"{total_label:14}{_row(res.emission + res.ambient + res.diffuse + res.specular)}",
+        f"{screen_label:14}{_row(res.total)}    = "
         f"{tuple(int(round(255 * x)) for x in res.total)} / 255",
     ]
     if res.interpolation == "vertex":
-        lines.append("(Gouraud: lit at the triangle's vertices, the colours interpolated)")
+        lines.append(tr("(Gouraud: lit at the triangle's vertices, the colours interpolated)"))
     return "\n".join(lines)
 
 
@@ -224,10 +228,10 @@ class QtProbePanel(QtPanel):
         lay = QtWidgets.QVBoxLayout(self)
         lay.setContentsMargins(6, 6, 6, 6)
         self.active_box = QtWidgets.QCheckBox(
-            "probe mode: click the surface (P); n white, l yellow, r cyan, v magenta")
+            tr("probe mode: click the surface (P); n white, l yellow, r cyan, v magenta"))
         self.active_box.toggled.connect(self.set_active)
         lay.addWidget(self.active_box)
-        self.text = mono_label("(no point probed)")
+        self.text = mono_label(tr("(no point probed)"))
         self.text.setAlignment(QtCore.Qt.AlignmentFlag.AlignLeft | QtCore.Qt.AlignmentFlag.AlignTop)
         lay.addWidget(self.text, 1)
         self.picker = vtkCellPicker()
@@ -273,7 +277,7 @@ class QtProbePanel(QtPanel):
             self.picker.AddPickList(oa.actor)
         self.picker.PickFromListOn()
         if not self.picker.Pick(x, y, 0, view.renderer):
-            self.text.setText("(missed: no surface there)")
+            self.text.setText(tr("(missed: no surface there)"))
             self.result = None
             self._clear_arrows()
             return None

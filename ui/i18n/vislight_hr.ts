@@ -185,12 +185,80 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
         <translation>{0} strelica</translation>
     </message>
     <message>
+        <source>on</source>
+        <translation>uključeno</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>isključeno</translation>
+    </message>
+    <message>
+        <source>from {0}</source>
+        <translation>iz smjera {0}</translation>
+    </message>
+    <message>
+        <source>at {0}</source>
+        <translation>u {0}</translation>
+    </message>
+    <message>
         <source>Add</source>
         <translation>Dodaj</translation>
     </message>
     <message>
         <source>Remove</source>
         <translation>Ukloni</translation>
+    </message>
+    <message>
+        <source>type</source>
+        <translation>vrsta</translation>
+    </message>
+    <message>
+        <source>position</source>
+        <translation>položaj</translation>
+    </message>
+    <message>
+        <source>direction</source>
+        <translation>smjer</translation>
+    </message>
+    <message>
+        <source>Ia ambient</source>
+        <translation>Ia okolno</translation>
+    </message>
+    <message>
+        <source>Id diffuse</source>
+        <translation>Id difuzno</translation>
+    </message>
+    <message>
+        <source>Is specular</source>
+        <translation>Is zrcalno</translation>
+    </message>
+    <message>
+        <source>attenuation kc kl kq</source>
+        <translation>prigušenje kc kl kq</translation>
+    </message>
+    <message>
+        <source>spot cutoff</source>
+        <translation>kut reflektora</translation>
+    </message>
+    <message>
+        <source>spot exponent</source>
+        <translation>eksponent reflektora</translation>
+    </message>
+    <message>
+        <source>light model</source>
+        <translation>model osvjetljavanja</translation>
+    </message>
+    <message>
+        <source>global ambient</source>
+        <translation>globalna okolna svjetlost</translation>
+    </message>
+    <message>
+        <source>local viewer (off: at infinity)</source>
+        <translation>lokalni promatrač (isključeno: u beskonačnosti)</translation>
+    </message>
+    <message>
+        <source>two-sided</source>
+        <translation>dvostrano</translation>
     </message>
     <message>
         <source>Load mesh...</source>
@@ -380,6 +448,50 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
         <source>pick a colour</source>
         <extracomment>slider positions between the ends of a QtSliderEdit&apos;s range</extracomment>
         <translation>odaberi boju</translation>
+    </message>
+    <message>
+        <source>sum</source>
+        <translation>zbroj</translation>
+    </message>
+    <message>
+        <source>on screen</source>
+        <translation>na zaslonu</translation>
+    </message>
+    <message>
+        <source>object {0} ({1}) at p = {2}   [{3}]</source>
+        <translation>objekt {0} ({1}) u p = {2}   [{3}]</translation>
+    </message>
+    <message>
+        <source>n.l = {0}   r.v = {1}   shininess n = {2}</source>
+        <translation>n.l = {0}   r.v = {1}   sjajnost n = {2}</translation>
+    </message>
+    <message>
+        <source>(infinite viewer)</source>
+        <translation>(promatrač u beskonačnosti)</translation>
+    </message>
+    <message>
+        <source>light {0} ({1}): n.l = {2}  att = {3}  spot = {4}</source>
+        <translation>svjetlo {0} ({1}): n.l = {2}  prig. = {3}  refl. = {4}</translation>
+    </message>
+    <message>
+        <source>(no light on)</source>
+        <translation>(nijedno svjetlo nije uključeno)</translation>
+    </message>
+    <message>
+        <source>(Gouraud: lit at the triangle&apos;s vertices, the colours interpolated)</source>
+        <translation>(Gouraud: osvijetljeni vrhovi trokuta, boje interpolirane)</translation>
+    </message>
+    <message>
+        <source>probe mode: click the surface (P); n white, l yellow, r cyan, v magenta</source>
+        <translation>sonda: klikni na plohu (P); n bijela, l žuta, r cijan, v magenta</translation>
+    </message>
+    <message>
+        <source>(no point probed)</source>
+        <translation>(nijedna točka nije odabrana sondom)</translation>
+    </message>
+    <message>
+        <source>(missed: no surface there)</source>
+        <translation>(promašaj: tamo nema plohe)</translation>
     </message>
 </context>
 </TS>

@@ -13,19 +13,21 @@ Each point or spot light's position can also be dragged with its handle in the 3
 from __future__ import annotations
 
 from PySide6 import QtCore, QtWidgets
+from PySide6.QtCore import QT_TR_NOOP
 from vislight_ui.panels.base import QtPanel, form
-from vislight_ui.widgets import QtColorEdit, QtVectorEdit, combo, set_combo
+from vislight_ui.translation import tr
+from vislight_ui.widgets import QtColorEdit, QtVectorEdit, combo, set_combo, set_silently
 
 from vislight.scene.schema import LIGHT_TYPES, MAX_LIGHTS, Light
 
-TWO_SIDED = ("auto", "on", "off")
-_TWO_SIDED_VALUE = {"auto": "auto", "on": True, "off": False}
+TWO_SIDED = ("auto", QT_TR_NOOP("on"), QT_TR_NOOP("off"))  # shown through tr()
+_TWO_SIDED_VALUES = ("auto", True, False)  # [lighting].two_sided, by the combo's index
 
 
 def describe(j: int, light) -> str:
     """One line of the light list: index, type and where it is."""
-    where = (f"from {_vec(light.direction)}" if light.type == "directional"
-             else f"at {_vec(light.position)}")
+    where = (tr("from {0}").format(_vec(light.direction)) if light.type == "directional"
+             else tr("at {0}").format(_vec(light.position)))
     return f"{j}: {light.type} {where}"
 
 
@@ -50,9 +52,9 @@ class QtLightPanel(QtPanel):
         self.list.itemChanged.connect(self._on_item_change)
         outer.addWidget(self.list)
         row = QtWidgets.QHBoxLayout()
-        self.add_button = QtWidgets.QPushButton("Add")
+        self.add_button = QtWidgets.QPushButton(tr("Add"))
         self.add_button.clicked.connect(self.add_light)
-        self.remove_button = QtWidgets.QPushButton("Remove")
+        self.remove_button = QtWidgets.QPushButton(tr("Remove"))
         self.remove_button.clicked.connect(self.remove_light)
         row.addWidget(self.add_button)
         row.addWidget(self.remove_button)
@@ -62,50 +64,50 @@ class QtLightPanel(QtPanel):
         f = form(box)
         self.type = combo(LIGHT_TYPES)
         self.type.currentTextChanged.connect(self._on_type_change)
-        f.addRow("type", self.type)
+        f.addRow(tr("type"), self.type)
         self.position = QtVectorEdit(3, -1000, 1000, 0.1)
         self.position.value_changed.connect(lambda v: self._edit_light("position", v))
-        f.addRow("position", self.position)
+        f.addRow(tr("position"), self.position)
         self.direction = QtVectorEdit(3, -1, 1, 0.05)
         self.direction.value_changed.connect(lambda v: self._edit_light("direction", v))
-        f.addRow("direction", self.direction)
+        f.addRow(tr("direction"), self.direction)
         self.colors = {}
-        for name, label in (("ambient", "Ia ambient"), ("diffuse", "Id diffuse"),
-                            ("specular", "Is specular")):
+        for name, label in (("ambient", tr("Ia ambient")), ("diffuse", tr("Id diffuse")),
+                            ("specular", tr("Is specular"))):
             edit = QtColorEdit(hi=4.0)
             edit.value_changed.connect(lambda v, n=name: self._edit_light(n, v))
             f.addRow(label, edit)
             self.colors[name] = edit
         self.attenuation = QtVectorEdit(3, 0, 100, 0.05)
         self.attenuation.value_changed.connect(lambda v: self._edit_light("attenuation", v))
-        f.addRow("attenuation kc kl kq", self.attenuation)
+        f.addRow(tr("attenuation kc kl kq"), self.attenuation)
         self.cutoff = QtWidgets.QDoubleSpinBox()
         self.cutoff.setRange(0.0, 90.0)
         self.cutoff.setDecimals(1)
         self.cutoff.setSuffix(" deg")
         self.cutoff.valueChanged.connect(lambda v: self._edit_light("spot_cutoff", float(v)))
-        f.addRow("spot cutoff", self.cutoff)
+        f.addRow(tr("spot cutoff"), self.cutoff)
         self.exponent = QtWidgets.QDoubleSpinBox()
         self.exponent.setRange(0.0, 128.0)
         self.exponent.setDecimals(1)
         self.exponent.valueChanged.connect(lambda v: self._edit_light("spot_exponent", float(v)))
-        f.addRow("spot exponent", self.exponent)
+        f.addRow(tr("spot exponent"), self.exponent)
         outer.addWidget(box)
         self.light_form = box
 
-        model = QtWidgets.QGroupBox("light model")
+        model = QtWidgets.QGroupBox(tr("light model"))
         g = form(model)
         self.global_ambient = QtColorEdit(hi=4.0)
         self.global_ambient.value_changed.connect(
             lambda v: self.edit("lighting.global_ambient", v))
-        g.addRow("global ambient", self.global_ambient)
-        self.local_viewer = QtWidgets.QCheckBox("local viewer (off: at infinity)")
+        g.addRow(tr("global ambient"), self.global_ambient)
+        self.local_viewer = QtWidgets.QCheckBox(tr("local viewer (off: at infinity)"))
         self.local_viewer.toggled.connect(lambda on: self.edit("lighting.local_viewer", on))
         g.addRow(self.local_viewer)
-        self.two_sided = combo(TWO_SIDED)
-        self.two_sided.currentTextChanged.connect(
-            lambda v: self.edit("lighting.two_sided", _TWO_SIDED_VALUE[v]))
-        g.addRow("two-sided", self.two_sided)
+        self.two_sided = combo([tr(t) for t in TWO_SIDED])
+        self.two_sided.currentIndexChanged.connect(
+            lambda i: i >= 0 and self.edit("lighting.two_sided", _TWO_SIDED_VALUES[i]))
+        g.addRow(tr("two-sided"), self.two_sided)
         outer.addWidget(model)
         outer.addStretch(1)
         self.refresh()
@@ -150,7 +152,8 @@ class QtLightPanel(QtPanel):
             lm = self.doc.scene.lighting
             self.global_ambient.set_value(lm.global_ambient)
             self.local_viewer.setChecked(lm.local_viewer)
-            set_combo(self.two_sided, {True: "on", False: "off"}.get(lm.two_sided, "auto"))
+            set_silently(self.two_sided, self.two_sided.setCurrentIndex,
+                         {True: 1, False: 2}.get(lm.two_sided, 0))
         finally:
             for w, b in zip(widgets, blocked):
                 w.blockSignals(b)
