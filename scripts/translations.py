@@ -42,8 +42,13 @@ def sources() -> list[str]:
 
 
 def update(ts: Path = TS) -> None:
-    """Add the sources' new strings to ``ts`` (translations kept, vanished ones dropped)."""
-    subprocess.run([tool("lupdate"), "-locations", "none", "-no-obsolete",
+    """Add the sources' new strings to ``ts``; translations are kept.
+
+    A string the sources no longer have stays in the file as ``vanished`` (lrelease leaves
+    it out), and comes back translated when a source has it again: translations can be
+    written before the code that shows them is merged.
+    """
+    subprocess.run([tool("lupdate"), "-locations", "none",
                     "-target-language", "hr_HR", *sources(), "-ts", str(ts)],
                    cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
 
@@ -55,26 +60,40 @@ def release(ts: Path = TS, qm: Path = QM) -> None:
 
 
 def messages(ts: Path = TS) -> dict[str, str | None]:
-    """Source -> translation (None where unfinished) of a .ts file."""
+    """Source -> translation (None where unfinished) of the strings the sources use."""
     out = {}
     for m in ET.parse(ts).getroot().iter("message"):
         t = m.find("translation")
-        done = t is not None and t.get("type") not in ("unfinished", "vanished", "obsolete")
+        if t is not None and t.get("type") in ("vanished", "obsolete"):
+            continue
+        done = t is not None and t.get("type") != "unfinished"
         out[m.findtext("source")] = (t.text or "") if done else None
     return out
 
 
 def fill(mapping: dict[str, str], ts: Path = TS) -> int:
-    """Write translations (source -> Croatian) into ``ts``; return how many were set."""
+    """Write translations (source -> Croatian) into ``ts``; return how many were set.
+
+    Strings no source has yet are added as ``vanished``: see :func:`update`.
+    """
     tree = ET.parse(ts)
     n = 0
+    seen = set()
     for m in tree.getroot().iter("message"):
         src = m.findtext("source")
+        seen.add(src)
         if src in mapping:
             t = m.find("translation")
             t.text = mapping[src]
-            t.attrib.pop("type", None)
+            if t.get("type") == "unfinished":
+                t.attrib.pop("type")
             n += 1
+    context = tree.getroot().find("context")
+    for src in mapping.keys() - seen:  # not in the sources yet: kept for when it is
+        m = ET.SubElement(context, "message")
+        ET.SubElement(m, "source").text = src
+        ET.SubElement(m, "translation", type="vanished").text = mapping[src]
+        n += 1
     text = ET.tostring(tree.getroot(), encoding="unicode")
     ts.write_text('<?xml version="1.0" encoding="utf-8"?>\n<!DOCTYPE TS>\n' + text + "\n",
                   encoding="utf-8")

@@ -493,5 +493,469 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
         <source>(missed: no surface there)</source>
         <translation>(promašaj: tamo nema plohe)</translation>
     </message>
+    <message>
+        <source>Export &amp;window as PNG...</source>
+        <translation type="vanished">Izvezi &amp;prozor kao PNG...</translation>
+    </message>
+    <message>
+        <source>About vislight</source>
+        <translation type="vanished">O programu vislight</translation>
+    </message>
+    <message>
+        <source>Reset &amp;layout</source>
+        <translation type="vanished">Vrati &amp;raspored</translation>
+    </message>
+    <message>
+        <source>cannot redo: {0}</source>
+        <translation type="vanished">ne mogu ponoviti: {0}</translation>
+    </message>
+    <message>
+        <source>the ambient term Ia ka</source>
+        <translation type="vanished">okolni član Ia ka</translation>
+    </message>
+    <message>
+        <source>the lecture model uses kd for the highlight, not ks</source>
+        <translation type="vanished">model iz predavanja za odsjaj koristi kd, a ne ks</translation>
+    </message>
+    <message>
+        <source>&amp;Split view</source>
+        <translation type="vanished">Po&amp;dijeljeni prikaz</translation>
+    </message>
+    <message>
+        <source>a named material (ka, kd, ks and n together) from data/materials.toml</source>
+        <translation type="vanished">imenovani materijal (ka, kd, ks i n zajedno) iz data/materials.toml</translation>
+    </message>
+    <message>
+        <source>All terms are off: I = 0 everywhere (turn a term on in Shading)</source>
+        <translation type="vanished">Svi su članovi isključeni: I = 0 svugdje (uključi neki član u ploči Sjenčanje)</translation>
+    </message>
+    <message>
+        <source>Material</source>
+        <translation type="vanished">Materijal</translation>
+    </message>
+    <message>
+        <source>a left click on an object shows n, l, r, v there and the terms of I = Ia ka + Id kd (n.l) + Is ks (r.v)^n</source>
+        <translation type="vanished">lijevi klik na objekt pokazuje n, l, r, v u toj točki i članove od I = Ia ka + Id kd (n.l) + Is ks (r.v)^n</translation>
+    </message>
+    <message>
+        <source>point: l points from the surface to the light&apos;s position; directional: l is the same everywhere</source>
+        <translation type="vanished">point: l pokazuje od plohe prema položaju izvora; directional: l je svugdje isti</translation>
+    </message>
+    <message>
+        <source>the shear part of the model matrix M (xy, xz, yz)</source>
+        <translation type="vanished">dio matrice modela M koji smiče (xy, xz, yz)</translation>
+    </message>
+    <message>
+        <source>Apply to every object (clear overrides)</source>
+        <translation type="vanished">Primijeni na sve objekte (ukloni vlastite postavke)</translation>
+    </message>
+    <message>
+        <source>single</source>
+        <translation type="vanished">jedan prikaz</translation>
+    </message>
+    <message>
+        <source>which terms of I = Ia ka + Id kd (n.l) + Is ks (r.v)^n are added</source>
+        <translation type="vanished">koji se članovi od I = Ia ka + Id kd (n.l) + Is ks (r.v)^n zbrajaju</translation>
+    </message>
+    <message>
+        <source>&amp;Messages</source>
+        <translation type="vanished">&amp;Poruke</translation>
+    </message>
+    <message>
+        <source>Probe</source>
+        <translation type="vanished">Sonda</translation>
+    </message>
+    <message>
+        <source>&amp;Probe a point (click the surface)</source>
+        <translation type="vanished">&amp;Sonda: točka plohe (klikni na plohu)</translation>
+    </message>
+    <message>
+        <source>the diffuse term Id kd (n.l)</source>
+        <translation type="vanished">difuzni član Id kd (n.l)</translation>
+    </message>
+    <message>
+        <source>Id: the light&apos;s diffuse intensity, in Id kd (n.l)</source>
+        <translation type="vanished">Id: difuzni intenzitet izvora, u Id kd (n.l)</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation type="vanished">Poni&amp;šti</translation>
+    </message>
+    <message>
+        <source>Export the chart</source>
+        <translation type="vanished">Izvezi graf</translation>
+    </message>
+    <message>
+        <source>untitled</source>
+        <translation type="vanished">bez naslova</translation>
+    </message>
+    <message>
+        <source>&amp;About vislight</source>
+        <translation type="vanished">&amp;O programu vislight</translation>
+    </message>
+    <message>
+        <source>Specular lobe</source>
+        <translation type="vanished">Zrcalna latica</translation>
+    </message>
+    <message>
+        <source>Export the window</source>
+        <translation type="vanished">Izvezi prozor</translation>
+    </message>
+    <message>
+        <source>probe mode (P): click the surface</source>
+        <translation type="vanished">sonda (P): klikni na plohu</translation>
+    </message>
+    <message>
+        <source>model | inverse transpose</source>
+        <translation type="vanished">model | inverzna transponirana</translation>
+    </message>
+    <message>
+        <source>error: {0}</source>
+        <translation type="vanished">pogreška: {0}</translation>
+    </message>
+    <message>
+        <source>cannot open {0}: see docs/gui.md</source>
+        <translation type="vanished">ne mogu otvoriti {0}: vidi docs/gui.md</translation>
+    </message>
+    <message>
+        <source>Save the scene</source>
+        <translation type="vanished">Spremi scenu</translation>
+    </message>
+    <message>
+        <source>the shape&apos;s radius</source>
+        <translation type="vanished">polumjer oblika</translation>
+    </message>
+    <message>
+        <source>saved {0}</source>
+        <translation type="vanished">spremljeno {0}</translation>
+    </message>
+    <message>
+        <source>(no label)</source>
+        <translation type="vanished">(bez imena)</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation type="vanished">&amp;Izlaz</translation>
+    </message>
+    <message>
+        <source>the specular term Is ks (r.v)^n</source>
+        <translation type="vanished">zrcalni član Is ks (r.v)^n</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation type="vanished">&amp;Prikaz</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation type="vanished">&amp;Spremi</translation>
+    </message>
+    <message>
+        <source>Metrics</source>
+        <translation type="vanished">Mjerenja</translation>
+    </message>
+    <message>
+        <source>first frame after {0} s</source>
+        <translation type="vanished">prva slika nakon {0} s</translation>
+    </message>
+    <message>
+        <source>where the transformed object is placed</source>
+        <translation type="vanished">gdje se transformirani objekt smješta</translation>
+    </message>
+    <message>
+        <source>the direction the directional light shines from (l)</source>
+        <translation type="vanished">smjer iz kojeg svijetli usmjereni izvor (l)</translation>
+    </message>
+    <message>
+        <source>&amp;Lessons</source>
+        <translation type="vanished">&amp;Lekcije</translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation type="vanished">Prečaci tipkovnice</translation>
+    </message>
+    <message>
+        <source>the lecture model uses 0.5 kd, not the light&apos;s colour</source>
+        <translation type="vanished">model iz predavanja koristi 0,5 kd, a ne boju svjetla</translation>
+    </message>
+    <message>
+        <source>Ia: the ambient light intensity (per RGB channel), in Ia ka</source>
+        <translation type="vanished">Ia: intenzitet okolne svjetlosti (po RGB kanalu), u Ia ka</translation>
+    </message>
+    <message>
+        <source>n: the shininess exponent in (r.v)^n (Blinn-Phong: (n.h)^n); larger n, a smaller, sharper highlight</source>
+        <translation type="vanished">n: eksponent sjajnosti u (r.v)^n (Blinn-Phong: (n.h)^n); veći n, manji i oštriji odsjaj</translation>
+    </message>
+    <message>
+        <source>&amp;About</source>
+        <translation type="vanished">&amp;O programu</translation>
+    </message>
+    <message>
+        <source>cannot save {0}: {1}</source>
+        <translation type="vanished">ne mogu spremiti {0}: {1}</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation type="vanished">&amp;Pomoć</translation>
+    </message>
+    <message>
+        <source>Open a scene</source>
+        <translation type="vanished">Otvori scenu</translation>
+    </message>
+    <message>
+        <source>rotate y</source>
+        <translation type="vanished">rotacija y</translation>
+    </message>
+    <message>
+        <source>translation (part of M; does not change normals)</source>
+        <translation type="vanished">pomak (dio M; ne mijenja normale)</translation>
+    </message>
+    <message>
+        <source>the lecture model fixes the exponent at n = 8</source>
+        <translation type="vanished">model iz predavanja ima stalni eksponent n = 8</translation>
+    </message>
+    <message>
+        <source>Export the specular lobe &amp;chart...</source>
+        <translation type="vanished">Izvezi &amp;graf zrcalne latice...</translation>
+    </message>
+    <message>
+        <source>the highlight of {0}</source>
+        <translation type="vanished">odsjaj objekta {0}</translation>
+    </message>
+    <message>
+        <source>restored {0}</source>
+        <translation type="vanished">vraćeno {0}</translation>
+    </message>
+    <message>
+        <source>New</source>
+        <translation type="vanished">Nova</translation>
+    </message>
+    <message>
+        <source>opened {0}{1}</source>
+        <translation type="vanished">otvoreno {0}{1}</translation>
+    </message>
+    <message>
+        <source>Normals</source>
+        <translation type="vanished">Normale</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation type="vanished">&amp;Uređivanje</translation>
+    </message>
+    <message>
+        <source>remove the objects&apos; own shading settings, so the scene&apos;s [shading] applies to all of them</source>
+        <translation type="vanished">ukloni vlastite postavke sjenčanja objekata, tako da [shading] scene vrijedi za sve</translation>
+    </message>
+    <message>
+        <source>cannot undo: {0}</source>
+        <translation type="vanished">ne mogu poništiti: {0}</translation>
+    </message>
+    <message>
+        <source>flat | Gouraud | Phong</source>
+        <translation type="vanished">ravno | Gouraud | Phong</translation>
+    </message>
+    <message>
+        <source>the scale part of the model matrix M</source>
+        <translation type="vanished">dio matrice modela M koji skalira</translation>
+    </message>
+    <message>
+        <source>phong: (r.v)^n; blinn-phong: (n.h)^n; lambert: no specular term; lecture: the lecture&apos;s formula as written (n = 8, no ambient term)</source>
+        <translation type="vanished">phong: (r.v)^n; blinn-phong: (n.h)^n; lambert: bez zrcalnog člana; lecture: formula iz predavanja kako je napisana (n = 8, bez okolnog člana)</translation>
+    </message>
+    <message>
+        <source>segments around the shape: fewer, a coarser mesh (Gouraud and flat show it)</source>
+        <translation type="vanished">broj segmenata oko oblika: manje, grublja mreža (Gouraud i flat to pokazuju)</translation>
+    </message>
+    <message>
+        <source>arrows: n white, l yellow, r cyan, v magenta</source>
+        <translation type="vanished">strelice: n bijela, l žuta, r cijan, v magenta</translation>
+    </message>
+    <message>
+        <source>all objects: the scene&apos;s [shading]; this object: the selected object&apos;s override (objects that override a field keep their own value)</source>
+        <translation type="vanished">svi objekti: [shading] scene; ovaj objekt: vlastita postavka odabranog objekta (objekti koji zadaju neko polje zadržavaju svoju vrijednost)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation type="vanished">&amp;Ponovi</translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation type="vanished">&amp;Nova</translation>
+    </message>
+    <message>
+        <source>the Lambert model has no specular term</source>
+        <translation type="vanished">Lambertov model nema zrcalni član</translation>
+    </message>
+    <message>
+        <source>&amp;Documentation</source>
+        <translation type="vanished">&amp;Dokumentacija</translation>
+    </message>
+    <message>
+        <source>Transform</source>
+        <translation type="vanished">Transformacija</translation>
+    </message>
+    <message>
+        <source>Shading</source>
+        <translation type="vanished">Sjenčanje</translation>
+    </message>
+    <message>
+        <source>Export the view</source>
+        <translation type="vanished">Izvezi prikaz</translation>
+    </message>
+    <message>
+        <source>Export &amp;view as PNG...</source>
+        <translation type="vanished">Izvezi &amp;prikaz kao PNG...</translation>
+    </message>
+    <message>
+        <source>kd: the material&apos;s diffuse coefficient (per RGB channel), in Id kd (n.l)</source>
+        <translation type="vanished">kd: koeficijent difuzne refleksije materijala (po RGB kanalu), u Id kd (n.l)</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation type="vanished">Otvori &amp;nedavno</translation>
+    </message>
+    <message>
+        <source>{0} ms   {1} triangles   {2} shader builds</source>
+        <translation type="vanished">{0} ms   {1} trokuta   {2} prevođenja</translation>
+    </message>
+    <message>
+        <source>&amp;Open...</source>
+        <translation type="vanished">&amp;Otvori...</translation>
+    </message>
+    <message>
+        <source>nothing to redo</source>
+        <translation type="vanished">nema se što ponoviti</translation>
+    </message>
+    <message>
+        <source>choose the fewest segments that keep the shading error under the tolerance</source>
+        <translation type="vanished">odaberi najmanje segmenata uz koje pogreška sjenčanja ostaje ispod dopuštene</translation>
+    </message>
+    <message>
+        <source>rotate x</source>
+        <translation type="vanished">rotacija x</translation>
+    </message>
+    <message>
+        <source>how normals n are transformed: the inverse transpose of M (correct), or M itself (the naive choice, wrong under non-uniform scale and shear)</source>
+        <translation type="vanished">kako se transformiraju normale n: inverznom transponiranom matricom od M (ispravno) ili samom M (naivno, pogrešno pri nejednakom skaliranju i smicanju)</translation>
+    </message>
+    <message>
+        <source>Save &amp;as...</source>
+        <translation type="vanished">Spremi &amp;kao...</translation>
+    </message>
+    <message>
+        <source>editing {0}</source>
+        <translation type="vanished">uređuje se {0}</translation>
+    </message>
+    <message>
+        <source>lecture | corrected</source>
+        <translation type="vanished">predavanje | ispravljeno</translation>
+    </message>
+    <message>
+        <source>rotate z</source>
+        <translation type="vanished">rotacija z</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation type="vanished">&amp;Prečaci tipkovnice</translation>
+    </message>
+    <message>
+        <source>Split view</source>
+        <translation type="vanished">Podijeljeni prikaz</translation>
+    </message>
+    <message>
+        <source>the point light&apos;s position (l = unit(light - p))</source>
+        <translation type="vanished">položaj točkastog izvora (l = unit(izvor - p))</translation>
+    </message>
+    <message>
+        <source>cannot restore {0}: {1}</source>
+        <translation type="vanished">ne mogu vratiti {0}: {1}</translation>
+    </message>
+    <message>
+        <source>rotation about this axis, in degrees (part of M)</source>
+        <translation type="vanished">rotacija oko ove osi, u stupnjevima (dio M)</translation>
+    </message>
+    <message>
+        <source>Messages</source>
+        <translation type="vanished">Poruke</translation>
+    </message>
+    <message>
+        <source>editing {0}&apos;s own shading</source>
+        <translation type="vanished">uređuju se vlastite postavke sjenčanja objekta {0}</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
+        <translation type="vanished">PNG slike (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>&amp;Reset camera</source>
+        <translation type="vanished">&amp;Vrati kameru</translation>
+    </message>
+    <message>
+        <source>Shader</source>
+        <translation type="vanished">Program za sjenčanje</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation type="vanished">&amp;Datoteka</translation>
+    </message>
+    <message>
+        <source>nothing to undo</source>
+        <translation type="vanished">nema se što poništiti</translation>
+    </message>
+    <message>
+        <source>ks: the material&apos;s specular coefficient (per RGB channel), in Is ks (r.v)^n</source>
+        <translation type="vanished">ks: koeficijent zrcalne refleksije materijala (po RGB kanalu), u Is ks (r.v)^n</translation>
+    </message>
+    <message>
+        <source>Is: the light&apos;s specular intensity, in Is ks (r.v)^n</source>
+        <translation type="vanished">Is: zrcalni intenzitet izvora, u Is ks (r.v)^n</translation>
+    </message>
+    <message>
+        <source>warning: {0}</source>
+        <translation type="vanished">upozorenje: {0}</translation>
+    </message>
+    <message>
+        <source>label</source>
+        <translation type="vanished">ime</translation>
+    </message>
+    <message>
+        <source>a name for the object, shown in the list and in the view</source>
+        <translation type="vanished">ime objekta, prikazano u popisu i u prikazu</translation>
+    </message>
+    <message>
+        <source>the lecture model has no ambient term</source>
+        <translation type="vanished">model iz predavanja nema okolni član</translation>
+    </message>
+    <message>
+        <source>flat: one normal per face; vertex: lit at the vertices (Gouraud), colours interpolated; fragment: normals interpolated, lit per pixel (Phong shading)</source>
+        <translation type="vanished">flat: jedna normala po trokutu; vertex: osvjetljavanje u vrhovima (Gouraud), boje se interpoliraju; fragment: normale se interpoliraju, osvjetljavanje po pikselu (Phongovo sjenčanje)</translation>
+    </message>
+    <message>
+        <source>Object &amp;labels in the view</source>
+        <translation type="vanished">&amp;Imena objekata u prikazu</translation>
+    </message>
+    <message>
+        <source>Scene</source>
+        <translation type="vanished">Scena</translation>
+    </message>
+    <message>
+        <source>analytic: exact normals of the shape; computed: averaged from the faces; file: the mesh file&apos;s own</source>
+        <translation type="vanished">analytic: točne normale oblika; computed: usrednjene iz trokuta; file: normale iz datoteke mreže</translation>
+    </message>
+    <message>
+        <source>Light</source>
+        <translation type="vanished">Svjetlo</translation>
+    </message>
+    <message>
+        <source>cannot keep a recovery copy: {0}</source>
+        <translation type="vanished">ne mogu sačuvati kopiju za oporavak: {0}</translation>
+    </message>
+    <message>
+        <source>ka: the material&apos;s ambient coefficient (per RGB channel), in Ia ka</source>
+        <translation type="vanished">ka: koeficijent okolne svjetlosti materijala (po RGB kanalu), u Ia ka</translation>
+    </message>
+    <message>
+        <source>Errors and warnings of this session (View &gt; Messages)</source>
+        <translation type="vanished">Pogreške i upozorenja ove sesije (Prikaz &gt; Poruke)</translation>
+    </message>
 </context>
 </TS>
