@@ -70,7 +70,7 @@ def index(lessons: list[Lesson]) -> str:
     out = ["# Lessons / Lekcije", "",
            "The lecture (*Osvjetljavanje*), one point at a time: each lesson is a scene to change, "
            "its formula with the numbers of the point you look at, and tasks ticked when done. "
-           "In the GUI: Help > Lessons (F1), `vislight gui --lesson N`, `--lang hr` for Croatian. "
+           "In the GUI: Help > Lessons (Ctrl+L), `vislight gui --lesson N`, `--lang hr` for Croatian. "
            "Regenerate these pages and pictures with `make lessons`.", "",
            "| # | lesson | lekcija |", "|---|---|---|"]
     out += [f"| {les.number} | [{les.title['en']}]({les.path.stem}.md) | {les.title['hr']} |"

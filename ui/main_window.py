@@ -210,7 +210,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         for dock in self.docks.values():
             v.addAction(dock.toggleViewAction())
         h = bar.addMenu("&Help")
-        self._action(h, "&Lessons", lambda: self.show_lessons(), "F1")
+        self._action(h, "&Lessons", lambda: self.show_lessons(), "Ctrl+L")
         self._action(h, "&About", self._on_about_click)
         self._update_recent_menu()
 
