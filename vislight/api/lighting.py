@@ -9,6 +9,7 @@ time it draws with it.
 
 from __future__ import annotations
 
+import warnings
 import weakref
 from typing import Any
 
@@ -19,7 +20,8 @@ from vislight.core.errors import VislightError
 from vislight.render.shader import LightingUniforms, install_replacements, remove_replacements
 from vislight.scene import Light, Material, Scene, apply_override, parse_scene
 
-#: actor -> its handle: one lighting per actor (a second apply_lighting replaces the first)
+#: actor -> a weak reference to its handle: one lighting per actor (a second apply_lighting
+#: replaces the first). The renderer's observer owns the handle, and the handle its actor.
 _HANDLES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 #: what the errors of this module name as their source
@@ -72,6 +74,8 @@ class LitActor:
     light : vislight.scene.Light or None
         The light; ``None`` is the camera light (over the camera's right shoulder,
         following the camera).
+    lights : list of vislight.scene.Light or None
+        All the lights (up to 8); ``None`` is the camera light.
     actor : pyvista.Actor or vtk.vtkActor
         The actor lit.
     renderer : pyvista.Renderer
@@ -91,7 +95,7 @@ class LitActor:
     >>> pl.close()
     """
 
-    def __init__(self, actor, renderer, scene: Scene, follow_camera: bool):
+    def __init__(self, actor, renderer, scene: Scene, follow_camera: bool, closed: bool):
         # The renderer's observer owns the handle (the lighting follows the camera even if
         # the handle is dropped); the handle holds the renderer weakly, so no cycle keeps
         # VTK objects alive.
@@ -99,6 +103,7 @@ class LitActor:
         self._renderer = weakref.ref(renderer)
         self._scene = scene
         self._follow_camera = follow_camera
+        self._closed = closed  # no open edges: two-sided "auto" lights the front only
         self._removed = False
         self._key: bytes | None = None  # the camera and model matrix the uniforms were set for
         prop = actor.GetProperty()
@@ -162,18 +167,28 @@ class LitActor:
 
     @property
     def light(self) -> Light | None:
-        """The light, or None for the camera light."""
+        """The (first) light, or None for the camera light."""
         return None if self._follow_camera else self._scene.light.model_copy(deep=True)
 
     @light.setter
     def light(self, value) -> None:
+        self.lights = None if value is None else [value]
+
+    @property
+    def lights(self) -> list[Light] | None:
+        """All the lights (up to 8, as a scene's ``[[lights]]``), or None for the camera light."""
+        if self._follow_camera:
+            return None
+        return [li.model_copy(deep=True) for li in self._scene.lights]
+
+    @lights.setter
+    def lights(self, value) -> None:
         if value is None:
             self._follow_camera = True
             self._key = None
             self._push()
             return
-        data = value.model_dump() if isinstance(value, Light) else dict(value)
-        self._set("light", data)
+        self._set("lights", _light_dicts(value))
         self._follow_camera = False
         self._push()
 
@@ -212,9 +227,9 @@ class LitActor:
             return
         camera = self.renderer.GetActiveCamera()
         if self._follow_camera:
-            scene = apply_override(scene, "light", _camera_light(camera), file=_WHERE)
+            scene = apply_override(scene, "lights", [_camera_light(camera)], file=_WHERE)
         eye = np.asarray(camera.GetPosition(), float)
-        self._uniforms.set_all(scene, 0, eye, self._world())
+        self._uniforms.set_all(scene, 0, eye, self._world(), closed=self._closed)
 
     def _on_render(self, *_args) -> None:
         camera = self.renderer.GetActiveCamera()
@@ -260,12 +275,19 @@ class LitActor:
                 mapper.SetInputConnection(what)
             else:
                 mapper.SetInputData(what)
-        if _HANDLES.get(self.actor) is self:
+        if lighting_of(self.actor) is self:
             del _HANDLES[self.actor]
 
     def __repr__(self) -> str:
         state = "removed" if self._removed else f"{self.model}, {self.interpolation}"
         return f"<LitActor {state}, shininess {self.shininess:g}>"
+
+
+def _light_dicts(value) -> list[dict]:
+    """A light (Light or dict) or a list of them, as a scene's ``lights`` list."""
+    if isinstance(value, (Light, dict)):
+        value = [value]
+    return [li.model_dump() if isinstance(li, Light) else dict(li) for li in value]
 
 
 def _material_dict(value) -> dict:
@@ -286,9 +308,9 @@ def _is_closed(actor) -> bool:
     return pv.wrap(data).n_open_edges == 0
 
 
-def lighting_scene(*, model="phong", interpolation="fragment", normal_matrix="inverse-transpose",
+def _lighting_scene(*, model="phong", interpolation="fragment", normal_matrix="inverse-transpose",
                    terms=None, ka=None, kd=None, ks=None, shininess=None, preset=None,
-                   light=None, closed=False) -> Scene:
+                   light=None) -> Scene:
     """The one-object scene that holds an actor's lighting (validated like a scene file)."""
     material: dict[str, Any] = {}
     if preset is not None:
@@ -300,11 +322,10 @@ def lighting_scene(*, model="phong", interpolation="fragment", normal_matrix="in
                                "normal_matrix": normal_matrix}
     if terms is not None:
         shading["terms"] = list(terms)
-    # a closed surface never shows its back faces: Gouraud must not flip its normals
-    obj = {"shape": "sphere"} if closed else {"shape": "mesh", "path": "<your mesh>"}
-    data: dict[str, Any] = {"shading": shading, "objects": [{**obj, "material": material}]}
+    obj = {"shape": "mesh", "path": "<your mesh>", "material": material}
+    data: dict[str, Any] = {"shading": shading, "objects": [obj]}
     if light is not None:
-        data["light"] = light.model_dump() if isinstance(light, Light) else dict(light)
+        data["lights"] = _light_dicts(light)
     try:
         return parse_scene(data, _WHERE)
     except VislightError as exc:
@@ -320,7 +341,9 @@ def apply_lighting(actor, plotter, *, model: str = "phong", interpolation: str =
     (its replacements go through pyvista's ``Actor.add_shader_replacement``, under the
     feature name ``"vislight"``); its colour comes from the material, not from
     ``add_mesh``'s ``color`` or scalars. A mesh without point normals is drawn with normals
-    computed on a copy (sharp edges over 30 degrees kept).
+    computed on a copy (sharp edges over 30 degrees kept). ``show_edges`` is drawn by VTK's
+    own lighting, which ours replaces: the surface is lit, but its edges do not show (a
+    warning says so); add them as a mesh of their own.
 
     Parameters
     ----------
@@ -345,10 +368,10 @@ def apply_lighting(actor, plotter, *, model: str = "phong", interpolation: str =
         The specular exponent.
     preset : str, optional
         A material of ``vl.examples.materials()`` (``"gold"``); explicit values win.
-    light : vislight.scene.Light or dict, optional
+    light : vislight.scene.Light or dict, or a list of them, optional
         A light as a scene file's ``[light]`` table, in world coordinates
-        (``{"type": "point", "position": [2, 2, 3]}``); by default a light over the
-        camera's right shoulder that follows the camera.
+        (``{"type": "point", "position": [2, 2, 3]}``), or up to 8 (``[[lights]]``); by
+        default a light over the camera's right shoulder that follows the camera.
 
     Returns
     -------
@@ -378,14 +401,19 @@ def apply_lighting(actor, plotter, *, model: str = "phong", interpolation: str =
         raise ValueError(f"{_WHERE}: the plotter has no light switched on; vislight's shader needs "
                          "one VTK light (its values are not used): keep pyvista's default lighting "
                          "or add a pyvista.Light")
-    scene = lighting_scene(model=model, interpolation=interpolation, normal_matrix=normal_matrix,
+    scene = _lighting_scene(model=model, interpolation=interpolation, normal_matrix=normal_matrix,
                            terms=terms, ka=ka, kd=kd, ks=ks, shininess=shininess, preset=preset,
-                           light=light, closed=_is_closed(actor) if actor.GetMapper() else False)
-    old = _HANDLES.get(actor)
+                           light=light)
+    if actor.GetProperty().GetEdgeVisibility():
+        warnings.warn("apply_lighting: VTK draws show_edges into its own lighting, which ours "
+                      "replaces: the edges do not show; add them as a mesh of their own "
+                      "(plotter.add_mesh(mesh.extract_all_edges(), color='black'))", stacklevel=2)
+    old = lighting_of(actor)
     if old is not None:
         old.remove()
-    handle = LitActor(actor, renderer, scene, follow_camera=light is None)
-    _HANDLES[actor] = handle
+    handle = LitActor(actor, renderer, scene, follow_camera=light is None,
+                      closed=_is_closed(actor) if actor.GetMapper() else False)
+    _HANDLES[actor] = weakref.ref(handle)
     return handle
 
 
@@ -405,7 +433,8 @@ def lighting_of(actor) -> LitActor | None:
     True
     >>> pl.close()
     """
-    return _HANDLES.get(actor)
+    ref = _HANDLES.get(actor)
+    return ref() if ref is not None else None
 
 
 def add_lit_mesh(plotter, mesh, *, model: str = "phong", interpolation: str = "fragment",
