@@ -136,7 +136,8 @@ def core_messages(scene) -> set[str]:
 def untranslated(win, lesson_texts: list[str]) -> list[tuple[str, str]]:
     """The texts that are neither Croatian translations nor format words."""
     hr = {t for t in translations.messages().values() if t}
-    bare = {h.replace("&", "") for h in hr}
+    # Qt's own tool tip of an action: its text without "&" and a trailing "..."
+    bare = {h.replace("&", "").removesuffix("...") for h in hr}
     patterns = [re.compile("^" + re.sub(r"\\\{\d+\\\}", ".*?", re.escape(t)) + "$", re.S)
                 for t in hr if "{" in t]
     words = _format_words()
@@ -146,7 +147,8 @@ def untranslated(win, lesson_texts: list[str]) -> list[tuple[str, str]]:
             for lt in lesson_texts if "{" in lt]
 
     def ok(text: str) -> bool:
-        if text in hr or text.replace("&", "") in bare or any(p.match(text) for p in patterns):
+        if text in hr or text.replace("&", "").removesuffix("...") in bare \
+                or any(p.match(text) for p in patterns):
             return True
         if any(text in lt or _plain(text).strip() in _plain(lt) for lt in lesson_texts):
             return True
@@ -168,7 +170,6 @@ def untranslated(win, lesson_texts: list[str]) -> list[tuple[str, str]]:
     return bad
 
 
-@pytest.mark.xfail(strict=True, reason="the GUI's own strings are wrapped in tr() after the merge")
 def test_no_english_left_in_the_croatian_window(gui_window, qtbot):  # noqa: F811
     from PySide6 import QtWidgets
     from vislight_ui import translation

@@ -10,6 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from PySide6 import QtCore, QtGui, QtWidgets
+from PySide6.QtCore import QT_TR_NOOP
 from vislight_ui.light_handles import LightHandles
 from vislight_ui.lobe import QtLobePlot
 from vislight_ui.panels.base import QtSelection
@@ -23,6 +24,7 @@ from vislight_ui.panels.transform import QtTransformPanel
 from vislight_ui.probe import QtProbePanel
 from vislight_ui.shader_inspector import QtShaderInspector
 from vislight_ui.split_view import SPLIT_MODES, QtSplitView
+from vislight_ui.translation import tr
 from vislight_ui.viewport import QtViewport
 
 from vislight.core.errors import VislightError
@@ -33,6 +35,11 @@ from vislight.scene import SceneDocument, autosave, get_value
 SCENE_FILTER = "Scenes (*.toml);;All files (*)"
 PNG_FILTER = "PNG images (*.png)"
 MAX_RECENT = 8
+#: the docks' names (keys of ``QtMainWindow.docks``), shown through tr()
+DOCK_NAMES = (QT_TR_NOOP("Scene"), QT_TR_NOOP("Shading"), QT_TR_NOOP("Material"),
+              QT_TR_NOOP("Light"), QT_TR_NOOP("Transform"), QT_TR_NOOP("Normals"),
+              QT_TR_NOOP("Metrics"), QT_TR_NOOP("Specular lobe"), QT_TR_NOOP("Probe"),
+              QT_TR_NOOP("Shader"))
 
 
 class QtMainWindow(QtWidgets.QMainWindow):
@@ -88,7 +95,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
     # -- building -----------------------------------------------------------------------
     def _dock(self, name: str, widget: QtWidgets.QWidget, area) -> QtWidgets.QDockWidget:
-        dock = QtWidgets.QDockWidget(name, self)
+        dock = QtWidgets.QDockWidget(tr(name), self)  # the name: one of DOCK_NAMES
         dock.setObjectName(f"dock-{name.lower().replace(' ', '-')}")
         scroll = QtWidgets.QScrollArea()
         scroll.setWidgetResizable(True)
@@ -179,29 +186,29 @@ class QtMainWindow(QtWidgets.QMainWindow):
     def _build_menus(self) -> None:
         bar = self.menuBar()
         keys = QtGui.QKeySequence.StandardKey
-        m = bar.addMenu("&File")
-        self._action(m, "&Open...", self._on_open_click, keys.Open)
-        self.recent_menu = m.addMenu("Open &recent")
-        self._action(m, "&Save", self._on_save_click, keys.Save)
-        self._action(m, "Save &as...", self._on_save_as_click, keys.SaveAs)
+        m = bar.addMenu(tr("&File"))
+        self._action(m, tr("&Open..."), self._on_open_click, keys.Open)
+        self.recent_menu = m.addMenu(tr("Open &recent"))
+        self._action(m, tr("&Save"), self._on_save_click, keys.Save)
+        self._action(m, tr("Save &as..."), self._on_save_as_click, keys.SaveAs)
         m.addSeparator()
-        self._action(m, "Export &view as PNG...", self._on_export_view_click, "Ctrl+E")
-        self._action(m, "Export &window as PNG...", self._on_export_window_click, "Ctrl+Shift+E")
-        self._action(m, "Export the specular lobe &chart...", self._on_export_chart_click)
+        self._action(m, tr("Export &view as PNG..."), self._on_export_view_click, "Ctrl+E")
+        self._action(m, tr("Export &window as PNG..."), self._on_export_window_click, "Ctrl+Shift+E")
+        self._action(m, tr("Export the specular lobe &chart..."), self._on_export_chart_click)
         m.addSeparator()
-        self._action(m, "&Quit", self.close, keys.Quit)
-        e = bar.addMenu("&Edit")
-        self.undo_action = self._action(e, "&Undo", self._on_undo_click, keys.Undo)
-        self.redo_action = self._action(e, "&Redo", self._on_redo_click, keys.Redo)
-        v = bar.addMenu("&View")
-        self._action(v, "&Reset camera", self._on_reset_camera_click, "R")
-        self.probe_action = self._action(v, "&Probe a point (click the surface)",
+        self._action(m, tr("&Quit"), self.close, keys.Quit)
+        e = bar.addMenu(tr("&Edit"))
+        self.undo_action = self._action(e, tr("&Undo"), self._on_undo_click, keys.Undo)
+        self.redo_action = self._action(e, tr("&Redo"), self._on_redo_click, keys.Redo)
+        v = bar.addMenu(tr("&View"))
+        self._action(v, tr("&Reset camera"), self._on_reset_camera_click, "R")
+        self.probe_action = self._action(v, tr("&Probe a point (click the surface)"),
                                          self._on_probe_toggle, "P", checkable=True)
-        sm = v.addMenu("&Split view")
+        sm = v.addMenu(tr("&Split view"))
         group = QtGui.QActionGroup(self)
         self.split_actions = {}
-        for i, mode in enumerate(["single", *SPLIT_MODES]):
-            act = self._action(sm, mode, lambda _c=False, md=mode: self.set_split_mode(md),
+        for i, mode in enumerate([QT_TR_NOOP("single"), *SPLIT_MODES]):
+            act = self._action(sm, tr(mode), lambda _c=False, md=mode: self.set_split_mode(md),
                                f"Ctrl+{i + 1}", checkable=True)
             group.addAction(act)
             self.split_actions[mode] = act
@@ -209,9 +216,9 @@ class QtMainWindow(QtWidgets.QMainWindow):
         v.addSeparator()
         for dock in self.docks.values():
             v.addAction(dock.toggleViewAction())
-        h = bar.addMenu("&Help")
-        self._action(h, "&Lessons", lambda: self.show_lessons(), "Ctrl+L")
-        self._action(h, "&About", self._on_about_click)
+        h = bar.addMenu(tr("&Help"))
+        self._action(h, tr("&Lessons"), lambda: self.show_lessons(), "Ctrl+L")
+        self._action(h, tr("&About"), self._on_about_click)
         self._update_recent_menu()
 
     def _build_status(self) -> None:
@@ -242,19 +249,19 @@ class QtMainWindow(QtWidgets.QMainWindow):
             self._first_frame_done = True
             QtCore.QTimer.singleShot(0, self.lobe.build)
         self.frame_label.setText(
-            f"{ms:6.1f} ms   {self.viewport.view.triangles:,} triangles   "
-            f"{self.viewport.view.builds.builds} shader builds"
+            tr("{0} ms   {1} triangles   {2} shader builds").format(
+                f"{ms:6.1f}", f"{self.viewport.view.triangles:,}", self.viewport.view.builds.builds)
         )
 
     def _update_title(self) -> None:
-        name = self.doc.path.name if self.doc.path else "untitled"
+        name = self.doc.path.name if self.doc.path else tr("untitled")
         self.setWindowTitle(f"{name}{' *' if self.doc.dirty else ''} - vislight")
         self.undo_action.setEnabled(bool(self.doc._undo))
         self.redo_action.setEnabled(bool(self.doc._redo))
 
     def show_error(self, message: str) -> None:
         """Show a one-line error in the status bar (kept 10 s) and in the log."""
-        self.statusBar().showMessage(f"error: {message}", 10000)
+        self.statusBar().showMessage(tr("error: {0}").format(message), 10000)
         self.last_error = message
 
     # -- files --------------------------------------------------------------------------
@@ -273,7 +280,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
             return False
         self._add_recent(path)
         note = f" ({'; '.join(warnings)})" if warnings else ""
-        self.statusBar().showMessage(f"opened {path}{note}", 8000)
+        self.statusBar().showMessage(tr("opened {0}{1}").format(path, note), 8000)
         return True
 
     def save_file(self, path: str | Path | None = None) -> bool:
@@ -285,11 +292,11 @@ class QtMainWindow(QtWidgets.QMainWindow):
         try:
             saved = self.doc.save(target)
         except (OSError, VislightError) as exc:
-            self.show_error(f"cannot save {target}: {exc}")
+            self.show_error(tr("cannot save {0}: {1}").format(target, exc))
             return False
         self._add_recent(saved)
         self._update_title()
-        self.statusBar().showMessage(f"saved {saved}", 5000)
+        self.statusBar().showMessage(tr("saved {0}").format(saved), 5000)
         return True
 
     def _store_camera(self) -> None:
@@ -324,7 +331,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.recent_menu.setEnabled(bool(self.recent_files()))
 
     def _on_open_click(self) -> None:
-        path, _ = QtWidgets.QFileDialog.getOpenFileName(self, "Open a scene", "", SCENE_FILTER)
+        path, _ = QtWidgets.QFileDialog.getOpenFileName(self, tr("Open a scene"), "", SCENE_FILTER)
         if path:
             self.open_file(path)
 
@@ -332,7 +339,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.save_file()
 
     def _on_save_as_click(self) -> bool:
-        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Save the scene", "", SCENE_FILTER)
+        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, tr("Save the scene"), "", SCENE_FILTER)
         return bool(path) and self.save_file(path)
 
     def export_view(self, path: str | Path) -> None:
@@ -351,12 +358,12 @@ class QtMainWindow(QtWidgets.QMainWindow):
         return True
 
     def _on_export_view_click(self) -> None:
-        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Export the view", "", PNG_FILTER)
+        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, tr("Export the view"), "", PNG_FILTER)
         if path:
             self._export(self.export_view, path)
 
     def _on_export_window_click(self) -> None:
-        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Export the window", "",
+        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, tr("Export the window"), "",
                                                         PNG_FILTER)
         if path:
             self._export(self.export_window, path)
@@ -370,19 +377,19 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
     def _on_export_chart_click(self) -> None:
         path, _ = QtWidgets.QFileDialog.getSaveFileName(
-            self, "Export the chart", "", "PNG images (*.png);;SVG (*.svg);;PDF (*.pdf)")
+            self, tr("Export the chart"), "", tr("PNG images (*.png);;SVG (*.svg);;PDF (*.pdf)"))
         if path:
             self._export(self.lobe.export, path)
 
     # -- edit / view ----------------------------------------------------------------------
     def _on_undo_click(self) -> None:
         if not self.doc.undo():
-            self.statusBar().showMessage("nothing to undo", 2000)
+            self.statusBar().showMessage(tr("nothing to undo"), 2000)
         self._update_title()
 
     def _on_redo_click(self) -> None:
         if not self.doc.redo():
-            self.statusBar().showMessage("nothing to redo", 2000)
+            self.statusBar().showMessage(tr("nothing to redo"), 2000)
         self._update_title()
 
     def _on_reset_camera_click(self) -> None:
@@ -443,8 +450,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
     def _on_about_click(self) -> None:
         QtWidgets.QMessageBox.about(
             self, "vislight",
-            "vislight: a lab for the Phong illumination model.\n"
-            "Our GLSL lighting in VTK, exact reference renders, normals and transforms.")
+            tr("vislight: a lab for the Phong illumination model.\n"
+            "Our GLSL lighting in VTK, exact reference renders, normals and transforms."))
 
     # -- layout -----------------------------------------------------------------------------
     def _restore_layout(self) -> None:
@@ -467,7 +474,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         try:
             return autosave.keep_document(self.doc)
         except (OSError, VislightError) as exc:
-            self.show_error(f"cannot keep a recovery copy: {exc}")
+            self.show_error(tr("cannot keep a recovery copy: {0}").format(exc))
             return None
 
     def offer_recovery(self, ask=None) -> bool:
@@ -483,14 +490,14 @@ class QtMainWindow(QtWidgets.QMainWindow):
         if ask is None:
             def ask(r):
                 answer = QtWidgets.QMessageBox.question(
-                    self, "vislight", f"Restore {r.describe()}?")
+                    self, "vislight", tr("Restore {0}?").format(r.describe()))
                 return answer == QtWidgets.QMessageBox.StandardButton.Yes
         restore = bool(ask(rec))
         if restore:
             self.doc.replace(rec.scene, rec.source)
             self.doc.dirty = True
             self._update_title()
-            self.statusBar().showMessage(f"restored {rec.describe()}", 8000)
+            self.statusBar().showMessage(tr("restored {0}").format(rec.describe()), 8000)
         autosave.discard(rec)
         return restore
 

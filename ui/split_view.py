@@ -8,26 +8,28 @@ from __future__ import annotations
 
 import numpy as np
 from PySide6 import QtCore, QtWidgets
+from PySide6.QtCore import QT_TR_NOOP
+from vislight_ui.translation import tr
 from vislight_ui.viewport import QtViewport
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkRenderingCore import vtkCamera
 
-#: mode -> [(pane title, shading fields forced on every object)]
+#: mode -> [(pane title, shading fields forced on every object)]; names shown through tr()
 SPLIT_MODES: dict[str, list[tuple[str, dict]]] = {
-    "flat | Gouraud | Phong": [
-        ("flat", {"interpolation": "flat"}),
-        ("Gouraud (vertex)", {"interpolation": "vertex"}),
-        ("Phong (fragment)", {"interpolation": "fragment"}),
+    QT_TR_NOOP("flat | Gouraud | Phong"): [
+        (QT_TR_NOOP("flat"), {"interpolation": "flat"}),
+        (QT_TR_NOOP("Gouraud (vertex)"), {"interpolation": "vertex"}),
+        (QT_TR_NOOP("Phong (fragment)"), {"interpolation": "fragment"}),
     ],
-    "lecture | corrected": [
-        ("lecture's shaders", {"model": "lecture", "interpolation": "vertex",
+    QT_TR_NOOP("lecture | corrected"): [
+        (QT_TR_NOOP("lecture's shaders"), {"model": "lecture", "interpolation": "vertex",
                                "normal_matrix": "model"}),
-        ("corrected Phong", {"model": "phong", "interpolation": "fragment",
+        (QT_TR_NOOP("corrected Phong"), {"model": "phong", "interpolation": "fragment",
                              "normal_matrix": "inverse-transpose"}),
     ],
-    "model | inverse-transpose": [
-        ("normals by M", {"normal_matrix": "model"}),
-        ("normals by inverse transpose", {"normal_matrix": "inverse-transpose"}),
+    QT_TR_NOOP("model | inverse-transpose"): [
+        (QT_TR_NOOP("normals by M"), {"normal_matrix": "model"}),
+        (QT_TR_NOOP("normals by inverse transpose"), {"normal_matrix": "inverse-transpose"}),
     ],
 }
 
@@ -66,7 +68,7 @@ class QtSplitView(QtWidgets.QWidget):
         lay.addWidget(self.splitter)
         self.panes: list[QtViewport] = []
         for title, fields in SPLIT_MODES[mode]:
-            pane = QtViewport(scene, base_dir, variant=shading_variant(fields), title=title)
+            pane = QtViewport(scene, base_dir, variant=shading_variant(fields), title=tr(title))
             pane.error.connect(self.error.emit)
             self.splitter.addWidget(pane)
             self.panes.append(pane)

@@ -495,7 +495,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>Export &amp;window as PNG...</source>
-        <translation type="vanished">Izvezi &amp;prozor kao PNG...</translation>
+        <translation>Izvezi &amp;prozor kao PNG...</translation>
     </message>
     <message>
         <source>About vislight</source>
@@ -519,7 +519,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>&amp;Split view</source>
-        <translation type="vanished">Po&amp;dijeljeni prikaz</translation>
+        <translation>Po&amp;dijeljeni prikaz</translation>
     </message>
     <message>
         <source>a named material (ka, kd, ks and n together) from data/materials.toml</source>
@@ -531,7 +531,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>Material</source>
-        <translation type="vanished">Materijal</translation>
+        <translation>Materijal</translation>
     </message>
     <message>
         <source>a left click on an object shows n, l, r, v there and the terms of I = Ia ka + Id kd (n.l) + Is ks (r.v)^n</source>
@@ -551,7 +551,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>single</source>
-        <translation type="vanished">jedan prikaz</translation>
+        <translation>jedan prikaz</translation>
     </message>
     <message>
         <source>which terms of I = Ia ka + Id kd (n.l) + Is ks (r.v)^n are added</source>
@@ -563,11 +563,11 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>Probe</source>
-        <translation type="vanished">Sonda</translation>
+        <translation>Sonda</translation>
     </message>
     <message>
         <source>&amp;Probe a point (click the surface)</source>
-        <translation type="vanished">&amp;Sonda: točka plohe (klikni na plohu)</translation>
+        <translation>&amp;Sonda: točka plohe (klikni na plohu)</translation>
     </message>
     <message>
         <source>the diffuse term Id kd (n.l)</source>
@@ -579,15 +579,15 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>&amp;Undo</source>
-        <translation type="vanished">Poni&amp;šti</translation>
+        <translation>Poni&amp;šti</translation>
     </message>
     <message>
         <source>Export the chart</source>
-        <translation type="vanished">Izvezi graf</translation>
+        <translation>Izvezi graf</translation>
     </message>
     <message>
         <source>untitled</source>
-        <translation type="vanished">bez naslova</translation>
+        <translation>bez naslova</translation>
     </message>
     <message>
         <source>&amp;About vislight</source>
@@ -595,11 +595,11 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>Specular lobe</source>
-        <translation type="vanished">Zrcalna latica</translation>
+        <translation>Zrcalna latica</translation>
     </message>
     <message>
         <source>Export the window</source>
-        <translation type="vanished">Izvezi prozor</translation>
+        <translation>Izvezi prozor</translation>
     </message>
     <message>
         <source>probe mode (P): click the surface</source>
@@ -611,7 +611,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>error: {0}</source>
-        <translation type="vanished">pogreška: {0}</translation>
+        <translation>pogreška: {0}</translation>
     </message>
     <message>
         <source>cannot open {0}: see docs/gui.md</source>
@@ -619,7 +619,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>Save the scene</source>
-        <translation type="vanished">Spremi scenu</translation>
+        <translation>Spremi scenu</translation>
     </message>
     <message>
         <source>the shape&apos;s radius</source>
@@ -627,7 +627,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>saved {0}</source>
-        <translation type="vanished">spremljeno {0}</translation>
+        <translation>spremljeno {0}</translation>
     </message>
     <message>
         <source>(no label)</source>
@@ -635,7 +635,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="vanished">&amp;Izlaz</translation>
+        <translation>&amp;Izlaz</translation>
     </message>
     <message>
         <source>the specular term Is ks (r.v)^n</source>
@@ -643,15 +643,15 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>&amp;View</source>
-        <translation type="vanished">&amp;Prikaz</translation>
+        <translation>&amp;Prikaz</translation>
     </message>
     <message>
         <source>&amp;Save</source>
-        <translation type="vanished">&amp;Spremi</translation>
+        <translation>&amp;Spremi</translation>
     </message>
     <message>
         <source>Metrics</source>
-        <translation type="vanished">Mjerenja</translation>
+        <translation>Mjerenja</translation>
     </message>
     <message>
         <source>first frame after {0} s</source>
@@ -667,7 +667,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>&amp;Lessons</source>
-        <translation type="vanished">&amp;Lekcije</translation>
+        <translation>&amp;Lekcije</translation>
     </message>
     <message>
         <source>Keyboard shortcuts</source>
@@ -687,19 +687,19 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>&amp;About</source>
-        <translation type="vanished">&amp;O programu</translation>
+        <translation>&amp;O programu</translation>
     </message>
     <message>
         <source>cannot save {0}: {1}</source>
-        <translation type="vanished">ne mogu spremiti {0}: {1}</translation>
+        <translation>ne mogu spremiti {0}: {1}</translation>
     </message>
     <message>
         <source>&amp;Help</source>
-        <translation type="vanished">&amp;Pomoć</translation>
+        <translation>&amp;Pomoć</translation>
     </message>
     <message>
         <source>Open a scene</source>
-        <translation type="vanished">Otvori scenu</translation>
+        <translation>Otvori scenu</translation>
     </message>
     <message>
         <source>rotate y</source>
@@ -715,7 +715,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>Export the specular lobe &amp;chart...</source>
-        <translation type="vanished">Izvezi &amp;graf zrcalne latice...</translation>
+        <translation>Izvezi &amp;graf zrcalne latice...</translation>
     </message>
     <message>
         <source>the highlight of {0}</source>
@@ -723,7 +723,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>restored {0}</source>
-        <translation type="vanished">vraćeno {0}</translation>
+        <translation>vraćeno {0}</translation>
     </message>
     <message>
         <source>New</source>
@@ -731,15 +731,15 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>opened {0}{1}</source>
-        <translation type="vanished">otvoreno {0}{1}</translation>
+        <translation>otvoreno {0}{1}</translation>
     </message>
     <message>
         <source>Normals</source>
-        <translation type="vanished">Normale</translation>
+        <translation>Normale</translation>
     </message>
     <message>
         <source>&amp;Edit</source>
-        <translation type="vanished">&amp;Uređivanje</translation>
+        <translation>&amp;Uređivanje</translation>
     </message>
     <message>
         <source>remove the objects&apos; own shading settings, so the scene&apos;s [shading] applies to all of them</source>
@@ -751,7 +751,40 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>flat | Gouraud | Phong</source>
-        <translation type="vanished">ravno | Gouraud | Phong</translation>
+        <extracomment>mode -&gt; [(pane title, shading fields forced on every object)]; names shown through tr()</extracomment>
+        <translation>ravno | Gouraud | Phong</translation>
+    </message>
+    <message>
+        <source>flat</source>
+        <translation>ravno (flat)</translation>
+    </message>
+    <message>
+        <source>Gouraud (vertex)</source>
+        <translation>Gouraud (vertex)</translation>
+    </message>
+    <message>
+        <source>Phong (fragment)</source>
+        <translation>Phong (fragment)</translation>
+    </message>
+    <message>
+        <source>lecture&apos;s shaders</source>
+        <translation>programi iz predavanja</translation>
+    </message>
+    <message>
+        <source>corrected Phong</source>
+        <translation>ispravljeni Phong</translation>
+    </message>
+    <message>
+        <source>model | inverse-transpose</source>
+        <translation>model | inverzna transponirana</translation>
+    </message>
+    <message>
+        <source>normals by M</source>
+        <translation>normale matricom M</translation>
+    </message>
+    <message>
+        <source>normals by inverse transpose</source>
+        <translation>normale inverznom transponiranom</translation>
     </message>
     <message>
         <source>the scale part of the model matrix M</source>
@@ -775,7 +808,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>&amp;Redo</source>
-        <translation type="vanished">&amp;Ponovi</translation>
+        <translation>&amp;Ponovi</translation>
     </message>
     <message>
         <source>&amp;New</source>
@@ -791,19 +824,19 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>Transform</source>
-        <translation type="vanished">Transformacija</translation>
+        <translation>Transformacija</translation>
     </message>
     <message>
         <source>Shading</source>
-        <translation type="vanished">Sjenčanje</translation>
+        <translation>Sjenčanje</translation>
     </message>
     <message>
         <source>Export the view</source>
-        <translation type="vanished">Izvezi prikaz</translation>
+        <translation>Izvezi prikaz</translation>
     </message>
     <message>
         <source>Export &amp;view as PNG...</source>
-        <translation type="vanished">Izvezi &amp;prikaz kao PNG...</translation>
+        <translation>Izvezi &amp;prikaz kao PNG...</translation>
     </message>
     <message>
         <source>kd: the material&apos;s diffuse coefficient (per RGB channel), in Id kd (n.l)</source>
@@ -811,19 +844,19 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>Open &amp;recent</source>
-        <translation type="vanished">Otvori &amp;nedavno</translation>
+        <translation>Otvori &amp;nedavno</translation>
     </message>
     <message>
         <source>{0} ms   {1} triangles   {2} shader builds</source>
-        <translation type="vanished">{0} ms   {1} trokuta   {2} prevođenja</translation>
+        <translation>{0} ms   {1} trokuta   {2} prevođenja</translation>
     </message>
     <message>
         <source>&amp;Open...</source>
-        <translation type="vanished">&amp;Otvori...</translation>
+        <translation>&amp;Otvori...</translation>
     </message>
     <message>
         <source>nothing to redo</source>
-        <translation type="vanished">nema se što ponoviti</translation>
+        <translation>nema se što ponoviti</translation>
     </message>
     <message>
         <source>choose the fewest segments that keep the shading error under the tolerance</source>
@@ -839,7 +872,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>Save &amp;as...</source>
-        <translation type="vanished">Spremi &amp;kao...</translation>
+        <translation>Spremi &amp;kao...</translation>
     </message>
     <message>
         <source>editing {0}</source>
@@ -847,7 +880,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>lecture | corrected</source>
-        <translation type="vanished">predavanje | ispravljeno</translation>
+        <translation>predavanje | ispravljeno</translation>
     </message>
     <message>
         <source>rotate z</source>
@@ -883,23 +916,27 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>PNG images (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
-        <translation type="vanished">PNG slike (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
+        <translation>PNG slike (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
         <source>&amp;Reset camera</source>
-        <translation type="vanished">&amp;Vrati kameru</translation>
+        <translation>&amp;Vrati kameru</translation>
     </message>
     <message>
         <source>Shader</source>
-        <translation type="vanished">Program za sjenčanje</translation>
+        <translation>Program za sjenčanje</translation>
     </message>
     <message>
         <source>&amp;File</source>
-        <translation type="vanished">&amp;Datoteka</translation>
+        <translation>&amp;Datoteka</translation>
     </message>
     <message>
         <source>nothing to undo</source>
-        <translation type="vanished">nema se što poništiti</translation>
+        <translation>nema se što poništiti</translation>
+    </message>
+    <message>
+        <source>Restore {0}?</source>
+        <translation>Vratiti {0}?</translation>
     </message>
     <message>
         <source>ks: the material&apos;s specular coefficient (per RGB channel), in Is ks (r.v)^n</source>
@@ -935,7 +972,8 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>Scene</source>
-        <translation type="vanished">Scena</translation>
+        <extracomment>the docks&apos; names (keys of ``QtMainWindow.docks``), shown through tr()</extracomment>
+        <translation>Scena</translation>
     </message>
     <message>
         <source>analytic: exact normals of the shape; computed: averaged from the faces; file: the mesh file&apos;s own</source>
@@ -943,11 +981,17 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>Light</source>
-        <translation type="vanished">Svjetlo</translation>
+        <translation>Svjetlo</translation>
+    </message>
+    <message>
+        <source>vislight: a lab for the Phong illumination model.
+Our GLSL lighting in VTK, exact reference renders, normals and transforms.</source>
+        <translation>vislight: laboratorij za Phongov model osvjetljavanja.
+Naše GLSL osvjetljavanje u VTK-u, točne referentne slike, normale i transformacije.</translation>
     </message>
     <message>
         <source>cannot keep a recovery copy: {0}</source>
-        <translation type="vanished">ne mogu sačuvati kopiju za oporavak: {0}</translation>
+        <translation>ne mogu sačuvati kopiju za oporavak: {0}</translation>
     </message>
     <message>
         <source>ka: the material&apos;s ambient coefficient (per RGB channel), in Ia ka</source>
