@@ -183,7 +183,7 @@ def test_no_english_left_in_the_croatian_window(gui_window, qtbot):  # noqa: F81
         win.show_lessons(6)
         win.render_all()
         les = load_lessons()
-        lesson_texts = [les[5].text["hr"], les[5].formula, les[5].live, les[5].title["hr"],
+        lesson_texts = [les[5].text["hr"], les[5].formula, les[5].live["hr"], les[5].title["hr"],
                         *[t.text["hr"] for t in les[5].tasks],
                         *[f"{x.number}. {x.title['hr']}" for x in les]]
         bad = untranslated(win, lesson_texts)

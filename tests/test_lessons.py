@@ -48,8 +48,9 @@ def test_every_lesson_loads_with_both_languages_and_2_or_3_tasks(lesson):
     # the live formula fills in: every placeholder has a value at the lesson's point
     pl = light_at_view_point(scene, lesson.object)
     assert pl is not None, "the camera's ray meets the lesson's object"
-    text = fill(lesson.live, formula_values(scene, pl))
-    assert "{" not in text and "?" not in text
+    for lang in LANGUAGES:
+        text = fill(lesson.live[lang], formula_values(scene, pl))
+        assert "{" not in text and "?" not in text
 
 
 @pytest.mark.parametrize("lesson,task", TASKS, ids=[t.id for _, t in TASKS])

@@ -79,7 +79,8 @@ def index(lessons: list[Lesson]) -> str:
             "A lesson is `data/lessons/NN-name.toml`: an ordinary scene file (everything but "
             "`[lesson]` goes through the scene loader) plus a `[lesson]` table with `title` and "
             "`text` in `en` and `hr` (rich text: `<b>`, `<i>`, `<sub>`, `<sup>`, `<p>`), the "
-            "`formula`, the `live` formula (`{name}` is a number of the probed point: "
+            "`formula`, the `live` formula (one string, or `en` and `hr` when it has words; "
+            "`{name}` is a number of the probed point: "
             + ", ".join(f"`{n}`" for n in VALUE_NAMES) + "), the `object` it follows, and two or "
             "three `[[lesson.tasks]]`, each a `text` per language, a `check` and the `solution` "
             "edits the tests perform. A bad file is one line naming the file and the field.", "",

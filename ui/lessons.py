@@ -285,7 +285,7 @@ class QtLessonsPanel(QtWidgets.QWidget):
             except (VislightError, ValueError, ArithmeticError, IndexError):
                 values = None
         self.live_title.setText(where)
-        self.live.setText(fill(self.lesson.live, values))
+        self.live.setText(fill(self.lesson.live[translation.language()], values))
 
     # -- following the document -----------------------------------------------------------
     def _on_doc_change(self, key: str) -> None:

@@ -15,9 +15,10 @@ scene goes through) plus the lesson::
     text = { en = "...", hr = "..." }
     check = { quantity = "n_dot_l", op = "<", value = 0.5 }
 
-``live`` names values of :func:`vislight.lessons.formula.formula_values` in braces; the GUI
-fills them from the probed point (or the object's point when nothing is probed). The
-checks are :mod:`vislight.lessons.checks`.
+``live`` (one string, or a table per language when it has words) names values of
+:func:`vislight.lessons.formula.formula_values` in braces; the GUI fills them from the
+probed point (or the object's point when nothing is probed). The checks are
+:mod:`vislight.lessons.checks`.
 """
 
 from __future__ import annotations
@@ -68,7 +69,7 @@ class Lesson:
     title: dict[str, str]
     text: dict[str, str]
     formula: str
-    live: str
+    live: dict[str, str]
     object: int
     tasks: tuple[Task, ...]
     scene_data: dict
@@ -79,7 +80,7 @@ class Lesson:
 
     def placeholders(self) -> list[str]:
         """The value names the live formula uses."""
-        return _PLACEHOLDER.findall(self.live)
+        return sorted({n for text in self.live.values() for n in _PLACEHOLDER.findall(text)})
 
 
 def _texts(data: object, file: str, field: str) -> dict[str, str]:
@@ -125,9 +126,11 @@ def load_lesson(path: str | Path) -> Lesson:
     if not isinstance(formula, str) or not formula.strip():
         raise SceneError("expected the lesson's formula (rich text)", file, "[lesson].formula")
     live = meta.get("live", "")
-    if not isinstance(live, str):
-        raise SceneError("expected a string", file, "[lesson].live")
-    for name in _PLACEHOLDER.findall(live):
+    if isinstance(live, str):
+        live = {lang: live.strip() for lang in LANGUAGES}
+    else:
+        live = _texts(live, file, "[lesson].live")
+    for name in _PLACEHOLDER.findall(" ".join(live.values())):
         if name not in VALUE_NAMES:
             raise SceneError(f"unknown value {{{name}}}; known: {', '.join(VALUE_NAMES)}",
                              file, "[lesson].live")
@@ -154,7 +157,7 @@ def load_lesson(path: str | Path) -> Lesson:
         tasks.append(Task(f"{match.group(2)}.{i}", _texts(t.get("text"), file, f"{field}.text"), check,
                           tuple((e["key"], e["value"]) for e in solution)))
     return Lesson(int(match.group(1)), match.group(2), path, title, text, formula.strip(),
-                  live.strip(), index, tuple(tasks), data)
+                  live, index, tuple(tasks), data)
 
 
 def lesson_files(folder: str | Path | None = None) -> list[Path]:
