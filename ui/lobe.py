@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 from PySide6 import QtCore, QtWidgets
 from vislight_ui.panels.base import QtPanel
+from vislight_ui.translation import tr
 
 from vislight.core.regimes import highlight_width_deg
 
@@ -68,7 +69,7 @@ class QtLobePlot(QtPanel):
                                   ha="center", va="bottom", clip_on=False, animated=True)
         self.ax.set_xlim(-90, 90)
         self.ax.set_ylim(0, 1.05)
-        self.ax.set_xlabel("angle between r and v (degrees)", fontsize=8)
+        self.ax.set_xlabel(tr("angle between r and v (degrees)"), fontsize=8)
         self.ax.set_ylabel("cos^n", fontsize=8)
         self.ax.tick_params(labelsize=7)
         self.ax.set_title(" ", fontsize=8)  # room for the caption (drawn with the curve)
@@ -102,7 +103,8 @@ class QtLobePlot(QtPanel):
         self.shininess = n
         self.line.set_ydata(lobe(self.angles, n))
         w = highlight_width_deg(n, "phong") * 2.0  # full width in r-v angle
-        self.label.set_text(f"cos^n for n = {n:g}: half-maximum width {w:.1f} deg")
+        self.label.set_text(tr("cos^n for n = {0}: half-maximum width {1} deg")
+                            .format(f"{n:g}", f"{w:.1f}"))
         if self._background is None:
             self.canvas.draw_idle()
             return

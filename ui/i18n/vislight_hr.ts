@@ -1001,5 +1001,14 @@ Naše GLSL osvjetljavanje u VTK-u, točne referentne slike, normale i transforma
         <source>Errors and warnings of this session (View &gt; Messages)</source>
         <translation type="vanished">Pogreške i upozorenja ove sesije (Prikaz &gt; Poruke)</translation>
     </message>
+    <message>
+        <source>angle between r and v (degrees)</source>
+        <extracomment>exponents drawn in grey for comparison</extracomment>
+        <translation>kut između r i v (stupnjevi)</translation>
+    </message>
+    <message>
+        <source>cos^n for n = {0}: half-maximum width {1} deg</source>
+        <translation>cos^n za n = {0}: širina na pola visine {1}°</translation>
+    </message>
 </context>
 </TS>
