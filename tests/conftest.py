@@ -120,3 +120,65 @@ def image_baseline(request):
             )
 
     return _check
+
+
+# -- the GUI tests' window factory (tests/test_gui_*.py) ----------------------------------
+
+@pytest.fixture
+def gui_window(qtbot, tmp_path):
+    """Factory: ``gui_window(scene_dict=None, path=None, size=(1040, 400))`` -> a shown window.
+
+    Every window is closed at teardown without asking about unsaved edits (they are kept
+    as a recovery, as when the session ends), and the test fails if a plotter is left open.
+    """
+    from gui_support import GUI_SCENE, live_interactors
+    from PySide6 import QtCore, QtWidgets
+    from vislight_ui.main_window import QtMainWindow
+
+    from vislight.scene import SceneDocument, parse_scene
+
+    windows = []
+    unanswered = []
+
+    def _guard():  # a dialog no test answers would hang the run: close it and fail
+        box = QtWidgets.QApplication.activeModalWidget()
+        if box is not None and box.isVisible():
+            if box.property("seen_by_guard"):
+                unanswered.append(getattr(box, "text", box.windowTitle)())
+                box.reject()
+            else:
+                box.setProperty("seen_by_guard", True)
+
+    guard = QtCore.QTimer(interval=3000)
+    guard.timeout.connect(_guard)
+    guard.start()
+
+    def _make(scene=None, path=None, size=(1040, 400), hide=("Probe", "Shader")):
+        if path is not None:
+            doc = SceneDocument.open(path)
+        else:
+            doc = SceneDocument(parse_scene(scene or GUI_SCENE))
+        settings = QtCore.QSettings(str(tmp_path / "settings.ini"),
+                                    QtCore.QSettings.Format.IniFormat)
+        win = QtMainWindow(doc, settings=settings)
+        for name in hide:  # keep the view small and the window fast
+            win.docks[name].hide()
+        win.resize(*size)
+        # pytest-qt closes it before this fixture's teardown: not asked, kept as a recovery
+        qtbot.addWidget(win, before_close_func=lambda w: setattr(w, "ask_on_close", False))
+        win.show()
+        qtbot.waitExposed(win)
+        win.activateWindow()  # keyboard focus needs an active window (Xvfb has no manager)
+        QtWidgets.QApplication.setActiveWindow(win) if hasattr(
+            QtWidgets.QApplication, "setActiveWindow") else None
+        win.render_all()
+        windows.append(win)
+        return win
+
+    yield _make
+    guard.stop()
+    for w in windows:
+        w.ask_on_close = False
+        w.close()
+    assert live_interactors() == [], "a QtInteractor was left open"
+    assert unanswered == [], f"a dialog nobody answered: {unanswered}"

@@ -1,16 +1,14 @@
-"""Fixtures of the GUI tests: a small main window on a small scene, closed and checked.
+"""Helpers of the GUI tests: pixel measures, real input, dialogs answered by a click.
 
-Imported by ``tests/test_gui_*.py`` (``from gui_support import gui_window``), so the shared
-conftest stays as it is.
+The window factory itself is the ``gui_window`` fixture in ``tests/conftest.py``.
 """
 
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
 #: a small sphere scene; the view in a 1040x400 window is about 370x360 pixels
-SMALL_SCENE = {
+GUI_SCENE = {
     "window": {"size": [320, 240]},
     "camera": {"position": [0.0, 0.0, 2.6]},
     "light": {"position": [1.5, 1.2, 2.0]},
@@ -27,43 +25,6 @@ def live_interactors() -> list:
             if isinstance(w, QtInteractor) and not getattr(w, "_closed", True)]
 
 
-@pytest.fixture
-def gui_window(qtbot, tmp_path):
-    """Factory: ``gui_window(scene_dict=None, path=None)`` -> a shown QtMainWindow.
-
-    Every window is closed at teardown, and the test fails if a plotter is left open.
-    """
-    from PySide6 import QtCore
-    from vislight_ui.main_window import QtMainWindow
-
-    from vislight.scene import SceneDocument, parse_scene
-
-    windows = []
-
-    def _make(scene=None, path=None, size=(1040, 400)):
-        if path is not None:
-            doc = SceneDocument.open(path)
-        else:
-            doc = SceneDocument(parse_scene(scene or SMALL_SCENE))
-        settings = QtCore.QSettings(str(tmp_path / "settings.ini"),
-                                    QtCore.QSettings.Format.IniFormat)
-        win = QtMainWindow(doc, settings=settings)
-        win.docks["Probe"].hide()  # keep the view small and the window fast
-        win.docks["Shader"].hide()
-        win.resize(*size)
-        qtbot.addWidget(win)
-        win.show()
-        qtbot.waitExposed(win)
-        win.render_all()
-        windows.append(win)
-        return win
-
-    yield _make
-    for w in windows:
-        w.close()
-    assert live_interactors() == [], "a QtInteractor was left open"
-
-
 def centre(img: np.ndarray, r: int = 3) -> np.ndarray:
     """Mean colour of the pixels around the image centre, float."""
     h, w = img.shape[:2]
@@ -73,3 +34,55 @@ def centre(img: np.ndarray, r: int = 3) -> np.ndarray:
 def covered(img: np.ndarray, background=(0, 0, 0)) -> np.ndarray:
     """Pixels that differ from the background."""
     return np.any(np.abs(img.astype(int) - np.asarray(background)) > 3, axis=2)
+
+
+def answer_dialog(button: str, seen: list | None = None, timeout_ms: int = 5000) -> None:
+    """Click ``button`` (its text, e.g. "Save", "Discard", "Cancel") on the next message box.
+
+    Call it *before* the action that opens the modal dialog: a timer waits for the box,
+    keeps its text in ``seen`` (text, informative text, default button's text) and clicks
+    the button with a real mouse click.
+    """
+    from PySide6 import QtCore, QtTest, QtWidgets
+
+    deadline = QtCore.QDeadlineTimer(timeout_ms)
+
+    def _poll():
+        box = QtWidgets.QApplication.activeModalWidget()
+        if isinstance(box, QtWidgets.QMessageBox) and box.isVisible():
+            if seen is not None:
+                default = box.defaultButton()
+                seen.append((box.text(), box.informativeText(),
+                             default.text().replace("&", "") if default else None))
+            for b in box.buttons():
+                if b.text().replace("&", "") == button:
+                    QtTest.QTest.mouseClick(b, QtCore.Qt.MouseButton.LeftButton)
+                    return
+            raise AssertionError(f"no {button!r} in {[b.text() for b in box.buttons()]}")
+        if not deadline.hasExpired():
+            QtCore.QTimer.singleShot(20, _poll)
+
+    QtCore.QTimer.singleShot(20, _poll)
+
+
+def type_value(qtbot, box, text: str) -> None:
+    """Type ``text`` into a spin box as a user does: focus, select all, type, Enter."""
+    from PySide6 import QtCore
+
+    box.setFocus()
+    box.selectAll()
+    qtbot.keyClicks(box, text)
+    qtbot.keyClick(box, QtCore.Qt.Key.Key_Return)
+
+
+def wheel(widget, notches: int = 1) -> None:
+    """Turn the mouse wheel over ``widget`` (positive: away from the user)."""
+    from PySide6 import QtCore, QtGui, QtWidgets
+
+    pos = QtCore.QPointF(widget.rect().center())
+    ev = QtGui.QWheelEvent(pos, QtCore.QPointF(widget.mapToGlobal(pos)), QtCore.QPoint(0, 0),
+                           QtCore.QPoint(0, 120 * notches), QtCore.Qt.MouseButton.NoButton,
+                           QtCore.Qt.KeyboardModifier.NoModifier,
+                           QtCore.Qt.ScrollPhase.NoScrollPhase, False)
+    QtWidgets.QApplication.sendEvent(widget, ev)
+    QtWidgets.QApplication.processEvents()

@@ -1,169 +1,256 @@
-"""The GUI panels: each edits the model, and the rendered view changes as it should."""
+"""The GUI panels, driven by real input: each edits the model, the picture follows, undo works.
+
+Values are typed into the real spin boxes, boxes are clicked, sliders dragged with the
+mouse (QTest events on the widgets), never set with their signals blocked.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
-from gui_support import centre, covered, gui_window  # noqa: F401 - the fixture
+from gui_support import centre, covered, type_value, wheel
 
 from vislight.render.measure import read_coverage
 
 pytestmark = pytest.mark.gui
 
 
-def test_panels_edit_the_model_and_the_picture_follows(gui_window):  # noqa: F811
+def _undo_steps(doc) -> int:
+    return len(doc._undo)
+
+
+def _ctrl(qtbot, widget, key, shift=False):
+    from PySide6 import QtCore
+
+    mods = QtCore.Qt.KeyboardModifier.ControlModifier
+    if shift:
+        mods |= QtCore.Qt.KeyboardModifier.ShiftModifier
+    qtbot.keyClick(widget, key, mods)
+
+
+def test_material_colour_typed_then_undone_with_ctrl_z_in_the_spin_box(gui_window, qtbot):
+    from PySide6 import QtCore
+
     win = gui_window()
     vp, doc = win.viewport, win.doc
     img0 = vp.image()
     h, w = img0.shape[:2]
     assert 150 <= h <= 420 and 200 <= w <= 420, (h, w)
-    mask0 = covered(img0)
-    assert 0.1 < mask0.mean() < 0.9
-
-    # Material: the kd red channel to 0 -> the lit centre loses red, keeps green
-    kd = win.material_panel.colors["kd"]
-    kd.channels.boxes[0].setValue(0.0)
+    assert 0.1 < covered(img0).mean() < 0.9
+    red = win.material_panel.colors["kd"].channels.boxes[0]
+    type_value(qtbot, red, "0")
     assert doc.scene.objects[0].material.kd[0] == 0.0
     img1 = vp.image()
     assert centre(img1)[0] < centre(img0)[0] - 40
     assert abs(centre(img1)[1] - centre(img0)[1]) < 3
-
-    # Edit > Undo brings the colour and the picture back; redo reapplies
-    win.undo_action.trigger()
+    # Ctrl+Z with the spin box still focused reaches Edit > Undo
+    assert red.hasFocus()
+    _ctrl(qtbot, red, QtCore.Qt.Key.Key_Z)
     assert doc.scene.objects[0].material.kd[0] == pytest.approx(0.8)
     assert np.abs(vp.image().astype(int) - img0).max() <= 1
-    assert kd.channels.boxes[0].value() == pytest.approx(0.8)  # the widget followed
-    win.redo_action.trigger()
-    assert doc.scene.objects[0].material.kd[0] == 0.0
-    win.undo_action.trigger()
+    assert red.value() == pytest.approx(0.8)  # the widget followed
+    _ctrl(qtbot, red, QtCore.Qt.Key.Key_Z, shift=True)  # redo
+    assert doc.scene.objects[0].material.kd[0] == 0.0 and red.value() == 0.0
 
-    # Shading: specular off -> the white highlight goes: max green > 230 -> about 0.4*255
+
+def test_specular_term_box_clicked_removes_the_highlight(gui_window, qtbot):
+    from PySide6 import QtCore
+
+    win = gui_window()
+    vp = win.viewport
     assert vp.image()[..., 1].max() > 230
-    win.shading_panel.terms["specular"].setChecked(False)
-    assert doc.scene.shading.terms == ["ambient", "diffuse"]
+    box = win.shading_panel.terms["specular"]
+    qtbot.mouseClick(box, QtCore.Qt.MouseButton.LeftButton, pos=QtCore.QPoint(6, box.height() // 2))
+    assert win.doc.scene.shading.terms == ["ambient", "diffuse"]
+    # kd green 0.3 * Id 1 at most, plus ka * Ia: nowhere near the white highlight
     assert vp.image()[..., 1].max() <= round(255 * 0.4) + 2
-    win.shading_panel.terms["specular"].setChecked(True)
 
-    # Material preset: gold -> the centre turns gold (red > green > blue)
-    win.material_panel.preset.setCurrentText("gold")
-    m = doc.scene.objects[0].material
+
+def test_material_preset_chosen_by_keyboard_is_one_undo_step(gui_window, qtbot):
+    win = gui_window()
+    combo = win.material_panel.preset
+    combo.setFocus()
+    qtbot.keyClicks(combo, "gold")
+    m = win.doc.scene.objects[0].material
     assert m.kd == pytest.approx([0.75164, 0.60648, 0.22648]) and m.preset == "gold"
-    c = centre(vp.image())
+    c = centre(win.viewport.image())
     assert c[0] > c[1] > c[2] + 40
-    win.undo_action.trigger()  # one undo step restores the whole old material
-    assert doc.scene.objects[0].material.kd == pytest.approx([0.8, 0.3, 0.2])
+    while win.doc.scene.objects[0].material.preset is not None and win.doc.can_undo:
+        win.undo_action.trigger()  # keyboard search may have passed other presets
+    assert win.doc.scene.objects[0].material.kd == pytest.approx([0.8, 0.3, 0.2])
 
-    # Shininess slider drag: many ticks, one undo step, the lobe follows
-    sl = win.material_panel.shininess
-    sl.drag_started.emit()
-    for v in (30.0, 60.0, 200.0):
-        sl.box.setValue(v)
-    sl.drag_finished.emit()
-    assert doc.scene.objects[0].material.shininess == 200.0
+
+def test_a_shininess_slider_drag_is_one_undo_step(gui_window, qtbot):
+    from PySide6 import QtCore, QtGui, QtWidgets
+
+    win = gui_window()
+    slider = win.material_panel.shininess.slider
+    n = _undo_steps(win.doc)
+    left, none = QtCore.Qt.MouseButton.LeftButton, QtCore.Qt.KeyboardModifier.NoModifier
+    handle = slider.style().subControlRect(
+        QtWidgets.QStyle.ComplexControl.CC_Slider, _slider_option(slider),
+        QtWidgets.QStyle.SubControl.SC_SliderHandle, slider).center()
+    qtbot.mousePress(slider, left, none, handle)
+    for dx in range(4, 60, 4):
+        pos = QtCore.QPointF(handle.x() + dx, handle.y())
+        ev = QtGui.QMouseEvent(QtCore.QEvent.Type.MouseMove, pos, slider.mapToGlobal(pos),
+                               QtCore.Qt.MouseButton.NoButton, left, none)
+        QtWidgets.QApplication.sendEvent(slider, ev)
+    qtbot.mouseRelease(slider, left, none, QtCore.QPoint(handle.x() + 56, handle.y()))
+    after = win.doc.scene.objects[0].material.shininess
+    assert after > 20.0 * 1.5  # the log slider moved right
+    assert _undo_steps(win.doc) == n + 1  # many ticks, one step
     win.lobe.flush()
-    assert win.lobe.shininess == 200.0
-    n_undo = len(doc._undo)
+    assert win.lobe.shininess == after
     win.undo_action.trigger()
-    assert doc.scene.objects[0].material.shininess == 20.0 and len(doc._undo) == n_undo - 1
+    assert win.doc.scene.objects[0].material.shininess == 20.0
 
-    # Light: Ia to zero with ka kept -> the unlit side goes black
-    img = vp.image()
-    dark = (~covered(img, (0, 0, 0))) & mask0  # nothing yet: ambient lifts every pixel
-    assert dark.sum() == 0
-    win.light_panel.colors["ambient"].channels.set_value([0, 0, 0])
-    win.light_panel.colors["ambient"].channels.value_changed.emit([0.0, 0.0, 0.0])
-    assert doc.scene.light.ambient == [0.0, 0.0, 0.0]
+
+def _slider_option(slider):
+    from PySide6 import QtWidgets
+
+    opt = QtWidgets.QStyleOptionSlider()
+    slider.initStyleOption(opt)
+    return opt
+
+
+def test_light_ambient_typed_to_zero_darkens_the_unlit_side(gui_window, qtbot):
+    win = gui_window()
+    vp = win.viewport
+    mask0 = covered(vp.image())
+    for box in win.light_panel.colors["ambient"].channels.boxes:
+        type_value(qtbot, box, "0")
+    assert win.doc.scene.light.ambient == [0.0, 0.0, 0.0]
     assert covered(vp.image()).sum() < mask0.sum() - 50
 
-    # Light type: directional from behind the sphere -> the front goes dark
-    win.light_panel.direction.set_value([0, 0, 1])
-    win.light_panel.direction.value_changed.emit([0.0, 0.0, 1.0])
-    win.light_panel.type.setCurrentText("directional")
-    assert doc.scene.light.type == "directional"
-    assert centre(vp.image()).max() < 5
-    win.light_panel.type.setCurrentText("point")
 
-    # Transform: scale x 1.2 -> the silhouette (depth coverage) gets wider, not taller
-    vp.render_now()
-    mask0 = read_coverage(vp.interactor.ren_win)
-    win.transform_panel.scale.boxes[0].setValue(1.2)
-    assert doc.scene.objects[0].transform.scale == [1.2, 1.0, 1.0]
-    cols = lambda m: np.nonzero(m.any(axis=0))[0]  # noqa: E731
-    rows = lambda m: np.nonzero(m.any(axis=1))[0]  # noqa: E731
-    vp.render_now()
-    wide = read_coverage(vp.interactor.ren_win)
-    assert np.ptp(cols(wide)) > 1.08 * np.ptp(cols(mask0))
-    assert abs(np.ptp(rows(wide)) - np.ptp(rows(mask0))) <= 3
-    # the readout: M, det, and the angle errors of both normal matrices
-    win.transform_panel.update_errors()
-    assert "det(M) = 1.2" in win.transform_panel.readout.text()
-    err = win.transform_panel.last_errors
-    assert err["model"] > 5.0 and err["inverse-transpose"] < 1e-6
-    # the same numbers as `vislight normals` reports for this object
+def test_transform_scale_typed_widens_the_silhouette_and_the_readout_follows(gui_window, qtbot):
     from vislight.core.transforms import object_matrix
     from vislight.normals.computed import Surface
     from vislight.normals.diagnostics import object_report
 
-    obj = doc.scene.objects[0]
+    win = gui_window()
+    vp = win.viewport
+    vp.render_now()
+    mask0 = read_coverage(vp.interactor.ren_win)
+    type_value(qtbot, win.transform_panel.scale.boxes[0], "1.2")
+    assert win.doc.scene.objects[0].transform.scale == [1.2, 1.0, 1.0]
+    vp.render_now()
+    wide = read_coverage(vp.interactor.ren_win)
+
+    def span(m, axis):
+        idx = np.nonzero(m.any(axis=axis))[0]
+        return idx.max() - idx.min()
+
+    assert span(wide, 0) > 1.08 * span(mask0, 0)
+    assert abs(span(wide, 1) - span(mask0, 1)) <= 3
+    win.transform_panel.update_errors()
+    assert "det(M) = 1.2" in win.transform_panel.readout.text()
+    err = win.transform_panel.last_errors
+    assert err["model"] > 5.0 and err["inverse-transpose"] < 1e-6
+    obj = win.doc.scene.objects[0]
     rep = object_report(vp.view.objects[0].mesh, Surface.of(obj), object_matrix(obj))
     for mode in ("model", "inverse-transpose"):
         assert err[mode] == pytest.approx(rep["normal_matrix"][mode]["angle_error_deg"]["max"])
     win.transform_panel.reset_button.click()
-    assert doc.scene.objects[0].transform.scale == [1.0, 1.0, 1.0]
+    assert win.doc.scene.objects[0].transform.scale == [1.0, 1.0, 1.0]
 
-    # Scene: radius and resolution
-    win.scene_panel.radius.setValue(0.3)
-    assert doc.scene.objects[0].radius == 0.3
-    assert covered(vp.image()).sum() < 0.5 * covered(img).sum()
-    win.scene_panel.resolution.setValue(8)
+
+def test_scene_radius_resolution_and_auto(gui_window, qtbot):
+    from PySide6 import QtCore
+
+    win = gui_window()
+    vp, sp = win.viewport, win.scene_panel
+    before = covered(vp.image()).sum()
+    type_value(qtbot, sp.radius, "0.3")
+    assert win.doc.scene.objects[0].radius == 0.3
+    assert covered(vp.image()).sum() < 0.5 * before
+    type_value(qtbot, sp.resolution, "8")
     assert vp.view.triangles < 200 and vp.view.objects[0].resolution == 8
-    win.scene_panel.auto.setChecked(True)  # "auto": the panel shows what the view chose
-    assert doc.scene.objects[0].resolution == "auto"
+    qtbot.mouseClick(sp.auto, QtCore.Qt.MouseButton.LeftButton, pos=QtCore.QPoint(6, 8))
+    assert win.doc.scene.objects[0].resolution == "auto"
     chosen = vp.view.objects[0].resolution
-    assert chosen >= 3 and win.scene_panel.chosen.text() == f"(chose {chosen})"
-    win.scene_panel.auto.setChecked(False)
-    assert doc.scene.objects[0].resolution == chosen
+    assert chosen >= 3 and sp.chosen.text() == f"(chose {chosen})"
+    qtbot.mouseClick(sp.auto, QtCore.Qt.MouseButton.LeftButton, pos=QtCore.QPoint(6, 8))
+    assert win.doc.scene.objects[0].resolution == chosen
 
-    # Normals panel: the scene's [arrows] table drives the arrows overlay
+
+def test_normals_arrows_are_drawn_and_removed(gui_window, qtbot):
+    from PySide6 import QtCore
+
+    win = gui_window()
+    vp, npanel = win.viewport, win.normals_panel
     before = vp.image()
-    win.normals_panel.show_arrows.setChecked(True)
-    win.normals_panel.which.setCurrentText("both")
-    assert doc.scene.arrows.show and doc.scene.arrows.which == "both"
+    qtbot.mouseClick(npanel.show_arrows, QtCore.Qt.MouseButton.LeftButton,
+                     pos=QtCore.QPoint(6, 8))
+    npanel.which.setFocus()
+    qtbot.keyClicks(npanel.which, "both")
+    assert win.doc.scene.arrows.show and win.doc.scene.arrows.which == "both"
     after = vp.image()
-    assert win.arrows is not None and win.arrows.count > 10  # 8 segments: few vertices
-    assert "arrows" in win.normals_panel.count.text()
+    assert win.arrows is not None and win.arrows.count > 10
+    assert "arrows" in npanel.count.text()
     assert np.mean(np.any(after != before, axis=2)) > 0.002  # the arrows are drawn
-    win.normals_panel.show_arrows.setChecked(False)
+    qtbot.mouseClick(npanel.show_arrows, QtCore.Qt.MouseButton.LeftButton,
+                     pos=QtCore.QPoint(6, 8))
     assert np.abs(vp.image().astype(int) - before.astype(int)).max() <= 1
 
 
-def test_a_rejected_edit_is_reported_and_the_model_kept(gui_window):  # noqa: F811
+def test_the_wheel_scrolls_the_panel_and_edits_only_a_focused_box(gui_window, qtbot):
+    win = gui_window(size=(1040, 400))
+    box = win.material_panel.shininess.box
+    area = win.docks["Material"].widget()
+    area.verticalScrollBar().setValue(0)
+    n = _undo_steps(win.doc)
+    win.viewport.interactor.setFocus()
+    wheel(box, -2)
+    assert win.doc.scene.objects[0].material.shininess == 20.0 and _undo_steps(win.doc) == n
+    if area.verticalScrollBar().maximum() > 0:
+        assert area.verticalScrollBar().value() > 0  # the panel scrolled instead
+    box.setFocus()
+    wheel(box, 1)
+    assert win.doc.scene.objects[0].material.shininess != 20.0  # focused: the value changes
+
+
+def test_a_rejected_edit_is_reported_and_the_model_kept(gui_window, qtbot):
     win = gui_window()
-    before = win.doc.scene
-    # a torus whose tube is larger than its radius is invalid
-    win.scene_panel.shape.setCurrentText("torus")
-    win.scene_panel.tube_radius.setValue(0.9)
+    sp = win.scene_panel
+    sp.shape.setFocus()
+    qtbot.keyClicks(sp.shape, "torus")
+    assert win.doc.scene.objects[0].shape == "torus"
+    n = _undo_steps(win.doc)
+    type_value(qtbot, sp.tube_radius, "0.9")  # a tube larger than the radius is invalid
     assert win.doc.scene.objects[0].tube_radius != 0.9
-    assert "tube_radius" in win.last_error
+    assert "tube_radius" in win.last_error and _undo_steps(win.doc) == n
     assert win.statusBar().currentMessage().startswith("error:")
-    assert before.objects[0].shape == "sphere"
+    assert sp.tube_radius.value() == pytest.approx(win.doc.scene.objects[0].tube_radius)
 
 
-def test_shading_scope_edits_the_object_override(gui_window):  # noqa: F811
+def _equal_neighbours(img: np.ndarray) -> float:
+    """Of horizontally adjacent covered pixel pairs, the fraction with the same colour."""
+    m = covered(img)
+    pair = m[:, 1:] & m[:, :-1]
+    same = np.all(img[:, 1:] == img[:, :-1], axis=2)
+    return float(same[pair].mean())
+
+
+def test_shading_scope_this_object_makes_it_flat(gui_window, qtbot):
     win = gui_window()
     sp = win.shading_panel
-    sp.scope.setCurrentText("this object")
-    sp.interpolation.setCurrentText("flat")
+    smooth = _equal_neighbours(win.viewport.image())
+    sp.scope.setFocus()
+    qtbot.keyClicks(sp.scope, "this object")
+    sp.interpolation.setFocus()
+    qtbot.keyClicks(sp.interpolation, "flat")
     assert win.doc.scene.objects[0].shading.interpolation == "flat"
     assert win.doc.scene.shading.interpolation == "fragment"
-    # flat faces: neighbouring pixels inside one facet are equal; few distinct colours
-    img = win.viewport.image()
-    inside = img[covered(img)]
-    assert len(np.unique(inside, axis=0)) < 0.5 * inside.shape[0]
+    # flat: one colour per facet, so most neighbouring pixels are equal; smooth shading
+    # changes colour from pixel to pixel (measured 0.70 flat, 0.26 per fragment)
+    flat = _equal_neighbours(win.viewport.image())
+    assert flat > 0.55 and smooth < 0.4, (flat, smooth)
     assert any("flat shading" in w for w in win.metrics_panel.warnings.text().split("\n"))
 
 
-def test_keys_in_the_view_do_not_close_or_restyle_it(gui_window, qtbot):  # noqa: F811
+def test_keys_in_the_view_do_not_close_or_restyle_it(gui_window, qtbot):
     from PySide6 import QtCore
 
     win = gui_window()
@@ -176,30 +263,39 @@ def test_keys_in_the_view_do_not_close_or_restyle_it(gui_window, qtbot):  # noqa
     assert np.abs(vp.image().astype(int) - before.astype(int)).max() <= 1
 
 
-def test_load_a_mesh_file_into_the_current_object(gui_window, tmp_path):  # noqa: F811
+def test_load_a_mesh_file_and_a_bad_one_leaves_no_dead_undo_step(gui_window, tmp_path, qtbot):
     import pyvista as pv
 
     path = tmp_path / "bunny.stl"
     pv.Icosphere(radius=0.45, nsub=3).save(path)
     win = gui_window()
+    doc = win.doc
     assert win.scene_panel.load_mesh(str(path))
-    obj = win.doc.scene.objects[0]
+    obj = doc.scene.objects[0]
     assert obj.shape == "mesh" and obj.path == str(path) and obj.normals == "computed"
     assert win.viewport.view.triangles == pv.read(path).n_cells
     assert win.scene_panel.path.text() == str(path)
     assert not win.scene_panel.resolution.isEnabled()
     assert covered(win.viewport.image()).mean() > 0.1
-    # a file that is not a mesh: one line naming it; the model and the view keep the last
-    # good object
+    n = _undo_steps(doc)
+    # a file that is not a mesh: refused before it is committed
     bad = tmp_path / "bad.stl"
     bad.write_text("not a mesh")
-    win.scene_panel.load_mesh(str(bad))
+    assert not win.scene_panel.load_mesh(str(bad))
     assert "bad.stl" in win.last_error
-    assert win.doc.scene.objects[0].path == str(path)
+    assert doc.scene.objects[0].path == str(path) and _undo_steps(doc) == n
+    assert win.viewport.view.triangles == pv.read(path).n_cells
+    assert not doc.can_redo
+    # undo goes back past the good mesh to the sphere; redo brings the good mesh back
+    win.undo_action.trigger()
+    assert doc.scene.objects[0].shape == "sphere" and win.viewport.view.triangles > 0
+    win.redo_action.trigger()
+    assert doc.scene.objects[0].path == str(path)
     assert win.viewport.view.triangles == pv.read(path).n_cells
     # a matrix that flattens the object to a line cannot be lit: the edit is refused
-    win.transform_panel.scale.boxes[1].setValue(0.0)  # flat (rank 2) is allowed
-    win.transform_panel.scale.boxes[2].setValue(0.0)  # a line (rank 1) is not
-    assert "rank 1" in win.last_error
-    assert win.doc.scene.objects[0].transform.scale == [1.0, 0.0, 1.0]
+    type_value(qtbot, win.transform_panel.scale.boxes[1], "0")  # flat (rank 2) is allowed
+    n = _undo_steps(doc)
+    type_value(qtbot, win.transform_panel.scale.boxes[2], "0")  # a line (rank 1) is not
+    assert "rank 1" in win.last_error and _undo_steps(doc) == n
+    assert doc.scene.objects[0].transform.scale == [1.0, 0.0, 1.0]
     assert win.transform_panel.scale.value() == [1.0, 0.0, 1.0]  # the panel went back

@@ -6,7 +6,7 @@ import argparse
 
 import numpy as np
 import pytest
-from gui_support import SMALL_SCENE, covered, gui_window  # noqa: F401 - the fixture
+from gui_support import GUI_SCENE, answer_dialog, covered
 
 from vislight.core.lighting import LightingParams, shade
 from vislight.scene import load_scene, scene_to_dict
@@ -14,7 +14,7 @@ from vislight.scene import load_scene, scene_to_dict
 pytestmark = pytest.mark.gui
 
 
-def test_open_save_round_trip_and_a_bad_file_keeps_the_scene(gui_window, tmp_path):  # noqa: F811
+def test_open_save_round_trip_and_a_bad_file_keeps_the_scene(gui_window, tmp_path):
     win = gui_window()
     win.material_panel.colors["ks"].channels.boxes[2].setValue(0.25)
     win.transform_panel.shear.boxes[0].setValue(0.5)
@@ -40,10 +40,11 @@ def test_open_save_round_trip_and_a_bad_file_keeps_the_scene(gui_window, tmp_pat
     assert scene_to_dict(win.doc.scene) == before
     # reopen what was saved: the same scene, and it is in the recent files
     win.doc.set("objects.0.radius", 0.2)
+    answer_dialog("Discard")  # unsaved edits: asked first
     assert win.open_file(out)
     assert scene_to_dict(win.doc.scene) == scene_to_dict(saved)
     assert win.recent_files()[0] == str(out.resolve())
-    assert not win.doc._undo  # a new file starts a new history
+    assert not win.doc.can_undo  # a new file starts a new history
     png = tmp_path / "view.png"
     win.export_view(png)
     from PIL import Image
@@ -58,7 +59,7 @@ def test_open_save_round_trip_and_a_bad_file_keeps_the_scene(gui_window, tmp_pat
 
 
 @pytest.mark.parametrize("interpolation", ["fragment", "vertex", "flat"])
-def test_probe_numbers_are_the_equations_at_that_point(gui_window, qtbot,  # noqa: F811
+def test_probe_numbers_are_the_equations_at_that_point(gui_window, qtbot,
                                                       interpolation):
     win = gui_window()
     probe, vp = win.probe, win.viewport
@@ -110,7 +111,7 @@ def test_probe_numbers_are_the_equations_at_that_point(gui_window, qtbot,  # noq
     assert not probe.active
 
 
-def test_a_broken_snippet_keeps_the_last_good_shader(gui_window):  # noqa: F811
+def test_a_broken_snippet_keeps_the_last_good_shader(gui_window):
     win = gui_window()
     ins, vp = win.inspector, win.viewport
     base = vp.image()
@@ -165,7 +166,7 @@ def _drag(qtbot, widget, dx: int) -> None:
     QtWidgets.QApplication.processEvents()
 
 
-def test_split_view_cameras_stay_linked(gui_window, qtbot):  # noqa: F811
+def test_split_view_cameras_stay_linked(gui_window, qtbot):
     win = gui_window(size=(1200, 400))
     win.set_split_mode("flat | Gouraud | Phong")
     split = win.split
@@ -199,8 +200,8 @@ def test_split_view_cameras_stay_linked(gui_window, qtbot):  # noqa: F811
     assert win.split is None
 
 
-def test_metrics_show_frames_builds_warnings_and_the_reference_error(gui_window):  # noqa: F811
-    scene = dict(SMALL_SCENE, objects=[{"shape": "sphere", "resolution": 64}])
+def test_metrics_show_frames_builds_warnings_and_the_reference_error(gui_window):
+    scene = dict(GUI_SCENE, objects=[{"shape": "sphere", "resolution": 64}])
     win = gui_window(scene)
     mp = win.metrics_panel
     win.viewport.render_now()
@@ -247,7 +248,7 @@ def test_screenshot_command_writes_the_window(qtbot, tmp_path):
     assert np.sum((r > 150) & (r > g + 60) & (g > b - 10)) > 2000
 
 
-def test_light_handle_drag_moves_the_light_in_one_undo_step(gui_window):  # noqa: F811
+def test_light_handle_drag_moves_the_light_in_one_undo_step(gui_window):
     import vtk
 
     win = gui_window()
@@ -272,7 +273,7 @@ def test_light_handle_drag_moves_the_light_in_one_undo_step(gui_window):  # noqa
     assert np.allclose(handle.widget.GetCenter(), [1.5, 1.2, 2.0])
 
 
-def test_the_layout_is_remembered(gui_window, tmp_path):  # noqa: F811
+def test_the_layout_is_remembered(gui_window, tmp_path):
     from PySide6 import QtCore
 
     win = gui_window()
@@ -286,7 +287,7 @@ def test_the_layout_is_remembered(gui_window, tmp_path):  # noqa: F811
     assert again.docks["Normals"].isHidden()
 
 
-def test_auto_resolution_is_rechosen_when_the_edits_pause(gui_window, qtbot):  # noqa: F811
+def test_auto_resolution_is_rechosen_when_the_edits_pause(gui_window, qtbot):
     """An edit that changes what "auto" needs re-chooses it after a pause, and the Scene
     panel shows the new choice."""
     scene = {"window": {"size": [320, 240]}, "shading": {"interpolation": "vertex"},

@@ -86,7 +86,9 @@ def run_app(args: argparse.Namespace) -> int:
     win.show()
     app.processEvents()
     if not getattr(args, "screenshot", None):
+        asked = time.perf_counter()
         win.offer_recovery()  # unsaved work a previous session kept on exit
+        t0 += time.perf_counter() - asked  # the time a dialog was open is not start-up
     win.render_all()
     win.statusBar().showMessage(f"first frame after {time.perf_counter() - t0:.2f} s", 8000)
     if getattr(args, "screenshot", None):

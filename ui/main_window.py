@@ -11,6 +11,7 @@ from pathlib import Path
 
 from PySide6 import QtCore, QtGui, QtWidgets
 from vislight_ui.lobe import QtLobePlot
+from vislight_ui.message_log import QtMessageLog, button_text
 from vislight_ui.panels.base import QtSelection
 from vislight_ui.panels.light import QtLightPanel
 from vislight_ui.panels.material import QtMaterialPanel
@@ -23,15 +24,32 @@ from vislight_ui.probe import QtProbePanel
 from vislight_ui.shader_inspector import QtShaderInspector
 from vislight_ui.split_view import SPLIT_MODES, QtSplitView
 from vislight_ui.viewport import LightHandle, QtViewport
+from vislight_ui.widgets import QtInputManners
 
 from vislight.core.errors import VislightError
 from vislight.render.arrows import NormalArrows
 from vislight.render.preflight import load_checked
-from vislight.scene import SceneDocument, autosave, get_value
+from vislight.scene import SceneDocument, autosave
 
 SCENE_FILTER = "Scenes (*.toml);;All files (*)"
 PNG_FILTER = "PNG images (*.png)"
 MAX_RECENT = 8
+
+#: the questions and answers of the "unsaved changes" dialogs (one place, for tr())
+ASK = {
+    "title": "Unsaved changes",
+    "unsaved": "{name} has unsaved changes.\n{action} replaces them.",
+    "detail": "Save them first, discard them, or cancel and keep working?",
+    "open": "Opening {path}",
+    "new": "A new scene",
+    "quit": "Quitting vislight",
+    "restore_title": "Restore unsaved work",
+    "restore": "Restore {what}?",
+    "restore_replaces": "It replaces {current} in this window (no file is changed until you "
+                        "save). Declining forgets the kept copy.",
+    "restore_yes": "Restore",
+    "restore_no": "Discard the copy",
+}
 
 
 class QtMainWindow(QtWidgets.QMainWindow):
@@ -64,10 +82,18 @@ class QtMainWindow(QtWidgets.QMainWindow):
         # every SceneView carries its normals overlay, driven by the scene's [arrows] table
         self.arrows = NormalArrows.of(self.viewport.view)
 
-        self._light_drag_start = None
-        self._view_ok = True
-        self._good_scene = doc.scene
         self._first_frame_done = False
+        self._light_dragging = False
+        self.ask_on_close = True  # False: close keeps unsaved work as a recovery, silently
+        #: ``ask_unsaved(text) -> "save" | "discard" | "cancel"`` (a dialog by default)
+        self.ask_unsaved = self._ask_unsaved_dialog
+        self._kept_sources: set = set()  # recovery slots this window wrote
+        # one writer: the document asks the view whether it can draw an edit before it
+        # commits it (no edit is committed and then taken back)
+        self.doc.checks.append(
+            lambda scene, key: self.viewport.check_scene(scene, key, self.doc.base_dir))
+        self.doc.saved.connect(self._on_doc_saved)
+        self.doc.history_changed.connect(self._update_title)
         self.light_handle = LightHandle(self.viewport, self._on_light_handle_move)
         self.light_handle.place(doc.scene.light)
 
@@ -77,6 +103,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         # view chose, e.g. an "auto" resolution)
         self.doc.changed.connect(self._on_doc_change)
         self._build_panels()
+        self._build_log()
         self._build_menus()
         self._build_status()
         self.viewport.rendered.connect(self._on_frame)
@@ -86,6 +113,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self._keep_timer.setInterval(60_000)
         self._keep_timer.timeout.connect(lambda: self.doc.dirty and self.keep_unsaved())
         self._keep_timer.start()
+        self._manners = QtInputManners(self)
+        QtWidgets.QApplication.instance().installEventFilter(self._manners)
 
     # -- building -----------------------------------------------------------------------
     def _dock(self, name: str, widget: QtWidgets.QWidget, area) -> QtWidgets.QDockWidget:
@@ -181,6 +210,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         bar = self.menuBar()
         keys = QtGui.QKeySequence.StandardKey
         m = bar.addMenu("&File")
+        self._action(m, "&New", self._on_new_click, keys.New)
         self._action(m, "&Open...", self._on_open_click, keys.Open)
         self.recent_menu = m.addMenu("Open &recent")
         self._action(m, "&Save", self._on_save_click, keys.Save)
@@ -214,21 +244,39 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self._action(h, "&About", self._on_about_click)
         self._update_recent_menu()
 
+    def _build_log(self) -> None:
+        self.message_log = QtMessageLog()
+        dock = QtWidgets.QDockWidget("Messages", self)
+        dock.setObjectName("dock-messages")
+        dock.setWidget(self.message_log)
+        self.addDockWidget(QtCore.Qt.DockWidgetArea.BottomDockWidgetArea, dock)
+        self.docks["Messages"] = dock
+        self.tabifyDockWidget(self.docks["Probe"], dock)
+        dock.hide()
+
     def _build_status(self) -> None:
         self.frame_label = QtWidgets.QLabel("")
         self.statusBar().addPermanentWidget(self.frame_label)
+        self.log_button = QtWidgets.QToolButton()
+        self.log_button.setText(button_text(0))
+        self.log_button.setToolTip("Errors and warnings of this session (View > Messages)")
+        self.log_button.setAutoRaise(True)
+        self.log_button.clicked.connect(self.show_messages)
+        self.statusBar().addPermanentWidget(self.log_button)
+        self.message_log.count_changed.connect(
+            lambda n, _e: self.log_button.setText(button_text(n)))
+
+    def show_messages(self) -> None:
+        """Open the message log."""
+        dock = self.docks["Messages"]
+        dock.show()
+        dock.raise_()
 
     # -- model -> views -----------------------------------------------------------------
     def _on_doc_change(self, key: str) -> None:
+        # the document checked that the view can draw it: this does not fail (and does
+        # not draw twice)
         ok = self.viewport.set_scene(self.doc.scene, key, self.doc.base_dir)
-        self._view_ok = ok
-        if ok:
-            self._good_scene = self.doc.scene
-        elif key and self._good_scene is not None:
-            # valid as data but not drawable (a mesh file that does not read, a matrix
-            # that flattens the object to a line): the last good value comes back
-            self.doc.set(key, get_value(self._good_scene, key), record=False)
-            return
         if self.split is not None:
             self.split.set_scene(self.doc.scene, key, self.doc.base_dir)
         if not key or key.startswith("light"):
@@ -249,31 +297,88 @@ class QtMainWindow(QtWidgets.QMainWindow):
     def _update_title(self) -> None:
         name = self.doc.path.name if self.doc.path else "untitled"
         self.setWindowTitle(f"{name}{' *' if self.doc.dirty else ''} - vislight")
-        self.undo_action.setEnabled(bool(self.doc._undo))
-        self.redo_action.setEnabled(bool(self.doc._redo))
+        self.undo_action.setEnabled(self.doc.can_undo)
+        self.redo_action.setEnabled(self.doc.can_redo)
 
     def show_error(self, message: str) -> None:
-        """Show a one-line error in the status bar (kept 10 s) and in the log."""
+        """Show a one-line error in the status bar (10 s) and keep it in the message log."""
         self.statusBar().showMessage(f"error: {message}", 10000)
         self.last_error = message
+        self.message_log.add("error", message)
+
+    def show_warning(self, message: str) -> None:
+        """Show a warning in the status bar (8 s) and keep it in the message log."""
+        self.statusBar().showMessage(f"warning: {message}", 8000)
+        self.message_log.add("warning", message)
 
     # -- files --------------------------------------------------------------------------
-    def open_file(self, path: str | Path) -> bool:
-        """Open a scene file; on any error the current scene stays and the error is shown."""
+    def _ask_unsaved_dialog(self, text: str) -> str:
+        box = QtWidgets.QMessageBox(self)
+        box.setIcon(QtWidgets.QMessageBox.Icon.Warning)
+        box.setWindowTitle(ASK["title"])
+        box.setText(text)
+        box.setInformativeText(ASK["detail"])
+        b = QtWidgets.QMessageBox.StandardButton
+        box.setStandardButtons(b.Save | b.Discard | b.Cancel)
+        box.setDefaultButton(b.Save)  # Enter keeps the work
+        box.setEscapeButton(b.Cancel)
+        answer = box.exec()
+        return {b.Save: "save", b.Discard: "discard"}.get(b(answer), "cancel")
+
+    def _scene_name(self) -> str:
+        return str(self.doc.path) if self.doc.path else "The untitled scene"
+
+    def maybe_save(self, action: str) -> bool:
+        """Before ``action`` replaces unsaved edits: ask Save / Discard / Cancel.
+
+        Returns True when the action may go on (saved, discarded, or nothing unsaved).
+        """
+        if not self.doc.dirty:
+            return True
+        answer = self.ask_unsaved(ASK["unsaved"].format(name=self._scene_name(), action=action))
+        if answer == "save":
+            return self.save_file()
+        if answer == "discard":
+            self._forget_recoveries()
+            self.doc.dirty = False  # nothing is kept of it on the way out
+            return True
+        return False
+
+    def open_file(self, path: str | Path, *, ask: bool = True) -> bool:
+        """Open a scene file; on any error the current scene stays and the error is shown.
+
+        Unsaved edits are not replaced without asking (``ask=False``: the caller asked).
+        """
+        if ask and not self.maybe_save(ASK["open"].format(path=path)):
+            return False
         try:
             scene, warnings = load_checked(path)  # what the CLI accepts, and no more
+            # the document asks the view first: a file it cannot draw (a missing mesh
+            # file...) is refused and the current scene stays
+            self.doc.replace(scene, path)
         except (VislightError, OSError) as exc:
             self.show_error(exc.one_line() if isinstance(exc, VislightError) else str(exc))
             return False
-        old_scene, old_path = self.doc.scene, self.doc.path
-        self.doc.replace(scene, path)
-        if not self._view_ok:
-            # the view could not draw it (a missing mesh file...): back to the last good one
-            self.doc.replace(old_scene, old_path)
-            return False
         self._add_recent(path)
+        for w in warnings:
+            self.message_log.add("warning", f"{path}: {w}")
         note = f" ({'; '.join(warnings)})" if warnings else ""
         self.statusBar().showMessage(f"opened {path}{note}", 8000)
+        return True
+
+    def new_scene(self, *, ask: bool = True) -> bool:
+        """Start an untitled default scene (asks first about unsaved edits)."""
+        from vislight.core.resources import DEFAULT_SCENE
+        from vislight.scene import load_scene
+
+        if ask and not self.maybe_save(ASK["new"]):
+            return False
+        try:
+            self.doc.replace(load_scene(DEFAULT_SCENE), untitled=True)
+        except VislightError as exc:
+            self.show_error(exc.one_line())
+            return False
+        self._update_title()
         return True
 
     def save_file(self, path: str | Path | None = None) -> bool:
@@ -320,20 +425,43 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.recent_menu.clear()
         for p in self.recent_files():
             act = self.recent_menu.addAction(p)
-            act.triggered.connect(lambda _c=False, path=p: self.open_file(path))
+            act.triggered.connect(lambda _c=False, path=p: self.open_file(path))  # asks
         self.recent_menu.setEnabled(bool(self.recent_files()))
 
+    def dialog_dir(self, name: str = "") -> str:
+        """Where file dialogs open: the current scene's folder (with ``name`` in it)."""
+        folder = self.doc.path.parent if self.doc.path else Path.cwd()
+        return str(folder / name) if name else str(folder)
+
+    def _on_new_click(self) -> None:
+        self.new_scene()
+
     def _on_open_click(self) -> None:
-        path, _ = QtWidgets.QFileDialog.getOpenFileName(self, "Open a scene", "", SCENE_FILTER)
+        if not self.maybe_save(ASK["open"].format(path="another scene")):
+            return
+        path, _ = QtWidgets.QFileDialog.getOpenFileName(self, "Open a scene", self.dialog_dir(),
+                                                        SCENE_FILTER)
         if path:
-            self.open_file(path)
+            self.open_file(path, ask=False)
 
     def _on_save_click(self) -> None:
         self.save_file()
 
     def _on_save_as_click(self) -> bool:
-        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Save the scene", "", SCENE_FILTER)
+        name = self.doc.path.name if self.doc.path else "scene.toml"
+        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Save the scene",
+                                                        self.dialog_dir(name), SCENE_FILTER)
         return bool(path) and self.save_file(path)
+
+    def _on_doc_saved(self, path) -> None:
+        # the work is in a file now: no recovery of it (under any name) is offered again
+        self._forget_recoveries()
+        autosave.discard(path)
+
+    def _forget_recoveries(self) -> None:
+        for source in self._kept_sources:
+            autosave.discard(source)
+        self._kept_sources.clear()
 
     def export_view(self, path: str | Path) -> None:
         """Save the 3D view (the split panes side by side in split mode) as a PNG."""
@@ -348,31 +476,38 @@ class QtMainWindow(QtWidgets.QMainWindow):
         return self.grab().save(str(path), "PNG")
 
     def _on_export_view_click(self) -> None:
-        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Export the view", "", PNG_FILTER)
+        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Export the view", self.dialog_dir(),
+                                                        PNG_FILTER)
         if path:
             self.export_view(path)
 
     def _on_export_window_click(self) -> None:
-        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Export the window", "",
+        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Export the window", self.dialog_dir(),
                                                         PNG_FILTER)
         if path:
             self.export_window(path)
 
     def _on_export_chart_click(self) -> None:
         path, _ = QtWidgets.QFileDialog.getSaveFileName(
-            self, "Export the chart", "", "PNG images (*.png);;SVG (*.svg);;PDF (*.pdf)")
+            self, "Export the chart", self.dialog_dir(), "PNG images (*.png);;SVG (*.svg);;PDF (*.pdf)")
         if path:
             self.lobe.export(path)
 
     # -- edit / view ----------------------------------------------------------------------
     def _on_undo_click(self) -> None:
-        if not self.doc.undo():
-            self.statusBar().showMessage("nothing to undo", 2000)
+        try:
+            if not self.doc.undo():
+                self.statusBar().showMessage("nothing to undo", 2000)
+        except VislightError as exc:  # e.g. a mesh file deleted since
+            self.show_error(f"cannot undo: {exc.one_line()}")
         self._update_title()
 
     def _on_redo_click(self) -> None:
-        if not self.doc.redo():
-            self.statusBar().showMessage("nothing to redo", 2000)
+        try:
+            if not self.doc.redo():
+                self.statusBar().showMessage("nothing to redo", 2000)
+        except VislightError as exc:
+            self.show_error(f"cannot redo: {exc.one_line()}")
         self._update_title()
 
     def _on_reset_camera_click(self) -> None:
@@ -387,17 +522,16 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.docks["Probe"].raise_()
 
     def _on_light_handle_move(self, position: list[float], final: bool) -> None:
-        if self._light_drag_start is None:
-            self._light_drag_start = list(self.doc.scene.light.position)
+        if not self._light_dragging:  # the whole drag is one undo step
+            self._light_dragging = self.doc.begin_record()
         try:
-            if final:
-                start, self._light_drag_start = self._light_drag_start, None
-                self.doc.set("light.position", start, record=False)
-                self.doc.set("light.position", position)
-            else:
-                self.doc.set("light.position", position, record=False)
+            self.doc.set("light.position", position)
         except VislightError as exc:
             self.show_error(exc.one_line())
+        if final and self._light_dragging:
+            self._light_dragging = False
+            self.doc.end_record()
+            self._update_title()
 
     def set_split_mode(self, mode: str) -> None:
         """Show one view (``"single"``) or a split view of ``SPLIT_MODES``."""
@@ -457,6 +591,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
     def keep_unsaved(self) -> Path | None:
         """Keep unsaved edits in the recovery folder (on exit, and every minute)."""
         try:
+            if self.doc.dirty:
+                self._kept_sources.add(self.doc.path)
             return autosave.keep_document(self.doc)
         except (OSError, VislightError) as exc:
             self.show_error(f"cannot keep a recovery copy: {exc}")
@@ -472,23 +608,49 @@ class QtMainWindow(QtWidgets.QMainWindow):
         if not kept:
             return False
         rec = kept[0]
-        if ask is None:
-            def ask(r):
-                answer = QtWidgets.QMessageBox.question(
-                    self, "vislight", f"Restore {r.describe()}?")
-                return answer == QtWidgets.QMessageBox.StandardButton.Yes
-        restore = bool(ask(rec))
+        restore = bool((ask or self._ask_restore_dialog)(rec))
         if restore:
-            self.doc.replace(rec.scene, rec.source)
+            try:
+                # the restored scene keeps its own origin: an untitled one stays untitled
+                self.doc.replace(rec.scene, rec.source, untitled=rec.source is None)
+            except VislightError as exc:
+                self.show_error(f"cannot restore {rec.describe()}: {exc.one_line()}")
+                return False  # kept: it may draw on another day (a mesh file back)
             self.doc.dirty = True
             self._update_title()
             self.statusBar().showMessage(f"restored {rec.describe()}", 8000)
         autosave.discard(rec)
         return restore
 
+    def restore_question(self, rec) -> tuple[str, str]:
+        """The restore dialog's question and what it says the restore replaces."""
+        current = str(self.doc.path) if self.doc.path else "the untitled scene"
+        return (ASK["restore"].format(what=rec.describe()),
+                ASK["restore_replaces"].format(current=current))
+
+    def _ask_restore_dialog(self, rec) -> bool:
+        text, detail = self.restore_question(rec)
+        box = QtWidgets.QMessageBox(self)
+        box.setIcon(QtWidgets.QMessageBox.Icon.Question)
+        box.setWindowTitle(ASK["restore_title"])
+        box.setText(text)
+        box.setInformativeText(detail)
+        yes = box.addButton(ASK["restore_yes"], QtWidgets.QMessageBox.ButtonRole.AcceptRole)
+        no = box.addButton(ASK["restore_no"], QtWidgets.QMessageBox.ButtonRole.DestructiveRole)
+        box.setDefaultButton(yes)  # Enter keeps the work
+        box.setEscapeButton(yes)
+        box.exec()
+        return box.clickedButton() is not no
+
     def closeEvent(self, event: QtGui.QCloseEvent) -> None:  # noqa: N802 - Qt's name
-        """Keep unsaved work, save the layout and release every plotter."""
-        self.keep_unsaved()
+        """Ask about unsaved work (or keep it), save the layout and release every plotter."""
+        if getattr(self, "_shut", False):
+            super().closeEvent(event)
+            return
+        if self.ask_on_close and not self.maybe_save(ASK["quit"]):
+            event.ignore()
+            return
+        self.keep_unsaved()  # not asked (the session ends): kept for the next start
         self.save_layout()
         self.shutdown()
         super().closeEvent(event)
@@ -499,7 +661,11 @@ class QtMainWindow(QtWidgets.QMainWindow):
             return
         self._shut = True
         self._keep_timer.stop()
+        QtWidgets.QApplication.instance().removeEventFilter(self._manners)
         self.doc.changed.disconnect(self._on_doc_change)
+        self.doc.history_changed.disconnect(self._update_title)
+        self.doc.saved.disconnect(self._on_doc_saved)
+        self.doc.checks.clear()
         for p in self.panels:
             p.detach()
         if self.split is not None:

@@ -64,6 +64,8 @@ class QtViewport(QtWidgets.QWidget):
                                         off_screen=False)  # also under pyvista.OFF_SCREEN
         lay.addWidget(self.interactor)
         self.variant = variant or (lambda s: s)
+        self._scene = scene  # the last scene shown, before the variant
+        self._checked = None  # (scene, key) check_scene drew and set_scene need not redraw
         shown = self.variant(scene)
         self.view = SceneView(shown, plotter=self.interactor, base_dir=base_dir,
                               resolutions=auto_resolutions(shown))
@@ -99,36 +101,70 @@ class QtViewport(QtWidgets.QWidget):
 
     # -- following the document ---------------------------------------------------------
     def set_scene(self, scene, key: str = "", base_dir=None) -> bool:
-        """Show a new version of the scene; ``False`` (and ``error``) if it cannot be drawn."""
+        """Show a new version of the scene; ``False`` (and ``error``) if it cannot be drawn.
+
+        A scene :meth:`check_scene` has just drawn is not drawn again.
+        """
+        if self._checked is not None and scene is self._checked[0] and key == self._checked[1]:
+            self._checked = None
+            return True
+        self._checked = None
+        try:
+            self._show(scene, key, base_dir)
+        except VislightError as exc:
+            self.error.emit(exc.one_line())
+            self.request_render()
+            return False
+        return True
+
+    def check_scene(self, scene, key: str = "", base_dir=None) -> None:
+        """Draw ``scene`` now or raise :class:`VislightError` (the view keeps what it showed).
+
+        The document runs this before it commits an edit, so an edit the view cannot draw
+        (a mesh file that does not read, a matrix that flattens the object to a line) is
+        refused, not committed and then reverted.
+        """
+        old_dir, old_res = self.view.base_dir, dict(self.view.resolutions)
+        try:
+            self._show(scene, key, base_dir)
+        except VislightError:
+            self.view.base_dir = old_dir
+            if self._scene is not None:
+                try:
+                    self._show(self._scene, key, old_dir)
+                except VislightError:
+                    pass
+            self.view.resolutions.clear()
+            self.view.resolutions.update(old_res)
+            self.request_render()
+            raise
+        self._checked = (scene, key)
+
+    def _show(self, scene, key: str, base_dir) -> None:
         if base_dir is not None:
             self.view.base_dir = base_dir
         cam = self.view.renderer.GetActiveCamera()
         keep = bool(key) and not key.startswith("camera")  # an edit, not a new scene
         pose = (cam.GetPosition(), cam.GetFocalPoint(), cam.GetViewUp())
-        try:
-            shown = self.variant(scene)
-            if not key:  # a new scene: the old choices are not its choices
-                self.view.resolutions.clear()
-            # objects drawn for the first time need their "auto" chosen now (the others
-            # keep the resolution drawn until the edits pause: see _on_auto_pause)
-            drawn = {oa.index for oa in self.view.objects} if key else set()
-            new = [i for i in range(len(shown.objects))
-                   if i not in drawn and i not in self.view.resolutions]
-            self.view.resolutions.update(auto_resolutions(shown, new))
-            self.view.set_scene(shown, key)
-            if keep:  # a rebuild (another object, a new shape) leaves the user's camera
-                cam.SetPosition(*pose[0])
-                cam.SetFocalPoint(*pose[1])
-                cam.SetViewUp(*pose[2])
-        except VislightError as exc:
-            self.error.emit(exc.one_line())
-            self.request_render()
-            return False
+        shown = self.variant(scene)
+        if not key:  # a new scene: the old choices are not its choices
+            self.view.resolutions.clear()
+        # objects drawn for the first time need their "auto" chosen now (the others
+        # keep the resolution drawn until the edits pause: see _on_auto_pause)
+        drawn = {oa.index for oa in self.view.objects} if key else set()
+        new = [i for i in range(len(shown.objects))
+               if i not in drawn and i not in self.view.resolutions]
+        self.view.resolutions.update(auto_resolutions(shown, new))
+        self.view.set_scene(shown, key)
+        if keep:  # a rebuild (another object, a new shape) leaves the user's camera
+            cam.SetPosition(*pose[0])
+            cam.SetFocalPoint(*pose[1])
+            cam.SetViewUp(*pose[2])
+        self._scene = scene
         self.fit_camera()  # a rebuild (and a camera edit) puts the scene's angle back
         self.request_render()
         if self.view.auto_stale:
             self._auto_timer.start()  # restarted by every edit: runs once the edits stop
-        return True
 
     def _on_auto_pause(self) -> None:
         try:

@@ -225,3 +225,54 @@ def mono_label(text: str = "") -> QtWidgets.QLabel:
     lab.setFont(QtGui.QFontDatabase.systemFont(QtGui.QFontDatabase.SystemFont.FixedFont))
     lab.setTextInteractionFlags(QtCore.Qt.TextInteractionFlag.TextSelectableByMouse)
     return lab
+
+
+class QtInputManners(QtCore.QObject):
+    """Application-wide input manners of the panels (install on the QApplication).
+
+    - The mouse wheel changes a spin box, slider or combo box only when it has the keyboard
+      focus (the user clicked it); otherwise the wheel scrolls the panel under it, so
+      scrolling a panel never edits a value in passing.
+    - Undo and redo (Ctrl+Z, Ctrl+Shift+Z / Ctrl+Y) reach the window's Edit menu while a
+      spin box has the focus, instead of the spin box's own text undo.
+    """
+
+    def __init__(self, window: QtWidgets.QWidget):
+        super().__init__(window)
+        self.window = window
+
+    def eventFilter(self, obj, event) -> bool:  # noqa: N802 - Qt's name
+        """Redirect unfocused wheel events; let undo/redo shortcuts through spin boxes."""
+        kind = event.type()
+        if kind == QtCore.QEvent.Type.Wheel and isinstance(obj, _VALUE_WIDGETS) \
+                and not isinstance(obj, QtWidgets.QScrollBar):
+            if not obj.hasFocus() and obj.window() is self.window:
+                area = _scroll_area_of(obj)
+                if area is not None:
+                    QtWidgets.QApplication.sendEvent(area.verticalScrollBar(), event)
+                return True  # not a value change
+        elif kind == QtCore.QEvent.Type.ShortcutOverride and isinstance(
+                obj, QtWidgets.QAbstractSpinBox | QtWidgets.QLineEdit):
+            if _is_undo_redo(event) and _in_spin_box(obj):
+                return True  # not the line edit's: the window's shortcut takes it
+        return False
+
+
+_VALUE_WIDGETS = (QtWidgets.QAbstractSpinBox, QtWidgets.QAbstractSlider, QtWidgets.QComboBox)
+
+
+def _scroll_area_of(w: QtWidgets.QWidget):
+    p = w.parentWidget()
+    while p is not None and not isinstance(p, QtWidgets.QScrollArea):
+        p = p.parentWidget()
+    return p
+
+
+def _in_spin_box(w: QtWidgets.QWidget) -> bool:
+    return isinstance(w, QtWidgets.QAbstractSpinBox) or isinstance(
+        w.parentWidget(), QtWidgets.QAbstractSpinBox)
+
+
+def _is_undo_redo(event) -> bool:
+    keys = QtGui.QKeySequence.StandardKey
+    return event.matches(keys.Undo) or event.matches(keys.Redo)

@@ -81,9 +81,13 @@ class QtPanel(QtWidgets.QWidget):
 
     # -- widgets -> model -------------------------------------------------------------
     def edit(self, key: str, value: Any) -> bool:
-        """Set ``key`` on the document; a rejected value is reported and the panel reset."""
+        """Set ``key`` on the document; a rejected value is reported and the panel reset.
+
+        The document refuses an edit it cannot validate or the view cannot draw, before
+        committing it: a False here leaves no undo step.
+        """
         try:
-            self.doc.set(key, value, record=key not in self._drag_start)
+            self.doc.set(key, value)
         except VislightError as exc:
             self.error.emit(exc.one_line())
             self.refresh()
@@ -91,18 +95,14 @@ class QtPanel(QtWidgets.QWidget):
         return True
 
     def begin_drag(self, key: str) -> None:
-        """A slider drag on ``key`` starts: edits until :meth:`end_drag` are not recorded."""
-        self._drag_start[key] = self.doc.get(key)
+        """A slider drag on ``key`` starts: its edits until :meth:`end_drag` are one step."""
+        if self.doc.begin_record():
+            self._drag_start[key] = True
 
     def end_drag(self, key: str) -> None:
-        """The drag ends: record it as one undo step (start value -> final value)."""
-        if key not in self._drag_start:
-            return
-        start = self._drag_start.pop(key)
-        final = self.doc.get(key)
-        if final != start:
-            self.doc.set(key, start, record=False)
-            self.doc.set(key, final)
+        """The drag ends: its edits become one undo step."""
+        if self._drag_start.pop(key, None):
+            self.doc.end_record()
 
     def bind_slider(self, slider, key_fn, on_value=None) -> None:
         """Connect a :class:`~ui.widgets.QtSliderEdit` to the key ``key_fn()`` returns.

@@ -103,7 +103,11 @@ def keep_document(doc) -> Path | None:
 
 
 def pending() -> list[Recovery]:
-    """The recoveries to offer, newest first. Broken ones are moved aside, not offered."""
+    """The recoveries to offer, newest first.
+
+    Broken ones are moved aside, not offered. One whose source file was saved after it
+    was kept (the work went into the file) is forgotten, not offered.
+    """
     folder = recovery_dir()
     if not folder.is_dir():
         return []
@@ -116,6 +120,9 @@ def pending() -> list[Recovery]:
             source = Path(note["source"]) if note.get("source") else None
         except (OSError, ValueError, TypeError, AttributeError):
             saved_at, source = path.stat().st_mtime, None
+        if source is not None and _saved_since(source, saved_at):
+            discard(Recovery(None, source, saved_at, path))  # type: ignore[arg-type]
+            continue
         try:
             scene = load_scene(path)
         except SceneError:
@@ -131,6 +138,13 @@ def discard(source: str | os.PathLike | None | Recovery = None) -> None:
     stem = source.path.stem if isinstance(source, Recovery) else slot_name(source)
     for suffix in (".toml", ".json"):
         (recovery_dir() / f"{stem}{suffix}").unlink(missing_ok=True)
+
+
+def _saved_since(source: Path, saved_at: float) -> bool:
+    try:
+        return source.stat().st_mtime > saved_at
+    except OSError:
+        return False
 
 
 def _move_aside(path: Path) -> None:

@@ -1,19 +1,27 @@
 """An open scene: the validated model, where it came from, and change events.
 
 The GUI edits a :class:`SceneDocument`; renderers and panels listen to ``changed``.
-Every edit goes through :meth:`SceneDocument.set`, validated exactly like a file, so the
-document always holds a valid scene, and undo/redo is a list of (key, old, new).
+Every edit goes through :meth:`SceneDocument.set`: validated exactly like a file, then
+offered to the document's ``checks`` (a view that must be able to draw it), and only then
+committed. So the document always holds a valid, drawable scene, and every undo step is
+one the user can see. Undo/redo is a list of steps, each a list of (key, old, new);
+:meth:`SceneDocument.record` makes a whole drag one step.
 """
 
 from __future__ import annotations
 
+import contextlib
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
 from psygnal import Signal
 
-from vislight.scene.load import apply_override, load_scene, save_scene, scene_to_dict
+from vislight.scene.load import apply_override, load_scene, scene_to_dict
 from vislight.scene.schema import Scene
+
+#: a step of the undo history: the edits it made, in order
+Step = list[tuple[str, Any, Any]]
 
 
 def get_value(scene: Scene, key: str) -> Any:
@@ -24,23 +32,86 @@ def get_value(scene: Scene, key: str) -> Any:
     return node
 
 
+class Change(str):
+    """A changed key, parsed once: ``objects.2.material.kd`` -> section, index, field.
+
+    It *is* the dotted key (a ``str``), so ``change.startswith("light")`` still works.
+
+    Attributes
+    ----------
+    section : str
+        The top-level table (``"objects"``, ``"light"``, ...); ``""`` for a new scene.
+    index : int or None
+        The object's index for ``objects.<i>...``.
+    field : str
+        The rest of the key after the section (and index): ``"material.kd"``.
+    """
+
+    section: str
+    index: int | None
+    field: str
+
+    def __new__(cls, key: str) -> Change:
+        """Parse ``key`` (``""``: a whole new scene)."""
+        self = super().__new__(cls, key)
+        parts = key.split(".") if key else []
+        self.section = parts[0] if parts else ""
+        rest = parts[1:]
+        self.index = int(rest[0]) if self.section == "objects" and rest and rest[0].isdigit() \
+            else None
+        self.field = ".".join(rest[1:] if self.index is not None else rest)
+        return self
+
+    @property
+    def whole_scene(self) -> bool:
+        """A new scene (open, new, restore): everything changed."""
+        return not self
+
+    @property
+    def object_field(self) -> str:
+        """The first part of an object's field (``"material"``), ``""`` otherwise."""
+        return self.field.split(".")[0] if self.index is not None else ""
+
+
 class SceneDocument:
     """A scene being worked on.
 
+    Parameters
+    ----------
+    scene : Scene, optional
+        The scene (the default scene when omitted).
+    path : path, optional
+        The file it came from (None: untitled).
+
+    Attributes
+    ----------
+    checks : list of callable
+        ``check(scene, change)`` raising :class:`~vislight.core.errors.VislightError`
+        when the new scene cannot be used (e.g. a view cannot draw it); run by :meth:`set`
+        before an edit is committed.
+
     Signals
     -------
-    changed(str)
-        After an edit, with the dotted key that changed (``""`` for a whole new scene).
+    changed(Change)
+        After an edit, with the key that changed (``""`` for a whole new scene).
+    saved(Path)
+        After the scene was written to a file.
+    history_changed()
+        After the undo history changed (:attr:`can_undo` / :attr:`can_redo` may differ).
     """
 
     changed = Signal(str)
+    saved = Signal(object)
+    history_changed = Signal()
 
     def __init__(self, scene: Scene | None = None, path: str | Path | None = None):
         self.scene = scene if scene is not None else Scene()
         self.path = Path(path) if path else None
         self.dirty = False
-        self._undo: list[tuple[str, Any, Any]] = []
-        self._redo: list[tuple[str, Any, Any]] = []
+        self.checks: list[Callable[[Scene, Change], None]] = []
+        self._undo: list[Step] = []
+        self._redo: list[Step] = []
+        self._recording: Step | None = None
 
     @classmethod
     def open(cls, path: str | Path) -> SceneDocument:
@@ -52,62 +123,161 @@ class SceneDocument:
         """The folder relative mesh paths are resolved against."""
         return self.path.parent if self.path else Path.cwd()
 
+    @property
+    def can_undo(self) -> bool:
+        """Whether there is an edit to undo."""
+        return bool(self._undo)
+
+    @property
+    def can_redo(self) -> bool:
+        """Whether there is an undone edit to redo."""
+        return bool(self._redo)
+
     def get(self, key: str) -> Any:
         """Return the value at a dotted key."""
         return get_value(self.scene, key)
 
     def set(self, key: str, value: Any, *, record: bool = True) -> None:
-        """Validate and apply one edit, then emit ``changed(key)``.
+        """Validate, check and apply one edit, then emit ``changed(key)``.
 
         Raises
         ------
-        SceneError
-            If the new value is not valid; the document is left unchanged.
+        VislightError
+            If the new value is not valid (:class:`~vislight.core.errors.SceneError`) or
+            a check refuses it; the document and its history are left unchanged.
         """
         old = self.get(key)
         if old == value:
             return
-        self.scene = apply_override(self.scene, key, value, file="edit")
-        if record:
-            self._undo.append((key, old, value))
+        self._commit(key, value)
+        if self._recording is not None:
+            self._recording.append((key, old, value))
+        elif record:
+            self._undo.append([(key, old, value)])
             self._redo.clear()
-        self.dirty = True
-        self.changed.emit(key)
+            self.history_changed.emit()
 
-    def replace(self, scene: Scene, path: str | Path | None = None) -> None:
-        """Swap in a whole new scene (open a file); clears the undo history."""
+    def _commit(self, key: str, value: Any) -> None:
+        change = Change(key)
+        scene = apply_override(self.scene, key, value, file="edit")
+        for check in self.checks:
+            check(scene, change)
         self.scene = scene
-        if path is not None:
+        self.dirty = True
+        self.changed.emit(change)
+
+    @contextlib.contextmanager
+    def record(self) -> Iterator[None]:
+        """Make every edit inside the block one undo step (a drag, a multi-field edit).
+
+        >>> doc = SceneDocument()
+        >>> with doc.record():
+        ...     for s in (30.0, 60.0, 90.0):
+        ...         doc.set("objects.0.material.shininess", s)
+        >>> len(doc._undo), doc.undo(), doc.get("objects.0.material.shininess")
+        (1, True, 20.0)
+        """
+        outer = self.begin_record()
+        try:
+            yield
+        finally:
+            if outer:
+                self.end_record()
+
+    def begin_record(self) -> bool:
+        """Start one undo step (a drag starts); False when one is already open."""
+        if self._recording is not None:
+            return False
+        self._recording = []
+        return True
+
+    def end_record(self) -> None:
+        """Close the step :meth:`begin_record` opened: its edits become one undo step."""
+        steps, self._recording = self._recording or [], None
+        first: dict[str, Any] = {}
+        last: dict[str, Any] = {}
+        for key, old, new in steps:
+            first.setdefault(key, old)
+            last[key] = new
+        step = [(k, first[k], last[k]) for k in first if first[k] != last[k]]
+        if step:
+            self._undo.append(step)
+            self._redo.clear()
+            self.history_changed.emit()
+
+    @property
+    def recording(self) -> bool:
+        """Whether an undo step is being recorded (a drag is under way)."""
+        return self._recording is not None
+
+    def replace(self, scene: Scene, path: str | Path | None = None, *,
+                untitled: bool = False) -> None:
+        """Swap in a whole new scene (open a file); clears the undo history.
+
+        ``untitled=True`` forgets the path (a new or restored untitled scene).
+        """
+        change = Change("")
+        old_path = self.path
+        if untitled:
+            self.path = None
+        elif path is not None:
             self.path = Path(path)
+        try:  # the checks see the new base folder (relative mesh paths)
+            for check in self.checks:
+                check(scene, change)
+        except Exception:
+            self.path = old_path
+            raise
+        self.scene = scene
+        self._recording = None
         self._undo.clear()
         self._redo.clear()
         self.dirty = False
-        self.changed.emit("")
+        self.changed.emit(change)
+        self.history_changed.emit()
+
+    def _apply_step(self, step: Step, forward: bool) -> None:
+        done: Step = []
+        try:
+            for key, old, new in (step if forward else reversed(step)):
+                self._commit(key, new if forward else old)
+                done.append((key, old, new))
+        except Exception:
+            for key, old, new in reversed(done):  # all of the step or none of it
+                self._commit(key, old if forward else new)
+            raise
 
     def undo(self) -> bool:
-        """Undo the last edit; return False when there is nothing to undo."""
+        """Undo the last step; return False when there is nothing to undo."""
         if not self._undo:
             return False
-        key, old, new = self._undo.pop()
-        self.set(key, old, record=False)
-        self._redo.append((key, old, new))
+        self._apply_step(self._undo[-1], forward=False)
+        self._redo.append(self._undo.pop())
+        self.history_changed.emit()
         return True
 
     def redo(self) -> bool:
-        """Redo the last undone edit; return False when there is nothing to redo."""
+        """Redo the last undone step; return False when there is nothing to redo."""
         if not self._redo:
             return False
-        key, old, new = self._redo.pop()
-        self.set(key, new, record=False)
-        self._undo.append((key, old, new))
+        self._apply_step(self._redo[-1], forward=True)
+        self._undo.append(self._redo.pop())
+        self.history_changed.emit()
         return True
 
     def save(self, path: str | Path | None = None) -> Path:
-        """Save atomically to ``path`` (or where the scene came from)."""
+        """Save atomically to ``path`` (or where the scene came from).
+
+        An existing scene file is edited in place (comments, order, layout and mode kept:
+        see :mod:`vislight.scene.roundtrip`); emits ``saved(path)``.
+        """
+        from vislight.scene.roundtrip import save_round_trip
+
         target = Path(path) if path else self.path
         if target is None:
             raise ValueError("no path to save to")
-        save_scene(self.scene, target)
+        save_round_trip(self.scene, target)
         self.path = target
         self.dirty = False
+        self.saved.emit(target)
         return target

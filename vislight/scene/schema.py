@@ -246,6 +246,7 @@ class SceneObject(_Model):
     """One object of the scene: a shape, its material, transform and shading."""
 
     shape: Literal["sphere", "cylinder", "cone", "torus", "plane", "mesh"] = "sphere"
+    label: str | None = Field(None, max_length=60)
     center: Vec3 = [0.0, 0.0, 0.0]
     radius: Finite = Field(0.5, ge=0.0, le=1e6)
     height: Finite = Field(1.0, ge=0.0, le=1e6)
