@@ -169,8 +169,7 @@ def gui_window(qtbot, tmp_path):
         win.show()
         qtbot.waitExposed(win)
         win.activateWindow()  # keyboard focus needs an active window (Xvfb has no manager)
-        QtWidgets.QApplication.setActiveWindow(win) if hasattr(
-            QtWidgets.QApplication, "setActiveWindow") else None
+        qtbot.waitUntil(win.isActiveWindow, timeout=3000)
         win.render_all()
         windows.append(win)
         return win

@@ -86,3 +86,17 @@ def wheel(widget, notches: int = 1) -> None:
                            QtCore.Qt.ScrollPhase.NoScrollPhase, False)
     QtWidgets.QApplication.sendEvent(widget, ev)
     QtWidgets.QApplication.processEvents()
+
+
+def choose(qtbot, combo, text: str) -> None:
+    """Pick ``text`` in a combo box with the arrow keys, as a keyboard user does."""
+    from PySide6 import QtCore
+
+    target = combo.findText(text)
+    assert target >= 0, (text, [combo.itemText(i) for i in range(combo.count())])
+    combo.setFocus()
+    while combo.currentIndex() != target:
+        before = combo.currentIndex()
+        key = QtCore.Qt.Key.Key_Down if target > before else QtCore.Qt.Key.Key_Up
+        qtbot.keyClick(combo, key)
+        assert combo.currentIndex() != before, f"{text}: the combo box did not move"

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from gui_support import centre, covered, type_value, wheel
+from gui_support import centre, choose, covered, type_value, wheel
 
 from vislight.render.measure import read_coverage
 
@@ -66,17 +66,16 @@ def test_specular_term_box_clicked_removes_the_highlight(gui_window, qtbot):
     assert vp.image()[..., 1].max() <= round(255 * 0.4) + 2
 
 
-def test_material_preset_chosen_by_keyboard_is_one_undo_step(gui_window, qtbot):
+def test_material_preset_chosen_by_keyboard_changes_the_whole_material(gui_window, qtbot):
     win = gui_window()
     combo = win.material_panel.preset
-    combo.setFocus()
-    qtbot.keyClicks(combo, "gold")
+    choose(qtbot, combo, "gold")
     m = win.doc.scene.objects[0].material
     assert m.kd == pytest.approx([0.75164, 0.60648, 0.22648]) and m.preset == "gold"
     c = centre(win.viewport.image())
     assert c[0] > c[1] > c[2] + 40
     while win.doc.scene.objects[0].material.preset is not None and win.doc.can_undo:
-        win.undo_action.trigger()  # keyboard search may have passed other presets
+        win.undo_action.trigger()  # the arrow keys passed other presets on the way
     assert win.doc.scene.objects[0].material.kd == pytest.approx([0.8, 0.3, 0.2])
 
 
@@ -183,8 +182,7 @@ def test_normals_arrows_are_drawn_and_removed(gui_window, qtbot):
     before = vp.image()
     qtbot.mouseClick(npanel.show_arrows, QtCore.Qt.MouseButton.LeftButton,
                      pos=QtCore.QPoint(6, 8))
-    npanel.which.setFocus()
-    qtbot.keyClicks(npanel.which, "both")
+    choose(qtbot, npanel.which, "both")
     assert win.doc.scene.arrows.show and win.doc.scene.arrows.which == "both"
     after = vp.image()
     assert win.arrows is not None and win.arrows.count > 10
@@ -214,8 +212,7 @@ def test_the_wheel_scrolls_the_panel_and_edits_only_a_focused_box(gui_window, qt
 def test_a_rejected_edit_is_reported_and_the_model_kept(gui_window, qtbot):
     win = gui_window()
     sp = win.scene_panel
-    sp.shape.setFocus()
-    qtbot.keyClicks(sp.shape, "torus")
+    choose(qtbot, sp.shape, "torus")
     assert win.doc.scene.objects[0].shape == "torus"
     n = _undo_steps(win.doc)
     type_value(qtbot, sp.tube_radius, "0.9")  # a tube larger than the radius is invalid
@@ -237,10 +234,8 @@ def test_shading_scope_this_object_makes_it_flat(gui_window, qtbot):
     win = gui_window()
     sp = win.shading_panel
     smooth = _equal_neighbours(win.viewport.image())
-    sp.scope.setFocus()
-    qtbot.keyClicks(sp.scope, "this object")
-    sp.interpolation.setFocus()
-    qtbot.keyClicks(sp.interpolation, "flat")
+    choose(qtbot, sp.scope, "this object")
+    choose(qtbot, sp.interpolation, "flat")
     assert win.doc.scene.objects[0].shading.interpolation == "flat"
     assert win.doc.scene.shading.interpolation == "fragment"
     # flat: one colour per facet, so most neighbouring pixels are equal; smooth shading

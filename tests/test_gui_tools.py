@@ -59,7 +59,7 @@ def test_open_save_round_trip_and_a_bad_file_keeps_the_scene(gui_window, tmp_pat
 
 
 @pytest.mark.parametrize("interpolation", ["fragment", "vertex", "flat"])
-def test_probe_numbers_are_the_equations_at_that_point(gui_window, qtbot,
+def test_probe_numbers_are_on_screen_and_per_fragment_the_equations(gui_window, qtbot,
                                                       interpolation):
     win = gui_window()
     probe, vp = win.probe, win.viewport

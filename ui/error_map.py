@@ -38,6 +38,8 @@ def measure_view(view, band: int = 2):
     VislightError
         When the scene has no exact reference (a triangle mesh, a flattened matrix).
     """
+    import contextlib
+
     from vislight.core.metrics import compare, compared_pixels, error_map
     from vislight.core.reference import render_reference
     from vislight.render.measure import read_coverage
@@ -45,9 +47,13 @@ def measure_view(view, band: int = 2):
 
     scene, size = view_camera_scene(view)
     reference = render_reference(scene, size=size)
-    view.render()
-    img = read_pixels(view.plotter.ren_win)
-    mask = read_coverage(view.plotter.ren_win)
+    with contextlib.ExitStack() as marks:  # the selection outline and labels are not lit
+        for ov in view.overlays:
+            if hasattr(ov, "measuring"):
+                marks.enter_context(ov.measuring())
+        view.render()
+        img = read_pixels(view.plotter.ren_win)
+        mask = read_coverage(view.plotter.ren_win)
     comp = compare(img, mask, reference, band)
     err = np.asarray(error_map(img, reference.image), float)
     if err.ndim == 3:

@@ -1,5 +1,8 @@
 """The lecture's "powers of cosine" plot: cos^n against angle, for the current shininess.
 
+The red curve follows the object's model: (r.v)^n for Phong, (n.h)^n for Blinn-Phong (the
+angle is then between n and h), n = 8 for the lecture model, none for Lambert.
+
 While the shininess slider moves only the red curve and its caption are redrawn, blitted
 over a cached background (a full matplotlib draw costs tens of milliseconds here), and at
 most four times a second, so the drag keeps the 3D view's frame rate.
@@ -11,6 +14,7 @@ import numpy as np
 from PySide6 import QtCore, QtWidgets
 from vislight_ui.panels.base import QtPanel
 
+from vislight.core.lighting import LECTURE_SHININESS
 from vislight.core.regimes import highlight_width_deg
 
 #: exponents drawn in grey for comparison
@@ -22,6 +26,18 @@ def lobe(angles_deg: np.ndarray, n: float) -> np.ndarray:
     return np.maximum(np.cos(np.radians(angles_deg)), 0.0) ** n
 
 
+def caption(n: float, model: str) -> str:
+    """The chart's caption for the object's model: which lobe the red curve is."""
+    if model == "lambert":
+        return "Lambert: no specular term, no lobe"
+    if model == "blinn-phong":
+        w = highlight_width_deg(n, "blinn-phong")
+        return f"Blinn-Phong (n.h)^n, n = {n:g}: angle between n and h; half-max {w:.1f} deg"
+    w = highlight_width_deg(n, "phong") * 2.0  # full width in r-v angle
+    who = "lecture: n fixed at 8" if model == "lecture" else f"n = {n:g}"
+    return f"cos^n ({who}): half-maximum width {w:.1f} deg"
+
+
 class QtLobePlot(QtPanel):
     """cos^n for the current object's shininess beside a few others."""
 
@@ -29,9 +45,10 @@ class QtLobePlot(QtPanel):
     watches = ("objects",)
 
     def wants(self, key: str) -> bool:
-        """Material edits and whole objects."""
+        """Material and shading edits, and whole objects."""
         parts = key.split(".")
-        return not key or (parts[0] == "objects" and (len(parts) < 3 or parts[2] == "material"))
+        return not key or parts[0] == "shading" or (parts[0] == "objects" and (
+            len(parts) < 3 or parts[2] in ("material", "shading")))
 
     def __init__(self, doc, selection, parent=None):
         super().__init__(doc, selection, parent)
@@ -40,6 +57,7 @@ class QtLobePlot(QtPanel):
         self.setMinimumHeight(180)
         self.figure = None
         self.shininess = None
+        self.model = None
         self._timer = QtCore.QTimer(self, singleShot=True, interval=250)
         self._timer.timeout.connect(self.flush)
 
@@ -96,13 +114,15 @@ class QtLobePlot(QtPanel):
         if self.figure is None:
             self.build()
             return
-        n = float(self.doc.scene.objects[self.index].material.shininess)
-        if n == self.shininess:
+        model = self.doc.scene.shading_for(self.index).model
+        n = LECTURE_SHININESS if model == "lecture" else float(
+            self.doc.scene.objects[self.index].material.shininess)
+        if (n, model) == (self.shininess, self.model):
             return
-        self.shininess = n
+        self.shininess, self.model = n, model
         self.line.set_ydata(lobe(self.angles, n))
-        w = highlight_width_deg(n, "phong") * 2.0  # full width in r-v angle
-        self.label.set_text(f"cos^n for n = {n:g}: half-maximum width {w:.1f} deg")
+        self.line.set_visible(model != "lambert")
+        self.label.set_text(caption(n, model))
         if self._background is None:
             self.canvas.draw_idle()
             return

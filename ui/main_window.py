@@ -12,6 +12,7 @@ from pathlib import Path
 from PySide6 import QtCore, QtGui, QtWidgets
 from vislight_ui.lobe import QtLobePlot
 from vislight_ui.message_log import QtMessageLog, button_text
+from vislight_ui.model_notes import EQUATION, object_name
 from vislight_ui.panels.base import QtSelection
 from vislight_ui.panels.light import QtLightPanel
 from vislight_ui.panels.material import QtMaterialPanel
@@ -23,6 +24,7 @@ from vislight_ui.panels.transform import QtTransformPanel
 from vislight_ui.probe import QtProbePanel
 from vislight_ui.shader_inspector import QtShaderInspector
 from vislight_ui.split_view import SPLIT_MODES, QtSplitView
+from vislight_ui.view_marks import ViewMarks
 from vislight_ui.viewport import LightHandle, QtViewport
 from vislight_ui.widgets import QtInputManners
 
@@ -81,6 +83,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.split_mode = "single"
         # every SceneView carries its normals overlay, driven by the scene's [arrows] table
         self.arrows = NormalArrows.of(self.viewport.view)
+        self.marks = ViewMarks()  # selection outline, object labels, "all terms off"
+        self.marks.attach(self.viewport.view)
 
         self._first_frame_done = False
         self._light_dragging = False
@@ -107,6 +111,9 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self._build_menus()
         self._build_status()
         self.viewport.rendered.connect(self._on_frame)
+        self.selection.changed.connect(self._on_selection_change)
+        self._update_dock_titles()
+        self._default_state = self.saveState()  # View > Reset layout
         self._restore_layout()
         self._update_title()
         self._keep_timer = QtCore.QTimer(self)  # a crash loses at most a minute of edits
@@ -170,6 +177,9 @@ class QtMainWindow(QtWidgets.QMainWindow):
             a.raise_()
         d_lobe.raise_()
         self._default_sizes = ([d_probe], [235], [d_scene, d_transform], [360, 330])
+        self._layout_sizes = self._default_sizes
+        self.shading_panel.scope.currentTextChanged.connect(
+            lambda _t: self._update_dock_titles())
 
     def hide_stray_tab_bars(self) -> None:
         """Hide dock tab bars Qt left over from layout passes (drawn over the status bar).
@@ -237,11 +247,16 @@ class QtMainWindow(QtWidgets.QMainWindow):
             group.addAction(act)
             self.split_actions[mode] = act
         self.split_actions["single"].setChecked(True)
+        self.labels_action = self._action(v, "Object &labels in the view",
+                                          self.marks_labels, "L", checkable=True)
+        self._action(v, "Reset &layout", self.reset_layout)
         v.addSeparator()
         for dock in self.docks.values():
             v.addAction(dock.toggleViewAction())
         h = bar.addMenu("&Help")
-        self._action(h, "&About", self._on_about_click)
+        self._action(h, "&Keyboard shortcuts", self._on_shortcuts_click, keys.HelpContents)
+        self._action(h, "&Documentation", self._on_docs_click)
+        self._action(h, "&About vislight", self._on_about_click)
         self._update_recent_menu()
 
     def _build_log(self) -> None:
@@ -283,7 +298,43 @@ class QtMainWindow(QtWidgets.QMainWindow):
             self.light_handle.place(self.doc.scene.light)
         if ok and not key:
             self.selection.set(min(self.selection.index, len(self.doc.scene.objects) - 1))
+        if not key or key.startswith("objects"):
+            self._update_dock_titles()
+            self.marks.select(self._selected())
         self._update_title()
+
+    def _selected(self) -> int:
+        return max(0, min(self.selection.index, len(self.doc.scene.objects) - 1))
+
+    def _on_selection_change(self, _index: int) -> None:
+        self.marks.select(self._selected())
+        self._update_dock_titles()
+        self.viewport.request_render()
+
+    def _update_dock_titles(self) -> None:
+        """Per-object panels say which object they edit."""
+        name = object_name(self.doc.scene, self._selected())
+        for dock in ("Scene", "Material", "Transform"):
+            self.docks[dock].setWindowTitle(f"{dock}: {name}")
+        shading = self.shading_panel
+        self.docks["Shading"].setWindowTitle(
+            f"Shading: {name}" if shading.per_object else "Shading: all objects")
+
+    def marks_labels(self, on: bool) -> None:
+        """View > Object labels: each object's name as text in the view."""
+        self.marks.show_labels(on)
+        self.viewport.request_render()
+
+    def reset_layout(self) -> None:
+        """View > Reset layout: every dock back where a first start puts it."""
+        for dock in self.docks.values():
+            dock.setFloating(False)
+        self.restoreState(self._default_state)
+        self.docks["Messages"].hide()
+        v, vs, h, hs = self._layout_sizes
+        self.resizeDocks(v, vs, QtCore.Qt.Orientation.Vertical)
+        self.resizeDocks(h, hs, QtCore.Qt.Orientation.Horizontal)
+        QtCore.QTimer.singleShot(0, self.hide_stray_tab_bars)
 
     def _on_frame(self, ms: float) -> None:
         if not self._first_frame_done:  # the charts come after the first 3D frame
@@ -567,10 +618,41 @@ class QtMainWindow(QtWidgets.QMainWindow):
         QtWidgets.QApplication.processEvents()
 
     def _on_about_click(self) -> None:
+        from vislight import __version__
+
         QtWidgets.QMessageBox.about(
-            self, "vislight",
-            "vislight: a lab for the Phong illumination model.\n"
+            self, "About vislight",
+            f"vislight {__version__}: a lab for the Phong illumination model.\n\n"
+            f"{EQUATION}\n\n"
             "Our GLSL lighting in VTK, exact reference renders, normals and transforms.")
+
+    def shortcuts_text(self) -> str:
+        """Every menu action with a shortcut, one per line."""
+        rows = []
+        for menu in self.menuBar().findChildren(QtWidgets.QMenu):
+            for act in menu.actions():
+                key = act.shortcut().toString(QtGui.QKeySequence.SequenceFormat.NativeText)
+                if key and not act.isSeparator():
+                    rows.append(f"{key:>16}   {act.text().replace('&', '')}")
+        mouse = ["", "In the view:", "  left drag   rotate", "  wheel       zoom",
+                 "  shift drag  pan", "  drag the yellow ball   move the light",
+                 "  click (probe mode, P)   the equation's terms at that point"]
+        return "\n".join([*dict.fromkeys(rows), *mouse])
+
+    def _on_shortcuts_click(self) -> None:
+        box = QtWidgets.QMessageBox(self)
+        box.setWindowTitle("Keyboard shortcuts")
+        box.setText("<pre>" + self.shortcuts_text() + "</pre>")
+        box.exec()
+
+    def _on_docs_click(self) -> None:
+        from vislight.core.resources import SCENES_DIR
+
+        docs = Path(SCENES_DIR).resolve().parents[1] / "docs" / "gui.md"
+        url = QtCore.QUrl.fromLocalFile(str(docs)) if docs.exists() else QtCore.QUrl(
+            "https://pypi.org/project/vislight/")
+        if not QtGui.QDesktopServices.openUrl(url):
+            self.show_warning(f"cannot open {url.toString()}: see docs/gui.md")
 
     # -- layout -----------------------------------------------------------------------------
     def _restore_layout(self) -> None:

@@ -6,6 +6,7 @@ The position can also be dragged with the handle in the 3D view (see
 
 from __future__ import annotations
 
+from vislight_ui.model_notes import TOOLTIPS, ignored
 from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.widgets import QtColorEdit, QtVectorEdit, combo, set_combo
 
@@ -16,7 +17,7 @@ class QtLightPanel(QtPanel):
     """The scene's light."""
 
     title = "Light"
-    watches = ("light",)
+    watches = ("light", "shading", "objects")
 
     def __init__(self, doc, selection, parent=None):
         super().__init__(doc, selection, parent)
@@ -37,6 +38,8 @@ class QtLightPanel(QtPanel):
             edit.value_changed.connect(lambda v, n=name: self._on_color_change(n, v))
             f.addRow(label, edit)
             self.colors[name] = edit
+        for name in ("type", "position", "direction"):
+            getattr(self, name).setToolTip(TOOLTIPS[f"light.{name}"])
         self.refresh()
 
     def refresh(self) -> None:
@@ -49,6 +52,15 @@ class QtLightPanel(QtPanel):
         self.direction.setEnabled(li.type == "directional")
         for name, edit in self.colors.items():
             edit.set_value(getattr(li, name))
+        # a term no object's model uses is disabled, with the reason as its tooltip
+        models = {self.doc.scene.shading_for(i).model
+                  for i in range(len(self.doc.scene.objects))}
+        for name, edit in self.colors.items():
+            whys = {ignored(m, f"light.{name}") for m in models}
+            why = whys.pop() if len(whys) == 1 else None
+            edit.setEnabled(why is None)
+            tip = TOOLTIPS[f"light.{name}"]
+            edit.setToolTip(f"{tip}\n(disabled: {why})" if why else tip)
 
     def _on_type_change(self, v: str) -> None:
         self.edit("light.type", v)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from PySide6 import QtWidgets
+from vislight_ui.model_notes import TOOLTIPS, ignored
 from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.widgets import QtColorEdit, QtSliderEdit, combo, set_combo
 
@@ -19,7 +21,8 @@ class QtMaterialPanel(QtPanel):
     def wants(self, key: str) -> bool:
         """Material edits, and whole objects (add, remove, open)."""
         parts = key.split(".")
-        return not key or (parts[0] == "objects" and (len(parts) < 3 or parts[2] == "material"))
+        return not key or parts[0] == "shading" or (parts[0] == "objects" and (
+            len(parts) < 3 or parts[2] in ("material", "shading")))
 
     def __init__(self, doc, selection, parent=None):
         super().__init__(doc, selection, parent)
@@ -37,6 +40,10 @@ class QtMaterialPanel(QtPanel):
         self.shininess = QtSliderEdit(1.0, 10000.0, log=True, decimals=1)
         self.bind_slider(self.shininess, lambda: f"{self.obj_key}.material.shininess")
         f.addRow("shininess n", self.shininess)
+        self.preset.setToolTip(TOOLTIPS["preset"])
+        self.note = QtWidgets.QLabel("")
+        self.note.setWordWrap(True)
+        f.addRow(self.note)
         self.refresh()
 
     def refresh(self) -> None:
@@ -45,6 +52,17 @@ class QtMaterialPanel(QtPanel):
         for name, edit in self.colors.items():
             edit.set_value(getattr(m, name))
         self.shininess.set_value(m.shininess)
+        # what the object's lighting model ignores is disabled, and says why
+        model = self.doc.scene.shading_for(self.index).model
+        notes = []
+        for name, w in (*self.colors.items(), ("shininess", self.shininess)):
+            why = ignored(model, name)
+            w.setEnabled(why is None)
+            w.setToolTip(f"{TOOLTIPS[name]}\n(disabled: {why})" if why else TOOLTIPS[name])
+            if why and why not in notes:
+                notes.append(why)
+        self.note.setText("; ".join(notes))
+        self.note.setVisible(bool(notes))
         set_combo(self.preset, m.preset if m.preset in self.presets and self._is_preset(m)
                   else CUSTOM)
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from PySide6 import QtWidgets
+from vislight_ui.model_notes import TOOLTIPS, object_name
 from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.widgets import QtVectorEdit, combo, set_combo, set_silently, spin_box
 
@@ -53,6 +54,11 @@ class QtScenePanel(QtPanel):
         self.shape = combo(SHAPES)
         self.shape.currentTextChanged.connect(self._on_shape_change)
         f.addRow("shape", self.shape)
+        self.label = QtWidgets.QLineEdit()
+        self.label.setPlaceholderText("(no label)")
+        self.label.setMaxLength(60)
+        self.label.editingFinished.connect(self._on_label_change)
+        f.addRow("label", self.label)
         self.visible = QtWidgets.QCheckBox("visible")
         self.visible.toggled.connect(self._on_visible_change)
         f.addRow("", self.visible)
@@ -94,14 +100,16 @@ class QtScenePanel(QtPanel):
         f.addRow("mesh file", self.path)
         lay.addWidget(box)
         lay.addStretch(1)
+        for name in ("center", "radius", "resolution", "auto", "normals", "label"):
+            getattr(self, name).setToolTip(TOOLTIPS[name])
         self.refresh()
 
     # -- model -> widgets -------------------------------------------------------------
     def refresh(self) -> None:
         """Show the object list and the current object."""
         scene = self.doc.scene
-        names = [f"{i}: {o.shape}" + ("" if o.visible else " (hidden)")
-                 for i, o in enumerate(scene.objects)]
+        names = [object_name(scene, i) + (f" ({o.shape})" if o.label else "")
+                 + ("" if o.visible else " (hidden)") for i, o in enumerate(scene.objects)]
         if [self.objects.item(i).text() for i in range(self.objects.count())] != names:
             set_silently(self.objects, self.objects.clear)
             set_silently(self.objects, self.objects.addItems, names)
@@ -109,6 +117,8 @@ class QtScenePanel(QtPanel):
         self.remove_button.setEnabled(len(scene.objects) > 1)
         o = scene.objects[self.index]
         set_combo(self.shape, o.shape)
+        if not self.label.hasFocus():
+            set_silently(self.label, self.label.setText, o.label or "")
         set_silently(self.visible, self.visible.setChecked, o.visible)
         self.center.set_value(o.center)
         for w, v in ((self.radius, o.radius), (self.height, o.height),
@@ -140,7 +150,8 @@ class QtScenePanel(QtPanel):
     def _on_add_click(self) -> None:
         objs = scene_to_dict(self.doc.scene)["objects"]
         new = dict(objs[self.index])
-        new["center"] = [c + 0.3 for c in new["center"]]
+        new["center"] = beside(self.doc.scene)
+        new.pop("label", None)
         if self.edit("objects", [*objs, new]):
             self.selection.set(len(objs))
 
@@ -174,6 +185,10 @@ class QtScenePanel(QtPanel):
             obj["normals"] = "analytic"
         self.edit(self.obj_key, obj)
 
+    def _on_label_change(self) -> None:
+        text = self.label.text().strip()
+        self.edit(f"{self.obj_key}.label", text or None)
+
     def _on_visible_change(self, on: bool) -> None:
         self.edit(f"{self.obj_key}.visible", bool(on))
 
@@ -203,3 +218,21 @@ class QtScenePanel(QtPanel):
 
     def _on_apex_change(self, v: str) -> None:
         self.edit(f"{self.obj_key}.apex", v)
+
+
+def beside(scene) -> list[float]:
+    """A centre for a new object: right of every object, by the widest one's size."""
+    from vislight.core.transforms import object_matrix
+
+    right, size = None, 0.0
+    for o in scene.objects:
+        m = object_matrix(o)
+        extent = max(o.radius, o.height / 2, *(s / 2 for s in o.size)) + o.tube_radius \
+            if o.shape != "mesh" else 1.0
+        reach = extent * max(abs(m[:3, :3]).sum(axis=1))
+        x = float(m[0, 3]) + reach
+        right = x if right is None else max(right, x)
+        size = max(size, reach)
+    y, z = (scene.objects[-1].center[1], scene.objects[-1].center[2]) if scene.objects \
+        else (0.0, 0.0)
+    return [round((right or 0.0) + size + 0.1, 3), y, z]

@@ -7,6 +7,7 @@ to that object's override (``[[objects]].shading``), as the scene file allows.
 from __future__ import annotations
 
 from PySide6 import QtWidgets
+from vislight_ui.model_notes import TOOLTIPS, ignored, object_name
 from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.widgets import combo, set_combo, set_silently
 
@@ -25,7 +26,7 @@ class QtShadingPanel(QtPanel):
         super().__init__(doc, selection, parent)
         f = form(self)
         self.scope = combo(SCOPES)
-        self.scope.setToolTip("edit the scene's [shading], or the current object's override")
+        self.scope.setToolTip(TOOLTIPS["scope"])
         self.scope.currentTextChanged.connect(lambda _t: self.refresh())
         f.addRow("applies to", self.scope)
         self.model = combo(MODELS)
@@ -48,6 +49,13 @@ class QtShadingPanel(QtPanel):
         self.note = QtWidgets.QLabel("")
         self.note.setWordWrap(True)
         f.addRow(self.note)
+        self.clear_button = QtWidgets.QPushButton("Apply to every object (clear overrides)")
+        self.clear_button.setToolTip("remove the objects' own shading settings, so the "
+                                     "scene's [shading] applies to all of them")
+        self.clear_button.clicked.connect(self._on_clear_click)
+        f.addRow(self.clear_button)
+        for name in ("model", "interpolation", "normal_matrix"):
+            getattr(self, name).setToolTip(TOOLTIPS[name])
         self.refresh()
 
     @property
@@ -62,16 +70,39 @@ class QtShadingPanel(QtPanel):
         set_combo(self.interpolation, sh.interpolation)
         for t, cb in self.terms.items():
             set_silently(cb, cb.setChecked, t in sh.terms)
+            why = ignored(sh.model, f"term.{t}")
+            cb.setEnabled(why is None)
+            tip = TOOLTIPS[f"term.{t}"]
+            cb.setToolTip(f"{tip}\n(disabled: {why})" if why else tip)
         set_combo(self.normal_matrix, sh.normal_matrix)
-        overridden = [i for i, o in enumerate(self.doc.scene.objects)
-                      if o.shading.model_dump(exclude_none=True)]
-        self.note.setText(
-            f"objects {overridden} override some of these" if overridden and not self.per_object
-            else ""
-        )
+        scene = self.doc.scene
+        overrides = [(i, sorted(o.shading.model_dump(exclude_none=True)))
+                     for i, o in enumerate(scene.objects)
+                     if o.shading.model_dump(exclude_none=True)]
+        if self.per_object:
+            own = dict(overrides).get(self.index, [])
+            text = (f"editing {object_name(scene, self.index)}'s own shading"
+                    + (f" (it overrides {', '.join(f.replace('_', ' ') for f in own)})"
+                       if own else ""))
+        elif overrides:
+            text = "not for every object: " + "; ".join(
+                f"{object_name(scene, i)} keeps its own {', '.join(f.replace('_', ' ') for f in fs)}"
+                for i, fs in overrides)
+        else:
+            text = "applies to every object"
+        self.note.setText(text)
+        self.note.setStyleSheet("color: #b35900;" if overrides and not self.per_object else "")
+        self.clear_button.setVisible(bool(overrides) and not self.per_object)
 
     def _key(self, field: str) -> str:
         return f"{self.obj_key}.shading.{field}" if self.per_object else f"shading.{field}"
+
+    def _on_clear_click(self) -> None:
+        with self.doc.record():  # one undo step
+            for i, o in enumerate(self.doc.scene.objects):
+                if o.shading.model_dump(exclude_none=True):
+                    if not self.edit(f"objects.{i}.shading", {}):
+                        return
 
     def _on_model_change(self, v: str) -> None:
         self.edit(self._key("model"), v)

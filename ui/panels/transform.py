@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 from PySide6 import QtCore, QtWidgets
+from vislight_ui.model_notes import TOOLTIPS
 from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.widgets import QtSliderEdit, QtVectorEdit, mono_label
 
@@ -99,6 +100,10 @@ class QtTransformPanel(QtPanel):
         f.addRow(self.errors)
         self._error_timer = QtCore.QTimer(self, singleShot=True, interval=300)
         self._error_timer.timeout.connect(self.update_errors)
+        for name in ("scale", "shear", "translate"):
+            getattr(self, name).setToolTip(TOOLTIPS[name])
+        for s in self.rotate:
+            s.setToolTip(TOOLTIPS["rotate"])
         self.refresh()
 
     def refresh(self) -> None:
