@@ -23,8 +23,8 @@ def test_labels_name_the_objects_in_the_list_the_docks_and_the_view(gui_window, 
                      pos=item.center())
     assert win.selection.index == 1
     for dock in ("Scene", "Material", "Transform"):
-        assert win.docks[dock].windowTitle() == f"{dock}: 1: Gouraud"
-    assert win.docks["Shading"].windowTitle() == "Shading: all objects"
+        assert win.headers[dock].text() == "editing 1: Gouraud"
+    assert win.headers["Shading"].text() == "editing the shading of all objects"
     # the selected object is outlined: the outline's pixels sit around the middle sphere
     assert win.marks.outlined == 1
     with win.marks.measuring():
@@ -52,7 +52,7 @@ def test_a_typed_label_is_kept_in_the_scene(gui_window, qtbot):
     qtbot.keyClick(edit, QtCore.Qt.Key.Key_Return)
     assert win.doc.scene.objects[0].label == "my sphere"
     assert win.scene_panel.objects.item(0).text() == "0: my sphere (sphere)"
-    assert win.docks["Material"].windowTitle() == "Material: 0: my sphere"
+    assert win.headers["Material"].text() == "editing 0: my sphere"
 
 
 def test_add_places_the_new_object_beside_the_others(gui_window, qtbot):

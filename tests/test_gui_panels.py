@@ -196,7 +196,7 @@ def test_normals_arrows_are_drawn_and_removed(gui_window, qtbot):
 def test_the_wheel_scrolls_the_panel_and_edits_only_a_focused_box(gui_window, qtbot):
     win = gui_window(size=(1040, 400))
     box = win.material_panel.shininess.box
-    area = win.docks["Material"].widget()
+    area = win.scroll_area("Material")
     area.verticalScrollBar().setValue(0)
     n = _undo_steps(win.doc)
     win.viewport.interactor.setFocus()

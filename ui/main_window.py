@@ -103,6 +103,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
         self.panels = []
         self.docks: dict[str, QtWidgets.QDockWidget] = {}
+        self.headers: dict[str, QtWidgets.QLabel] = {}
+        self._compact = False
         # the views follow the document before the panels do (a panel may show what the
         # view chose, e.g. an "auto" resolution)
         self.doc.changed.connect(self._on_doc_change)
@@ -124,21 +126,45 @@ class QtMainWindow(QtWidgets.QMainWindow):
         QtWidgets.QApplication.instance().installEventFilter(self._manners)
 
     # -- building -----------------------------------------------------------------------
-    def _dock(self, name: str, widget: QtWidgets.QWidget, area) -> QtWidgets.QDockWidget:
+    def _dock(self, name: str, widget: QtWidgets.QWidget, area,
+              scroll: bool = True) -> QtWidgets.QDockWidget:
+        """A dock holding ``widget`` under a header line (which object it edits).
+
+        The panel sits in a scroll area; ``scroll=False``: the widget scrolls its own parts,
+        and its buttons stay in sight.
+        """
         dock = QtWidgets.QDockWidget(name, self)
         dock.setObjectName(f"dock-{name.lower().replace(' ', '-')}")
-        scroll = QtWidgets.QScrollArea()
-        scroll.setWidgetResizable(True)
-        scroll.setWidget(widget)
-        dock.setWidget(scroll)
+        body = QtWidgets.QWidget()
+        lay = QtWidgets.QVBoxLayout(body)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.setSpacing(0)
+        header = QtWidgets.QLabel("")
+        header.setObjectName("panel-header")
+        header.setStyleSheet("QLabel { font-weight: bold; padding: 2px 6px; }")
+        header.hide()
+        lay.addWidget(header)
+        if scroll:
+            area_ = QtWidgets.QScrollArea()
+            area_.setWidgetResizable(True)
+            area_.setFrameShape(QtWidgets.QFrame.Shape.NoFrame)
+            area_.setWidget(widget)
+            lay.addWidget(area_, 1)
+        else:
+            lay.addWidget(widget, 1)
+        dock.setWidget(body)
         self.addDockWidget(area, dock)
         self.docks[name] = dock
+        self.headers[name] = header
         return dock
+
+    def scroll_area(self, name: str) -> QtWidgets.QScrollArea | None:
+        """The scroll area around a dock's panel (None for a dock without one)."""
+        return self.docks[name].widget().findChild(QtWidgets.QScrollArea)
 
     def _build_panels(self) -> None:
         left = QtCore.Qt.DockWidgetArea.LeftDockWidgetArea
         right = QtCore.Qt.DockWidgetArea.RightDockWidgetArea
-        bottom = QtCore.Qt.DockWidgetArea.BottomDockWidgetArea
         vp = self.viewport
         self.scene_panel = QtScenePanel(
             self.doc, self.selection, lambda i: _object_attr(vp, i, "resolution"))
@@ -161,25 +187,49 @@ class QtMainWindow(QtWidgets.QMainWindow):
                   self.probe, self.inspector):
             p.error.connect(self.show_error)
             self.panels.append(p)
+        # the left column: what the scene is and how it is lit, one panel at a time (each
+        # gets the column's whole height: nothing cut off at 1024x700); the right column:
+        # the transform and the measures above; the lobe, the probe and the shader editor
+        # below; the view keeps the window's whole height
         d_scene = self._dock("Scene", self.scene_panel, left)
-        self._dock("Shading", self.shading_panel, left)
+        d_shading = self._dock("Shading", self.shading_panel, left)
         d_material = self._dock("Material", self.material_panel, left)
         d_light = self._dock("Light", self.light_panel, left)
         d_transform = self._dock("Transform", self.transform_panel, right)
         d_normals = self._dock("Normals", self.normals_panel, right)
         d_metrics = self._dock("Metrics", self.metrics_panel, right)
         d_lobe = self._dock("Specular lobe", self.lobe, right)
-        d_probe = self._dock("Probe", self.probe, bottom)
-        d_shader = self._dock("Shader", self.inspector, bottom)
-        for a, b in ((d_material, d_light), (d_transform, d_normals), (d_metrics, d_lobe),
+        d_probe = self._dock("Probe", self.probe, right)
+        d_shader = self._dock("Shader", self.inspector, right, scroll=False)
+        for a, b in ((d_scene, d_shading), (d_shading, d_material), (d_material, d_light),
+                     (d_transform, d_normals), (d_normals, d_metrics), (d_lobe, d_probe),
                      (d_probe, d_shader)):
             self.tabifyDockWidget(a, b)
-            a.raise_()
-        d_lobe.raise_()
-        self._default_sizes = ([d_probe], [235], [d_scene, d_transform], [360, 330])
+        for d in (d_scene, d_transform, d_lobe):
+            d.raise_()
+        self._default_sizes = ([d_transform, d_lobe], [440, 250], [d_scene, d_transform],
+                               [335, 330])
         self._layout_sizes = self._default_sizes
         self.shading_panel.scope.currentTextChanged.connect(
             lambda _t: self._update_dock_titles())
+
+    def fit_docks_to_height(self) -> None:
+        """In a short window (under 820 px) make the right column one tab group.
+
+        The Transform panel and the lobe do not both fit its height.
+        """
+        if self.height() >= 820 or self._compact:
+            return
+        self._compact = True
+        d = self.docks
+        right = QtCore.Qt.DockWidgetArea.RightDockWidgetArea
+        for name in ("Specular lobe", "Probe", "Shader"):
+            self.removeDockWidget(d[name])
+            self.addDockWidget(right, d[name])
+            self.tabifyDockWidget(d["Metrics"], d[name])
+            d[name].show()
+        d["Transform"].raise_()
+        self._default_sizes = ([], [], [d["Scene"], d["Transform"]], [335, 330])
 
     def hide_stray_tab_bars(self) -> None:
         """Hide dock tab bars Qt left over from layout passes (drawn over the status bar).
@@ -201,6 +251,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         """Tidy Qt's dock tab bars once the layout has settled."""
         super().showEvent(event)
         if self._default_sizes is not None:  # a first start: no remembered layout
+            self.fit_docks_to_height()
             v, vs, h, hs = self._default_sizes
             self.resizeDocks(v, vs, QtCore.Qt.Orientation.Vertical)
             self.resizeDocks(h, hs, QtCore.Qt.Orientation.Horizontal)
@@ -266,7 +317,6 @@ class QtMainWindow(QtWidgets.QMainWindow):
         dock.setWidget(self.message_log)
         self.addDockWidget(QtCore.Qt.DockWidgetArea.BottomDockWidgetArea, dock)
         self.docks["Messages"] = dock
-        self.tabifyDockWidget(self.docks["Probe"], dock)
         dock.hide()
 
     def _build_status(self) -> None:
@@ -312,13 +362,17 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.viewport.request_render()
 
     def _update_dock_titles(self) -> None:
-        """Per-object panels say which object they edit."""
+        """Per-object panels say which object they edit, in a header line."""
         name = object_name(self.doc.scene, self._selected())
-        for dock in ("Scene", "Material", "Transform"):
-            self.docks[dock].setWindowTitle(f"{dock}: {name}")
+        for dock in ("Scene", "Material", "Transform", "Specular lobe"):
+            self.headers[dock].setText(f"editing {name}" if dock != "Specular lobe"
+                                       else f"the highlight of {name}")
+            self.headers[dock].show()
         shading = self.shading_panel
-        self.docks["Shading"].setWindowTitle(
-            f"Shading: {name}" if shading.per_object else "Shading: all objects")
+        self.headers["Shading"].setText(
+            f"editing {name}'s own shading" if shading.per_object
+            else "editing the shading of all objects")
+        self.headers["Shading"].show()
 
     def marks_labels(self, on: bool) -> None:
         """View > Object labels: each object's name as text in the view."""
@@ -331,7 +385,11 @@ class QtMainWindow(QtWidgets.QMainWindow):
             dock.setFloating(False)
         self.restoreState(self._default_state)
         self.docks["Messages"].hide()
-        v, vs, h, hs = self._layout_sizes
+        self._compact = False
+        self._default_sizes = self._layout_sizes
+        self.fit_docks_to_height()
+        v, vs, h, hs = self._default_sizes
+        self._default_sizes = None
         self.resizeDocks(v, vs, QtCore.Qt.Orientation.Vertical)
         self.resizeDocks(h, hs, QtCore.Qt.Orientation.Horizontal)
         QtCore.QTimer.singleShot(0, self.hide_stray_tab_bars)

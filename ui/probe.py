@@ -163,10 +163,14 @@ class QtProbePanel(QtPanel):
         self.viewport = viewport
         lay = QtWidgets.QVBoxLayout(self)
         lay.setContentsMargins(6, 6, 6, 6)
-        self.active_box = QtWidgets.QCheckBox(
-            "probe mode: click the surface (P); n white, l yellow, r cyan, v magenta")
+        self.active_box = QtWidgets.QCheckBox("probe mode (P): click the surface")
+        self.active_box.setToolTip("a left click on an object shows n, l, r, v there and "
+                                   "the terms of I = Ia ka + Id kd (n.l) + Is ks (r.v)^n")
         self.active_box.toggled.connect(self.set_active)
         lay.addWidget(self.active_box)
+        legend = QtWidgets.QLabel("arrows: n white, l yellow, r cyan, v magenta")
+        legend.setWordWrap(True)
+        lay.addWidget(legend)
         self.text = mono_label("(no point probed)")
         self.text.setAlignment(QtCore.Qt.AlignmentFlag.AlignLeft | QtCore.Qt.AlignmentFlag.AlignTop)
         lay.addWidget(self.text, 1)
@@ -196,6 +200,9 @@ class QtProbePanel(QtPanel):
         elif self._observer is not None:
             iren.RemoveObserver(self._observer)
             self._observer = None
+        if not on:  # the arrows belong to probe mode: they go with it
+            self._clear_arrows()
+            self.viewport.request_render()
 
     def _on_click(self, iren, _event) -> None:
         x, y = iren.GetEventPosition()

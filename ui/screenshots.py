@@ -2,11 +2,12 @@
 
     xvfb-run -a -s "-screen 0 1600x1000x24" .venv/bin/python -m vislight_ui.screenshots docs/images
 
-Writes ``gui_split.png`` (flat | Gouraud | Phong, linked cameras), ``gui_probe.png`` (the
+Writes ``gui_main.png`` and ``gui_main_1024.png`` (the window at 1400x900 and 1024x700 on
+flat | Gouraud | Phong, labels on), ``gui_split.png`` (flat | Gouraud | Phong, linked
+cameras), ``gui_probe.png`` (the
 ellipsoid with both normal matrices' arrows and a probed point) and ``gui_error.png`` (a coarse
 Gouraud sphere, its error against the exact reference over the view).
-The
-plain window is ``vislight gui SCENE --screenshot docs/images/gui_main.png``.
+Any scene's window: ``vislight gui SCENE --screenshot OUT.png [--size WxH]``.
 """
 
 from __future__ import annotations
@@ -31,6 +32,24 @@ def _window(scene: Path, size=(1400, 900)):
     return win
 
 
+def _close(win) -> None:
+    """Close a picture's window: its edits were for the picture, nothing to keep or ask."""
+    win.doc.dirty = False
+    win.close()
+
+
+def main_pictures(folder: Path) -> list[Path]:
+    """The plain window on flat | Gouraud | Phong at the default size and at 1024x700."""
+    out = []
+    for size, name in (((1400, 900), "gui_main.png"), ((1024, 700), "gui_main_1024.png")):
+        win = _window(SCENES_DIR / "three_spheres.toml", size)
+        win.labels_action.trigger()
+        screenshot(win, folder / name)
+        _close(win)
+        out.append(folder / name)
+    return out
+
+
 def split_picture(out: Path) -> None:
     """A coarse shiny sphere in the three interpolations, side by side."""
     win = _window(SCENES_DIR / "default.toml", (1500, 800))
@@ -41,7 +60,7 @@ def split_picture(out: Path) -> None:
     win.docks["Probe"].hide()
     win.docks["Shader"].hide()
     screenshot(win, out)
-    win.close()
+    _close(win)
 
 
 def probe_picture(out: Path) -> None:
@@ -57,7 +76,7 @@ def probe_picture(out: Path) -> None:
     win.probe.pick(int(w * 0.47), int(h * 0.62))
     win.docks["Probe"].raise_()
     screenshot(win, out)
-    win.close()
+    _close(win)
 
 
 def error_picture(out: Path) -> None:
@@ -71,7 +90,7 @@ def error_picture(out: Path) -> None:
     win.render_all()
     win.metrics_panel.compare_now()
     screenshot(win, out)
-    win.close()
+    _close(win)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -80,6 +99,8 @@ def main(argv: list[str] | None = None) -> int:
     folder = Path(argv[0] if argv else "docs/images")
     folder.mkdir(parents=True, exist_ok=True)
     application()
+    for p in main_pictures(folder):
+        print(f"wrote {p}")
     split_picture(folder / "gui_split.png")
     probe_picture(folder / "gui_probe.png")
     error_picture(folder / "gui_error.png")
