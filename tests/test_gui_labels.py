@@ -135,7 +135,8 @@ def test_every_panel_control_has_a_tooltip_and_help_lists_the_shortcuts(gui_wind
                   win.light_panel):
         for w in panel.findChildren(QtWidgets.QWidget):
             if isinstance(w, QtWidgets.QAbstractSpinBox | QtWidgets.QComboBox |
-                          QtWidgets.QCheckBox | QtWidgets.QAbstractSlider):
+                          QtWidgets.QCheckBox | QtWidgets.QAbstractSlider) \
+                    and not isinstance(w, QtWidgets.QScrollBar):
                 tips, p = [], w
                 while p is not None and p is not panel:
                     tips.append(p.toolTip())
@@ -147,7 +148,7 @@ def test_every_panel_control_has_a_tooltip_and_help_lists_the_shortcuts(gui_wind
     assert "Undo" in text and "Open" in text and "Reset layout" not in text
     assert "Probe a point" in text
     help_menu = [a.text().replace("&", "") for a in win.menuBar().actions()[-1].menu().actions()]
-    assert help_menu == ["Keyboard shortcuts", "Documentation", "About vislight"]
+    assert help_menu[-3:] == ["Keyboard shortcuts", "Documentation", "About vislight"]
 
 
 def test_reset_layout_brings_every_dock_back(gui_window):

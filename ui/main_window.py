@@ -10,6 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from PySide6 import QtCore, QtGui, QtWidgets
+from vislight_ui.light_handles import LightHandles
 from vislight_ui.lobe import QtLobePlot
 from vislight_ui.message_log import QtMessageLog, button_text
 from vislight_ui.model_notes import EQUATION, object_name
@@ -25,7 +26,7 @@ from vislight_ui.probe import QtProbePanel
 from vislight_ui.shader_inspector import QtShaderInspector
 from vislight_ui.split_view import SPLIT_MODES, QtSplitView
 from vislight_ui.view_marks import ViewMarks
-from vislight_ui.viewport import LightHandle, QtViewport
+from vislight_ui.viewport import QtViewport
 from vislight_ui.widgets import QtInputManners
 
 from vislight.core.errors import VislightError
@@ -87,7 +88,6 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.marks.attach(self.viewport.view)
 
         self._first_frame_done = False
-        self._light_dragging = False
         self.ask_on_close = True  # False: close keeps unsaved work as a recovery, silently
         #: ``ask_unsaved(text) -> "save" | "discard" | "cancel"`` (a dialog by default)
         self.ask_unsaved = self._ask_unsaved_dialog
@@ -98,8 +98,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
             lambda scene, key: self.viewport.check_scene(scene, key, self.doc.base_dir))
         self.doc.saved.connect(self._on_doc_saved)
         self.doc.history_changed.connect(self._update_title)
-        self.light_handle = LightHandle(self.viewport, self._on_light_handle_move)
-        self.light_handle.place(doc.scene.light)
+        self.light_handles = LightHandles(self.viewport, doc, self.show_error)
 
         self.panels = []
         self.docks: dict[str, QtWidgets.QDockWidget] = {}
@@ -305,7 +304,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
         for dock in self.docks.values():
             v.addAction(dock.toggleViewAction())
         h = bar.addMenu("&Help")
-        self._action(h, "&Keyboard shortcuts", self._on_shortcuts_click, keys.HelpContents)
+        self._action(h, "&Lessons", lambda: self.show_lessons(), "F1")
+        self._action(h, "&Keyboard shortcuts", self._on_shortcuts_click, "Ctrl+F1")
         self._action(h, "&Documentation", self._on_docs_click)
         self._action(h, "&About vislight", self._on_about_click)
         self._update_recent_menu()
@@ -344,8 +344,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
         ok = self.viewport.set_scene(self.doc.scene, key, self.doc.base_dir)
         if self.split is not None:
             self.split.set_scene(self.doc.scene, key, self.doc.base_dir)
-        if not key or key.startswith("light"):
-            self.light_handle.place(self.doc.scene.light)
+        if not key or key.startswith("light") or key.startswith("camera"):
+            self.light_handles.place(self.doc.scene.lights)
         if ok and not key:
             self.selection.set(min(self.selection.index, len(self.doc.scene.objects) - 1))
         if not key or key.startswith("objects"):
@@ -580,27 +580,37 @@ class QtMainWindow(QtWidgets.QMainWindow):
         save_png(Path(path), img)
 
     def export_window(self, path: str | Path) -> bool:
-        """Save a picture of the whole window as a PNG."""
+        """Save a picture of the whole window (PNG, JPEG or TIFF by the name), atomically."""
+        from vislight_ui.grab import save_widget
+
         self.render_all()
-        return self.grab().save(str(path), "PNG")
+        save_widget(self, path)
+        return True
 
     def _on_export_view_click(self) -> None:
         path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Export the view", self.dialog_dir(),
                                                         PNG_FILTER)
         if path:
-            self.export_view(path)
+            self._export(self.export_view, path)
 
     def _on_export_window_click(self) -> None:
         path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Export the window", self.dialog_dir(),
                                                         PNG_FILTER)
         if path:
-            self.export_window(path)
+            self._export(self.export_window, path)
+
+    def _export(self, write, path) -> None:
+        """Write a picture; an output the writer refuses is shown, not raised in the slot."""
+        try:
+            write(path)
+        except (OSError, VislightError) as exc:
+            self.show_error(exc.one_line() if isinstance(exc, VislightError) else str(exc))
 
     def _on_export_chart_click(self) -> None:
         path, _ = QtWidgets.QFileDialog.getSaveFileName(
             self, "Export the chart", self.dialog_dir(), "PNG images (*.png);;SVG (*.svg);;PDF (*.pdf)")
         if path:
-            self.lobe.export(path)
+            self._export(self.lobe.export, path)
 
     # -- edit / view ----------------------------------------------------------------------
     def _on_undo_click(self) -> None:
@@ -630,17 +640,10 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.probe.set_active(on)
         self.docks["Probe"].raise_()
 
-    def _on_light_handle_move(self, position: list[float], final: bool) -> None:
-        if not self._light_dragging:  # the whole drag is one undo step
-            self._light_dragging = self.doc.begin_record()
-        try:
-            self.doc.set("light.position", position)
-        except VislightError as exc:
-            self.show_error(exc.one_line())
-        if final and self._light_dragging:
-            self._light_dragging = False
-            self.doc.end_record()
-            self._update_title()
+    @property
+    def light_handle(self):
+        """The handle of the first light (``light_handles`` holds one per light)."""
+        return self.light_handles.handles[0]
 
     def set_split_mode(self, mode: str) -> None:
         """Show one view (``"single"``) or a split view of ``SPLIT_MODES``."""
@@ -674,6 +677,12 @@ class QtMainWindow(QtWidgets.QMainWindow):
             if flush:
                 flush()
         QtWidgets.QApplication.processEvents()
+
+    def show_lessons(self, number: int | None = None) -> bool:
+        """Open the Lessons dock on lesson ``number`` (the last one seen when None)."""
+        from vislight_ui.lessons import attach
+
+        return attach(self).show_lesson(number)
 
     def _on_about_click(self) -> None:
         from vislight import __version__
@@ -810,7 +819,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
             p.detach()
         if self.split is not None:
             self.split.close_views()
-        self.light_handle.close()
+        self.light_handles.close()
         self.viewport.close_view()
 
 

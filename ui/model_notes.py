@@ -25,6 +25,14 @@ TOOLTIPS = {
     "light.ambient": "Ia: the ambient light intensity (per RGB channel), in Ia ka",
     "light.diffuse": "Id: the light's diffuse intensity, in Id kd (n.l)",
     "light.specular": "Is: the light's specular intensity, in Is ks (r.v)^n",
+    "light.attenuation": "kc, kl, kq: Id and Is are divided by kc + kl d + kq d^2 "
+                         "(d: the distance to the light)",
+    "light.cutoff": "a spot light lights only within this angle of its direction",
+    "light.exponent": "a spot light's fall-off towards its cutoff: (spot direction . -l)^e",
+    "light.global_ambient": "an ambient intensity added for every object (times ka)",
+    "light.local_viewer": "on: v points to the camera from each point; off: v is the same "
+                          "everywhere (the viewer at infinity)",
+    "light.two_sided": "light the back faces too, with the normal flipped",
     "model": "phong: (r.v)^n; blinn-phong: (n.h)^n; lambert: no specular term; "
              "lecture: the lecture's formula as written (n = 8, no ambient term)",
     "interpolation": "flat: one normal per face; vertex: lit at the vertices (Gouraud), "

@@ -17,7 +17,7 @@ from typing import Any
 
 from psygnal import Signal
 
-from vislight.scene.load import apply_override, load_scene, scene_to_dict
+from vislight.scene.load import apply_override, canonical_key, load_scene, scene_to_dict
 from vislight.scene.schema import Scene
 
 #: a step of the undo history: the edits it made, in order
@@ -27,7 +27,7 @@ Step = list[tuple[str, Any, Any]]
 def get_value(scene: Scene, key: str) -> Any:
     """Return the value at a dotted key (``objects.0.material.kd``) as plain data."""
     node: Any = scene_to_dict(scene)
-    for part in key.split("."):
+    for part in canonical_key(key).split("."):
         node = node[int(part)] if part.isdigit() else node.get(part)
     return node
 

@@ -11,6 +11,8 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
 
+from vislight.core.errors import show
+
 SHAPES = ("sphere", "cylinder", "cone", "torus", "plane", "mesh")
 MODELS = ("lambert", "phong", "blinn-phong", "lecture")
 INTERPOLATIONS = ("flat", "vertex", "fragment")
@@ -20,28 +22,43 @@ NORMAL_SOURCES = ("analytic", "computed", "file")
 APEX_MODES = ("shared", "split", "zero")
 
 
-def _number(value: object) -> float:
+#: the largest coordinate (positions, translations, matrix entries) a scene may hold: the GPU
+#: computes in float32, where a squared length of 1e40 overflows (max 3.4e38)
+MAX_COORD = 1e12
+#: the largest colour or coefficient (light and material RGB): products stay far from float32's max
+MAX_COLOR = 1e6
+
+
+def _number(value: object, limit: float | None = None) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ValueError(f"expected a number, got {_describe(value)}")
-    v = float(value)
+    try:
+        v = float(value)
+    except OverflowError:  # an integer of hundreds of digits
+        raise ValueError(
+            f"expected a finite number, got an integer of {len(str(abs(value))):,} digits"
+        ) from None
     if not math.isfinite(v):
         raise ValueError(f"expected a finite number, got {value}")
+    if limit is not None and abs(v) > limit:
+        raise ValueError(f"expected a number in -{limit:g}..{limit:g} (float32 on the GPU), "
+                         f"got {v:g}")
     return v
 
 
 def _describe(value: object) -> str:
     if isinstance(value, str):
-        return f'the string "{value}"'
+        return f'the string "{show(value, 60)}"'
     if isinstance(value, bool):
         return "a boolean"
     if isinstance(value, dict):
         return "a table"
     if isinstance(value, list):
         return f"a list of {len(value)}"
-    return repr(value)
+    return show(repr(value), 60)
 
 
-def _vector(n: int):
+def _vector(n: int, limit: float | None = None):
     def check(value: object) -> list[float]:
         if not isinstance(value, (list, tuple)):
             raise ValueError(f"expected {n} numbers, got {_describe(value)}")
@@ -50,7 +67,7 @@ def _vector(n: int):
         out = []
         for i, x in enumerate(value):
             try:
-                out.append(_number(x))
+                out.append(_number(x, limit))
             except ValueError as exc:
                 raise ValueError(f"item {i}: {exc}") from None
         return out
@@ -62,16 +79,17 @@ def _finite(value: object) -> float:
     return _number(value)
 
 
-Vec3 = Annotated[list[float], BeforeValidator(_vector(3))]
-Vec2 = Annotated[list[float], BeforeValidator(_vector(2))]
+#: a point or a vector: three numbers, each in -MAX_COORD..MAX_COORD
+Vec3 = Annotated[list[float], BeforeValidator(_vector(3, MAX_COORD))]
+Vec2 = Annotated[list[float], BeforeValidator(_vector(2, MAX_COORD))]
 Finite = Annotated[float, BeforeValidator(_finite)]
 
 
 def _color(value: object) -> list[float]:
     v = _vector(3)(value)
     for i, c in enumerate(v):
-        if c < 0:
-            raise ValueError(f"item {i}: expected a value >= 0, got {c}")
+        if not 0 <= c <= MAX_COLOR:
+            raise ValueError(f"item {i}: expected a value in 0..{MAX_COLOR:g}, got {c:g}")
     return v
 
 
@@ -85,7 +103,7 @@ def _matrix4(value: object) -> list[list[float]]:
     rows = []
     for i, row in enumerate(value):
         try:
-            rows.append(_vector(4)(row))
+            rows.append(_vector(4, MAX_COORD)(row))
         except ValueError as exc:
             raise ValueError(f"row {i}: {exc}") from None
     return rows
@@ -97,8 +115,11 @@ Matrix4 = Annotated[list[list[float]], BeforeValidator(_matrix4)]
 def _resolution(value: object) -> int | str:
     if value == "auto":
         return "auto"
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or value != int(value):
+    if (isinstance(value, bool) or not isinstance(value, (int, float))
+            or (isinstance(value, float) and not math.isfinite(value)) or value != int(value)):
         raise ValueError(f'expected a whole number of segments or "auto", got {_describe(value)}')
+    if not 3 <= value <= 2048:
+        raise ValueError(f'expected 3..2048 segments or "auto", got {show(value, 40)}')
     return int(value)
 
 
@@ -137,7 +158,7 @@ class Camera(_Model):
     position: Vec3 = [0.3, 0.4, 2.5]
     focal_point: Vec3 = [0.0, 0.0, 0.0]
     view_up: Vec3 = [0.0, 1.0, 0.0]
-    view_angle: Finite = Field(30.0, gt=0.5, lt=179.0)
+    view_angle: Finite = Field(30.0, ge=0.5, le=179.0)
 
     @model_validator(mode="after")
     def _check_frame(self) -> Camera:
@@ -155,21 +176,97 @@ class Camera(_Model):
         return self
 
 
-class Light(_Model):
-    """One light: a point light (position) or a directional light (direction)."""
+#: OpenGL's GL_MAX_LIGHTS: the most lights a scene may hold
+MAX_LIGHTS = 8
+LIGHT_TYPES = ("point", "directional", "spot")
 
-    type: Literal["point", "directional"] = "point"
+
+def _attenuation(value: object) -> list[float]:
+    v = _vector(3, MAX_COLOR)(value)
+    for i, c in enumerate(v):
+        if c < 0:
+            raise ValueError(f"item {i}: expected a value >= 0, got {c:g}")
+    if not any(v):
+        raise ValueError("expected [kc, kl, kq] not all 0 (the light would be 1/0 bright)")
+    return v
+
+
+def _cutoff(value: object) -> float:
+    v = _number(value)
+    if v != 180.0 and not (0.0 <= v <= 90.0):
+        raise ValueError(f"expected degrees in 0..90, or 180 for no cone, got {v:g}")
+    return v
+
+
+class Light(_Model):
+    """One light of OpenGL's fixed-function model (GL_LIGHT0 .. GL_LIGHT7).
+
+    ``type`` is ``"point"`` (``position``), ``"directional"`` (``direction``, the way the
+    light travels) or ``"spot"`` (``position`` and ``direction``, the cone's axis, with
+    ``spot_cutoff`` and ``spot_exponent``). ``attenuation`` ``[kc, kl, kq]`` divides a point
+    or spot light by ``kc + kl d + kq d^2`` (directional lights are never attenuated).
+    """
+
+    type: Literal["point", "directional", "spot"] = "point"
     position: Vec3 = [1.5, 1.2, 2.0]
     direction: Vec3 = [-0.5, -0.4, -1.0]
     ambient: Color = [1.0, 1.0, 1.0]
     diffuse: Color = [1.0, 1.0, 1.0]
     specular: Color = [1.0, 1.0, 1.0]
+    attenuation: Annotated[list[float], BeforeValidator(_attenuation)] = [1.0, 0.0, 0.0]
+    spot_cutoff: Annotated[float, BeforeValidator(_cutoff)] = 180.0
+    spot_exponent: Finite = Field(0.0, ge=0.0, le=128.0)
+    enabled: bool = True
 
     @model_validator(mode="after")
     def _check_direction(self) -> Light:
-        if self.type == "directional" and sum(x * x for x in self.direction) < 1e-24:
-            raise ValueError("direction: expected a non-zero vector for a directional light")
+        if self.type == "spot" and "direction" not in self.model_fields_set:
+            raise ValueError("direction: a spot light needs a direction (the axis of its cone)")
+        if self.type != "point" and sum(x * x for x in self.direction) < 1e-24:
+            raise ValueError(f"direction: expected a non-zero vector for a {self.type} light")
         return self
+
+
+class Lighting(_Model):
+    """What every light shares: OpenGL's light model (glLightModel).
+
+    ``global_ambient`` is GL_LIGHT_MODEL_AMBIENT (OpenGL's default is 0.2; ours is 0, so
+    that a scene's one light, whose ambient is 1 here, looks as it always did);
+    ``local_viewer`` false puts the viewer at infinity (v is the view direction);
+    ``two_sided`` is GL_LIGHT_MODEL_TWO_SIDE, ``"auto"`` for open surfaces only.
+    """
+
+    global_ambient: Color = [0.0, 0.0, 0.0]
+    local_viewer: bool = True
+    two_sided: Annotated[bool | Literal["auto"], BeforeValidator(lambda v: _two_sided(v))] = "auto"
+
+
+def _two_sided(value: object) -> bool | str:
+    if value == "auto" or isinstance(value, bool):
+        return value
+    raise ValueError(f'expected true, false or "auto", got {_describe(value)}')
+
+
+def _light_list(value: object) -> object:
+    if isinstance(value, dict):
+        raise ValueError("expected a list of lights, got one table: write [[lights]] for each "
+                         "light, or one [light]")
+    return value
+
+
+def normalise_light_shorthand(data: object) -> tuple[object, bool]:
+    """Turn ``[light]`` (one light, the old format) into ``lights = [that light]``.
+
+    Returns the data (a copy where changed) and whether the shorthand was used; giving
+    both ``[light]`` and ``[[lights]]`` is an error.
+    """
+    if not isinstance(data, dict) or "light" not in data:
+        return data, False
+    if "lights" in data:
+        raise ValueError("light: give one [light] or a list of [[lights]], not both")
+    data = dict(data)
+    data["lights"] = [data.pop("light")]
+    return data, True
 
 
 Terms = Annotated[list[str], BeforeValidator(lambda v: _terms(v))]
@@ -181,7 +278,7 @@ def _terms(value: object) -> list[str]:
     out = []
     for t in value:
         if t not in TERMS:
-            raise ValueError(f"unknown term {t!r}; expected some of {list(TERMS)}")
+            raise ValueError(f"unknown term {show(repr(t), 60)}; expected some of {list(TERMS)}")
         if t not in out:
             out.append(t)
     return [t for t in TERMS if t in out]
@@ -217,6 +314,7 @@ class Material(_Model):
     kd: Color = [0.8, 0.3, 0.2]
     ks: Color = [0.6, 0.6, 0.6]
     shininess: Finite = Field(20.0, gt=0.0, le=10000.0)
+    emission: Color = [0.0, 0.0, 0.0]
 
 
 class Transform(_Model):
@@ -264,10 +362,6 @@ class SceneObject(_Model):
 
     @model_validator(mode="after")
     def _check_shape(self) -> SceneObject:
-        if isinstance(self.resolution, int) and not (3 <= self.resolution <= 2048):
-            raise ValueError(
-                f'resolution: expected 3..2048 segments or "auto", got {self.resolution}'
-            )
         if self.shape == "mesh":
             if not self.path:
                 raise ValueError('path: a shape = "mesh" object needs a path to a mesh file')
@@ -304,11 +398,33 @@ class Scene(_Model):
 
     window: Window = Field(default_factory=Window)
     camera: Camera = Field(default_factory=Camera)
-    light: Light = Field(default_factory=Light)
+    lights: Annotated[list[Light], BeforeValidator(_light_list)] = Field(
+        default_factory=lambda: [Light()])
+    lighting: Lighting = Field(default_factory=Lighting)
     shading: Shading = Field(default_factory=Shading)
     quality: Quality = Field(default_factory=Quality)
     arrows: Arrows = Field(default_factory=Arrows)
     objects: list[SceneObject] = Field(default_factory=lambda: [SceneObject()])
+
+    @model_validator(mode="before")
+    @classmethod
+    def _light_shorthand(cls, data: object) -> object:
+        return normalise_light_shorthand(data)[0]
+
+    @model_validator(mode="after")
+    def _check_lights(self) -> Scene:
+        if len(self.lights) > MAX_LIGHTS:
+            raise ValueError(f"lights: at most {MAX_LIGHTS} lights (OpenGL's GL_MAX_LIGHTS), "
+                             f"got {len(self.lights)}")
+        return self
+
+    @property
+    def light(self) -> Light:
+        """The first light (what the one-light ``[light]`` shorthand sets); read only.
+
+        A scene with no lights gives a disabled default light.
+        """
+        return self.lights[0] if self.lights else Light(enabled=False)
 
     def shading_for(self, index: int) -> Shading:
         """Return the effective shading of object ``index`` (scene defaults + overrides)."""
