@@ -43,8 +43,6 @@ bench-quick: $(STAMP)
 	$(VENV)/bin/vislight bench --quick -o out/bench-quick
 
 screenshots: $(STAMP)
-	xvfb-run -a -s "-screen 0 1600x1000x24" $(VENV)/bin/vislight gui \
-		data/scenes/lecture_vs_corrected.toml --screenshot docs/images/gui_main.png
 	xvfb-run -a -s "-screen 0 1600x1000x24" $(PY) -m vislight_ui.screenshots docs/images
 
 # the pictures of docs/python-api.md: every example of examples/, saved into docs/images

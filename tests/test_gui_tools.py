@@ -235,6 +235,7 @@ def test_metrics_show_frames_builds_warnings_and_the_reference_error(gui_window)
     win.viewport.render_now()
     assert mp.compare_now()
     assert mp.comparison.error.mean > 2.0
+    assert "the same: every object uses the inverse transpose" in mp.error_text.text()
 
 
 def test_screenshot_command_writes_the_window(qtbot, tmp_path):
@@ -305,3 +306,36 @@ def test_auto_resolution_is_rechosen_when_the_edits_pause(gui_window, qtbot):
         win.doc.set("objects.0.material.shininess", 300.0)
     after = win.viewport.view.objects[0].resolution
     assert after != before and f"chose {after}" in win.scene_panel.chosen.text()
+
+
+def test_the_reference_panel_shows_both_errors_marks_stale_and_runs_live(gui_window, qtbot):
+    """A sphere scaled (1, 1, 3) lit with the naive model matrix: against the exact surface
+    lit the same way it is close; against the correct (inverse-transpose) lighting it is
+    far off."""
+    from PySide6 import QtCore
+
+    scene = dict(GUI_SCENE, shading={"normal_matrix": "model"},
+                 camera={"position": [2.6, 0.0, 0.0], "view_up": [0.0, 0.0, 1.0]},
+                 light={"position": [1.5, -2.0, 2.5]},
+                 objects=[{"shape": "sphere", "resolution": 64, "radius": 0.3,
+                           "transform": {"scale": [1.0, 1.0, 3.0]}}])
+    win = gui_window(scene, size=(1040, 500))
+    mp = win.metrics_panel
+    win.docks["Metrics"].raise_()
+    assert mp.compare_now()
+    same, correct = mp.comparison.error, mp.correct_comparison.error
+    assert same.mean < 2.0 and correct.mean > 4.0 * max(same.mean, 0.5), (same, correct)
+    text = mp.error_text.text()
+    assert "lit the same way" in text and "inverse-transpose" in text and "STALE" not in text
+    # the camera turns: the numbers are marked stale at the next frame
+    win.viewport.view.renderer.GetActiveCamera().Azimuth(10.0)
+    win.viewport.render_now()
+    left = QtCore.Qt.MouseButton.LeftButton
+    assert mp.stale and mp.error_text.text().startswith("STALE")
+    # live at this view size (over the live limit): measured at a reduced size
+    w, h = win.viewport.view.plotter.ren_win.GetSize()
+    assert w * h > 320 * 240
+    mp.comparison = None
+    qtbot.mouseClick(mp.live, left, pos=QtCore.QPoint(6, mp.live.height() // 2))
+    qtbot.waitUntil(lambda: mp.comparison is not None, timeout=10_000)
+    assert "size)" in mp.error_text.text() and not mp.stale

@@ -26,12 +26,56 @@ def view_camera_scene(view):
     return scene, (int(w), int(h))
 
 
-def measure_view(view, band: int = 2):
+def correct_lighting(scene):
+    """The scene lit the correct way: every object's normals by the inverse transpose."""
+    data = scene.model_dump()
+    data["shading"]["normal_matrix"] = "inverse-transpose"
+    for obj in data["objects"]:
+        obj["shading"]["normal_matrix"] = None
+    return type(scene).model_validate(data)
+
+
+def uses_model_matrix(scene) -> bool:
+    """Whether any object's normals go through the naive model matrix."""
+    return any(scene.shading_for(i).normal_matrix == "model" for i in range(len(scene.objects)))
+
+
+def _shrink(img: np.ndarray, mask: np.ndarray, k: int):
+    """Average ``k`` x ``k`` blocks (a pixel covered only where its whole block is)."""
+    h, w = (img.shape[0] // k) * k, (img.shape[1] // k) * k
+    small = img[:h, :w].reshape(h // k, k, w // k, k, 3).astype(float).mean(axis=(1, 3))
+    cover = mask[:h, :w].reshape(h // k, k, w // k, k).all(axis=(1, 3))
+    return np.round(small).astype(np.uint8), cover
+
+
+def shrink_factor(size: tuple[int, int], max_pixels: int | None) -> int:
+    """The whole-number factor that brings ``size`` under ``max_pixels`` (1: none needed)."""
+    if not max_pixels:
+        return 1
+    w, h = size
+    return max(1, int(np.ceil(np.sqrt(w * h / max_pixels))))
+
+
+def measure_view(view, band: int = 2, max_pixels: int | None = None, correct: bool = False):
     """Compare the view's current frame with the reference.
+
+    Parameters
+    ----------
+    view : SceneView
+        The view (its current camera and size).
+    band : int
+        Silhouette pixels left out of the statistics.
+    max_pixels : int, optional
+        Measure at a reduced size (the frame averaged in k x k blocks, the reference ray-cast
+        at the reduced size) when the view has more pixels than this.
+    correct : bool
+        Compare with the correct lighting (every object's normals by the inverse transpose)
+        instead of the exact surface lit the scene's way.
 
     Returns
     -------
-    (error_map (H, W) float in 1/255 with NaN outside the compared pixels, Comparison)
+    (ndarray, Comparison)
+        The per-pixel error map (NaN where not compared) and the statistics.
 
     Raises
     ------
@@ -46,7 +90,9 @@ def measure_view(view, band: int = 2):
     from vislight.render.scene_view import read_pixels
 
     scene, size = view_camera_scene(view)
-    reference = render_reference(scene, size=size)
+    if correct:
+        scene = correct_lighting(scene)
+    k = shrink_factor(size, max_pixels)
     with contextlib.ExitStack() as marks:  # the selection outline and labels are not lit
         for ov in view.overlays:
             if hasattr(ov, "measuring"):
@@ -54,6 +100,10 @@ def measure_view(view, band: int = 2):
         view.render()
         img = read_pixels(view.plotter.ren_win)
         mask = read_coverage(view.plotter.ren_win)
+    if k > 1:
+        img, mask = _shrink(img, mask, k)
+        size = (img.shape[1], img.shape[0])
+    reference = render_reference(scene, size=size)
     comp = compare(img, mask, reference, band)
     err = np.asarray(error_map(img, reference.image), float)
     if err.ndim == 3:

@@ -41,7 +41,8 @@ class QtMetricsPanel(QtPanel):
         row = QtWidgets.QHBoxLayout()
         self.compare_button = QtWidgets.QPushButton(tr("Compare now"))
         self.compare_button.clicked.connect(self.compare_now)
-        self.live = QtWidgets.QCheckBox(tr("live (views up to {0}k px)").format(LIVE_PIXELS // 1000))
+        self.live = QtWidgets.QCheckBox(tr("live (reduced size above {0}k px)").format(
+            LIVE_PIXELS // 1000))
         self.live.toggled.connect(lambda on: on and self._error_timer.start())
         self.overlay_box = QtWidgets.QCheckBox(tr("over the view"))
         self.overlay_box.setToolTip(tr("draw the heatmap over the 3D view (until it changes)"))
@@ -59,12 +60,23 @@ class QtMetricsPanel(QtPanel):
         self._error_timer.timeout.connect(self._on_live_timer)
         viewport.rendered.connect(self._on_frame)
         self.comparison = None
+        self.correct_comparison = None
+        self._measured_pose = None
+        self._result_text = ""
+        self._stale_shown = False
         self.overlay = None
         self.refresh()
 
     def _on_frame(self, ms: float) -> None:
         self.frames.append(ms)
         self._show_numbers()
+        if self._result_text and self.stale and not self._stale_shown:
+            self._stale_shown = True
+            self.error_text.setText(tr("STALE: the camera moved since (Compare again)\n")
+                                    + self._result_text)
+        elif self._stale_shown and not self.stale:
+            self._stale_shown = False
+            self.error_text.setText(self._result_text)
 
     def _show_numbers(self) -> None:
         view = self.viewport.view
@@ -86,14 +98,24 @@ class QtMetricsPanel(QtPanel):
             self._error_timer.start()
 
     def _on_live_timer(self) -> None:
-        w, h = self.viewport.view.plotter.ren_win.GetSize()
-        if w * h <= LIVE_PIXELS:
-            self.compare_now()
-        else:
-            self.error_text.setText(tr("view {0}x{1} is large: press Compare now").format(w, h))
+        self.compare_now(live=True)  # a large view is measured at a reduced size
 
-    def compare_now(self) -> bool:
-        """Measure the view against the reference and show the heatmap."""
+    def _camera_pose(self):
+        cam = self.viewport.view.renderer.GetActiveCamera()
+        return (tuple(round(x, 6) for x in cam.GetPosition()),
+                tuple(round(x, 6) for x in cam.GetFocalPoint()),
+                tuple(round(x, 6) for x in cam.GetViewUp()), round(cam.GetViewAngle(), 6))
+
+    @property
+    def stale(self) -> bool:
+        """Whether the numbers shown were measured with another camera."""
+        return self._measured_pose is not None and self._camera_pose() != self._measured_pose
+
+    def compare_now(self, live: bool = False) -> bool:
+        """Measure the view against both references and show the heatmap.
+
+        ``live``: at a reduced size when the view has more than ``LIVE_PIXELS`` pixels.
+        """
         from vislight_ui.error_map import QtErrorMap, measure_view
 
         if self.error_map is None:
@@ -101,17 +123,35 @@ class QtMetricsPanel(QtPanel):
             self._layout.insertWidget(self._layout.count() - 1, self.error_map)
         if self.overlay is not None:
             self.overlay.hide()  # measure the scene, not the heatmap
+        from vislight_ui.error_map import shrink_factor, uses_model_matrix
+
+        view = self.viewport.view
+        limit = LIVE_PIXELS if live else None
         try:
-            err, comp = measure_view(self.viewport.view)
+            err, comp = measure_view(view, max_pixels=limit)
+            naive = uses_model_matrix(view.scene)
+            correct = measure_view(view, max_pixels=limit, correct=True)[1] if naive else None
         except (VislightError, ValueError) as exc:
             msg = exc.one_line() if isinstance(exc, VislightError) else str(exc)
             self.error_text.setText(tr("no reference: {0}").format(msg))
             return False
-        e = comp.error
-        self.comparison = comp
-        self.error_text.setText(
-            tr("mean {0}  rmse {1}\np99  {2}   max {3}   (1/255, {4} px)").format(
-                f"{e.mean:.2f}", f"{e.rmse:.2f}", f"{e.p99:.1f}", f"{e.max:.0f}", f"{e.pixels:,}"))
+        self.comparison, self.correct_comparison = comp, correct
+        self._measured_pose = self._camera_pose()
+        k = shrink_factor(tuple(view.plotter.ren_win.GetSize()), limit)
+        size_note = tr("  (at 1/{0} size)").format(k) if k > 1 else ""
+
+        def stats(e) -> str:
+            return tr("  mean {0}  rmse {1}  p99 {2}  max {3}").format(
+                f"{e.mean:.2f}", f"{e.rmse:.2f}", f"{e.p99:.1f}", f"{e.max:.0f}")
+
+        lines = [tr("in 1/255, {0} px{1}").format(f"{comp.error.pixels:,}", size_note),
+                 tr("vs the exact surface, lit the same way"),
+                 tr("(tessellation and interpolation error):"), stats(comp.error),
+                 tr("vs the correct lighting (inverse-transpose normals):"),
+                 stats(correct.error) if correct is not None
+                 else tr("  the same: every object uses the inverse transpose")]
+        self._result_text = "\n".join(lines)
+        self.error_text.setText(self._result_text)
         self.error_map.show_map(err, "max over channels")
         if self.overlay_box.isChecked():
             self._show_overlay(err)

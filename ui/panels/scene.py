@@ -110,7 +110,7 @@ class QtScenePanel(QtPanel):
         """Show the object list and the current object."""
         scene = self.doc.scene
         hidden = " " + tr("(hidden)")
-        names = [object_name(scene, i) + (f" ({o.shape})" if o.label else "")
+        names = [object_name(scene, i) + (f" ({o.shape})" if o.label and o.label != o.shape else "")
                  + ("" if o.visible else hidden) for i, o in enumerate(scene.objects)]
         if [self.objects.item(i).text() for i in range(self.objects.count())] != names:
             set_silently(self.objects, self.objects.clear)
