@@ -294,3 +294,27 @@ def test_load_a_mesh_file_and_a_bad_one_leaves_no_dead_undo_step(gui_window, tmp
     assert "rank 1" in win.last_error and _undo_steps(doc) == n
     assert doc.scene.objects[0].transform.scale == [1.0, 0.0, 1.0]
     assert win.transform_panel.scale.value() == [1.0, 0.0, 1.0]  # the panel went back
+
+
+def test_a_rotate_slider_drag_turns_half_a_degree_per_pixel_in_one_step(gui_window, qtbot):
+    from PySide6 import QtCore, QtGui, QtWidgets
+
+    win = gui_window()
+    slider = win.transform_panel.rotate[0].slider
+    n = _undo_steps(win.doc)
+    left, none = QtCore.Qt.MouseButton.LeftButton, QtCore.Qt.KeyboardModifier.NoModifier
+    c = slider.rect().center()
+    qtbot.mousePress(slider, left, none, c)
+    for dx in range(4, 38, 3):
+        pos = QtCore.QPointF(c.x() + dx, c.y())
+        ev = QtGui.QMouseEvent(QtCore.QEvent.Type.MouseMove, pos, slider.mapToGlobal(pos),
+                               QtCore.Qt.MouseButton.NoButton, left, none)
+        QtWidgets.QApplication.sendEvent(slider, ev)
+    pos = QtCore.QPointF(c.x() + 37, c.y())
+    QtWidgets.QApplication.sendEvent(slider, QtGui.QMouseEvent(
+        QtCore.QEvent.Type.MouseMove, pos, slider.mapToGlobal(pos),
+        QtCore.Qt.MouseButton.NoButton, left, none))
+    qtbot.mouseRelease(slider, left, none, QtCore.QPoint(c.x() + 37, c.y()))
+    rx = win.doc.scene.objects[0].transform.rotate[0]
+    assert rx == pytest.approx(37 * 0.5, abs=0.8)  # was ~87 degrees for 37 px
+    assert _undo_steps(win.doc) == n + 1

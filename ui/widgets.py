@@ -32,9 +32,40 @@ class QtFloatSlider(QtWidgets.QSlider):
         self._lo, self._hi = 0.0, 1.0
         self.valueChanged.connect(lambda i: self.float_changed.emit(self._to_float(i)))
 
+    #: value change per pixel of a mouse drag (None: Qt's, the slider's width spans the range)
+    gain: float | None = None
+
     def set_float_range(self, lo: float, hi: float) -> None:
         """The values at the two ends."""
         self._lo, self._hi = float(lo), float(hi)
+
+    def mousePressEvent(self, event) -> None:  # noqa: N802 - Qt's name
+        """With a ``gain``: a drag anywhere on the slider changes the value by gain per px."""
+        if self.gain is None or event.button() != QtCore.Qt.MouseButton.LeftButton:
+            super().mousePressEvent(event)
+            return
+        self._drag_from = (event.position().x(), self._to_float(self.value()))
+        self.setSliderDown(True)  # emits sliderPressed
+        event.accept()
+
+    def mouseMoveEvent(self, event) -> None:  # noqa: N802 - Qt's name
+        """Follow the drag at ``gain`` per pixel."""
+        start = getattr(self, "_drag_from", None)
+        if self.gain is None or start is None:
+            super().mouseMoveEvent(event)
+            return
+        x0, v0 = start
+        self.set_float(v0 + (event.position().x() - x0) * self.gain)
+        event.accept()
+
+    def mouseReleaseEvent(self, event) -> None:  # noqa: N802 - Qt's name
+        """End the drag (emits sliderReleased)."""
+        if self.gain is None or getattr(self, "_drag_from", None) is None:
+            super().mouseReleaseEvent(event)
+            return
+        self._drag_from = None
+        self.setSliderDown(False)
+        event.accept()
 
     def _to_float(self, i: int) -> float:
         return self._lo + (self._hi - self._lo) * i / SLIDER_STEPS
@@ -166,13 +197,15 @@ class QtSliderEdit(QtWidgets.QWidget):
     drag_started = QtCore.Signal()
     drag_finished = QtCore.Signal()
 
-    def __init__(self, lo: float, hi: float, log: bool = False, decimals: int = 2, parent=None):
+    def __init__(self, lo: float, hi: float, log: bool = False, decimals: int = 2,
+                 gain: float | None = None, parent=None):
         super().__init__(parent)
         self.log = log
         self.lo, self.hi = lo, hi
         lay = QtWidgets.QHBoxLayout(self)
         lay.setContentsMargins(0, 0, 0, 0)
         self.slider = QtFloatSlider(QtCore.Qt.Orientation.Horizontal)
+        self.slider.gain = gain
         if log:
             self.slider.set_float_range(math.log10(lo), math.log10(hi))
         else:

@@ -55,6 +55,9 @@ def matrix_text(name: str, m: np.ndarray) -> str:
     return "\n".join((f"{name} = " if i == 0 else pad) + r for i, r in enumerate(rows))
 
 
+#: rotation sliders: degrees per pixel of a drag (the slider's width would be ~2.4 deg/px)
+ROTATE_DEG_PER_PX = 0.5
+
 class QtTransformPanel(QtPanel):
     """The current object's transform and the normal-matrix readout.
 
@@ -84,7 +87,7 @@ class QtTransformPanel(QtPanel):
         f.addRow(tr("shear"), self.shear)
         self.rotate = []
         for axis in range(3):
-            s = QtSliderEdit(-180.0, 180.0, decimals=1)
+            s = QtSliderEdit(-180.0, 180.0, decimals=1, gain=ROTATE_DEG_PER_PX)
             self.bind_slider(s, lambda: f"{self.obj_key}.transform.rotate",
                              lambda v, a=axis: self._on_rotate_change(a, v))
             f.addRow(tr("rotate {0}").format("xyz"[axis]), s)
