@@ -339,3 +339,24 @@ def test_the_reference_panel_shows_both_errors_marks_stale_and_runs_live(gui_win
     qtbot.mouseClick(mp.live, left, pos=QtCore.QPoint(6, mp.live.height() // 2))
     qtbot.waitUntil(lambda: mp.comparison is not None, timeout=10_000)
     assert "size)" in mp.error_text.text() and not mp.stale
+
+
+def test_in_the_matrix_split_each_pane_draws_its_own_normals(gui_window):
+    scene = dict(GUI_SCENE, arrows={"show": True, "which": "model", "density": 12.0},
+                 objects=[{"shape": "sphere", "resolution": 24,
+                           "transform": {"scale": [1.0, 1.8, 1.0]}}])
+    win = gui_window(scene, size=(1200, 400))
+    win.set_split_mode("model | inverse-transpose")
+    panes = win.split.panes
+    assert [p.view.scene.arrows.which for p in panes] == ["model", "inverse-transpose"]
+    from vislight.render.arrows import NormalArrows
+
+    for p, mode in zip(panes, ("model", "inverse-transpose")):
+        p.image()
+        arrows = NormalArrows.of(p.view)
+        assert arrows.modes() == (mode,) and arrows.count > 10
+    # "both" with colour by error: said to be off
+    win.doc.set("arrows.which", "both")
+    cb = win.normals_panel.color_by_error
+    assert not cb.isEnabled() and "coloured by matrix" in cb.toolTip()
+    assert [p.view.scene.arrows.which for p in win.split.panes] == ["both", "both"]

@@ -40,6 +40,10 @@ def shading_variant(fields: dict):
         for obj in out.objects:
             for k, v in fields.items():
                 setattr(obj.shading, k, v)
+        # each pane's normals arrows show its own normal matrix (one matrix asked for: the
+        # pane's; "both" stays both)
+        if "normal_matrix" in fields and out.arrows.which != "both":
+            out.arrows.which = fields["normal_matrix"]
         return out
 
     return variant

@@ -101,8 +101,8 @@
         <translation>Usporedi sada</translation>
     </message>
     <message>
-        <source>live (views up to {0}k px)</source>
-        <translation>uživo (prikazi do {0}k px)</translation>
+        <source>live (reduced size above {0}k px)</source>
+        <translation>uživo (smanjena veličina iznad {0}k px)</translation>
     </message>
     <message>
         <source>over the view</source>
@@ -111,6 +111,12 @@
     <message>
         <source>draw the heatmap over the 3D view (until it changes)</source>
         <translation>iscrtaj toplinsku kartu preko 3D prikaza (dok se ne promijeni)</translation>
+    </message>
+    <message>
+        <source>STALE: the camera moved since (Compare again)
+</source>
+        <translation>ZASTARJELO: kamera se pomaknula (Usporedi ponovno)
+</translation>
     </message>
     <message>
         <source>frame time     {0} ms
@@ -127,18 +133,36 @@ prevođenja     {4}</translation>
         <translation>nema</translation>
     </message>
     <message>
-        <source>view {0}x{1} is large: press Compare now</source>
-        <translation>prikaz {0}x{1} je velik: pritisni Usporedi sada</translation>
+        <source>  (at 1/{0} size)</source>
+        <translation>  (na 1/{0} veličine)</translation>
+    </message>
+    <message>
+        <source>  mean {0}  rmse {1}  p99 {2}  max {3}</source>
+        <translation>  srednja {0}  rmse {1}  p99 {2}  maks {3}</translation>
+    </message>
+    <message>
+        <source>in 1/255, {0} px{1}</source>
+        <translation>u 1/255, {0} px{1}</translation>
+    </message>
+    <message>
+        <source>vs the exact surface, lit the same way</source>
+        <translation>prema točnoj plohi, osvijetljenoj na isti način</translation>
+    </message>
+    <message>
+        <source>(tessellation and interpolation error):</source>
+        <translation>(pogreška teselacije i interpolacije):</translation>
+    </message>
+    <message>
+        <source>vs the correct lighting (inverse-transpose normals):</source>
+        <translation>prema ispravnom osvjetljenju (normale inverznom transpozicijom):</translation>
+    </message>
+    <message>
+        <source>  the same: every object uses the inverse transpose</source>
+        <translation>  isto: svaki objekt koristi inverznu transpoziciju</translation>
     </message>
     <message>
         <source>no reference: {0}</source>
         <translation>nema reference: {0}</translation>
-    </message>
-    <message>
-        <source>mean {0}  rmse {1}
-p99  {2}   max {3}   (1/255, {4} px)</source>
-        <translation>sred. {0}  rmse {1}
-p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>show normals as arrows</source>
@@ -183,6 +207,14 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     <message>
         <source>{0} arrows</source>
         <translation>{0} strelica</translation>
+    </message>
+    <message>
+        <source>off while both matrices are drawn: the arrows are coloured by matrix (legend in the view); pick one matrix to colour by angle error</source>
+        <translation>isključeno dok su nacrtane obje matrice: strelice su obojene po matrici (legenda u prikazu); odaberite jednu matricu za bojenje po kutnoj pogrešci</translation>
+    </message>
+    <message>
+        <source>colour each arrow by its angle to the exact normal (colour bar in the view)</source>
+        <translation>oboji svaku strelicu po kutu prema točnoj normali (traka boja u prikazu)</translation>
     </message>
     <message>
         <source>Add</source>
@@ -294,6 +326,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>scale</source>
+        <extracomment>rotation sliders: degrees per pixel of a drag (the slider&apos;s width would be ~2.4 deg/px)</extracomment>
         <translation>skaliranje</translation>
     </message>
     <message>
@@ -378,7 +411,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>pick a colour</source>
-        <extracomment>slider positions between the ends of a QtSliderEdit&apos;s range</extracomment>
+        <extracomment>slider positions between the ends of a QtSliderEdit&apos;s range value change per pixel of a mouse drag (None: Qt&apos;s, the slider&apos;s width spans the range)</extracomment>
         <translation>odaberi boju</translation>
     </message>
 </context>

@@ -67,6 +67,13 @@ class QtNormalsPanel(QtPanel):
             self.density.set_value(a.density)
         self.length.set_value(a.length)
         set_silently(self.color_by_error, self.color_by_error.setChecked, a.color_by_error)
+        both = a.which == "both"  # two matrices: coloured by matrix, with a legend
+        self.color_by_error.setEnabled(not both)
+        self.color_by_error.setToolTip(
+            tr("off while both matrices are drawn: the arrows are coloured by matrix "
+               "(legend in the view); pick one matrix to colour by angle error") if both
+            else tr("colour each arrow by its angle to the exact normal (colour bar in "
+                    "the view)"))
 
     def _on_show_change(self, on: bool) -> None:
         self.edit("arrows.show", bool(on))
