@@ -58,6 +58,16 @@ def test_every_panel_fits_its_dock(qtbot, tmp_path, size):
             if need.width() > have.width() or need.height() > have.height():
                 cut.append(f"{name}: needs {need.width()}x{need.height()}, "
                            f"has {have.width()}x{have.height()}")
+        # and no dock tab's name is cut short
+        from PySide6 import QtWidgets
+
+        for tb in win.findChildren(QtWidgets.QTabBar):
+            if not tb.isVisible() or tb.window() is not win:
+                continue
+            for i in range(tb.count()):
+                text = tb.tabText(i)
+                if tb.tabRect(i).width() < tb.fontMetrics().horizontalAdvance(text):
+                    cut.append(f"tab {text!r} elided")
         assert cut == []
         # the view keeps a useful size, and the three labelled spheres are in it
         vp = win.viewport

@@ -37,6 +37,8 @@ from vislight.scene import SceneDocument, autosave
 SCENE_FILTER = "Scenes (*.toml);;All files (*)"
 PNG_FILTER = "PNG images (*.png)"
 MAX_RECENT = 8
+#: the left column's width at a first start (the Light panel's rows need about 352 px)
+LEFT_WIDTH = 360
 
 #: the questions and answers of the "unsaved changes" dialogs (one place, for tr())
 ASK = {
@@ -188,8 +190,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
             self.panels.append(p)
         # the left column: what the scene is and how it is lit, one panel at a time (each
         # gets the column's whole height: nothing cut off at 1024x700); the right column:
-        # the transform and the measures above; the lobe, the probe and the shader editor
-        # below; the view keeps the window's whole height
+        # the transform and the measures above, the lobe below; the probe's table and the
+        # shader editor in a short strip under the view
         d_scene = self._dock("Scene", self.scene_panel, left)
         d_shading = self._dock("Shading", self.shading_panel, left)
         d_material = self._dock("Material", self.material_panel, left)
@@ -198,16 +200,19 @@ class QtMainWindow(QtWidgets.QMainWindow):
         d_normals = self._dock("Normals", self.normals_panel, right)
         d_metrics = self._dock("Metrics", self.metrics_panel, right)
         d_lobe = self._dock("Specular lobe", self.lobe, right)
-        d_probe = self._dock("Probe", self.probe, right)
-        d_shader = self._dock("Shader", self.inspector, right, scroll=False)
+        bottom = QtCore.Qt.DockWidgetArea.BottomDockWidgetArea
+        corner = QtCore.Qt.Corner
+        self.setCorner(corner.BottomLeftCorner, left)  # the strip is under the view only
+        self.setCorner(corner.BottomRightCorner, right)
+        d_probe = self._dock("Probe", self.probe, bottom)
+        d_shader = self._dock("Shader", self.inspector, bottom, scroll=False)
         for a, b in ((d_scene, d_shading), (d_shading, d_material), (d_material, d_light),
-                     (d_transform, d_normals), (d_normals, d_metrics), (d_lobe, d_probe),
-                     (d_probe, d_shader)):
+                     (d_transform, d_normals), (d_normals, d_metrics), (d_probe, d_shader)):
             self.tabifyDockWidget(a, b)
-        for d in (d_scene, d_transform, d_lobe):
+        for d in (d_scene, d_transform, d_lobe, d_shader):
             d.raise_()
-        self._default_sizes = ([d_transform, d_lobe], [440, 250], [d_scene, d_transform],
-                               [335, 330])
+        self._default_sizes = ([d_transform, d_lobe, d_shader], [420, 230, 200],
+                               [d_scene, d_transform], [LEFT_WIDTH, 330])
         self._layout_sizes = self._default_sizes
         self.shading_panel.scope.currentTextChanged.connect(
             lambda _t: self._update_dock_titles())
@@ -222,13 +227,14 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self._compact = True
         d = self.docks
         right = QtCore.Qt.DockWidgetArea.RightDockWidgetArea
-        for name in ("Specular lobe", "Probe", "Shader"):
+        for name in ("Specular lobe",):
             self.removeDockWidget(d[name])
             self.addDockWidget(right, d[name])
             self.tabifyDockWidget(d["Metrics"], d[name])
             d[name].show()
         d["Transform"].raise_()
-        self._default_sizes = ([], [], [d["Scene"], d["Transform"]], [335, 330])
+        self._default_sizes = ([d["Shader"]], [190], [d["Scene"], d["Transform"]],
+                               [LEFT_WIDTH, 305])
 
     def hide_stray_tab_bars(self) -> None:
         """Hide dock tab bars Qt left over from layout passes (drawn over the status bar).
@@ -317,6 +323,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         dock.setWidget(self.message_log)
         self.addDockWidget(QtCore.Qt.DockWidgetArea.BottomDockWidgetArea, dock)
         self.docks["Messages"] = dock
+        self.tabifyDockWidget(self.docks["Shader"], dock)
         dock.hide()
 
     def _build_status(self) -> None:
