@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from gui_support import SMALL_SCENE, gui_window  # noqa: F401 - the fixture
+from gui_support import GUI_SCENE as SMALL_SCENE
 
 from vislight.core.lighting import LightingParams, shade
 
@@ -18,7 +18,7 @@ TWO = {**{k: v for k, v in SMALL_SCENE.items() if k != "light"},
                    "diffuse": [0.2, 0.4, 1.0]}]}
 
 
-def test_light_list_adds_removes_and_enables_without_compiling(gui_window):  # noqa: F811
+def test_light_list_adds_removes_and_enables_without_compiling(gui_window):
     win = gui_window()
     panel, doc, view = win.light_panel, win.doc, win.viewport.view
     programs = view.builds.programs
@@ -57,7 +57,7 @@ def test_light_list_adds_removes_and_enables_without_compiling(gui_window):  # n
     assert len(doc.scene.lights) == 7
 
 
-def test_light_model_widgets_edit_lighting(gui_window):  # noqa: F811
+def test_light_model_widgets_edit_lighting(gui_window):
     win = gui_window()
     panel, doc = win.light_panel, win.doc
     panel.local_viewer.setChecked(False)
@@ -69,7 +69,7 @@ def test_light_model_widgets_edit_lighting(gui_window):  # noqa: F811
     assert doc.scene.lighting.global_ambient == [0.5, 0.5, 0.5]
 
 
-def test_probe_lists_each_lights_terms(gui_window):  # noqa: F811
+def test_probe_lists_each_lights_terms(gui_window):
     win = gui_window(TWO)
     probe, vp = win.probe, win.viewport
     img = vp.image()

@@ -31,7 +31,6 @@ import random
 from pathlib import Path
 
 import pytest
-from gui_support import gui_window  # noqa: F401 - the fixture
 
 pytestmark = [pytest.mark.gui, pytest.mark.slow]
 
@@ -199,7 +198,7 @@ class Session:
 
     def open_good(self):
         path = self.rng.choice([*GOOD_SCENES, self.base])
-        assert self.win.open_file(path), path
+        assert self.win.open_file(path, ask=False), path  # the session's edits are throwaway
 
     def save(self):
         from vislight.scene import load_scene
@@ -252,7 +251,7 @@ class Session:
             QtWidgets.QApplication.processEvents()  # Qt paints; the charts redraw when idle
 
 
-def test_long_session(gui_window, program_log, tmp_path, capsys):  # noqa: F811
+def test_long_session(gui_window, program_log, tmp_path, capsys):
     import gc
 
     win = gui_window(SOAK_SCENE, size=(900, 400))

@@ -465,10 +465,14 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
         Unsaved edits are not replaced without asking (``ask=False``: the caller asked).
         """
+        try:
+            scene, warnings = load_checked(path)  # what the CLI accepts, and no more
+        except (VislightError, OSError) as exc:  # a broken file: nothing to ask about
+            self.show_error(exc.one_line() if isinstance(exc, VislightError) else str(exc))
+            return False
         if ask and not self.maybe_save(ASK["open"].format(path=path)):
             return False
         try:
-            scene, warnings = load_checked(path)  # what the CLI accepts, and no more
             # the document asks the view first: a file it cannot draw (a missing mesh
             # file...) is refused and the current scene stays
             self.doc.replace(scene, path)

@@ -57,12 +57,13 @@ def _merge(node, old: dict, new: dict) -> None:
         if isinstance(value, dict) and isinstance(before, dict) and have is not None \
                 and hasattr(have, "get"):
             _merge(have, before, value)
-        elif key == "objects" and isinstance(have, AoT) and isinstance(before, list) \
+        elif key in ("objects", "lights") and isinstance(have, AoT) \
+                and isinstance(before, list) \
                 and len(before) == len(value):
             for table, o, n in zip(have, before, value):
                 _merge(table, o, n)
-        elif key == "objects" and isinstance(value, list):
-            _replace_objects(node, have, before or [], value)
+        elif key in ("objects", "lights") and isinstance(value, list):
+            _replace_tables(node, key, have, before or [], value)
         elif isinstance(value, dict) and have is None and isinstance(
                 node, Table | tomlkit.TOMLDocument):
             changed = {k: v for k, v in value.items()
@@ -82,8 +83,8 @@ def _table(value: dict) -> Table:
     return t
 
 
-def _replace_objects(node, have, before: list, value: list) -> None:
-    """Objects added or removed: keep the tables of unchanged objects, write the others."""
+def _replace_tables(node, key: str, have, before: list, value: list) -> None:
+    """Objects (or lights) added or removed: keep the unchanged ones' tables, write the rest."""
     aot = tomlkit.aot()
     old_tables = list(have) if isinstance(have, AoT) else []
     for obj in value:
@@ -93,13 +94,24 @@ def _replace_objects(node, have, before: list, value: list) -> None:
             aot.append(old_tables[match])
         else:
             aot.append(_table(obj))
-    node["objects"] = aot
+    node[key] = aot
 
 
 def update_toml(text: str, old: Scene, new: Scene) -> str:
     """Return ``text`` (a scene file that loads as ``old``) edited to hold ``new``."""
     doc = tomlkit.parse(text)
-    _merge(doc, scene_to_dict(old), scene_to_dict(new))
+    before, after = scene_to_dict(old), scene_to_dict(new)
+    if "light" in doc and "lights" not in doc:  # the file's [light] is lights[0]
+        one = len(before.get("lights", [])) == 1 and len(after.get("lights", [])) == 1
+        if one:
+            _merge(doc["light"], before["lights"][0], after["lights"][0])
+        elif not _same(before.get("lights"), after.get("lights")):
+            del doc["light"]  # lights added or removed: written as [[lights]] below
+            before = {**before, "lights": []}
+        if one:
+            before = {k: v for k, v in before.items() if k != "lights"}
+            after = {k: v for k, v in after.items() if k != "lights"}
+    _merge(doc, before, after)
     return tomlkit.dumps(doc)
 
 
