@@ -66,7 +66,7 @@ def test_every_panel_fits_its_dock(qtbot, tmp_path, size):
                 continue
             for i in range(tb.count()):
                 text = tb.tabText(i)
-                if tb.tabRect(i).width() < tb.fontMetrics().horizontalAdvance(text):
+                if tb.tabRect(i).width() < tb.tabSizeHint(i).width() - 1:
                     cut.append(f"tab {text!r} elided")
         assert cut == []
         # the view keeps a useful size, and the three labelled spheres are in it

@@ -211,7 +211,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
             self.tabifyDockWidget(a, b)
         for d in (d_scene, d_transform, d_lobe, d_shader):
             d.raise_()
-        self._default_sizes = ([d_transform, d_lobe, d_shader], [420, 230, 200],
+        self._default_sizes = ([d_transform, d_lobe, d_shader], [420, 230, 270],
                                [d_scene, d_transform], [LEFT_WIDTH, 330])
         self._layout_sizes = self._default_sizes
         self.shading_panel.scope.currentTextChanged.connect(
@@ -233,6 +233,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
             self.tabifyDockWidget(d["Metrics"], d[name])
             d[name].show()
         d["Transform"].raise_()
+        d["Specular lobe"].setWindowTitle("Lobe")  # four tab names in a narrow column
         self._default_sizes = ([d["Shader"]], [190], [d["Scene"], d["Transform"]],
                                [LEFT_WIDTH, 305])
 
