@@ -82,6 +82,10 @@ def test_attributes_change_uniforms_only_the_program_count_stays():
     lit.material = "gold"
     lit.light = {"type": "point", "position": [1.0, 2.0, 3.0]}
     frames.append(_shot(pl))
+    lit.lights = [{"type": "point", "position": [1.0, 2.0, 3.0]},
+                  {"type": "directional", "direction": [1.0, 0.0, -1.0], "diffuse": [0, 0, 1]}]
+    frames.append(_shot(pl))
+    assert len(lit.lights) == 2 and lit.light.position == [1.0, 2.0, 3.0]
     assert counter.programs == 2
     # and they did change the picture: every (model, interpolation) pair looks different
     assert len({f.tobytes() for f in frames}) == len(frames)
@@ -277,3 +281,53 @@ def test_examples_by_name():
         vl.examples.scene("three_sphere")
     with pytest.raises(ValueError, match="no shipped material"):
         vl.examples.material("unobtainium")
+
+
+def test_the_default_light_follows_the_camera_a_given_one_stays_put():
+    """A sphere under the camera light looks the same from every side; under a world light
+    it does not (a fine sphere, so the tessellation's own change stays far below)."""
+    def views(**light):
+        pl = _plotter((160, 160))
+        vl.add_lit_mesh(pl, _sphere(128), **light)
+        first = _shot(pl).astype(int)
+        pl.camera.azimuth = 120.0
+        second = _shot(pl).astype(int)
+        pl.close()
+        return np.abs(first - second).mean()
+
+    follows = views()
+    fixed = views(light={"type": "point", "position": [1.5, 1.2, 2.0]})
+    assert follows < 0.5 and fixed > 10 * max(follows, 0.1), (follows, fixed)
+
+
+@pytest.mark.parametrize("interpolation", ["fragment", "vertex", "flat"])
+def test_show_edges_lights_the_surface_and_warns_that_the_edges_do_not_show(interpolation):
+    """With show_edges VTK adds a geometry shader; our varyings pass through it."""
+    plain = _plotter()
+    vl.add_lit_mesh(plain, _sphere(), preset="gold", interpolation=interpolation)
+    expected = _shot(plain)
+    pl = _plotter()
+    with pytest.warns(UserWarning, match="edges do not show"):
+        vl.add_lit_mesh(pl, _sphere(), preset="gold", interpolation=interpolation, show_edges=True)
+    # the same lit surface (measured: at most 4 pixels differ, by 1/255)
+    assert np.abs(_shot(pl).astype(int) - expected).max() <= 1
+    plain.close()
+    pl.close()
+
+
+def test_a_dropped_handle_keeps_lighting_and_a_closed_plotter_frees_everything():
+    import gc
+    import weakref
+
+    pl = _plotter()
+    actor = pl.add_mesh(_sphere())
+    vl.apply_lighting(actor, pl, kd=[1.0, 0.0, 0.0], ka=[0, 0, 0], ks=[0, 0, 0])  # handle dropped
+    gc.collect()
+    img = _shot(pl)
+    assert vl.lighting_of(actor) is not None
+    assert img[100, 100, 0] > 100 and img[100, 100, 1] == 0  # still our red lighting
+    handle = weakref.ref(vl.lighting_of(actor))
+    pl.close()
+    del pl, actor
+    gc.collect()
+    assert handle() is None

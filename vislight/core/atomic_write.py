@@ -29,7 +29,7 @@ import stat
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
-from vislight.core.errors import OutputError
+from vislight.core.errors import MAX_ECHO, OutputError, show
 
 #: temporary files being written now (str paths); removed on success, failure or signal
 _LIVE: set[str] = set()
@@ -45,15 +45,10 @@ _KINDS = (
 )
 
 
-def shown(path: str | os.PathLike, limit: int = 200) -> str:
-    """``path`` as text for a message, at most ``limit`` characters (middle elided)."""
+def shown(path: str | os.PathLike, limit: int = MAX_ECHO) -> str:
+    """``path`` as text for a message (:func:`vislight.core.errors.show`: escaped, clipped)."""
     text = os.fspath(path)
-    text = text if isinstance(text, str) else os.fsdecode(text)
-    text = text.encode("unicode_escape").decode("ascii") if not text.isprintable() else text
-    if len(text) <= limit:
-        return text
-    half = (limit - 3) // 2
-    return f"{text[:half]}...{text[-half:]}"
+    return show(text if isinstance(text, str) else os.fsdecode(text), limit)
 
 
 def _where(path, option: str | None) -> str:
@@ -198,6 +193,15 @@ def live_temporaries() -> list[str]:
     return sorted(_LIVE)
 
 
+def _chmod(path: str, mode: int) -> None:
+    """chmod, where the filesystem keeps modes (vfat, some network mounts refuse or ignore)."""
+    try:
+        os.chmod(path, mode)
+    except OSError as exc:
+        if exc.errno not in (errno.EPERM, errno.ENOTSUP, errno.EOPNOTSUPP, errno.EINVAL):
+            raise
+
+
 def _finish(tmp: str, target: Path, where: str) -> None:
     """Give ``tmp`` the mode (and owner) it should have, sync it, rename it over ``target``."""
     try:
@@ -210,9 +214,9 @@ def _finish(tmp: str, target: Path, where: str) -> None:
             raise OutputError(f"{kind}, not a regular file: it is left alone", where)
         with contextlib.suppress(OSError):
             os.chown(tmp, st.st_uid if os.geteuid() == 0 else -1, st.st_gid)
-        os.chmod(tmp, stat.S_IMODE(st.st_mode))
+        _chmod(tmp, stat.S_IMODE(st.st_mode))
     else:
-        os.chmod(tmp, 0o666 & ~umask())
+        _chmod(tmp, 0o666 & ~umask())
     fd = os.open(tmp, os.O_RDONLY)
     try:
         os.fsync(fd)  # a full disk shows here at the latest, while the old file is whole
