@@ -235,7 +235,7 @@ def test_metrics_show_frames_builds_warnings_and_the_reference_error(gui_window)
     win.viewport.render_now()
     assert mp.compare_now()
     assert mp.comparison.error.mean > 2.0
-    assert "the same: every object uses the inverse transpose" in mp.error_text.text()
+    assert "the same: every object uses\n  the inverse transpose" in mp.error_text.text()
 
 
 def test_screenshot_command_writes_the_window(qtbot, tmp_path):

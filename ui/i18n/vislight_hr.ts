@@ -153,12 +153,20 @@ prevođenja     {4}</translation>
         <translation>(pogreška teselacije i interpolacije):</translation>
     </message>
     <message>
-        <source>vs the correct lighting (inverse-transpose normals):</source>
-        <translation>prema ispravnom osvjetljenju (normale inverznom transpozicijom):</translation>
+        <source>vs the correct lighting</source>
+        <translation>prema ispravnom osvjetljenju</translation>
     </message>
     <message>
-        <source>  the same: every object uses the inverse transpose</source>
-        <translation>  isto: svaki objekt koristi inverznu transpoziciju</translation>
+        <source>(inverse-transpose normals):</source>
+        <translation>(normale inverznom transpozicijom):</translation>
+    </message>
+    <message>
+        <source>  the same: every object uses</source>
+        <translation>  isto: svaki objekt koristi</translation>
+    </message>
+    <message>
+        <source>  the inverse transpose</source>
+        <translation>  inverznu transpoziciju</translation>
     </message>
     <message>
         <source>no reference: {0}</source>

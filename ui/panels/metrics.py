@@ -147,10 +147,11 @@ class QtMetricsPanel(QtPanel):
         lines = [tr("in 1/255, {0} px{1}").format(f"{comp.error.pixels:,}", size_note),
                  tr("vs the exact surface, lit the same way"),
                  tr("(tessellation and interpolation error):"), stats(comp.error),
-                 tr("vs the correct lighting (inverse-transpose normals):"),
+                 tr("vs the correct lighting"), tr("(inverse-transpose normals):"),
                  stats(correct.error) if correct is not None
-                 else tr("  the same: every object uses the inverse transpose")]
-        self._result_text = "\n".join(lines)
+                 else tr("  the same: every object uses"),
+                 "" if correct is not None else tr("  the inverse transpose")]
+        self._result_text = "\n".join(x for x in lines if x)
         self.error_text.setText(self._result_text)
         self.error_map.show_map(err, "max over channels")
         if self.overlay_box.isChecked():
