@@ -17,7 +17,6 @@ import sys
 from pathlib import Path
 
 import pytest
-from gui_support import gui_window  # noqa: F401 - the fixture
 
 ROOT = Path(__file__).resolve().parent.parent
 spec = importlib.util.spec_from_file_location("translations", ROOT / "scripts" / "translations.py")
@@ -170,7 +169,7 @@ def untranslated(win, lesson_texts: list[str]) -> list[tuple[str, str]]:
     return bad
 
 
-def test_no_english_left_in_the_croatian_window(gui_window, qtbot):  # noqa: F811
+def test_no_english_left_in_the_croatian_window(gui_window, qtbot):
     from PySide6 import QtWidgets
     from vislight_ui import translation
 
@@ -193,7 +192,7 @@ def test_no_english_left_in_the_croatian_window(gui_window, qtbot):  # noqa: F81
         translation.install(app, "en")
 
 
-def test_the_english_window_is_english(gui_window):  # noqa: F811
+def test_the_english_window_is_english(gui_window):
     win = gui_window()
     win.show_lessons(6)
     assert win.lessons.tasks_box.title() == "Try this"

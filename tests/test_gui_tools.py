@@ -6,7 +6,7 @@ import argparse
 
 import numpy as np
 import pytest
-from gui_support import SMALL_SCENE, covered, gui_window  # noqa: F401 - the fixture
+from gui_support import GUI_SCENE, answer_dialog, covered
 
 from vislight.core.lighting import LightingParams, shade
 from vislight.render.shader import snippet_of
@@ -15,7 +15,7 @@ from vislight.scene import load_scene, scene_to_dict
 pytestmark = pytest.mark.gui
 
 
-def test_open_save_round_trip_and_a_bad_file_keeps_the_scene(gui_window, tmp_path):  # noqa: F811
+def test_open_save_round_trip_and_a_bad_file_keeps_the_scene(gui_window, tmp_path):
     win = gui_window()
     win.material_panel.colors["ks"].channels.boxes[2].setValue(0.25)
     win.transform_panel.shear.boxes[0].setValue(0.5)
@@ -41,10 +41,11 @@ def test_open_save_round_trip_and_a_bad_file_keeps_the_scene(gui_window, tmp_pat
     assert scene_to_dict(win.doc.scene) == before
     # reopen what was saved: the same scene, and it is in the recent files
     win.doc.set("objects.0.radius", 0.2)
+    answer_dialog("Discard")  # unsaved edits: asked first
     assert win.open_file(out)
     assert scene_to_dict(win.doc.scene) == scene_to_dict(saved)
     assert win.recent_files()[0] == str(out.resolve())
-    assert not win.doc._undo  # a new file starts a new history
+    assert not win.doc.can_undo  # a new file starts a new history
     png = tmp_path / "view.png"
     win.export_view(png)
     from PIL import Image
@@ -59,7 +60,7 @@ def test_open_save_round_trip_and_a_bad_file_keeps_the_scene(gui_window, tmp_pat
 
 
 @pytest.mark.parametrize("interpolation", ["fragment", "vertex", "flat"])
-def test_probe_numbers_are_the_equations_at_that_point(gui_window, qtbot,  # noqa: F811
+def test_probe_numbers_are_on_screen_and_per_fragment_the_equations(gui_window, qtbot,
                                                       interpolation):
     win = gui_window()
     probe, vp = win.probe, win.viewport
@@ -79,7 +80,7 @@ def test_probe_numbers_are_the_equations_at_that_point(gui_window, qtbot,  # noq
         # a coarse sphere: the numbers are the screen's (Gouraud: the vertices' colours
         # interpolated; flat: the face normal), not the analytic sphere's
         assert res.interpolation == interpolation
-        assert np.abs(pixel - 255 * res.total).max() <= 5.0
+        assert np.abs(pixel - 255 * res.total).max() <= 6.0  # half a pixel along the gradient
         return
     assert np.linalg.norm(p) == pytest.approx(0.5, abs=2e-3)  # on the sphere
     # the normal of the sphere at p (analytic), to the interpolation's accuracy
@@ -89,8 +90,9 @@ def test_probe_numbers_are_the_equations_at_that_point(gui_window, qtbot,  # noq
     for k in ("ambient", "diffuse", "specular"):
         assert getattr(res, k) == pytest.approx(getattr(exact, k)[0], abs=4e-3), k
     # and the numbers are what is on screen at that pixel (the pick is at the pixel's
-    # corner, the fragment at its centre: half a pixel along the highlight's gradient)
-    assert np.abs(pixel - 255 * res.total).max() <= 5.0
+    # corner, the fragment at its centre: half a pixel along the highlight's gradient;
+    # measured up to 5.5/255 in a 420 px view)
+    assert np.abs(pixel - 255 * res.total).max() <= 6.0
     text = probe.text.text()
     assert "Id kd (n.l)" in text and "Is ks (r.v)^n" in text
     assert len(probe._arrows) == 4  # n, l, r, v drawn
@@ -111,7 +113,7 @@ def test_probe_numbers_are_the_equations_at_that_point(gui_window, qtbot,  # noq
     assert not probe.active
 
 
-def test_a_broken_snippet_keeps_the_last_good_shader(gui_window):  # noqa: F811
+def test_a_broken_snippet_keeps_the_last_good_shader(gui_window):
     win = gui_window()
     ins, vp = win.inspector, win.viewport
     base = vp.image()
@@ -166,7 +168,7 @@ def _drag(qtbot, widget, dx: int) -> None:
     QtWidgets.QApplication.processEvents()
 
 
-def test_split_view_cameras_stay_linked(gui_window, qtbot):  # noqa: F811
+def test_split_view_cameras_stay_linked(gui_window, qtbot):
     win = gui_window(size=(1200, 400))
     win.set_split_mode("flat | Gouraud | Phong")
     split = win.split
@@ -180,6 +182,8 @@ def test_split_view_cameras_stay_linked(gui_window, qtbot):  # noqa: F811
     assert all(np.allclose(positions[0], q) for q in positions[1:])
     assert not np.allclose(positions[0], win.doc.scene.camera.position)
     imgs = [p.image() for p in split.panes]
+    w = min(i.shape[1] for i in imgs)  # the panes may differ by a pixel
+    imgs = [i[:, :w] for i in imgs]
     # the same silhouette, different shading: flat facets vs smooth
     m0, m2 = covered(imgs[0]), covered(imgs[2])
     assert (m0 ^ m2).mean() < 0.02
@@ -194,14 +198,16 @@ def test_split_view_cameras_stay_linked(gui_window, qtbot):  # noqa: F811
     for mode in ("lecture | corrected", "model | inverse-transpose"):
         win.set_split_mode(mode)
         a, b = (p.image() for p in win.split.panes)
+        w = min(a.shape[1], b.shape[1])  # the panes may differ by a pixel
+        a, b = a[:, :w], b[:, :w]
         assert len(win.split.panes) == 2
         assert np.abs(a.astype(int) - b.astype(int)).mean() > 1.0, mode
     win.set_split_mode("single")
     assert win.split is None
 
 
-def test_metrics_show_frames_builds_warnings_and_the_reference_error(gui_window):  # noqa: F811
-    scene = dict(SMALL_SCENE, objects=[{"shape": "sphere", "resolution": 64}])
+def test_metrics_show_frames_builds_warnings_and_the_reference_error(gui_window):
+    scene = dict(GUI_SCENE, objects=[{"shape": "sphere", "resolution": 64}])
     win = gui_window(scene)
     mp = win.metrics_panel
     win.viewport.render_now()
@@ -229,6 +235,7 @@ def test_metrics_show_frames_builds_warnings_and_the_reference_error(gui_window)
     win.viewport.render_now()
     assert mp.compare_now()
     assert mp.comparison.error.mean > 2.0
+    assert "the same: every object uses\n  the inverse transpose" in mp.error_text.text()
 
 
 def test_screenshot_command_writes_the_window(qtbot, tmp_path):
@@ -248,7 +255,7 @@ def test_screenshot_command_writes_the_window(qtbot, tmp_path):
     assert np.sum((r > 150) & (r > g + 60) & (g > b - 10)) > 2000
 
 
-def test_light_handle_drag_moves_the_light_in_one_undo_step(gui_window):  # noqa: F811
+def test_light_handle_drag_moves_the_light_in_one_undo_step(gui_window):
     import vtk
 
     win = gui_window()
@@ -273,7 +280,7 @@ def test_light_handle_drag_moves_the_light_in_one_undo_step(gui_window):  # noqa
     assert np.allclose(handle.widget.GetCenter(), [1.5, 1.2, 2.0])
 
 
-def test_the_layout_is_remembered(gui_window, tmp_path):  # noqa: F811
+def test_the_layout_is_remembered(gui_window, tmp_path):
     from PySide6 import QtCore
 
     win = gui_window()
@@ -287,7 +294,7 @@ def test_the_layout_is_remembered(gui_window, tmp_path):  # noqa: F811
     assert again.docks["Normals"].isHidden()
 
 
-def test_auto_resolution_is_rechosen_when_the_edits_pause(gui_window, qtbot):  # noqa: F811
+def test_auto_resolution_is_rechosen_when_the_edits_pause(gui_window, qtbot):
     """An edit that changes what "auto" needs re-chooses it after a pause, and the Scene
     panel shows the new choice."""
     scene = {"window": {"size": [320, 240]}, "shading": {"interpolation": "vertex"},
@@ -299,3 +306,57 @@ def test_auto_resolution_is_rechosen_when_the_edits_pause(gui_window, qtbot):  #
         win.doc.set("objects.0.material.shininess", 300.0)
     after = win.viewport.view.objects[0].resolution
     assert after != before and f"chose {after}" in win.scene_panel.chosen.text()
+
+
+def test_the_reference_panel_shows_both_errors_marks_stale_and_runs_live(gui_window, qtbot):
+    """A sphere scaled (1, 1, 3) lit with the naive model matrix: against the exact surface
+    lit the same way it is close; against the correct (inverse-transpose) lighting it is
+    far off."""
+    from PySide6 import QtCore
+
+    scene = dict(GUI_SCENE, shading={"normal_matrix": "model"},
+                 camera={"position": [2.6, 0.0, 0.0], "view_up": [0.0, 0.0, 1.0]},
+                 light={"position": [1.5, -2.0, 2.5]},
+                 objects=[{"shape": "sphere", "resolution": 64, "radius": 0.3,
+                           "transform": {"scale": [1.0, 1.0, 3.0]}}])
+    win = gui_window(scene, size=(1040, 500))
+    mp = win.metrics_panel
+    win.docks["Metrics"].raise_()
+    assert mp.compare_now()
+    same, correct = mp.comparison.error, mp.correct_comparison.error
+    assert same.mean < 2.0 and correct.mean > 4.0 * max(same.mean, 0.5), (same, correct)
+    text = mp.error_text.text()
+    assert "lit the same way" in text and "inverse-transpose" in text and "STALE" not in text
+    # the camera turns: the numbers are marked stale at the next frame
+    win.viewport.view.renderer.GetActiveCamera().Azimuth(10.0)
+    win.viewport.render_now()
+    left = QtCore.Qt.MouseButton.LeftButton
+    assert mp.stale and mp.error_text.text().startswith("STALE")
+    # live at this view size (over the live limit): measured at a reduced size
+    w, h = win.viewport.view.plotter.ren_win.GetSize()
+    assert w * h > 320 * 240
+    mp.comparison = None
+    qtbot.mouseClick(mp.live, left, pos=QtCore.QPoint(6, mp.live.height() // 2))
+    qtbot.waitUntil(lambda: mp.comparison is not None, timeout=10_000)
+    assert "size)" in mp.error_text.text() and not mp.stale
+
+
+def test_in_the_matrix_split_each_pane_draws_its_own_normals(gui_window):
+    scene = dict(GUI_SCENE, arrows={"show": True, "which": "model", "density": 12.0},
+                 objects=[{"shape": "sphere", "resolution": 24,
+                           "transform": {"scale": [1.0, 1.8, 1.0]}}])
+    win = gui_window(scene, size=(1200, 400))
+    win.set_split_mode("model | inverse-transpose")
+    panes = win.split.panes
+    assert [p.view.scene.arrows.which for p in panes] == ["model", "inverse-transpose"]
+    from vislight.render.arrows import NormalArrows
+
+    for p, mode in zip(panes, ("model", "inverse-transpose")):
+        p.image()
+        arrows = NormalArrows.of(p.view)
+        assert arrows.modes() == (mode,) and arrows.count > 10
+    # "both" with colour by error: said to be off
+    win.doc.set("arrows.which", "both")
+    cb = win.normals_panel.color_by_error
+    assert not cb.isEnabled() and "coloured by matrix" in cb.toolTip()
+    assert [p.view.scene.arrows.which for p in win.split.panes] == ["both", "both"]

@@ -102,7 +102,7 @@
     </message>
     <message>
         <source>live (views up to {0}k px)</source>
-        <translation>uživo (prikazi do {0}k px)</translation>
+        <translation type="vanished">uživo (prikazi do {0}k px)</translation>
     </message>
     <message>
         <source>over the view</source>
@@ -128,7 +128,7 @@ prevođenja     {4}</translation>
     </message>
     <message>
         <source>view {0}x{1} is large: press Compare now</source>
-        <translation>prikaz {0}x{1} je velik: pritisni Usporedi sada</translation>
+        <translation type="vanished">prikaz {0}x{1} je velik: pritisni Usporedi sada</translation>
     </message>
     <message>
         <source>no reference: {0}</source>
@@ -137,7 +137,7 @@ prevođenja     {4}</translation>
     <message>
         <source>mean {0}  rmse {1}
 p99  {2}   max {3}   (1/255, {4} px)</source>
-        <translation>sred. {0}  rmse {1}
+        <translation type="vanished">sred. {0}  rmse {1}
 p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
@@ -334,7 +334,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>edit the scene&apos;s [shading], or the current object&apos;s override</source>
-        <translation>uređuj [shading] scene ili vlastitu postavku odabranog objekta</translation>
+        <translation type="vanished">uređuj [shading] scene ili vlastitu postavku odabranog objekta</translation>
     </message>
     <message>
         <source>applies to</source>
@@ -358,10 +358,11 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>objects {0} override some of these</source>
-        <translation>objekti {0} neke od ovih postavki zadaju sami</translation>
+        <translation type="vanished">objekti {0} neke od ovih postavki zadaju sami</translation>
     </message>
     <message>
         <source>scale</source>
+        <extracomment>rotation sliders: degrees per pixel of a drag (the slider&apos;s width would be ~2.4 deg/px)</extracomment>
         <translation>skaliranje</translation>
     </message>
     <message>
@@ -446,7 +447,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>pick a colour</source>
-        <extracomment>slider positions between the ends of a QtSliderEdit&apos;s range</extracomment>
+        <extracomment>slider positions between the ends of a QtSliderEdit&apos;s range value change per pixel of a mouse drag (None: Qt&apos;s, the slider&apos;s width spans the range)</extracomment>
         <translation>odaberi boju</translation>
     </message>
     <message>
@@ -483,7 +484,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>probe mode: click the surface (P); n white, l yellow, r cyan, v magenta</source>
-        <translation>sonda: klikni na plohu (P); n bijela, l žuta, r cijan, v magenta</translation>
+        <translation type="vanished">sonda: klikni na plohu (P); n bijela, l žuta, r cijan, v magenta</translation>
     </message>
     <message>
         <source>(no point probed)</source>
@@ -499,11 +500,11 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>About vislight</source>
-        <translation type="vanished">O programu vislight</translation>
+        <translation>O programu vislight</translation>
     </message>
     <message>
         <source>Reset &amp;layout</source>
-        <translation type="vanished">Vrati &amp;raspored</translation>
+        <translation>Vrati &amp;raspored</translation>
     </message>
     <message>
         <source>cannot redo: {0}</source>
@@ -535,7 +536,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>a left click on an object shows n, l, r, v there and the terms of I = Ia ka + Id kd (n.l) + Is ks (r.v)^n</source>
-        <translation type="vanished">lijevi klik na objekt pokazuje n, l, r, v u toj točki i članove od I = Ia ka + Id kd (n.l) + Is ks (r.v)^n</translation>
+        <translation>lijevi klik na objekt pokazuje n, l, r, v u toj točki i članove od I = Ia ka + Id kd (n.l) + Is ks (r.v)^n</translation>
     </message>
     <message>
         <source>point: l points from the surface to the light&apos;s position; directional: l is the same everywhere</source>
@@ -591,7 +592,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>&amp;About vislight</source>
-        <translation type="vanished">&amp;O programu vislight</translation>
+        <translation>&amp;O programu vislight</translation>
     </message>
     <message>
         <source>Specular lobe</source>
@@ -603,7 +604,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>probe mode (P): click the surface</source>
-        <translation type="vanished">sonda (P): klikni na plohu</translation>
+        <translation>sonda (P): klikni na plohu</translation>
     </message>
     <message>
         <source>model | inverse transpose</source>
@@ -611,7 +612,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>error: {0}</source>
-        <translation>pogreška: {0}</translation>
+        <translation type="vanished">pogreška: {0}</translation>
     </message>
     <message>
         <source>cannot open {0}: see docs/gui.md</source>
@@ -631,7 +632,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>(no label)</source>
-        <translation type="vanished">(bez imena)</translation>
+        <translation>(bez imena)</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
@@ -671,7 +672,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>Keyboard shortcuts</source>
-        <translation type="vanished">Prečaci tipkovnice</translation>
+        <translation>Prečaci tipkovnice</translation>
     </message>
     <message>
         <source>the lecture model uses 0.5 kd, not the light&apos;s colour</source>
@@ -687,7 +688,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>&amp;About</source>
-        <translation>&amp;O programu</translation>
+        <translation type="vanished">&amp;O programu</translation>
     </message>
     <message>
         <source>cannot save {0}: {1}</source>
@@ -800,7 +801,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>arrows: n white, l yellow, r cyan, v magenta</source>
-        <translation type="vanished">strelice: n bijela, l žuta, r cijan, v magenta</translation>
+        <translation>strelice: n bijela, l žuta, r cijan, v magenta</translation>
     </message>
     <message>
         <source>all objects: the scene&apos;s [shading]; this object: the selected object&apos;s override (objects that override a field keep their own value)</source>
@@ -812,7 +813,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>&amp;New</source>
-        <translation type="vanished">&amp;Nova</translation>
+        <translation>&amp;Nova</translation>
     </message>
     <message>
         <source>the Lambert model has no specular term</source>
@@ -820,7 +821,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>&amp;Documentation</source>
-        <translation type="vanished">&amp;Dokumentacija</translation>
+        <translation>&amp;Dokumentacija</translation>
     </message>
     <message>
         <source>Transform</source>
@@ -888,7 +889,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>&amp;Keyboard shortcuts</source>
-        <translation type="vanished">&amp;Prečaci tipkovnice</translation>
+        <translation>&amp;Prečaci tipkovnice</translation>
     </message>
     <message>
         <source>Split view</source>
@@ -927,6 +928,11 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
         <translation>Program za sjenčanje</translation>
     </message>
     <message>
+        <source>Lobe</source>
+        <extracomment>the left column&apos;s width at a first start (the Light panel&apos;s rows need about 352 px) the questions and answers of the &quot;unsaved changes&quot; dialogs (one place, for tr()) ``ask_unsaved(text) -&gt; &quot;save&quot; | &quot;discard&quot; | &quot;cancel&quot;`` (a dialog by default)</extracomment>
+        <translation>Lobe</translation>
+    </message>
+    <message>
         <source>&amp;File</source>
         <translation>&amp;Datoteka</translation>
     </message>
@@ -936,7 +942,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>Restore {0}?</source>
-        <translation>Vratiti {0}?</translation>
+        <translation type="vanished">Vratiti {0}?</translation>
     </message>
     <message>
         <source>ks: the material&apos;s specular coefficient (per RGB channel), in Is ks (r.v)^n</source>
@@ -952,7 +958,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>label</source>
-        <translation type="vanished">ime</translation>
+        <translation>ime</translation>
     </message>
     <message>
         <source>a name for the object, shown in the list and in the view</source>
@@ -968,7 +974,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>Object &amp;labels in the view</source>
-        <translation type="vanished">&amp;Imena objekata u prikazu</translation>
+        <translation>&amp;Imena objekata u prikazu</translation>
     </message>
     <message>
         <source>Scene</source>
@@ -986,7 +992,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     <message>
         <source>vislight: a lab for the Phong illumination model.
 Our GLSL lighting in VTK, exact reference renders, normals and transforms.</source>
-        <translation>vislight: laboratorij za Phongov model osvjetljavanja.
+        <translation type="vanished">vislight: laboratorij za Phongov model osvjetljavanja.
 Naše GLSL osvjetljavanje u VTK-u, točne referentne slike, normale i transformacije.</translation>
     </message>
     <message>
@@ -999,16 +1005,86 @@ Naše GLSL osvjetljavanje u VTK-u, točne referentne slike, normale i transforma
     </message>
     <message>
         <source>Errors and warnings of this session (View &gt; Messages)</source>
-        <translation type="vanished">Pogreške i upozorenja ove sesije (Prikaz &gt; Poruke)</translation>
+        <translation>Pogreške i upozorenja ove sesije (Prikaz &gt; Poruke)</translation>
+    </message>
+    <message>
+        <source>Lambert: no specular term, no lobe</source>
+        <extracomment>exponents drawn in grey for comparison</extracomment>
+        <translation>Lambert: nema zrcalnog člana, nema režnja</translation>
+    </message>
+    <message>
+        <source>Blinn-Phong (n.h)^n, n = {0}: angle between n and h; half-max {1} deg</source>
+        <translation>Blinn-Phong (n.h)^n, n = {0}: kut između n i h; poluširina {1}°</translation>
+    </message>
+    <message>
+        <source>lecture: n fixed at 8</source>
+        <translation>predavanje: n je fiksno 8</translation>
+    </message>
+    <message>
+        <source>cos^n ({0}): half-maximum width {1} deg</source>
+        <translation>cos^n ({0}): širina na pola maksimuma {1}°</translation>
     </message>
     <message>
         <source>angle between r and v (degrees)</source>
-        <extracomment>exponents drawn in grey for comparison</extracomment>
         <translation>kut između r i v (stupnjevi)</translation>
     </message>
     <message>
         <source>cos^n for n = {0}: half-maximum width {1} deg</source>
-        <translation>cos^n za n = {0}: širina na pola visine {1}°</translation>
+        <translation type="vanished">cos^n za n = {0}: širina na pola visine {1}°</translation>
+    </message>
+    <message>
+        <source>live (reduced size above {0}k px)</source>
+        <translation>uživo (smanjena veličina iznad {0}k px)</translation>
+    </message>
+    <message>
+        <source>STALE: the camera moved since (Compare again)
+</source>
+        <translation>ZASTARJELO: kamera se pomaknula (Usporedi ponovno)
+</translation>
+    </message>
+    <message>
+        <source>  (at 1/{0} size)</source>
+        <translation>  (na 1/{0} veličine)</translation>
+    </message>
+    <message>
+        <source>  mean {0}  rmse {1}  p99 {2}  max {3}</source>
+        <translation>  srednja {0}  rmse {1}  p99 {2}  maks {3}</translation>
+    </message>
+    <message>
+        <source>in 1/255, {0} px{1}</source>
+        <translation>u 1/255, {0} px{1}</translation>
+    </message>
+    <message>
+        <source>vs the exact surface, lit the same way</source>
+        <translation>prema točnoj plohi, osvijetljenoj na isti način</translation>
+    </message>
+    <message>
+        <source>(tessellation and interpolation error):</source>
+        <translation>(pogreška teselacije i interpolacije):</translation>
+    </message>
+    <message>
+        <source>vs the correct lighting</source>
+        <translation>prema ispravnom osvjetljenju</translation>
+    </message>
+    <message>
+        <source>(inverse-transpose normals):</source>
+        <translation>(normale inverznom transpozicijom):</translation>
+    </message>
+    <message>
+        <source>  the same: every object uses</source>
+        <translation>  isto: svaki objekt koristi</translation>
+    </message>
+    <message>
+        <source>  the inverse transpose</source>
+        <translation>  inverznu transpoziciju</translation>
+    </message>
+    <message>
+        <source>off while both matrices are drawn: the arrows are coloured by matrix (legend in the view); pick one matrix to colour by angle error</source>
+        <translation>isključeno dok su nacrtane obje matrice: strelice su obojene po matrici (legenda u prikazu); odaberite jednu matricu za bojenje po kutnoj pogrešci</translation>
+    </message>
+    <message>
+        <source>colour each arrow by its angle to the exact normal (colour bar in the view)</source>
+        <translation>oboji svaku strelicu po kutu prema točnoj normali (traka boja u prikazu)</translation>
     </message>
 </context>
 </TS>

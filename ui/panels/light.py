@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from PySide6 import QtCore, QtWidgets
 from PySide6.QtCore import QT_TR_NOOP
+from vislight_ui.model_notes import TOOLTIPS, ignored
 from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.translation import tr
 from vislight_ui.widgets import QtColorEdit, QtVectorEdit, combo, set_combo, set_silently
@@ -39,7 +40,7 @@ class QtLightPanel(QtPanel):
     """The scene's lights and light model."""
 
     title = "Light"
-    watches = ("light", "lighting")
+    watches = ("light", "lighting", "shading", "objects")
 
     def __init__(self, doc, selection, parent=None):
         super().__init__(doc, selection, parent)
@@ -110,6 +111,9 @@ class QtLightPanel(QtPanel):
         g.addRow(tr("two-sided"), self.two_sided)
         outer.addWidget(model)
         outer.addStretch(1)
+        for name in ("type", "position", "direction", "attenuation", "cutoff", "exponent",
+                     "global_ambient", "local_viewer", "two_sided"):
+            getattr(self, name).setToolTip(TOOLTIPS[f"light.{name}"])
         self.refresh()
 
     # -- model -> widgets -------------------------------------------------------------
@@ -157,6 +161,15 @@ class QtLightPanel(QtPanel):
         finally:
             for w, b in zip(widgets, blocked):
                 w.blockSignals(b)
+        # a term no object's model uses is disabled, with the reason as its tooltip
+        models = {self.doc.scene.shading_for(i).model
+                  for i in range(len(self.doc.scene.objects))}
+        for name, edit in self.colors.items():
+            whys = {ignored(m, f"light.{name}") for m in models}
+            why = whys.pop() if len(whys) == 1 else None
+            edit.setEnabled(why is None and bool(lights))
+            tip = TOOLTIPS[f"light.{name}"]
+            edit.setToolTip(f"{tip}\n(disabled: {why})" if why else tip)
 
     # -- widgets -> model -------------------------------------------------------------
     def _key(self, name: str) -> str:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 from PySide6 import QtCore, QtWidgets
+from vislight_ui.model_notes import TOOLTIPS
 from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.translation import tr
 from vislight_ui.widgets import QtSliderEdit, QtVectorEdit, mono_label
@@ -54,6 +55,9 @@ def matrix_text(name: str, m: np.ndarray) -> str:
     return "\n".join((f"{name} = " if i == 0 else pad) + r for i, r in enumerate(rows))
 
 
+#: rotation sliders: degrees per pixel of a drag (the slider's width would be ~2.4 deg/px)
+ROTATE_DEG_PER_PX = 0.5
+
 class QtTransformPanel(QtPanel):
     """The current object's transform and the normal-matrix readout.
 
@@ -83,7 +87,7 @@ class QtTransformPanel(QtPanel):
         f.addRow(tr("shear"), self.shear)
         self.rotate = []
         for axis in range(3):
-            s = QtSliderEdit(-180.0, 180.0, decimals=1)
+            s = QtSliderEdit(-180.0, 180.0, decimals=1, gain=ROTATE_DEG_PER_PX)
             self.bind_slider(s, lambda: f"{self.obj_key}.transform.rotate",
                              lambda v, a=axis: self._on_rotate_change(a, v))
             f.addRow(tr("rotate {0}").format("xyz"[axis]), s)
@@ -100,6 +104,10 @@ class QtTransformPanel(QtPanel):
         f.addRow(self.errors)
         self._error_timer = QtCore.QTimer(self, singleShot=True, interval=300)
         self._error_timer.timeout.connect(self.update_errors)
+        for name in ("scale", "shear", "translate"):
+            getattr(self, name).setToolTip(TOOLTIPS[name])
+        for s in self.rotate:
+            s.setToolTip(TOOLTIPS["rotate"])
         self.refresh()
 
     def refresh(self) -> None:
