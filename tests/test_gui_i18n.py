@@ -17,7 +17,6 @@ import sys
 from pathlib import Path
 
 import pytest
-from gui_support import gui_window  # noqa: F401 - the fixture
 
 ROOT = Path(__file__).resolve().parent.parent
 spec = importlib.util.spec_from_file_location("translations", ROOT / "scripts" / "translations.py")
@@ -136,7 +135,8 @@ def core_messages(scene) -> set[str]:
 def untranslated(win, lesson_texts: list[str]) -> list[tuple[str, str]]:
     """The texts that are neither Croatian translations nor format words."""
     hr = {t for t in translations.messages().values() if t}
-    bare = {h.replace("&", "") for h in hr}
+    # Qt's own tool tip of an action: its text without "&" and a trailing "..."
+    bare = {h.replace("&", "").removesuffix("...") for h in hr}
     patterns = [re.compile("^" + re.sub(r"\\\{\d+\\\}", ".*?", re.escape(t)) + "$", re.S)
                 for t in hr if "{" in t]
     words = _format_words()
@@ -146,7 +146,8 @@ def untranslated(win, lesson_texts: list[str]) -> list[tuple[str, str]]:
             for lt in lesson_texts if "{" in lt]
 
     def ok(text: str) -> bool:
-        if text in hr or text.replace("&", "") in bare or any(p.match(text) for p in patterns):
+        if text in hr or text.replace("&", "").removesuffix("...") in bare \
+                or any(p.match(text) for p in patterns):
             return True
         if any(text in lt or _plain(text).strip() in _plain(lt) for lt in lesson_texts):
             return True
@@ -168,8 +169,7 @@ def untranslated(win, lesson_texts: list[str]) -> list[tuple[str, str]]:
     return bad
 
 
-@pytest.mark.xfail(strict=True, reason="the GUI's own strings are wrapped in tr() after the merge")
-def test_no_english_left_in_the_croatian_window(gui_window, qtbot):  # noqa: F811
+def test_no_english_left_in_the_croatian_window(gui_window, qtbot):
     from PySide6 import QtWidgets
     from vislight_ui import translation
 
@@ -182,7 +182,7 @@ def test_no_english_left_in_the_croatian_window(gui_window, qtbot):  # noqa: F81
         win.show_lessons(6)
         win.render_all()
         les = load_lessons()
-        lesson_texts = [les[5].text["hr"], les[5].formula, les[5].live, les[5].title["hr"],
+        lesson_texts = [les[5].text["hr"], les[5].formula, les[5].live["hr"], les[5].title["hr"],
                         *[t.text["hr"] for t in les[5].tasks],
                         *[f"{x.number}. {x.title['hr']}" for x in les]]
         bad = untranslated(win, lesson_texts)
@@ -192,7 +192,7 @@ def test_no_english_left_in_the_croatian_window(gui_window, qtbot):  # noqa: F81
         translation.install(app, "en")
 
 
-def test_the_english_window_is_english(gui_window):  # noqa: F811
+def test_the_english_window_is_english(gui_window):
     win = gui_window()
     win.show_lessons(6)
     assert win.lessons.tasks_box.title() == "Try this"

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import pytest
-from gui_support import gui_window  # noqa: F401 - the fixture
 
 from vislight.lessons import load_lessons
 from vislight.scene import scene_to_dict
@@ -17,7 +16,7 @@ def _ticks(panel) -> list[bool]:
     return [b.isChecked() for b in panel.task_boxes]
 
 
-def test_every_task_is_ticked_in_the_dock_when_done_through_the_document(gui_window):  # noqa: F811
+def test_every_task_is_ticked_in_the_dock_when_done_through_the_document(gui_window):
     win = gui_window()
     for lesson in LESSONS:
         assert win.show_lessons(lesson.number)
@@ -39,7 +38,7 @@ def test_every_task_is_ticked_in_the_dock_when_done_through_the_document(gui_win
     assert "Lessons done: 12 of 12" in panel.progress.text()
 
 
-def test_ticks_follow_edits_undo_and_the_timer(gui_window, qtbot):  # noqa: F811
+def test_ticks_follow_edits_undo_and_the_timer(gui_window, qtbot):
     win = gui_window()
     win.show_lessons(7)
     panel = win.lessons
@@ -53,7 +52,7 @@ def test_ticks_follow_edits_undo_and_the_timer(gui_window, qtbot):  # noqa: F811
     assert "Tasks done: 1 of 3" in panel.progress.text()
 
 
-def test_next_previous_reset_and_remembered_lesson(gui_window):  # noqa: F811
+def test_next_previous_reset_and_remembered_lesson(gui_window):
     win = gui_window()
     win.show_lessons(4)
     panel = win.lessons
@@ -74,7 +73,7 @@ def test_next_previous_reset_and_remembered_lesson(gui_window):  # noqa: F811
     assert not panel.prev_button.isEnabled() or panel.lesson.number > 1
 
 
-def test_the_live_formula_follows_the_probe(gui_window):  # noqa: F811
+def test_the_live_formula_follows_the_probe(gui_window):
     win = gui_window(size=(1040, 500))
     win.show_lessons(4)
     panel = win.lessons
@@ -91,7 +90,7 @@ def test_the_live_formula_follows_the_probe(gui_window):  # noqa: F811
     assert f"{ndl:.3f}" in panel.live.text()
 
 
-def test_a_lesson_does_not_silently_replace_unsaved_work(gui_window):  # noqa: F811
+def test_a_lesson_does_not_silently_replace_unsaved_work(gui_window):
     win = gui_window()
     win.doc.set("objects.0.radius", 0.3)
     assert win.doc.dirty

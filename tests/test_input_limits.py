@@ -1,6 +1,6 @@
 """Issue 11, the input side: the whole bad-input corpus through every entry point, limits.
 
-Every command that reads a scene (render, compare, normals, transforms, run, gui) goes
+Every command that reads a scene (render, compare, normals, transforms, run, gui, paraview) goes
 through :func:`vislight.render.preflight.load_checked`; each corpus file must give the same
 one line and exit 2 through each of them, in-process and (a sample of every class) as a
 real subprocess. Then the inputs the corpus cannot hold as files: FIFOs, /dev/zero, a 50 MB
@@ -31,10 +31,11 @@ def argv_for(command: str, scene: str, out: Path) -> list[str]:
         "transforms": ["transforms", scene, "--quick", "-o", str(out / "t")],
         "run": ["run", "--headless", scene, "-o", str(out / "r")],
         "gui": ["gui", scene, "--screenshot", str(out / "g.png")],
+        "paraview": ["paraview", scene, "-o", str(out / "p.py")],
     }[command]
 
 
-ENTRY_POINTS = ["render", "compare", "normals", "transforms", "run", "gui"]
+ENTRY_POINTS = ["render", "compare", "normals", "transforms", "run", "gui", "paraview"]
 
 
 @pytest.mark.parametrize("command", ENTRY_POINTS)
@@ -81,7 +82,7 @@ def test_a_sample_of_every_class_as_a_real_subprocess(name, tmp_path):
     check_error(path, proc.returncode, proc.stderr, out, path.read_bytes())
 
 
-@pytest.mark.parametrize("command", ["compare", "normals", "transforms", "run", "gui"])
+@pytest.mark.parametrize("command", ["compare", "normals", "transforms", "run", "gui", "paraview"])
 def test_the_scenes_run_and_gui_used_to_draw_are_refused_by_real_subprocesses(command, tmp_path):
     """A light on the surface, a sphere of radius 0, a plane of negative size: every command."""
     for name in ("light_on_surface", "sphere_radius_zero", "plane_negative_size",

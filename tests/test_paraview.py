@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -34,27 +35,71 @@ PVBATCH = shutil.which("pvbatch")
 needs_paraview = pytest.mark.skipif(
     PVBATCH is None, reason="ParaView is not installed (Debian: apt-get install paraview)")
 TIMES: dict[str, float] = {}
+#: a pvbatch whose GLX window could not open the display ("bad X server connection",
+#: before any of our code runs) is started again, at most this many times
+X_RETRIES = 2
+
+
+_DISPLAY: list[str] = []  # the private X server of this module, once started
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _private_xvfb():
+    """One Xvfb for ParaView's GLX windows, on a display number no one else uses.
+
+    This machine's displays are shared with other jobs that start and stop their own
+    servers (pytest-xvfb's included), and a pvbatch on one of them now and then lost its
+    connection; a server of our own, on a free number, does not go away under us.
+    """
+    xvfb = shutil.which("Xvfb")
+    if PVBATCH is None or xvfb is None:
+        yield
+        return
+    proc = None
+    for n in range(400 + os.getpid() % 300, 1000):
+        if os.path.exists(f"/tmp/.X{n}-lock") or os.path.exists(f"/tmp/.X11-unix/X{n}"):
+            continue
+        proc = subprocess.Popen([xvfb, f":{n}", "-screen", "0", "1280x1024x24", "-nolisten",
+                                 "tcp"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        for _ in range(100):
+            if os.path.exists(f"/tmp/.X11-unix/X{n}") or proc.poll() is not None:
+                break
+            time.sleep(0.05)
+        if proc.poll() is None:
+            _DISPLAY.append(f":{n}")
+            break
+    try:
+        yield
+    finally:
+        _DISPLAY.clear()
+        if proc is not None and proc.poll() is None:
+            proc.terminate()
+            proc.wait(timeout=10)
 
 
 def _pv_env() -> dict:
     env = dict(os.environ)
     env.pop("VTK_DEFAULT_OPENGL_WINDOW", None)  # ours asks for EGL; ParaView's is GLX
+    if _DISPLAY:
+        env["DISPLAY"] = _DISPLAY[0]
+        env.pop("XAUTHORITY", None)
     return env
 
 
 def _pvbatch(cmd: list[str], tmp_path, timeout: int = 240) -> dict:
     """Run a pvbatch command line (under Xvfb); return the JSON line the script prints."""
-    if not os.environ.get("DISPLAY"):
+    if not _DISPLAY and not os.environ.get("DISPLAY"):
         cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", *cmd]
-    for attempt in range(2):
+    for _attempt in range(X_RETRIES + 1):
         t0 = time.perf_counter()
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
                               env=_pv_env(), cwd=tmp_path)
         wall = time.perf_counter() - t0
-        if proc.returncode == 0 or "bad X server connection" not in proc.stderr or attempt:
-            break  # retried once only when the X server refused the connection
+        if proc.returncode == 0 or "bad X server connection" not in proc.stderr:
+            break  # retried only when XOpenDisplay failed
     # a GLSL error makes pvbatch crash with no picture: the exit code says so
-    assert proc.returncode == 0, (cmd, proc.returncode, proc.stderr[-3000:])
+    errors = [ln for ln in proc.stderr.splitlines() if "ERR|" in ln or "rror" in ln]
+    assert proc.returncode == 0, (cmd, proc.returncode, errors[:20] or proc.stderr[-3000:])
     lines = [ln for ln in proc.stdout.splitlines() if ln.startswith("{")]
     assert lines, proc.stdout[-2000:]
     out = json.loads(lines[-1])
@@ -84,20 +129,23 @@ def test_replacements_are_our_glsl_files_with_the_uniforms_baked_in():
     world = object_matrix(scene.objects[0])
     reps = paraview_replacements(scene, 0, world)
     values, per_eye, program = record_uniforms(scene, 0, world)
-    assert per_eye == {"vlModelRel", "vlLight"}
-    assert len(reps) == len(PROGRAMS[program])
-    for rep, (stage, tag, _first, files) in zip(reps, PROGRAMS[program]):
+    assert per_eye == {"vlModelRel", "vlLightGeom", "vlViewer"}
+    # pvbatch draws surfaces without a geometry shader: that stage's pass-throughs stay out
+    drawn = [p for p in PROGRAMS[program] if p[0] != "geometry"]
+    assert len(reps) == len(drawn)
+    for rep, (stage, tag, _first, files) in zip(reps, drawn):
         assert rep["type"] == stage and rep["original"] == tag
         for f in files:  # every shipped GLSL file, verbatim: one set of sources
             assert glsl(f) in rep["replacement"]
     text = "\n".join(r["replacement"] for r in reps)
     for name in values:  # no uniform is left for ParaView to set
         assert f"uniform {name}" not in text
-        assert f"const float {name} =" in text or f" {name}_w =" in text or \
-            f"#define {name} " in text or f" {name} =" in text, name
+        baked = rf"const \w+ {name}(_w)?(\[\d+\])? = |#define {name} "
+        assert re.search(baked, text), name
     # the shininess and the normal matrix of the (1, 1, 3) scale are baked in
     assert "const float vlShininess = 30.0;" in text
-    assert "vec4 vlLight = vec4(" in text
+    assert "const mat4 vlLightGeom[8] = mat4[8](mat4(" in text  # the lights, view space
+    assert "const vec4 vlViewer = vec4(0.0, 0.0, 0.0, 1.0);" in text  # a local viewer: a flag
 
 
 def test_vertex_and_flat_scenes_use_the_gouraud_flat_program():

@@ -10,8 +10,11 @@ from __future__ import annotations
 from pathlib import Path
 
 from PySide6 import QtCore, QtGui, QtWidgets
+from PySide6.QtCore import QT_TR_NOOP
 from vislight_ui.light_handles import LightHandles
 from vislight_ui.lobe import QtLobePlot
+from vislight_ui.message_log import QtMessageLog, button_text
+from vislight_ui.model_notes import EQUATION, object_name
 from vislight_ui.panels.base import QtSelection
 from vislight_ui.panels.light import QtLightPanel
 from vislight_ui.panels.material import QtMaterialPanel
@@ -23,16 +26,42 @@ from vislight_ui.panels.transform import QtTransformPanel
 from vislight_ui.probe import QtProbePanel
 from vislight_ui.shader_inspector import QtShaderInspector
 from vislight_ui.split_view import SPLIT_MODES, QtSplitView
+from vislight_ui.translation import tr
+from vislight_ui.view_marks import ViewMarks
 from vislight_ui.viewport import QtViewport
+from vislight_ui.widgets import QtInputManners
 
 from vislight.core.errors import VislightError
 from vislight.render.arrows import NormalArrows
 from vislight.render.preflight import load_checked
-from vislight.scene import SceneDocument, autosave, get_value
+from vislight.scene import SceneDocument, autosave
 
 SCENE_FILTER = "Scenes (*.toml);;All files (*)"
 PNG_FILTER = "PNG images (*.png)"
 MAX_RECENT = 8
+#: the docks' names (keys of ``QtMainWindow.docks``), shown through tr()
+DOCK_NAMES = (QT_TR_NOOP("Scene"), QT_TR_NOOP("Shading"), QT_TR_NOOP("Material"),
+              QT_TR_NOOP("Light"), QT_TR_NOOP("Transform"), QT_TR_NOOP("Normals"),
+              QT_TR_NOOP("Metrics"), QT_TR_NOOP("Specular lobe"), QT_TR_NOOP("Probe"),
+              QT_TR_NOOP("Shader"))
+#: the left column's width at a first start (the Light panel's rows need about 352 px)
+LEFT_WIDTH = 360
+
+#: the questions and answers of the "unsaved changes" dialogs (one place, for tr())
+ASK = {
+    "title": "Unsaved changes",
+    "unsaved": "{name} has unsaved changes.\n{action} replaces them.",
+    "detail": "Save them first, discard them, or cancel and keep working?",
+    "open": "Opening {path}",
+    "new": "A new scene",
+    "quit": "Quitting vislight",
+    "restore_title": "Restore unsaved work",
+    "restore": "Restore {what}?",
+    "restore_replaces": "It replaces {current} in this window (no file is changed until you "
+                        "save). Declining forgets the kept copy.",
+    "restore_yes": "Restore",
+    "restore_no": "Discard the copy",
+}
 
 
 class QtMainWindow(QtWidgets.QMainWindow):
@@ -64,44 +93,86 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.split_mode = "single"
         # every SceneView carries its normals overlay, driven by the scene's [arrows] table
         self.arrows = NormalArrows.of(self.viewport.view)
+        self.marks = ViewMarks()  # selection outline, object labels, "all terms off"
+        self.marks.attach(self.viewport.view)
 
-        self._view_ok = True
-        self._good_scene = doc.scene
         self._first_frame_done = False
+        self.ask_on_close = True  # False: close keeps unsaved work as a recovery, silently
+        #: ``ask_unsaved(text) -> "save" | "discard" | "cancel"`` (a dialog by default)
+        self.ask_unsaved = self._ask_unsaved_dialog
+        self._kept_sources: set = set()  # recovery slots this window wrote
+        # one writer: the document asks the view whether it can draw an edit before it
+        # commits it (no edit is committed and then taken back)
+        self.doc.checks.append(
+            lambda scene, key: self.viewport.check_scene(scene, key, self.doc.base_dir))
+        self.doc.saved.connect(self._on_doc_saved)
+        self.doc.history_changed.connect(self._update_title)
         self.light_handles = LightHandles(self.viewport, doc, self.show_error)
 
         self.panels = []
         self.docks: dict[str, QtWidgets.QDockWidget] = {}
+        self.headers: dict[str, QtWidgets.QLabel] = {}
+        self._compact = False
         # the views follow the document before the panels do (a panel may show what the
         # view chose, e.g. an "auto" resolution)
         self.doc.changed.connect(self._on_doc_change)
         self._build_panels()
+        self._build_log()
         self._build_menus()
         self._build_status()
         self.viewport.rendered.connect(self._on_frame)
+        self.selection.changed.connect(self._on_selection_change)
+        self._update_dock_titles()
+        self._default_state = self.saveState()  # View > Reset layout
         self._restore_layout()
         self._update_title()
         self._keep_timer = QtCore.QTimer(self)  # a crash loses at most a minute of edits
         self._keep_timer.setInterval(60_000)
         self._keep_timer.timeout.connect(lambda: self.doc.dirty and self.keep_unsaved())
         self._keep_timer.start()
+        self._manners = QtInputManners(self)
+        QtWidgets.QApplication.instance().installEventFilter(self._manners)
 
     # -- building -----------------------------------------------------------------------
-    def _dock(self, name: str, widget: QtWidgets.QWidget, area) -> QtWidgets.QDockWidget:
-        dock = QtWidgets.QDockWidget(name, self)
+    def _dock(self, name: str, widget: QtWidgets.QWidget, area,
+              scroll: bool = True) -> QtWidgets.QDockWidget:
+        """A dock holding ``widget`` under a header line (which object it edits).
+
+        The panel sits in a scroll area; ``scroll=False``: the widget scrolls its own parts,
+        and its buttons stay in sight.
+        """
+        dock = QtWidgets.QDockWidget(tr(name), self)  # the name: one of DOCK_NAMES
         dock.setObjectName(f"dock-{name.lower().replace(' ', '-')}")
-        scroll = QtWidgets.QScrollArea()
-        scroll.setWidgetResizable(True)
-        scroll.setWidget(widget)
-        dock.setWidget(scroll)
+        body = QtWidgets.QWidget()
+        lay = QtWidgets.QVBoxLayout(body)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.setSpacing(0)
+        header = QtWidgets.QLabel("")
+        header.setObjectName("panel-header")
+        header.setStyleSheet("QLabel { font-weight: bold; padding: 2px 6px; }")
+        header.hide()
+        lay.addWidget(header)
+        if scroll:
+            area_ = QtWidgets.QScrollArea()
+            area_.setWidgetResizable(True)
+            area_.setFrameShape(QtWidgets.QFrame.Shape.NoFrame)
+            area_.setWidget(widget)
+            lay.addWidget(area_, 1)
+        else:
+            lay.addWidget(widget, 1)
+        dock.setWidget(body)
         self.addDockWidget(area, dock)
         self.docks[name] = dock
+        self.headers[name] = header
         return dock
+
+    def scroll_area(self, name: str) -> QtWidgets.QScrollArea | None:
+        """The scroll area around a dock's panel (None for a dock without one)."""
+        return self.docks[name].widget().findChild(QtWidgets.QScrollArea)
 
     def _build_panels(self) -> None:
         left = QtCore.Qt.DockWidgetArea.LeftDockWidgetArea
         right = QtCore.Qt.DockWidgetArea.RightDockWidgetArea
-        bottom = QtCore.Qt.DockWidgetArea.BottomDockWidgetArea
         vp = self.viewport
         self.scene_panel = QtScenePanel(
             self.doc, self.selection, lambda i: _object_attr(vp, i, "resolution"))
@@ -124,22 +195,54 @@ class QtMainWindow(QtWidgets.QMainWindow):
                   self.probe, self.inspector):
             p.error.connect(self.show_error)
             self.panels.append(p)
+        # the left column: what the scene is and how it is lit, one panel at a time (each
+        # gets the column's whole height: nothing cut off at 1024x700); the right column:
+        # the transform and the measures above, the lobe below; the probe's table and the
+        # shader editor in a short strip under the view
         d_scene = self._dock("Scene", self.scene_panel, left)
-        self._dock("Shading", self.shading_panel, left)
+        d_shading = self._dock("Shading", self.shading_panel, left)
         d_material = self._dock("Material", self.material_panel, left)
         d_light = self._dock("Light", self.light_panel, left)
         d_transform = self._dock("Transform", self.transform_panel, right)
         d_normals = self._dock("Normals", self.normals_panel, right)
         d_metrics = self._dock("Metrics", self.metrics_panel, right)
         d_lobe = self._dock("Specular lobe", self.lobe, right)
+        bottom = QtCore.Qt.DockWidgetArea.BottomDockWidgetArea
+        corner = QtCore.Qt.Corner
+        self.setCorner(corner.BottomLeftCorner, left)  # the strip is under the view only
+        self.setCorner(corner.BottomRightCorner, right)
         d_probe = self._dock("Probe", self.probe, bottom)
-        d_shader = self._dock("Shader", self.inspector, bottom)
-        for a, b in ((d_material, d_light), (d_transform, d_normals), (d_metrics, d_lobe),
-                     (d_probe, d_shader)):
+        d_shader = self._dock("Shader", self.inspector, bottom, scroll=False)
+        for a, b in ((d_scene, d_shading), (d_shading, d_material), (d_material, d_light),
+                     (d_transform, d_normals), (d_normals, d_metrics), (d_probe, d_shader)):
             self.tabifyDockWidget(a, b)
-            a.raise_()
-        d_lobe.raise_()
-        self._default_sizes = ([d_probe], [235], [d_scene, d_transform], [360, 330])
+        for d in (d_scene, d_transform, d_lobe, d_shader):
+            d.raise_()
+        self._default_sizes = ([d_transform, d_lobe, d_shader], [420, 230, 270],
+                               [d_scene, d_transform], [LEFT_WIDTH, 330])
+        self._layout_sizes = self._default_sizes
+        self.shading_panel.scope.currentTextChanged.connect(
+            lambda _t: self._update_dock_titles())
+
+    def fit_docks_to_height(self) -> None:
+        """In a short window (under 820 px) make the right column one tab group.
+
+        The Transform panel and the lobe do not both fit its height.
+        """
+        if self.height() >= 820 or self._compact:
+            return
+        self._compact = True
+        d = self.docks
+        right = QtCore.Qt.DockWidgetArea.RightDockWidgetArea
+        for name in ("Specular lobe",):
+            self.removeDockWidget(d[name])
+            self.addDockWidget(right, d[name])
+            self.tabifyDockWidget(d["Metrics"], d[name])
+            d[name].show()
+        d["Transform"].raise_()
+        d["Specular lobe"].setWindowTitle(tr("Lobe"))  # four tab names in a narrow column
+        self._default_sizes = ([d["Shader"]], [190], [d["Scene"], d["Transform"]],
+                               [LEFT_WIDTH, 305])
 
     def hide_stray_tab_bars(self) -> None:
         """Hide dock tab bars Qt left over from layout passes (drawn over the status bar).
@@ -161,6 +264,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         """Tidy Qt's dock tab bars once the layout has settled."""
         super().showEvent(event)
         if self._default_sizes is not None:  # a first start: no remembered layout
+            self.fit_docks_to_height()
             v, vs, h, hs = self._default_sizes
             self.resizeDocks(v, vs, QtCore.Qt.Orientation.Vertical)
             self.resizeDocks(h, hs, QtCore.Qt.Orientation.Horizontal)
@@ -179,101 +283,230 @@ class QtMainWindow(QtWidgets.QMainWindow):
     def _build_menus(self) -> None:
         bar = self.menuBar()
         keys = QtGui.QKeySequence.StandardKey
-        m = bar.addMenu("&File")
-        self._action(m, "&Open...", self._on_open_click, keys.Open)
-        self.recent_menu = m.addMenu("Open &recent")
-        self._action(m, "&Save", self._on_save_click, keys.Save)
-        self._action(m, "Save &as...", self._on_save_as_click, keys.SaveAs)
+        m = bar.addMenu(tr("&File"))
+        self._action(m, tr("&New"), self._on_new_click, keys.New)
+        self._action(m, tr("&Open..."), self._on_open_click, keys.Open)
+        self.recent_menu = m.addMenu(tr("Open &recent"))
+        self._action(m, tr("&Save"), self._on_save_click, keys.Save)
+        self._action(m, tr("Save &as..."), self._on_save_as_click, keys.SaveAs)
         m.addSeparator()
-        self._action(m, "Export &view as PNG...", self._on_export_view_click, "Ctrl+E")
-        self._action(m, "Export &window as PNG...", self._on_export_window_click, "Ctrl+Shift+E")
-        self._action(m, "Export the specular lobe &chart...", self._on_export_chart_click)
+        self._action(m, tr("Export &view as PNG..."), self._on_export_view_click, "Ctrl+E")
+        self._action(m, tr("Export &window as PNG..."), self._on_export_window_click, "Ctrl+Shift+E")
+        self._action(m, tr("Export the specular lobe &chart..."), self._on_export_chart_click)
         m.addSeparator()
-        self._action(m, "&Quit", self.close, keys.Quit)
-        e = bar.addMenu("&Edit")
-        self.undo_action = self._action(e, "&Undo", self._on_undo_click, keys.Undo)
-        self.redo_action = self._action(e, "&Redo", self._on_redo_click, keys.Redo)
-        v = bar.addMenu("&View")
-        self._action(v, "&Reset camera", self._on_reset_camera_click, "R")
-        self.probe_action = self._action(v, "&Probe a point (click the surface)",
+        self._action(m, tr("&Quit"), self.close, keys.Quit)
+        e = bar.addMenu(tr("&Edit"))
+        self.undo_action = self._action(e, tr("&Undo"), self._on_undo_click, keys.Undo)
+        self.redo_action = self._action(e, tr("&Redo"), self._on_redo_click, keys.Redo)
+        v = bar.addMenu(tr("&View"))
+        self._action(v, tr("&Reset camera"), self._on_reset_camera_click, "R")
+        self.probe_action = self._action(v, tr("&Probe a point (click the surface)"),
                                          self._on_probe_toggle, "P", checkable=True)
-        sm = v.addMenu("&Split view")
+        sm = v.addMenu(tr("&Split view"))
         group = QtGui.QActionGroup(self)
         self.split_actions = {}
-        for i, mode in enumerate(["single", *SPLIT_MODES]):
-            act = self._action(sm, mode, lambda _c=False, md=mode: self.set_split_mode(md),
+        for i, mode in enumerate([QT_TR_NOOP("single"), *SPLIT_MODES]):
+            act = self._action(sm, tr(mode), lambda _c=False, md=mode: self.set_split_mode(md),
                                f"Ctrl+{i + 1}", checkable=True)
             group.addAction(act)
             self.split_actions[mode] = act
         self.split_actions["single"].setChecked(True)
+        self.labels_action = self._action(v, tr("Object &labels in the view"),
+                                          self.marks_labels, "L", checkable=True)
+        self._action(v, tr("Reset &layout"), self.reset_layout)
         v.addSeparator()
         for dock in self.docks.values():
             v.addAction(dock.toggleViewAction())
-        h = bar.addMenu("&Help")
-        self._action(h, "&Lessons", lambda: self.show_lessons(), "F1")
-        self._action(h, "&About", self._on_about_click)
+        h = bar.addMenu(tr("&Help"))
+        self._action(h, tr("&Lessons"), lambda: self.show_lessons(), "F1")
+        self._action(h, tr("&Keyboard shortcuts"), self._on_shortcuts_click, "Ctrl+F1")
+        self._action(h, tr("&Documentation"), self._on_docs_click)
+        self._action(h, tr("&About vislight"), self._on_about_click)
         self._update_recent_menu()
+
+    def _build_log(self) -> None:
+        self.message_log = QtMessageLog()
+        dock = QtWidgets.QDockWidget("Messages", self)
+        dock.setObjectName("dock-messages")
+        dock.setWidget(self.message_log)
+        self.addDockWidget(QtCore.Qt.DockWidgetArea.BottomDockWidgetArea, dock)
+        self.docks["Messages"] = dock
+        self.tabifyDockWidget(self.docks["Shader"], dock)
+        dock.hide()
 
     def _build_status(self) -> None:
         self.frame_label = QtWidgets.QLabel("")
         self.statusBar().addPermanentWidget(self.frame_label)
+        self.log_button = QtWidgets.QToolButton()
+        self.log_button.setText(button_text(0))
+        self.log_button.setToolTip(tr("Errors and warnings of this session (View > Messages)"))
+        self.log_button.setAutoRaise(True)
+        self.log_button.clicked.connect(self.show_messages)
+        self.statusBar().addPermanentWidget(self.log_button)
+        self.message_log.count_changed.connect(
+            lambda n, _e: self.log_button.setText(button_text(n)))
+
+    def show_messages(self) -> None:
+        """Open the message log."""
+        dock = self.docks["Messages"]
+        dock.show()
+        dock.raise_()
 
     # -- model -> views -----------------------------------------------------------------
     def _on_doc_change(self, key: str) -> None:
+        # the document checked that the view can draw it: this does not fail (and does
+        # not draw twice)
         ok = self.viewport.set_scene(self.doc.scene, key, self.doc.base_dir)
-        self._view_ok = ok
-        if ok:
-            self._good_scene = self.doc.scene
-        elif key and self._good_scene is not None:
-            # valid as data but not drawable (a mesh file that does not read, a matrix
-            # that flattens the object to a line): the last good value comes back
-            self.doc.set(key, get_value(self._good_scene, key), record=False)
-            return
         if self.split is not None:
             self.split.set_scene(self.doc.scene, key, self.doc.base_dir)
         if not key or key.startswith("light") or key.startswith("camera"):
             self.light_handles.place(self.doc.scene.lights)
         if ok and not key:
             self.selection.set(min(self.selection.index, len(self.doc.scene.objects) - 1))
+        if not key or key.startswith("objects"):
+            self._update_dock_titles()
+            self.marks.select(self._selected())
         self._update_title()
+
+    def _selected(self) -> int:
+        return max(0, min(self.selection.index, len(self.doc.scene.objects) - 1))
+
+    def _on_selection_change(self, _index: int) -> None:
+        self.marks.select(self._selected())
+        self._update_dock_titles()
+        self.viewport.request_render()
+
+    def _update_dock_titles(self) -> None:
+        """Per-object panels say which object they edit, in a header line."""
+        name = object_name(self.doc.scene, self._selected())
+        for dock in ("Scene", "Material", "Transform", "Specular lobe"):
+            self.headers[dock].setText(f"editing {name}" if dock != "Specular lobe"
+                                       else f"the highlight of {name}")
+            self.headers[dock].show()
+        shading = self.shading_panel
+        self.headers["Shading"].setText(
+            f"editing {name}'s own shading" if shading.per_object
+            else "editing the shading of all objects")
+        self.headers["Shading"].show()
+
+    def marks_labels(self, on: bool) -> None:
+        """View > Object labels: each object's name as text in the view."""
+        self.marks.show_labels(on)
+        self.viewport.request_render()
+
+    def reset_layout(self) -> None:
+        """View > Reset layout: every dock back where a first start puts it."""
+        for dock in self.docks.values():
+            dock.setFloating(False)
+        self.restoreState(self._default_state)
+        self.docks["Messages"].hide()
+        self._compact = False
+        self._default_sizes = self._layout_sizes
+        self.fit_docks_to_height()
+        v, vs, h, hs = self._default_sizes
+        self._default_sizes = None
+        self.resizeDocks(v, vs, QtCore.Qt.Orientation.Vertical)
+        self.resizeDocks(h, hs, QtCore.Qt.Orientation.Horizontal)
+        QtCore.QTimer.singleShot(0, self.hide_stray_tab_bars)
 
     def _on_frame(self, ms: float) -> None:
         if not self._first_frame_done:  # the charts come after the first 3D frame
             self._first_frame_done = True
             QtCore.QTimer.singleShot(0, self.lobe.build)
         self.frame_label.setText(
-            f"{ms:6.1f} ms   {self.viewport.view.triangles:,} triangles   "
-            f"{self.viewport.view.builds.builds} shader builds"
+            tr("{0} ms   {1} triangles   {2} shader builds").format(
+                f"{ms:6.1f}", f"{self.viewport.view.triangles:,}", self.viewport.view.builds.builds)
         )
 
     def _update_title(self) -> None:
-        name = self.doc.path.name if self.doc.path else "untitled"
+        name = self.doc.path.name if self.doc.path else tr("untitled")
         self.setWindowTitle(f"{name}{' *' if self.doc.dirty else ''} - vislight")
-        self.undo_action.setEnabled(bool(self.doc._undo))
-        self.redo_action.setEnabled(bool(self.doc._redo))
+        self.undo_action.setEnabled(self.doc.can_undo)
+        self.redo_action.setEnabled(self.doc.can_redo)
 
     def show_error(self, message: str) -> None:
-        """Show a one-line error in the status bar (kept 10 s) and in the log."""
+        """Show a one-line error in the status bar (10 s) and keep it in the message log."""
         self.statusBar().showMessage(f"error: {message}", 10000)
         self.last_error = message
+        self.message_log.add("error", message)
+
+    def show_warning(self, message: str) -> None:
+        """Show a warning in the status bar (8 s) and keep it in the message log."""
+        self.statusBar().showMessage(f"warning: {message}", 8000)
+        self.message_log.add("warning", message)
 
     # -- files --------------------------------------------------------------------------
-    def open_file(self, path: str | Path) -> bool:
-        """Open a scene file; on any error the current scene stays and the error is shown."""
+    def _ask_unsaved_dialog(self, text: str) -> str:
+        box = QtWidgets.QMessageBox(self)
+        box.setIcon(QtWidgets.QMessageBox.Icon.Warning)
+        box.setWindowTitle(ASK["title"])
+        box.setText(text)
+        box.setInformativeText(ASK["detail"])
+        b = QtWidgets.QMessageBox.StandardButton
+        box.setStandardButtons(b.Save | b.Discard | b.Cancel)
+        box.setDefaultButton(b.Save)  # Enter keeps the work
+        box.setEscapeButton(b.Cancel)
+        answer = box.exec()
+        return {b.Save: "save", b.Discard: "discard"}.get(b(answer), "cancel")
+
+    def _scene_name(self) -> str:
+        return str(self.doc.path) if self.doc.path else "The untitled scene"
+
+    def maybe_save(self, action: str) -> bool:
+        """Before ``action`` replaces unsaved edits: ask Save / Discard / Cancel.
+
+        Returns True when the action may go on (saved, discarded, or nothing unsaved).
+        """
+        if not self.doc.dirty:
+            return True
+        answer = self.ask_unsaved(ASK["unsaved"].format(name=self._scene_name(), action=action))
+        if answer == "save":
+            return self.save_file()
+        if answer == "discard":
+            self._forget_recoveries()
+            self.doc.dirty = False  # nothing is kept of it on the way out
+            return True
+        return False
+
+    def open_file(self, path: str | Path, *, ask: bool = True) -> bool:
+        """Open a scene file; on any error the current scene stays and the error is shown.
+
+        Unsaved edits are not replaced without asking (``ask=False``: the caller asked).
+        """
         try:
             scene, warnings = load_checked(path)  # what the CLI accepts, and no more
+        except (VislightError, OSError) as exc:  # a broken file: nothing to ask about
+            self.show_error(exc.one_line() if isinstance(exc, VislightError) else str(exc))
+            return False
+        if ask and not self.maybe_save(ASK["open"].format(path=path)):
+            return False
+        try:
+            # the document asks the view first: a file it cannot draw (a missing mesh
+            # file...) is refused and the current scene stays
+            self.doc.replace(scene, path)
         except (VislightError, OSError) as exc:
             self.show_error(exc.one_line() if isinstance(exc, VislightError) else str(exc))
             return False
-        old_scene, old_path = self.doc.scene, self.doc.path
-        self.doc.replace(scene, path)
-        if not self._view_ok:
-            # the view could not draw it (a missing mesh file...): back to the last good one
-            self.doc.replace(old_scene, old_path)
-            return False
         self._add_recent(path)
+        for w in warnings:
+            self.message_log.add("warning", f"{path}: {w}")
         note = f" ({'; '.join(warnings)})" if warnings else ""
-        self.statusBar().showMessage(f"opened {path}{note}", 8000)
+        self.statusBar().showMessage(tr("opened {0}{1}").format(path, note), 8000)
+        return True
+
+    def new_scene(self, *, ask: bool = True) -> bool:
+        """Start an untitled default scene (asks first about unsaved edits)."""
+        from vislight.core.resources import DEFAULT_SCENE
+        from vislight.scene import load_scene
+
+        if ask and not self.maybe_save(ASK["new"]):
+            return False
+        try:
+            self.doc.replace(load_scene(DEFAULT_SCENE), untitled=True)
+        except VislightError as exc:
+            self.show_error(exc.one_line())
+            return False
+        self._update_title()
         return True
 
     def save_file(self, path: str | Path | None = None) -> bool:
@@ -285,11 +518,11 @@ class QtMainWindow(QtWidgets.QMainWindow):
         try:
             saved = self.doc.save(target)
         except (OSError, VislightError) as exc:
-            self.show_error(f"cannot save {target}: {exc}")
+            self.show_error(tr("cannot save {0}: {1}").format(target, exc))
             return False
         self._add_recent(saved)
         self._update_title()
-        self.statusBar().showMessage(f"saved {saved}", 5000)
+        self.statusBar().showMessage(tr("saved {0}").format(saved), 5000)
         return True
 
     def _store_camera(self) -> None:
@@ -320,20 +553,43 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.recent_menu.clear()
         for p in self.recent_files():
             act = self.recent_menu.addAction(p)
-            act.triggered.connect(lambda _c=False, path=p: self.open_file(path))
+            act.triggered.connect(lambda _c=False, path=p: self.open_file(path))  # asks
         self.recent_menu.setEnabled(bool(self.recent_files()))
 
+    def dialog_dir(self, name: str = "") -> str:
+        """Where file dialogs open: the current scene's folder (with ``name`` in it)."""
+        folder = self.doc.path.parent if self.doc.path else Path.cwd()
+        return str(folder / name) if name else str(folder)
+
+    def _on_new_click(self) -> None:
+        self.new_scene()
+
     def _on_open_click(self) -> None:
-        path, _ = QtWidgets.QFileDialog.getOpenFileName(self, "Open a scene", "", SCENE_FILTER)
+        if not self.maybe_save(ASK["open"].format(path="another scene")):
+            return
+        path, _ = QtWidgets.QFileDialog.getOpenFileName(self, tr("Open a scene"), self.dialog_dir(),
+                                                        SCENE_FILTER)
         if path:
-            self.open_file(path)
+            self.open_file(path, ask=False)
 
     def _on_save_click(self) -> None:
         self.save_file()
 
     def _on_save_as_click(self) -> bool:
-        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Save the scene", "", SCENE_FILTER)
+        name = self.doc.path.name if self.doc.path else "scene.toml"
+        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, tr("Save the scene"),
+                                                        self.dialog_dir(name), SCENE_FILTER)
         return bool(path) and self.save_file(path)
+
+    def _on_doc_saved(self, path) -> None:
+        # the work is in a file now: no recovery of it (under any name) is offered again
+        self._forget_recoveries()
+        autosave.discard(path)
+
+    def _forget_recoveries(self) -> None:
+        for source in self._kept_sources:
+            autosave.discard(source)
+        self._kept_sources.clear()
 
     def export_view(self, path: str | Path) -> None:
         """Save the 3D view (the split panes side by side in split mode) as a PNG."""
@@ -351,12 +607,13 @@ class QtMainWindow(QtWidgets.QMainWindow):
         return True
 
     def _on_export_view_click(self) -> None:
-        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Export the view", "", PNG_FILTER)
+        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, tr("Export the view"), self.dialog_dir(),
+                                                        PNG_FILTER)
         if path:
             self._export(self.export_view, path)
 
     def _on_export_window_click(self) -> None:
-        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, "Export the window", "",
+        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, tr("Export the window"), self.dialog_dir(),
                                                         PNG_FILTER)
         if path:
             self._export(self.export_window, path)
@@ -370,19 +627,26 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
     def _on_export_chart_click(self) -> None:
         path, _ = QtWidgets.QFileDialog.getSaveFileName(
-            self, "Export the chart", "", "PNG images (*.png);;SVG (*.svg);;PDF (*.pdf)")
+            self, tr("Export the chart"), self.dialog_dir(),
+            tr("PNG images (*.png);;SVG (*.svg);;PDF (*.pdf)"))
         if path:
             self._export(self.lobe.export, path)
 
     # -- edit / view ----------------------------------------------------------------------
     def _on_undo_click(self) -> None:
-        if not self.doc.undo():
-            self.statusBar().showMessage("nothing to undo", 2000)
+        try:
+            if not self.doc.undo():
+                self.statusBar().showMessage(tr("nothing to undo"), 2000)
+        except VislightError as exc:  # e.g. a mesh file deleted since
+            self.show_error(f"cannot undo: {exc.one_line()}")
         self._update_title()
 
     def _on_redo_click(self) -> None:
-        if not self.doc.redo():
-            self.statusBar().showMessage("nothing to redo", 2000)
+        try:
+            if not self.doc.redo():
+                self.statusBar().showMessage(tr("nothing to redo"), 2000)
+        except VislightError as exc:
+            self.show_error(f"cannot redo: {exc.one_line()}")
         self._update_title()
 
     def _on_reset_camera_click(self) -> None:
@@ -441,10 +705,41 @@ class QtMainWindow(QtWidgets.QMainWindow):
         return attach(self).show_lesson(number)
 
     def _on_about_click(self) -> None:
+        from vislight import __version__
+
         QtWidgets.QMessageBox.about(
-            self, "vislight",
-            "vislight: a lab for the Phong illumination model.\n"
+            self, tr("About vislight"),
+            f"vislight {__version__}: a lab for the Phong illumination model.\n\n"
+            f"{EQUATION}\n\n"
             "Our GLSL lighting in VTK, exact reference renders, normals and transforms.")
+
+    def shortcuts_text(self) -> str:
+        """Every menu action with a shortcut, one per line."""
+        rows = []
+        for menu in self.menuBar().findChildren(QtWidgets.QMenu):
+            for act in menu.actions():
+                key = act.shortcut().toString(QtGui.QKeySequence.SequenceFormat.NativeText)
+                if key and not act.isSeparator():
+                    rows.append(f"{key:>16}   {act.text().replace('&', '')}")
+        mouse = ["", "In the view:", "  left drag   rotate", "  wheel       zoom",
+                 "  shift drag  pan", "  drag the yellow ball   move the light",
+                 "  click (probe mode, P)   the equation's terms at that point"]
+        return "\n".join([*dict.fromkeys(rows), *mouse])
+
+    def _on_shortcuts_click(self) -> None:
+        box = QtWidgets.QMessageBox(self)
+        box.setWindowTitle(tr("Keyboard shortcuts"))
+        box.setText("<pre>" + self.shortcuts_text() + "</pre>")
+        box.exec()
+
+    def _on_docs_click(self) -> None:
+        from vislight.core.resources import SCENES_DIR
+
+        docs = Path(SCENES_DIR).resolve().parents[1] / "docs" / "gui.md"
+        url = QtCore.QUrl.fromLocalFile(str(docs)) if docs.exists() else QtCore.QUrl(
+            "https://pypi.org/project/vislight/")
+        if not QtGui.QDesktopServices.openUrl(url):
+            self.show_warning(f"cannot open {url.toString()}: see docs/gui.md")
 
     # -- layout -----------------------------------------------------------------------------
     def _restore_layout(self) -> None:
@@ -465,9 +760,11 @@ class QtMainWindow(QtWidgets.QMainWindow):
     def keep_unsaved(self) -> Path | None:
         """Keep unsaved edits in the recovery folder (on exit, and every minute)."""
         try:
+            if self.doc.dirty:
+                self._kept_sources.add(self.doc.path)
             return autosave.keep_document(self.doc)
         except (OSError, VislightError) as exc:
-            self.show_error(f"cannot keep a recovery copy: {exc}")
+            self.show_error(tr("cannot keep a recovery copy: {0}").format(exc))
             return None
 
     def offer_recovery(self, ask=None) -> bool:
@@ -480,23 +777,49 @@ class QtMainWindow(QtWidgets.QMainWindow):
         if not kept:
             return False
         rec = kept[0]
-        if ask is None:
-            def ask(r):
-                answer = QtWidgets.QMessageBox.question(
-                    self, "vislight", f"Restore {r.describe()}?")
-                return answer == QtWidgets.QMessageBox.StandardButton.Yes
-        restore = bool(ask(rec))
+        restore = bool((ask or self._ask_restore_dialog)(rec))
         if restore:
-            self.doc.replace(rec.scene, rec.source)
+            try:
+                # the restored scene keeps its own origin: an untitled one stays untitled
+                self.doc.replace(rec.scene, rec.source, untitled=rec.source is None)
+            except VislightError as exc:
+                self.show_error(f"cannot restore {rec.describe()}: {exc.one_line()}")
+                return False  # kept: it may draw on another day (a mesh file back)
             self.doc.dirty = True
             self._update_title()
-            self.statusBar().showMessage(f"restored {rec.describe()}", 8000)
+            self.statusBar().showMessage(tr("restored {0}").format(rec.describe()), 8000)
         autosave.discard(rec)
         return restore
 
+    def restore_question(self, rec) -> tuple[str, str]:
+        """The restore dialog's question and what it says the restore replaces."""
+        current = str(self.doc.path) if self.doc.path else "the untitled scene"
+        return (ASK["restore"].format(what=rec.describe()),
+                ASK["restore_replaces"].format(current=current))
+
+    def _ask_restore_dialog(self, rec) -> bool:
+        text, detail = self.restore_question(rec)
+        box = QtWidgets.QMessageBox(self)
+        box.setIcon(QtWidgets.QMessageBox.Icon.Question)
+        box.setWindowTitle(ASK["restore_title"])
+        box.setText(text)
+        box.setInformativeText(detail)
+        yes = box.addButton(ASK["restore_yes"], QtWidgets.QMessageBox.ButtonRole.AcceptRole)
+        no = box.addButton(ASK["restore_no"], QtWidgets.QMessageBox.ButtonRole.DestructiveRole)
+        box.setDefaultButton(yes)  # Enter keeps the work
+        box.setEscapeButton(yes)
+        box.exec()
+        return box.clickedButton() is not no
+
     def closeEvent(self, event: QtGui.QCloseEvent) -> None:  # noqa: N802 - Qt's name
-        """Keep unsaved work, save the layout and release every plotter."""
-        self.keep_unsaved()
+        """Ask about unsaved work (or keep it), save the layout and release every plotter."""
+        if getattr(self, "_shut", False):
+            super().closeEvent(event)
+            return
+        if self.ask_on_close and not self.maybe_save(ASK["quit"]):
+            event.ignore()
+            return
+        self.keep_unsaved()  # not asked (the session ends): kept for the next start
         self.save_layout()
         self.shutdown()
         super().closeEvent(event)
@@ -507,7 +830,11 @@ class QtMainWindow(QtWidgets.QMainWindow):
             return
         self._shut = True
         self._keep_timer.stop()
+        QtWidgets.QApplication.instance().removeEventFilter(self._manners)
         self.doc.changed.disconnect(self._on_doc_change)
+        self.doc.history_changed.disconnect(self._update_title)
+        self.doc.saved.disconnect(self._on_doc_saved)
+        self.doc.checks.clear()
         for p in self.panels:
             p.detach()
         if self.split is not None:

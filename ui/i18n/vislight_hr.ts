@@ -102,7 +102,7 @@
     </message>
     <message>
         <source>live (views up to {0}k px)</source>
-        <translation>uživo (prikazi do {0}k px)</translation>
+        <translation type="vanished">uživo (prikazi do {0}k px)</translation>
     </message>
     <message>
         <source>over the view</source>
@@ -128,7 +128,7 @@ prevođenja     {4}</translation>
     </message>
     <message>
         <source>view {0}x{1} is large: press Compare now</source>
-        <translation>prikaz {0}x{1} je velik: pritisni Usporedi sada</translation>
+        <translation type="vanished">prikaz {0}x{1} je velik: pritisni Usporedi sada</translation>
     </message>
     <message>
         <source>no reference: {0}</source>
@@ -137,7 +137,7 @@ prevođenja     {4}</translation>
     <message>
         <source>mean {0}  rmse {1}
 p99  {2}   max {3}   (1/255, {4} px)</source>
-        <translation>sred. {0}  rmse {1}
+        <translation type="vanished">sred. {0}  rmse {1}
 p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
@@ -185,12 +185,80 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
         <translation>{0} strelica</translation>
     </message>
     <message>
+        <source>on</source>
+        <translation>uključeno</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>isključeno</translation>
+    </message>
+    <message>
+        <source>from {0}</source>
+        <translation>iz smjera {0}</translation>
+    </message>
+    <message>
+        <source>at {0}</source>
+        <translation>u {0}</translation>
+    </message>
+    <message>
         <source>Add</source>
         <translation>Dodaj</translation>
     </message>
     <message>
         <source>Remove</source>
         <translation>Ukloni</translation>
+    </message>
+    <message>
+        <source>type</source>
+        <translation>vrsta</translation>
+    </message>
+    <message>
+        <source>position</source>
+        <translation>položaj</translation>
+    </message>
+    <message>
+        <source>direction</source>
+        <translation>smjer</translation>
+    </message>
+    <message>
+        <source>Ia ambient</source>
+        <translation>Ia okolno</translation>
+    </message>
+    <message>
+        <source>Id diffuse</source>
+        <translation>Id difuzno</translation>
+    </message>
+    <message>
+        <source>Is specular</source>
+        <translation>Is zrcalno</translation>
+    </message>
+    <message>
+        <source>attenuation kc kl kq</source>
+        <translation>prigušenje kc kl kq</translation>
+    </message>
+    <message>
+        <source>spot cutoff</source>
+        <translation>kut reflektora</translation>
+    </message>
+    <message>
+        <source>spot exponent</source>
+        <translation>eksponent reflektora</translation>
+    </message>
+    <message>
+        <source>light model</source>
+        <translation>model osvjetljavanja</translation>
+    </message>
+    <message>
+        <source>global ambient</source>
+        <translation>globalna okolna svjetlost</translation>
+    </message>
+    <message>
+        <source>local viewer (off: at infinity)</source>
+        <translation>lokalni promatrač (isključeno: u beskonačnosti)</translation>
+    </message>
+    <message>
+        <source>two-sided</source>
+        <translation>dvostrano</translation>
     </message>
     <message>
         <source>Load mesh...</source>
@@ -266,7 +334,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>edit the scene&apos;s [shading], or the current object&apos;s override</source>
-        <translation>uređuj [shading] scene ili vlastitu postavku odabranog objekta</translation>
+        <translation type="vanished">uređuj [shading] scene ili vlastitu postavku odabranog objekta</translation>
     </message>
     <message>
         <source>applies to</source>
@@ -290,10 +358,11 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>objects {0} override some of these</source>
-        <translation>objekti {0} neke od ovih postavki zadaju sami</translation>
+        <translation type="vanished">objekti {0} neke od ovih postavki zadaju sami</translation>
     </message>
     <message>
         <source>scale</source>
+        <extracomment>rotation sliders: degrees per pixel of a drag (the slider&apos;s width would be ~2.4 deg/px)</extracomment>
         <translation>skaliranje</translation>
     </message>
     <message>
@@ -378,8 +447,644 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>pick a colour</source>
-        <extracomment>slider positions between the ends of a QtSliderEdit&apos;s range</extracomment>
+        <extracomment>slider positions between the ends of a QtSliderEdit&apos;s range value change per pixel of a mouse drag (None: Qt&apos;s, the slider&apos;s width spans the range)</extracomment>
         <translation>odaberi boju</translation>
+    </message>
+    <message>
+        <source>sum</source>
+        <translation>zbroj</translation>
+    </message>
+    <message>
+        <source>on screen</source>
+        <translation>na zaslonu</translation>
+    </message>
+    <message>
+        <source>object {0} ({1}) at p = {2}   [{3}]</source>
+        <translation>objekt {0} ({1}) u p = {2}   [{3}]</translation>
+    </message>
+    <message>
+        <source>n.l = {0}   r.v = {1}   shininess n = {2}</source>
+        <translation>n.l = {0}   r.v = {1}   sjajnost n = {2}</translation>
+    </message>
+    <message>
+        <source>(infinite viewer)</source>
+        <translation>(promatrač u beskonačnosti)</translation>
+    </message>
+    <message>
+        <source>light {0} ({1}): n.l = {2}  att = {3}  spot = {4}</source>
+        <translation>svjetlo {0} ({1}): n.l = {2}  prig. = {3}  refl. = {4}</translation>
+    </message>
+    <message>
+        <source>(no light on)</source>
+        <translation>(nijedno svjetlo nije uključeno)</translation>
+    </message>
+    <message>
+        <source>(Gouraud: lit at the triangle&apos;s vertices, the colours interpolated)</source>
+        <translation>(Gouraud: osvijetljeni vrhovi trokuta, boje interpolirane)</translation>
+    </message>
+    <message>
+        <source>probe mode: click the surface (P); n white, l yellow, r cyan, v magenta</source>
+        <translation type="vanished">sonda: klikni na plohu (P); n bijela, l žuta, r cijan, v magenta</translation>
+    </message>
+    <message>
+        <source>(no point probed)</source>
+        <translation>(nijedna točka nije odabrana sondom)</translation>
+    </message>
+    <message>
+        <source>(missed: no surface there)</source>
+        <translation>(promašaj: tamo nema plohe)</translation>
+    </message>
+    <message>
+        <source>Export &amp;window as PNG...</source>
+        <translation>Izvezi &amp;prozor kao PNG...</translation>
+    </message>
+    <message>
+        <source>About vislight</source>
+        <translation>O programu vislight</translation>
+    </message>
+    <message>
+        <source>Reset &amp;layout</source>
+        <translation>Vrati &amp;raspored</translation>
+    </message>
+    <message>
+        <source>cannot redo: {0}</source>
+        <translation type="vanished">ne mogu ponoviti: {0}</translation>
+    </message>
+    <message>
+        <source>the ambient term Ia ka</source>
+        <translation type="vanished">okolni član Ia ka</translation>
+    </message>
+    <message>
+        <source>the lecture model uses kd for the highlight, not ks</source>
+        <translation type="vanished">model iz predavanja za odsjaj koristi kd, a ne ks</translation>
+    </message>
+    <message>
+        <source>&amp;Split view</source>
+        <translation>Po&amp;dijeljeni prikaz</translation>
+    </message>
+    <message>
+        <source>a named material (ka, kd, ks and n together) from data/materials.toml</source>
+        <translation type="vanished">imenovani materijal (ka, kd, ks i n zajedno) iz data/materials.toml</translation>
+    </message>
+    <message>
+        <source>All terms are off: I = 0 everywhere (turn a term on in Shading)</source>
+        <translation type="vanished">Svi su članovi isključeni: I = 0 svugdje (uključi neki član u ploči Sjenčanje)</translation>
+    </message>
+    <message>
+        <source>Material</source>
+        <translation>Materijal</translation>
+    </message>
+    <message>
+        <source>a left click on an object shows n, l, r, v there and the terms of I = Ia ka + Id kd (n.l) + Is ks (r.v)^n</source>
+        <translation>lijevi klik na objekt pokazuje n, l, r, v u toj točki i članove od I = Ia ka + Id kd (n.l) + Is ks (r.v)^n</translation>
+    </message>
+    <message>
+        <source>point: l points from the surface to the light&apos;s position; directional: l is the same everywhere</source>
+        <translation type="vanished">point: l pokazuje od plohe prema položaju izvora; directional: l je svugdje isti</translation>
+    </message>
+    <message>
+        <source>the shear part of the model matrix M (xy, xz, yz)</source>
+        <translation type="vanished">dio matrice modela M koji smiče (xy, xz, yz)</translation>
+    </message>
+    <message>
+        <source>Apply to every object (clear overrides)</source>
+        <translation type="vanished">Primijeni na sve objekte (ukloni vlastite postavke)</translation>
+    </message>
+    <message>
+        <source>single</source>
+        <translation>jedan prikaz</translation>
+    </message>
+    <message>
+        <source>which terms of I = Ia ka + Id kd (n.l) + Is ks (r.v)^n are added</source>
+        <translation type="vanished">koji se članovi od I = Ia ka + Id kd (n.l) + Is ks (r.v)^n zbrajaju</translation>
+    </message>
+    <message>
+        <source>&amp;Messages</source>
+        <translation type="vanished">&amp;Poruke</translation>
+    </message>
+    <message>
+        <source>Probe</source>
+        <translation>Sonda</translation>
+    </message>
+    <message>
+        <source>&amp;Probe a point (click the surface)</source>
+        <translation>&amp;Sonda: točka plohe (klikni na plohu)</translation>
+    </message>
+    <message>
+        <source>the diffuse term Id kd (n.l)</source>
+        <translation type="vanished">difuzni član Id kd (n.l)</translation>
+    </message>
+    <message>
+        <source>Id: the light&apos;s diffuse intensity, in Id kd (n.l)</source>
+        <translation type="vanished">Id: difuzni intenzitet izvora, u Id kd (n.l)</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>Poni&amp;šti</translation>
+    </message>
+    <message>
+        <source>Export the chart</source>
+        <translation>Izvezi graf</translation>
+    </message>
+    <message>
+        <source>untitled</source>
+        <translation>bez naslova</translation>
+    </message>
+    <message>
+        <source>&amp;About vislight</source>
+        <translation>&amp;O programu vislight</translation>
+    </message>
+    <message>
+        <source>Specular lobe</source>
+        <translation>Zrcalna latica</translation>
+    </message>
+    <message>
+        <source>Export the window</source>
+        <translation>Izvezi prozor</translation>
+    </message>
+    <message>
+        <source>probe mode (P): click the surface</source>
+        <translation>sonda (P): klikni na plohu</translation>
+    </message>
+    <message>
+        <source>model | inverse transpose</source>
+        <translation type="vanished">model | inverzna transponirana</translation>
+    </message>
+    <message>
+        <source>error: {0}</source>
+        <translation type="vanished">pogreška: {0}</translation>
+    </message>
+    <message>
+        <source>cannot open {0}: see docs/gui.md</source>
+        <translation type="vanished">ne mogu otvoriti {0}: vidi docs/gui.md</translation>
+    </message>
+    <message>
+        <source>Save the scene</source>
+        <translation>Spremi scenu</translation>
+    </message>
+    <message>
+        <source>the shape&apos;s radius</source>
+        <translation type="vanished">polumjer oblika</translation>
+    </message>
+    <message>
+        <source>saved {0}</source>
+        <translation>spremljeno {0}</translation>
+    </message>
+    <message>
+        <source>(no label)</source>
+        <translation>(bez imena)</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Izlaz</translation>
+    </message>
+    <message>
+        <source>the specular term Is ks (r.v)^n</source>
+        <translation type="vanished">zrcalni član Is ks (r.v)^n</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Prikaz</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Spremi</translation>
+    </message>
+    <message>
+        <source>Metrics</source>
+        <translation>Mjerenja</translation>
+    </message>
+    <message>
+        <source>first frame after {0} s</source>
+        <translation type="vanished">prva slika nakon {0} s</translation>
+    </message>
+    <message>
+        <source>where the transformed object is placed</source>
+        <translation type="vanished">gdje se transformirani objekt smješta</translation>
+    </message>
+    <message>
+        <source>the direction the directional light shines from (l)</source>
+        <translation type="vanished">smjer iz kojeg svijetli usmjereni izvor (l)</translation>
+    </message>
+    <message>
+        <source>&amp;Lessons</source>
+        <translation>&amp;Lekcije</translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>Prečaci tipkovnice</translation>
+    </message>
+    <message>
+        <source>the lecture model uses 0.5 kd, not the light&apos;s colour</source>
+        <translation type="vanished">model iz predavanja koristi 0,5 kd, a ne boju svjetla</translation>
+    </message>
+    <message>
+        <source>Ia: the ambient light intensity (per RGB channel), in Ia ka</source>
+        <translation type="vanished">Ia: intenzitet okolne svjetlosti (po RGB kanalu), u Ia ka</translation>
+    </message>
+    <message>
+        <source>n: the shininess exponent in (r.v)^n (Blinn-Phong: (n.h)^n); larger n, a smaller, sharper highlight</source>
+        <translation type="vanished">n: eksponent sjajnosti u (r.v)^n (Blinn-Phong: (n.h)^n); veći n, manji i oštriji odsjaj</translation>
+    </message>
+    <message>
+        <source>&amp;About</source>
+        <translation type="vanished">&amp;O programu</translation>
+    </message>
+    <message>
+        <source>cannot save {0}: {1}</source>
+        <translation>ne mogu spremiti {0}: {1}</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Pomoć</translation>
+    </message>
+    <message>
+        <source>Open a scene</source>
+        <translation>Otvori scenu</translation>
+    </message>
+    <message>
+        <source>rotate y</source>
+        <translation type="vanished">rotacija y</translation>
+    </message>
+    <message>
+        <source>translation (part of M; does not change normals)</source>
+        <translation type="vanished">pomak (dio M; ne mijenja normale)</translation>
+    </message>
+    <message>
+        <source>the lecture model fixes the exponent at n = 8</source>
+        <translation type="vanished">model iz predavanja ima stalni eksponent n = 8</translation>
+    </message>
+    <message>
+        <source>Export the specular lobe &amp;chart...</source>
+        <translation>Izvezi &amp;graf zrcalne latice...</translation>
+    </message>
+    <message>
+        <source>the highlight of {0}</source>
+        <translation type="vanished">odsjaj objekta {0}</translation>
+    </message>
+    <message>
+        <source>restored {0}</source>
+        <translation>vraćeno {0}</translation>
+    </message>
+    <message>
+        <source>New</source>
+        <translation type="vanished">Nova</translation>
+    </message>
+    <message>
+        <source>opened {0}{1}</source>
+        <translation>otvoreno {0}{1}</translation>
+    </message>
+    <message>
+        <source>Normals</source>
+        <translation>Normale</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Uređivanje</translation>
+    </message>
+    <message>
+        <source>remove the objects&apos; own shading settings, so the scene&apos;s [shading] applies to all of them</source>
+        <translation type="vanished">ukloni vlastite postavke sjenčanja objekata, tako da [shading] scene vrijedi za sve</translation>
+    </message>
+    <message>
+        <source>cannot undo: {0}</source>
+        <translation type="vanished">ne mogu poništiti: {0}</translation>
+    </message>
+    <message>
+        <source>flat | Gouraud | Phong</source>
+        <extracomment>mode -&gt; [(pane title, shading fields forced on every object)]; names shown through tr()</extracomment>
+        <translation>ravno | Gouraud | Phong</translation>
+    </message>
+    <message>
+        <source>flat</source>
+        <translation>ravno (flat)</translation>
+    </message>
+    <message>
+        <source>Gouraud (vertex)</source>
+        <translation>Gouraud (vertex)</translation>
+    </message>
+    <message>
+        <source>Phong (fragment)</source>
+        <translation>Phong (fragment)</translation>
+    </message>
+    <message>
+        <source>lecture&apos;s shaders</source>
+        <translation>programi iz predavanja</translation>
+    </message>
+    <message>
+        <source>corrected Phong</source>
+        <translation>ispravljeni Phong</translation>
+    </message>
+    <message>
+        <source>model | inverse-transpose</source>
+        <translation>model | inverzna transponirana</translation>
+    </message>
+    <message>
+        <source>normals by M</source>
+        <translation>normale matricom M</translation>
+    </message>
+    <message>
+        <source>normals by inverse transpose</source>
+        <translation>normale inverznom transponiranom</translation>
+    </message>
+    <message>
+        <source>the scale part of the model matrix M</source>
+        <translation type="vanished">dio matrice modela M koji skalira</translation>
+    </message>
+    <message>
+        <source>phong: (r.v)^n; blinn-phong: (n.h)^n; lambert: no specular term; lecture: the lecture&apos;s formula as written (n = 8, no ambient term)</source>
+        <translation type="vanished">phong: (r.v)^n; blinn-phong: (n.h)^n; lambert: bez zrcalnog člana; lecture: formula iz predavanja kako je napisana (n = 8, bez okolnog člana)</translation>
+    </message>
+    <message>
+        <source>segments around the shape: fewer, a coarser mesh (Gouraud and flat show it)</source>
+        <translation type="vanished">broj segmenata oko oblika: manje, grublja mreža (Gouraud i flat to pokazuju)</translation>
+    </message>
+    <message>
+        <source>arrows: n white, l yellow, r cyan, v magenta</source>
+        <translation>strelice: n bijela, l žuta, r cijan, v magenta</translation>
+    </message>
+    <message>
+        <source>all objects: the scene&apos;s [shading]; this object: the selected object&apos;s override (objects that override a field keep their own value)</source>
+        <translation type="vanished">svi objekti: [shading] scene; ovaj objekt: vlastita postavka odabranog objekta (objekti koji zadaju neko polje zadržavaju svoju vrijednost)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Ponovi</translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>&amp;Nova</translation>
+    </message>
+    <message>
+        <source>the Lambert model has no specular term</source>
+        <translation type="vanished">Lambertov model nema zrcalni član</translation>
+    </message>
+    <message>
+        <source>&amp;Documentation</source>
+        <translation>&amp;Dokumentacija</translation>
+    </message>
+    <message>
+        <source>Transform</source>
+        <translation>Transformacija</translation>
+    </message>
+    <message>
+        <source>Shading</source>
+        <translation>Sjenčanje</translation>
+    </message>
+    <message>
+        <source>Export the view</source>
+        <translation>Izvezi prikaz</translation>
+    </message>
+    <message>
+        <source>Export &amp;view as PNG...</source>
+        <translation>Izvezi &amp;prikaz kao PNG...</translation>
+    </message>
+    <message>
+        <source>kd: the material&apos;s diffuse coefficient (per RGB channel), in Id kd (n.l)</source>
+        <translation type="vanished">kd: koeficijent difuzne refleksije materijala (po RGB kanalu), u Id kd (n.l)</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>Otvori &amp;nedavno</translation>
+    </message>
+    <message>
+        <source>{0} ms   {1} triangles   {2} shader builds</source>
+        <translation>{0} ms   {1} trokuta   {2} prevođenja</translation>
+    </message>
+    <message>
+        <source>&amp;Open...</source>
+        <translation>&amp;Otvori...</translation>
+    </message>
+    <message>
+        <source>nothing to redo</source>
+        <translation>nema se što ponoviti</translation>
+    </message>
+    <message>
+        <source>choose the fewest segments that keep the shading error under the tolerance</source>
+        <translation type="vanished">odaberi najmanje segmenata uz koje pogreška sjenčanja ostaje ispod dopuštene</translation>
+    </message>
+    <message>
+        <source>rotate x</source>
+        <translation type="vanished">rotacija x</translation>
+    </message>
+    <message>
+        <source>how normals n are transformed: the inverse transpose of M (correct), or M itself (the naive choice, wrong under non-uniform scale and shear)</source>
+        <translation type="vanished">kako se transformiraju normale n: inverznom transponiranom matricom od M (ispravno) ili samom M (naivno, pogrešno pri nejednakom skaliranju i smicanju)</translation>
+    </message>
+    <message>
+        <source>Save &amp;as...</source>
+        <translation>Spremi &amp;kao...</translation>
+    </message>
+    <message>
+        <source>editing {0}</source>
+        <translation type="vanished">uređuje se {0}</translation>
+    </message>
+    <message>
+        <source>lecture | corrected</source>
+        <translation>predavanje | ispravljeno</translation>
+    </message>
+    <message>
+        <source>rotate z</source>
+        <translation type="vanished">rotacija z</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>&amp;Prečaci tipkovnice</translation>
+    </message>
+    <message>
+        <source>Split view</source>
+        <translation type="vanished">Podijeljeni prikaz</translation>
+    </message>
+    <message>
+        <source>the point light&apos;s position (l = unit(light - p))</source>
+        <translation type="vanished">položaj točkastog izvora (l = unit(izvor - p))</translation>
+    </message>
+    <message>
+        <source>cannot restore {0}: {1}</source>
+        <translation type="vanished">ne mogu vratiti {0}: {1}</translation>
+    </message>
+    <message>
+        <source>rotation about this axis, in degrees (part of M)</source>
+        <translation type="vanished">rotacija oko ove osi, u stupnjevima (dio M)</translation>
+    </message>
+    <message>
+        <source>Messages</source>
+        <translation type="vanished">Poruke</translation>
+    </message>
+    <message>
+        <source>editing {0}&apos;s own shading</source>
+        <translation type="vanished">uređuju se vlastite postavke sjenčanja objekta {0}</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
+        <translation>PNG slike (*.png);;SVG (*.svg);;PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>&amp;Reset camera</source>
+        <translation>&amp;Vrati kameru</translation>
+    </message>
+    <message>
+        <source>Shader</source>
+        <translation>Program za sjenčanje</translation>
+    </message>
+    <message>
+        <source>Lobe</source>
+        <extracomment>the left column&apos;s width at a first start (the Light panel&apos;s rows need about 352 px) the questions and answers of the &quot;unsaved changes&quot; dialogs (one place, for tr()) ``ask_unsaved(text) -&gt; &quot;save&quot; | &quot;discard&quot; | &quot;cancel&quot;`` (a dialog by default)</extracomment>
+        <translation>Lobe</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datoteka</translation>
+    </message>
+    <message>
+        <source>nothing to undo</source>
+        <translation>nema se što poništiti</translation>
+    </message>
+    <message>
+        <source>Restore {0}?</source>
+        <translation type="vanished">Vratiti {0}?</translation>
+    </message>
+    <message>
+        <source>ks: the material&apos;s specular coefficient (per RGB channel), in Is ks (r.v)^n</source>
+        <translation type="vanished">ks: koeficijent zrcalne refleksije materijala (po RGB kanalu), u Is ks (r.v)^n</translation>
+    </message>
+    <message>
+        <source>Is: the light&apos;s specular intensity, in Is ks (r.v)^n</source>
+        <translation type="vanished">Is: zrcalni intenzitet izvora, u Is ks (r.v)^n</translation>
+    </message>
+    <message>
+        <source>warning: {0}</source>
+        <translation type="vanished">upozorenje: {0}</translation>
+    </message>
+    <message>
+        <source>label</source>
+        <translation>ime</translation>
+    </message>
+    <message>
+        <source>a name for the object, shown in the list and in the view</source>
+        <translation type="vanished">ime objekta, prikazano u popisu i u prikazu</translation>
+    </message>
+    <message>
+        <source>the lecture model has no ambient term</source>
+        <translation type="vanished">model iz predavanja nema okolni član</translation>
+    </message>
+    <message>
+        <source>flat: one normal per face; vertex: lit at the vertices (Gouraud), colours interpolated; fragment: normals interpolated, lit per pixel (Phong shading)</source>
+        <translation type="vanished">flat: jedna normala po trokutu; vertex: osvjetljavanje u vrhovima (Gouraud), boje se interpoliraju; fragment: normale se interpoliraju, osvjetljavanje po pikselu (Phongovo sjenčanje)</translation>
+    </message>
+    <message>
+        <source>Object &amp;labels in the view</source>
+        <translation>&amp;Imena objekata u prikazu</translation>
+    </message>
+    <message>
+        <source>Scene</source>
+        <extracomment>the docks&apos; names (keys of ``QtMainWindow.docks``), shown through tr()</extracomment>
+        <translation>Scena</translation>
+    </message>
+    <message>
+        <source>analytic: exact normals of the shape; computed: averaged from the faces; file: the mesh file&apos;s own</source>
+        <translation type="vanished">analytic: točne normale oblika; computed: usrednjene iz trokuta; file: normale iz datoteke mreže</translation>
+    </message>
+    <message>
+        <source>Light</source>
+        <translation>Svjetlo</translation>
+    </message>
+    <message>
+        <source>vislight: a lab for the Phong illumination model.
+Our GLSL lighting in VTK, exact reference renders, normals and transforms.</source>
+        <translation type="vanished">vislight: laboratorij za Phongov model osvjetljavanja.
+Naše GLSL osvjetljavanje u VTK-u, točne referentne slike, normale i transformacije.</translation>
+    </message>
+    <message>
+        <source>cannot keep a recovery copy: {0}</source>
+        <translation>ne mogu sačuvati kopiju za oporavak: {0}</translation>
+    </message>
+    <message>
+        <source>ka: the material&apos;s ambient coefficient (per RGB channel), in Ia ka</source>
+        <translation type="vanished">ka: koeficijent okolne svjetlosti materijala (po RGB kanalu), u Ia ka</translation>
+    </message>
+    <message>
+        <source>Errors and warnings of this session (View &gt; Messages)</source>
+        <translation>Pogreške i upozorenja ove sesije (Prikaz &gt; Poruke)</translation>
+    </message>
+    <message>
+        <source>Lambert: no specular term, no lobe</source>
+        <extracomment>exponents drawn in grey for comparison</extracomment>
+        <translation>Lambert: nema zrcalnog člana, nema režnja</translation>
+    </message>
+    <message>
+        <source>Blinn-Phong (n.h)^n, n = {0}: angle between n and h; half-max {1} deg</source>
+        <translation>Blinn-Phong (n.h)^n, n = {0}: kut između n i h; poluširina {1}°</translation>
+    </message>
+    <message>
+        <source>lecture: n fixed at 8</source>
+        <translation>predavanje: n je fiksno 8</translation>
+    </message>
+    <message>
+        <source>cos^n ({0}): half-maximum width {1} deg</source>
+        <translation>cos^n ({0}): širina na pola maksimuma {1}°</translation>
+    </message>
+    <message>
+        <source>angle between r and v (degrees)</source>
+        <translation>kut između r i v (stupnjevi)</translation>
+    </message>
+    <message>
+        <source>cos^n for n = {0}: half-maximum width {1} deg</source>
+        <translation type="vanished">cos^n za n = {0}: širina na pola visine {1}°</translation>
+    </message>
+    <message>
+        <source>live (reduced size above {0}k px)</source>
+        <translation>uživo (smanjena veličina iznad {0}k px)</translation>
+    </message>
+    <message>
+        <source>STALE: the camera moved since (Compare again)
+</source>
+        <translation>ZASTARJELO: kamera se pomaknula (Usporedi ponovno)
+</translation>
+    </message>
+    <message>
+        <source>  (at 1/{0} size)</source>
+        <translation>  (na 1/{0} veličine)</translation>
+    </message>
+    <message>
+        <source>  mean {0}  rmse {1}  p99 {2}  max {3}</source>
+        <translation>  srednja {0}  rmse {1}  p99 {2}  maks {3}</translation>
+    </message>
+    <message>
+        <source>in 1/255, {0} px{1}</source>
+        <translation>u 1/255, {0} px{1}</translation>
+    </message>
+    <message>
+        <source>vs the exact surface, lit the same way</source>
+        <translation>prema točnoj plohi, osvijetljenoj na isti način</translation>
+    </message>
+    <message>
+        <source>(tessellation and interpolation error):</source>
+        <translation>(pogreška teselacije i interpolacije):</translation>
+    </message>
+    <message>
+        <source>vs the correct lighting</source>
+        <translation>prema ispravnom osvjetljenju</translation>
+    </message>
+    <message>
+        <source>(inverse-transpose normals):</source>
+        <translation>(normale inverznom transpozicijom):</translation>
+    </message>
+    <message>
+        <source>  the same: every object uses</source>
+        <translation>  isto: svaki objekt koristi</translation>
+    </message>
+    <message>
+        <source>  the inverse transpose</source>
+        <translation>  inverznu transpoziciju</translation>
+    </message>
+    <message>
+        <source>off while both matrices are drawn: the arrows are coloured by matrix (legend in the view); pick one matrix to colour by angle error</source>
+        <translation>isključeno dok su nacrtane obje matrice: strelice su obojene po matrici (legenda u prikazu); odaberite jednu matricu za bojenje po kutnoj pogrešci</translation>
+    </message>
+    <message>
+        <source>colour each arrow by its angle to the exact normal (colour bar in the view)</source>
+        <translation>oboji svaku strelicu po kutu prema točnoj normali (traka boja u prikazu)</translation>
     </message>
 </context>
 </TS>

@@ -19,8 +19,8 @@ from vislight.core.errors import MeshError
 ZERO_AREA = 1e-14
 
 
-#: faces handled at once by the chunked loops (bounds their temporary arrays to ~100 MB)
-CHUNK = 1 << 20
+#: faces handled at once by the chunked loops (cache-sized gathers, small temporaries)
+CHUNK = 1 << 18
 
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -31,14 +31,22 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return out
 
 
-def face_vectors(points: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """``(p1 - p0) x (p2 - p0)`` per face (twice the area, along the normal), in chunks."""
+def face_vectors(points: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(p1 - p0) x (p2 - p0)`` per face (twice the area, along the normal), in chunks.
+
+    Also returns ``p0 . ((p1 - p0) x (p2 - p0))`` per face, which equals
+    ``p0 . (p1 x p2)``: six times the signed volume of the tetrahedron with the origin,
+    so the enclosed volume comes without gathering the points again.
+    """
     out = np.empty((len(faces), 3))
+    vol6 = np.empty(len(faces))
     for i in range(0, len(faces), CHUNK):
         f = faces[i:i + CHUNK]
         p0 = points[f[:, 0]]
-        out[i:i + CHUNK] = _cross(points[f[:, 1]] - p0, points[f[:, 2]] - p0)
-    return out
+        fv = _cross(points[f[:, 1]] - p0, points[f[:, 2]] - p0)
+        out[i:i + CHUNK] = fv
+        vol6[i:i + CHUNK] = np.einsum("ij,ij->i", p0, fv)
+    return out, vol6
 
 
 def signed_volume(points: np.ndarray, faces: np.ndarray) -> float:
@@ -57,13 +65,16 @@ def is_closed(faces: np.ndarray) -> bool:
     One sort of the edges as single int64 keys (``lo * n + hi``): sorted, a closed mesh's
     keys come in pairs, equal within each pair and different from the next pair.
     """
-    faces = np.asarray(faces, np.int64)
+    faces = np.asarray(faces)
     if len(faces) == 0:
         return False
-    a = faces.ravel()
-    b = faces[:, [1, 2, 0]].ravel()
     n = int(faces.max()) + 1
-    keys = np.minimum(a, b) * n + np.maximum(a, b)
+    m = len(faces)
+    keys = np.empty(faces.size, np.int64)
+    for j in range(3):  # one column at a time, into its own block: no big temporaries
+        lo, hi = faces[:, j], faces[:, (j + 1) % 3]
+        np.multiply(np.minimum(lo, hi), n, out=keys[j * m:(j + 1) * m], dtype=np.int64)
+        keys[j * m:(j + 1) * m] += np.maximum(lo, hi)
     keys.sort()
     if len(keys) % 2:
         return False
@@ -129,7 +140,7 @@ def _check_mesh(points, faces, normals, file, max_triangles):
             f"{bad} faces refer to vertices that do not exist (the file has {len(points)})", file
         )
     extent = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
-    fv = face_vectors(points, faces)
+    fv, vol6 = face_vectors(points, faces)
     area2 = np.sqrt(np.einsum("ij,ij->i", fv, fv))
     zero = area2 <= ZERO_AREA * max(extent, 1e-300) ** 2
     if np.all(zero):
@@ -137,7 +148,7 @@ def _check_mesh(points, faces, normals, file, max_triangles):
     if np.any(zero):
         warnings.append(f"dropped {int(zero.sum()):,} of {len(faces):,} faces with zero area")
         faces = faces[~zero]
-        fv = fv[~zero]
+        fv, vol6 = fv[~zero], vol6[~zero]
     if normals is not None:
         normals = np.asarray(normals, dtype=float)
         if normals.shape != points.shape:
@@ -149,7 +160,7 @@ def _check_mesh(points, faces, normals, file, max_triangles):
         elif not np.all(np.isfinite(normals)):
             warnings.append("the file's normals hold NaN or Inf; ignored")
             normals = None
-    if is_closed(faces) and signed_volume(points, faces) < 0:
+    if is_closed(faces) and np.sum(vol6) < 0:  # six times the signed volume
         faces = faces[:, [0, 2, 1]]
         warnings.append("the faces are wound inward (negative signed volume); flipped outward")
         if normals is not None:

@@ -22,6 +22,9 @@ import numpy as np
 from vislight.core.geometry import PART_BOTTOM, PART_SURFACE, PART_TOP, TriMesh
 from vislight.core.transforms import unit
 
+#: rows handled at once by the chunked loops (2-3x faster than whole 5M-row arrays)
+CHUNK = 1 << 18
+
 
 def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Row-wise cross product of ``(N, 3)`` arrays (several times faster than ``np.cross``)."""
@@ -36,8 +39,11 @@ def face_normals(points: np.ndarray, faces: np.ndarray, normalize: bool = True) 
     """Face normals ``(e1 x e2)``; un-normalised their length is twice the face area."""
     points = np.asarray(points, float)
     faces = np.asarray(faces)
-    p0 = points[faces[:, 0]]
-    n = cross(points[faces[:, 1]] - p0, points[faces[:, 2]] - p0)
+    n = np.empty((len(faces), 3))
+    for i in range(0, len(faces), CHUNK):  # in chunks: the gathers stay in cache
+        f = faces[i:i + CHUNK]
+        p0 = points[f[:, 0]]
+        n[i:i + CHUNK] = cross(points[f[:, 1]] - p0, points[f[:, 2]] - p0)
     return unit(n) if normalize else n
 
 
@@ -92,8 +98,13 @@ def vertex_normals(points: np.ndarray, faces: np.ndarray, weighting: str = "area
     return unit(acc)
 
 
-def weld(points: np.ndarray, tolerance: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+def weld(points: np.ndarray, tolerance: float | None = None,
+         ordered: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """Merge vertices closer than ``tolerance`` (default 1e-9 of the bounding box diagonal).
+
+    ``ordered``: the welded vertices in lexicographic order of position (as
+    ``np.unique(axis=0)``); without it, in an order of a hash of the position (one sort of
+    one key, faster; the groups and each group's first vertex are the same).
 
     Returns
     -------
@@ -109,6 +120,10 @@ def weld(points: np.ndarray, tolerance: float | None = None) -> tuple[np.ndarray
         diag = float(np.linalg.norm(points.max(0) - points.min(0)))
         tolerance = max(diag, 1e-300) * 1e-9
     key = np.round((points - points.min(0)) / tolerance).astype(np.int64)
+    if not ordered:
+        found = _weld_by_hash(key)
+        if found is not None:
+            return found
     # rows in lexicographic order (x, then y, then z), ties in index order: the same groups
     # and order as np.unique(key, axis=0), several times faster than its structured sort
     order = np.lexsort((key[:, 2], key[:, 1], key[:, 0]))
@@ -121,6 +136,23 @@ def weld(points: np.ndarray, tolerance: float | None = None) -> tuple[np.ndarray
     return first, inverse
 
 
+def _weld_by_hash(key: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """Groups of equal rows of ``key`` by one stable sort of a hash; None on a collision."""
+    with np.errstate(over="ignore"):
+        h = (key[:, 0] * np.int64(-7046029254386353131)) ^ (key[:, 1] * np.int64(
+            0x9E3779B97F4A7C15 - 2**64)) ^ (key[:, 2] * np.int64(0x632BE59BD9B4E019))
+    order = np.argsort(h, kind="stable")  # stable: each group's first is its lowest index
+    hs = h[order]
+    start = np.ones(len(order), bool)
+    start[1:] = hs[1:] != hs[:-1]
+    ks = key[order]
+    if np.any(~start[1:] & np.any(ks[1:] != ks[:-1], axis=1)):
+        return None  # two positions share a hash: the ordered path decides
+    inverse = np.empty(len(order), np.int64)
+    inverse[order] = np.cumsum(start) - 1
+    return order[start], inverse
+
+
 def _components(n: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Connected components of ``n`` nodes joined by edges ``a[i] - b[i]``: a label per node.
 
@@ -129,7 +161,13 @@ def _components(n: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     already share a root are dropped (they stay settled), and the jumps only visit the
     nodes that still move, so a pole's long fan does not cost passes over the whole mesh.
     """
-    lab = np.arange(n)
+    lab = np.arange(n, dtype=np.int32 if n < 2**31 else np.int64)
+    if len(a):  # the first round: every label is its node, every edge open
+        np.minimum.at(lab, np.maximum(a, b), np.minimum(a, b))
+        moving = np.flatnonzero(lab != lab[lab])
+        while len(moving):
+            lab[moving] = lab[lab[moving]]
+            moving = moving[lab[moving] != lab[lab[moving]]]
     while len(a):
         la, lb = lab[a], lab[b]
         open_ = la != lb
@@ -156,25 +194,49 @@ def edge_pairs(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     same_direction : ndarray of bool, shape (E,)
         True where both faces run the edge the same way: their windings disagree.
     """
-    faces = np.asarray(faces)
-    a = faces.ravel()
-    b = faces[:, [1, 2, 0]].ravel()
-    n = int(faces.max()) + 1 if faces.size else 1
-    key = np.minimum(a, b).astype(np.int64) * n + np.maximum(a, b)
-    order = np.argsort(key)
-    key_s = key[order]
-    start = np.ones(len(order), bool)
-    start[1:] = key_s[1:] != key_s[:-1]
-    gid = np.cumsum(start) - 1
-    size = np.bincount(gid)
-    two = size[gid] == 2
-    first = start & two
-    i0 = order[first]
-    i1 = order[np.flatnonzero(first) + 1]
+    faces = np.ascontiguousarray(faces)
+    i0, i1, same = _edge_corners(faces)
     f = np.stack([i0 // 3, i1 // 3], 1)
     k = np.stack([i0 % 3, i1 % 3], 1)
-    same = a[i0] == a[i1]
     return f, k, same
+
+
+def _edge_corners(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`edge_pairs` as corners: ``i0, i1`` (``3 * face + k``) start each shared edge.
+
+    One sort of the edges as int64 keys ``lo * n + hi``, written a column at a time; groups
+    of exactly two found from the group starts alone (no counting). Indices come back as
+    32-bit integers where they fit.
+    """
+    a = faces.ravel()  # corner i = 3 * face + k starts the edge k -> k + 1 (a view)
+    m = len(faces)
+    n = int(faces.max()) + 1 if faces.size else 1
+    key = np.empty(a.size, np.int64)  # edge k of every face in block k: contiguous writes
+    for j in range(3):  # one column at a time: no (3M,) temporaries of both ends
+        lo, hi = faces[:, j], faces[:, (j + 1) % 3]
+        np.multiply(np.minimum(lo, hi), n, out=key[j * m:(j + 1) * m], dtype=np.int64)
+        key[j * m:(j + 1) * m] += np.maximum(lo, hi)
+    order = np.argsort(key)
+    key = key[order]
+    start = np.ones(len(order) + 2, bool)  # start[i]: sorted edge i opens a group
+    start[1:len(order)] = key[1:] != key[:-1]
+    del key
+    # groups of exactly two: a start, a non-start, then a start (or the end)
+    first = np.flatnonzero(start[:-2] & ~start[1:-1] & start[2:])
+    del start
+    index = np.int32 if a.size < 2**31 else np.int64
+    p0 = order[first].astype(index)
+    p1 = order[first + 1].astype(index)
+    del order, first
+    # block position p = k * m + face back to the corner 3 * face + k
+    i0 = (p0 % m) * 3 + p0 // m
+    i1 = (p1 % m) * 3 + p1 // m
+    return i0, i1, a[i0] == a[i1]
+
+
+def _next_corner(c: np.ndarray) -> np.ndarray:
+    """The next corner of the same face: ``3f + k`` -> ``3f + (k + 1) % 3``."""
+    return c + 1 - 3 * (c % 3 == 2)
 
 
 def compute_normals(
@@ -215,11 +277,14 @@ def compute_normals(
     (54, 50, 34)
     """
     points = np.asarray(mesh.points, float)
-    faces = np.asarray(mesh.faces, np.int64)
+    # 32-bit indices where they fit: half the memory traffic of the gathers below
+    small = len(points) < 2**31 and 3 * len(mesh.faces) < 2**31
+    index = np.int32 if small else np.int64
+    faces = np.asarray(mesh.faces).astype(index, copy=False)
     if weld_vertices:
-        first, inverse = weld(points)
+        first, inverse = weld(points, ordered=False)
         src = first
-        faces_w = inverse[faces]
+        faces_w = inverse.astype(index, copy=False)[faces]
     else:
         src = np.arange(len(points))
         faces_w = faces
@@ -232,29 +297,40 @@ def compute_normals(
     if feature_angle is None or feature_angle >= 180.0:
         feature_angle = 180.0
     corners = len(faces_w) * 3
-    f, k, same = edge_pairs(faces_w)
+    i0, i1, same = _edge_corners(np.ascontiguousarray(faces_w))
     if feature_angle >= 180.0:
         smooth = ~same
     else:
-        fn = unit(fn_raw)
-        cosang = np.einsum("ij,ij->i", fn[f[:, 0]], fn[f[:, 1]])
+        # the angle test in float32 (half the memory traffic of the gathers); edges within
+        # 1e-5 of the threshold are decided again in float64
+        fn = unit(fn_raw).astype(np.float32)
+        cosang = np.empty(len(i0), np.float32)
+        for i in range(0, len(i0), CHUNK):
+            cosang[i:i + CHUNK] = np.einsum("ij,ij->i", fn[i0[i:i + CHUNK] // 3],
+                                            fn[i1[i:i + CHUNK] // 3])
         del fn
-        smooth = (cosang >= np.cos(np.radians(feature_angle)) - 1e-12) & ~same
+        threshold = np.cos(np.radians(feature_angle)) - 1e-12
+        near = np.flatnonzero(np.abs(cosang - threshold) < 1e-5)
+        smooth = cosang >= threshold
+        if len(near):
+            n0, n1 = unit(fn_raw[i0[near] // 3]), unit(fn_raw[i1[near] // 3])
+            smooth[near] = np.einsum("ij,ij->i", n0, n1) >= threshold
+        smooth &= ~same
         del cosang
-    f, k = f[smooth], k[smooth]
+    i0, i1 = i0[smooth], i1[smooth]
     del smooth, same
     # the edge runs k -> k+1 in face 0 and k' -> k'+1 in face 1, opposite ways: corner k of
     # face 0 is the vertex at corner k'+1 of face 1, and the other way round
-    ca = np.concatenate([f[:, 0] * 3 + k[:, 0], f[:, 0] * 3 + (k[:, 0] + 1) % 3])
-    cb = np.concatenate([f[:, 1] * 3 + (k[:, 1] + 1) % 3, f[:, 1] * 3 + k[:, 1]])
-    del f, k
+    ca = np.concatenate([i0, _next_corner(i0)])
+    cb = np.concatenate([_next_corner(i1), i1])
+    del i0, i1
     lab = _components(corners, ca, cb)
     del ca, cb
     # each label is the smallest corner of its component, which holds it itself: the roots,
     # ascending, are np.unique(lab) and its first occurrences; no sort needed
-    rep = np.flatnonzero(lab == np.arange(corners))
-    relabel = np.empty(corners, np.int64)
-    relabel[rep] = np.arange(len(rep))
+    rep = np.flatnonzero(lab == np.arange(corners, dtype=lab.dtype))
+    relabel = np.empty(corners, index)
+    relabel[rep] = np.arange(len(rep), dtype=index)
     inv = relabel[lab]
     del lab, relabel
     corner_vertex = faces_w.ravel()
