@@ -68,6 +68,7 @@ RENDER_TESTS = {
     "test_outputs.py": ["test_a_full_disk_keeps", "test_proc_is_one_line",
                         "test_render_writes_jpeg"],
     "test_paraview.py": [""],
+    "test_lod.py": ["test_preview_of_an_analytic_shape"],
     "test_signals.py": ["test_ctrl_c_inside_a_vtk", "test_render_interrupted",
                         "test_sigterm_while_bench"],
     "test_reference.py": ["test_flattened_objects",
