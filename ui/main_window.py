@@ -326,7 +326,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
     def _build_log(self) -> None:
         self.message_log = QtMessageLog()
-        dock = QtWidgets.QDockWidget("Messages", self)
+        dock = QtWidgets.QDockWidget(tr("Messages"), self)
         dock.setObjectName("dock-messages")
         dock.setWidget(self.message_log)
         self.addDockWidget(QtCore.Qt.DockWidgetArea.BottomDockWidgetArea, dock)
@@ -380,13 +380,13 @@ class QtMainWindow(QtWidgets.QMainWindow):
         """Per-object panels say which object they edit, in a header line."""
         name = object_name(self.doc.scene, self._selected())
         for dock in ("Scene", "Material", "Transform", "Specular lobe"):
-            self.headers[dock].setText(f"editing {name}" if dock != "Specular lobe"
-                                       else f"the highlight of {name}")
+            self.headers[dock].setText(tr("editing {0}").format(name) if dock != "Specular lobe"
+                                       else tr("the highlight of {0}").format(name))
             self.headers[dock].show()
         shading = self.shading_panel
         self.headers["Shading"].setText(
-            f"editing {name}'s own shading" if shading.per_object
-            else "editing the shading of all objects")
+            tr("editing {0}'s own shading").format(name) if shading.per_object
+            else tr("editing the shading of all objects"))
         self.headers["Shading"].show()
 
     def marks_labels(self, on: bool) -> None:

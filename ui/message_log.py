@@ -10,17 +10,27 @@ from __future__ import annotations
 import time
 
 from PySide6 import QtCore, QtWidgets
+from PySide6.QtCore import QT_TR_NOOP
+from vislight_ui.translation import tr
+
+
+class _Translated(dict):
+    """A table whose texts come out translated (``tr``)."""
+
+    def __getitem__(self, key):
+        return tr(super().__getitem__(key))
+
 
 #: the user-visible strings of this widget
-TEXT = {
-    "clear": "Clear",
-    "copy": "Copy all",
-    "button": "{n} messages",
-    "button_one": "1 message",
-    "button_none": "no messages",
-    "button_tip": "Errors and warnings of this session (View > Messages)",
-    "empty": "No errors or warnings so far.",
-}
+TEXT = _Translated({
+    "clear": QT_TR_NOOP("Clear"),
+    "copy": QT_TR_NOOP("Copy all"),
+    "button": QT_TR_NOOP("{n} messages"),
+    "button_one": QT_TR_NOOP("1 message"),
+    "button_none": QT_TR_NOOP("no messages"),
+    "button_tip": QT_TR_NOOP("Errors and warnings of this session (View > Messages)"),
+    "empty": QT_TR_NOOP("No errors or warnings so far."),
+})
 
 LEVELS = ("error", "warning", "info")
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 import contextlib
 
 from vislight_ui.model_notes import ALL_TERMS_OFF, object_name
+from vislight_ui.translation import tr
 from vtkmodules.vtkFiltersSources import vtkCubeSource
 from vtkmodules.vtkRenderingCore import (
     vtkActor,
@@ -124,7 +125,7 @@ class ViewMarks:
         off = all(not scene.shading_for(i).terms for i in range(len(scene.objects)))
         if off and self._notice is None:
             t = vtkTextActor()
-            t.SetInput(ALL_TERMS_OFF)
+            t.SetInput(tr(ALL_TERMS_OFF))
             tp = t.GetTextProperty()
             tp.SetFontSize(16)
             tp.SetColor(1.0, 0.8, 0.3)

@@ -357,6 +357,22 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
         <translation>matrica normala</translation>
     </message>
     <message>
+        <source>(it overrides {0})</source>
+        <translation>(zadaje sam: {0})</translation>
+    </message>
+    <message>
+        <source>not for every object: </source>
+        <translation>ne za svaki objekt: </translation>
+    </message>
+    <message>
+        <source>{0} keeps its own {1}</source>
+        <translation>{0} zadržava vlastito: {1}</translation>
+    </message>
+    <message>
+        <source>applies to every object</source>
+        <translation>vrijedi za svaki objekt</translation>
+    </message>
+    <message>
         <source>objects {0} override some of these</source>
         <translation type="vanished">objekti {0} neke od ovih postavki zadaju sami</translation>
     </message>
@@ -512,11 +528,11 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>the ambient term Ia ka</source>
-        <translation type="vanished">okolni član Ia ka</translation>
+        <translation>okolni član Ia ka</translation>
     </message>
     <message>
         <source>the lecture model uses kd for the highlight, not ks</source>
-        <translation type="vanished">model iz predavanja za odsjaj koristi kd, a ne ks</translation>
+        <translation>model iz predavanja za odsjaj koristi kd, a ne ks</translation>
     </message>
     <message>
         <source>&amp;Split view</source>
@@ -524,11 +540,36 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>a named material (ka, kd, ks and n together) from data/materials.toml</source>
-        <translation type="vanished">imenovani materijal (ka, kd, ks i n zajedno) iz data/materials.toml</translation>
+        <translation>imenovani materijal (ka, kd, ks i n zajedno) iz data/materials.toml</translation>
+    </message>
+    <message>
+        <source>kc, kl, kq: Id and Is are divided by kc + kl d + kq d^2 (d: the distance to the light)</source>
+        <translation>kc, kl, kq: Id i Is dijele se s kc + kl d + kq d^2 (d: udaljenost do izvora)</translation>
+    </message>
+    <message>
+        <source>a spot light lights only within this angle of its direction</source>
+        <translation>reflektor svijetli samo unutar ovog kuta oko svog smjera</translation>
+    </message>
+    <message>
+        <source>a spot light&apos;s fall-off towards its cutoff: (spot direction . -l)^e</source>
+        <translation>slabljenje reflektora prema rubu: (smjer reflektora . -l)^e</translation>
+    </message>
+    <message>
+        <source>an ambient intensity added for every object (times ka)</source>
+        <translation>okolni intenzitet dodan svakom objektu (puta ka)</translation>
+    </message>
+    <message>
+        <source>on: v points to the camera from each point; off: v is the same everywhere (the viewer at infinity)</source>
+        <translation>uključeno: v pokazuje prema kameri iz svake točke; isključeno: v je svugdje isti (promatrač u beskonačnosti)</translation>
+    </message>
+    <message>
+        <source>light the back faces too, with the normal flipped</source>
+        <translation>osvijetli i stražnje strane, s obrnutom normalom</translation>
     </message>
     <message>
         <source>All terms are off: I = 0 everywhere (turn a term on in Shading)</source>
-        <translation type="vanished">Svi su članovi isključeni: I = 0 svugdje (uključi neki član u ploči Sjenčanje)</translation>
+        <extracomment>what the view says when nothing can be lit</extracomment>
+        <translation>Svi su članovi isključeni: I = 0 svugdje (uključi neki član u ploči Sjenčanje)</translation>
     </message>
     <message>
         <source>Material</source>
@@ -540,15 +581,15 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>point: l points from the surface to the light&apos;s position; directional: l is the same everywhere</source>
-        <translation type="vanished">point: l pokazuje od plohe prema položaju izvora; directional: l je svugdje isti</translation>
+        <translation>point: l pokazuje od plohe prema položaju izvora; directional: l je svugdje isti</translation>
     </message>
     <message>
         <source>the shear part of the model matrix M (xy, xz, yz)</source>
-        <translation type="vanished">dio matrice modela M koji smiče (xy, xz, yz)</translation>
+        <translation>dio matrice modela M koji smiče (xy, xz, yz)</translation>
     </message>
     <message>
         <source>Apply to every object (clear overrides)</source>
-        <translation type="vanished">Primijeni na sve objekte (ukloni vlastite postavke)</translation>
+        <translation>Primijeni na sve objekte (ukloni vlastite postavke)</translation>
     </message>
     <message>
         <source>single</source>
@@ -556,7 +597,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>which terms of I = Ia ka + Id kd (n.l) + Is ks (r.v)^n are added</source>
-        <translation type="vanished">koji se članovi od I = Ia ka + Id kd (n.l) + Is ks (r.v)^n zbrajaju</translation>
+        <translation>koji se članovi od I = Ia ka + Id kd (n.l) + Is ks (r.v)^n zbrajaju</translation>
     </message>
     <message>
         <source>&amp;Messages</source>
@@ -572,11 +613,11 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>the diffuse term Id kd (n.l)</source>
-        <translation type="vanished">difuzni član Id kd (n.l)</translation>
+        <translation>difuzni član Id kd (n.l)</translation>
     </message>
     <message>
         <source>Id: the light&apos;s diffuse intensity, in Id kd (n.l)</source>
-        <translation type="vanished">Id: difuzni intenzitet izvora, u Id kd (n.l)</translation>
+        <translation>Id: difuzni intenzitet izvora, u Id kd (n.l)</translation>
     </message>
     <message>
         <source>&amp;Undo</source>
@@ -624,7 +665,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>the shape&apos;s radius</source>
-        <translation type="vanished">polumjer oblika</translation>
+        <translation>polumjer oblika</translation>
     </message>
     <message>
         <source>saved {0}</source>
@@ -640,7 +681,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>the specular term Is ks (r.v)^n</source>
-        <translation type="vanished">zrcalni član Is ks (r.v)^n</translation>
+        <translation>zrcalni član Is ks (r.v)^n</translation>
     </message>
     <message>
         <source>&amp;View</source>
@@ -660,11 +701,11 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>where the transformed object is placed</source>
-        <translation type="vanished">gdje se transformirani objekt smješta</translation>
+        <translation>gdje se transformirani objekt smješta</translation>
     </message>
     <message>
         <source>the direction the directional light shines from (l)</source>
-        <translation type="vanished">smjer iz kojeg svijetli usmjereni izvor (l)</translation>
+        <translation>smjer iz kojeg svijetli usmjereni izvor (l)</translation>
     </message>
     <message>
         <source>&amp;Lessons</source>
@@ -676,15 +717,15 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>the lecture model uses 0.5 kd, not the light&apos;s colour</source>
-        <translation type="vanished">model iz predavanja koristi 0,5 kd, a ne boju svjetla</translation>
+        <translation>model iz predavanja koristi 0,5 kd, a ne boju svjetla</translation>
     </message>
     <message>
         <source>Ia: the ambient light intensity (per RGB channel), in Ia ka</source>
-        <translation type="vanished">Ia: intenzitet okolne svjetlosti (po RGB kanalu), u Ia ka</translation>
+        <translation>Ia: intenzitet okolne svjetlosti (po RGB kanalu), u Ia ka</translation>
     </message>
     <message>
         <source>n: the shininess exponent in (r.v)^n (Blinn-Phong: (n.h)^n); larger n, a smaller, sharper highlight</source>
-        <translation type="vanished">n: eksponent sjajnosti u (r.v)^n (Blinn-Phong: (n.h)^n); veći n, manji i oštriji odsjaj</translation>
+        <translation>n: eksponent sjajnosti u (r.v)^n (Blinn-Phong: (n.h)^n); veći n, manji i oštriji odsjaj</translation>
     </message>
     <message>
         <source>&amp;About</source>
@@ -708,11 +749,11 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>translation (part of M; does not change normals)</source>
-        <translation type="vanished">pomak (dio M; ne mijenja normale)</translation>
+        <translation>pomak (dio M; ne mijenja normale)</translation>
     </message>
     <message>
         <source>the lecture model fixes the exponent at n = 8</source>
-        <translation type="vanished">model iz predavanja ima stalni eksponent n = 8</translation>
+        <translation>model iz predavanja ima stalni eksponent n = 8</translation>
     </message>
     <message>
         <source>Export the specular lobe &amp;chart...</source>
@@ -720,7 +761,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>the highlight of {0}</source>
-        <translation type="vanished">odsjaj objekta {0}</translation>
+        <translation>odsjaj objekta {0}</translation>
     </message>
     <message>
         <source>restored {0}</source>
@@ -744,7 +785,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>remove the objects&apos; own shading settings, so the scene&apos;s [shading] applies to all of them</source>
-        <translation type="vanished">ukloni vlastite postavke sjenčanja objekata, tako da [shading] scene vrijedi za sve</translation>
+        <translation>ukloni vlastite postavke sjenčanja objekata, tako da [shading] scene vrijedi za sve</translation>
     </message>
     <message>
         <source>cannot undo: {0}</source>
@@ -789,15 +830,15 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>the scale part of the model matrix M</source>
-        <translation type="vanished">dio matrice modela M koji skalira</translation>
+        <translation>dio matrice modela M koji skalira</translation>
     </message>
     <message>
         <source>phong: (r.v)^n; blinn-phong: (n.h)^n; lambert: no specular term; lecture: the lecture&apos;s formula as written (n = 8, no ambient term)</source>
-        <translation type="vanished">phong: (r.v)^n; blinn-phong: (n.h)^n; lambert: bez zrcalnog člana; lecture: formula iz predavanja kako je napisana (n = 8, bez okolnog člana)</translation>
+        <translation>phong: (r.v)^n; blinn-phong: (n.h)^n; lambert: bez zrcalnog člana; lecture: formula iz predavanja kako je napisana (n = 8, bez okolnog člana)</translation>
     </message>
     <message>
         <source>segments around the shape: fewer, a coarser mesh (Gouraud and flat show it)</source>
-        <translation type="vanished">broj segmenata oko oblika: manje, grublja mreža (Gouraud i flat to pokazuju)</translation>
+        <translation>broj segmenata oko oblika: manje, grublja mreža (Gouraud i flat to pokazuju)</translation>
     </message>
     <message>
         <source>arrows: n white, l yellow, r cyan, v magenta</source>
@@ -805,7 +846,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>all objects: the scene&apos;s [shading]; this object: the selected object&apos;s override (objects that override a field keep their own value)</source>
-        <translation type="vanished">svi objekti: [shading] scene; ovaj objekt: vlastita postavka odabranog objekta (objekti koji zadaju neko polje zadržavaju svoju vrijednost)</translation>
+        <translation>svi objekti: [shading] scene; ovaj objekt: vlastita postavka odabranog objekta (objekti koji zadaju neko polje zadržavaju svoju vrijednost)</translation>
     </message>
     <message>
         <source>&amp;Redo</source>
@@ -817,7 +858,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>the Lambert model has no specular term</source>
-        <translation type="vanished">Lambertov model nema zrcalni član</translation>
+        <translation>Lambertov model nema zrcalni član</translation>
     </message>
     <message>
         <source>&amp;Documentation</source>
@@ -841,7 +882,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>kd: the material&apos;s diffuse coefficient (per RGB channel), in Id kd (n.l)</source>
-        <translation type="vanished">kd: koeficijent difuzne refleksije materijala (po RGB kanalu), u Id kd (n.l)</translation>
+        <translation>kd: koeficijent difuzne refleksije materijala (po RGB kanalu), u Id kd (n.l)</translation>
     </message>
     <message>
         <source>Open &amp;recent</source>
@@ -861,7 +902,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>choose the fewest segments that keep the shading error under the tolerance</source>
-        <translation type="vanished">odaberi najmanje segmenata uz koje pogreška sjenčanja ostaje ispod dopuštene</translation>
+        <translation>odaberi najmanje segmenata uz koje pogreška sjenčanja ostaje ispod dopuštene</translation>
     </message>
     <message>
         <source>rotate x</source>
@@ -869,7 +910,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>how normals n are transformed: the inverse transpose of M (correct), or M itself (the naive choice, wrong under non-uniform scale and shear)</source>
-        <translation type="vanished">kako se transformiraju normale n: inverznom transponiranom matricom od M (ispravno) ili samom M (naivno, pogrešno pri nejednakom skaliranju i smicanju)</translation>
+        <translation>kako se transformiraju normale n: inverznom transponiranom matricom od M (ispravno) ili samom M (naivno, pogrešno pri nejednakom skaliranju i smicanju)</translation>
     </message>
     <message>
         <source>Save &amp;as...</source>
@@ -877,7 +918,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>editing {0}</source>
-        <translation type="vanished">uređuje se {0}</translation>
+        <translation>uređuje se {0}</translation>
     </message>
     <message>
         <source>lecture | corrected</source>
@@ -897,7 +938,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>the point light&apos;s position (l = unit(light - p))</source>
-        <translation type="vanished">položaj točkastog izvora (l = unit(izvor - p))</translation>
+        <translation>položaj točkastog izvora (l = unit(izvor - p))</translation>
     </message>
     <message>
         <source>cannot restore {0}: {1}</source>
@@ -905,15 +946,15 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>rotation about this axis, in degrees (part of M)</source>
-        <translation type="vanished">rotacija oko ove osi, u stupnjevima (dio M)</translation>
+        <translation>rotacija oko ove osi, u stupnjevima (dio M)</translation>
     </message>
     <message>
         <source>Messages</source>
-        <translation type="vanished">Poruke</translation>
+        <translation>Poruke</translation>
     </message>
     <message>
         <source>editing {0}&apos;s own shading</source>
-        <translation type="vanished">uređuju se vlastite postavke sjenčanja objekta {0}</translation>
+        <translation>uređuju se vlastite postavke sjenčanja objekta {0}</translation>
     </message>
     <message>
         <source>PNG images (*.png);;SVG (*.svg);;PDF (*.pdf)</source>
@@ -937,6 +978,10 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
         <translation>&amp;Datoteka</translation>
     </message>
     <message>
+        <source>editing the shading of all objects</source>
+        <translation>uređuje se sjenčanje svih objekata</translation>
+    </message>
+    <message>
         <source>nothing to undo</source>
         <translation>nema se što poništiti</translation>
     </message>
@@ -946,11 +991,11 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>ks: the material&apos;s specular coefficient (per RGB channel), in Is ks (r.v)^n</source>
-        <translation type="vanished">ks: koeficijent zrcalne refleksije materijala (po RGB kanalu), u Is ks (r.v)^n</translation>
+        <translation>ks: koeficijent zrcalne refleksije materijala (po RGB kanalu), u Is ks (r.v)^n</translation>
     </message>
     <message>
         <source>Is: the light&apos;s specular intensity, in Is ks (r.v)^n</source>
-        <translation type="vanished">Is: zrcalni intenzitet izvora, u Is ks (r.v)^n</translation>
+        <translation>Is: zrcalni intenzitet izvora, u Is ks (r.v)^n</translation>
     </message>
     <message>
         <source>warning: {0}</source>
@@ -962,15 +1007,16 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>a name for the object, shown in the list and in the view</source>
-        <translation type="vanished">ime objekta, prikazano u popisu i u prikazu</translation>
+        <translation>ime objekta, prikazano u popisu i u prikazu</translation>
     </message>
     <message>
         <source>the lecture model has no ambient term</source>
-        <translation type="vanished">model iz predavanja nema okolni član</translation>
+        <extracomment>model -&gt; control -&gt; why the model ignores it</extracomment>
+        <translation>model iz predavanja nema okolni član</translation>
     </message>
     <message>
         <source>flat: one normal per face; vertex: lit at the vertices (Gouraud), colours interpolated; fragment: normals interpolated, lit per pixel (Phong shading)</source>
-        <translation type="vanished">flat: jedna normala po trokutu; vertex: osvjetljavanje u vrhovima (Gouraud), boje se interpoliraju; fragment: normale se interpoliraju, osvjetljavanje po pikselu (Phongovo sjenčanje)</translation>
+        <translation>flat: jedna normala po trokutu; vertex: osvjetljavanje u vrhovima (Gouraud), boje se interpoliraju; fragment: normale se interpoliraju, osvjetljavanje po pikselu (Phongovo sjenčanje)</translation>
     </message>
     <message>
         <source>Object &amp;labels in the view</source>
@@ -983,7 +1029,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>analytic: exact normals of the shape; computed: averaged from the faces; file: the mesh file&apos;s own</source>
-        <translation type="vanished">analytic: točne normale oblika; computed: usrednjene iz trokuta; file: normale iz datoteke mreže</translation>
+        <translation>analytic: točne normale oblika; computed: usrednjene iz trokuta; file: normale iz datoteke mreže</translation>
     </message>
     <message>
         <source>Light</source>
@@ -1001,7 +1047,8 @@ Naše GLSL osvjetljavanje u VTK-u, točne referentne slike, normale i transforma
     </message>
     <message>
         <source>ka: the material&apos;s ambient coefficient (per RGB channel), in Ia ka</source>
-        <translation type="vanished">ka: koeficijent okolne svjetlosti materijala (po RGB kanalu), u Ia ka</translation>
+        <extracomment>control -&gt; tooltip naming its symbol in the lecture&apos;s equation</extracomment>
+        <translation>ka: koeficijent okolne svjetlosti materijala (po RGB kanalu), u Ia ka</translation>
     </message>
     <message>
         <source>Errors and warnings of this session (View &gt; Messages)</source>
@@ -1085,6 +1132,31 @@ Naše GLSL osvjetljavanje u VTK-u, točne referentne slike, normale i transforma
     <message>
         <source>colour each arrow by its angle to the exact normal (colour bar in the view)</source>
         <translation>oboji svaku strelicu po kutu prema točnoj normali (traka boja u prikazu)</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <extracomment>the user-visible strings of this widget</extracomment>
+        <translation>Očisti</translation>
+    </message>
+    <message>
+        <source>Copy all</source>
+        <translation>Kopiraj sve</translation>
+    </message>
+    <message>
+        <source>{n} messages</source>
+        <translation>{n} poruka</translation>
+    </message>
+    <message>
+        <source>1 message</source>
+        <translation>1 poruka</translation>
+    </message>
+    <message>
+        <source>no messages</source>
+        <translation>nema poruka</translation>
+    </message>
+    <message>
+        <source>No errors or warnings so far.</source>
+        <translation>Zasad nema pogrešaka ni upozorenja.</translation>
     </message>
 </context>
 </TS>

@@ -51,9 +51,9 @@ class QtShadingPanel(QtPanel):
         self.note = QtWidgets.QLabel("")
         self.note.setWordWrap(True)
         f.addRow(self.note)
-        self.clear_button = QtWidgets.QPushButton("Apply to every object (clear overrides)")
-        self.clear_button.setToolTip("remove the objects' own shading settings, so the "
-                                     "scene's [shading] applies to all of them")
+        self.clear_button = QtWidgets.QPushButton(tr("Apply to every object (clear overrides)"))
+        self.clear_button.setToolTip(tr("remove the objects' own shading settings, so the "
+                                     "scene's [shading] applies to all of them"))
         self.clear_button.clicked.connect(self._on_clear_click)
         f.addRow(self.clear_button)
         for name in ("model", "interpolation", "normal_matrix"):
@@ -83,15 +83,16 @@ class QtShadingPanel(QtPanel):
                      if o.shading.model_dump(exclude_none=True)]
         if self.per_object:
             own = dict(overrides).get(self.index, [])
-            text = (f"editing {object_name(scene, self.index)}'s own shading"
-                    + (f" (it overrides {', '.join(f.replace('_', ' ') for f in own)})"
-                       if own else ""))
+            text = (tr("editing {0}'s own shading").format(object_name(scene, self.index))
+                    + (" " + tr("(it overrides {0})").format(
+                        ", ".join(f.replace("_", " ") for f in own)) if own else ""))
         elif overrides:
-            text = "not for every object: " + "; ".join(
-                f"{object_name(scene, i)} keeps its own {', '.join(f.replace('_', ' ') for f in fs)}"
+            text = tr("not for every object: ") + "; ".join(
+                tr("{0} keeps its own {1}").format(
+                    object_name(scene, i), ", ".join(f.replace("_", " ") for f in fs))
                 for i, fs in overrides)
         else:
-            text = "applies to every object"
+            text = tr("applies to every object")
         self.note.setText(text)
         self.note.setStyleSheet("color: #b35900;" if overrides and not self.per_object else "")
         self.clear_button.setVisible(bool(overrides) and not self.per_object)
