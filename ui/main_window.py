@@ -121,6 +121,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self._build_menus()
         self._build_status()
         self.viewport.rendered.connect(self._on_frame)
+        self._hook_slider_drags()
         self.selection.changed.connect(self._on_selection_change)
         self._update_dock_titles()
         self._default_state = self.saveState()  # View > Reset layout
@@ -409,14 +410,29 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.resizeDocks(h, hs, QtCore.Qt.Orientation.Horizontal)
         QtCore.QTimer.singleShot(0, self.hide_stray_tab_bars)
 
+    def _hook_slider_drags(self) -> None:
+        """Any panel slider drag draws the coarser level of detail (see QtViewport.begin_drag)."""
+        for slider in self.findChildren(QtWidgets.QAbstractSlider):
+            if isinstance(slider, QtWidgets.QScrollBar):
+                continue  # scrolling a panel changes nothing drawn
+            slider.sliderPressed.connect(lambda: self._views_drag(True))
+            slider.sliderReleased.connect(lambda: self._views_drag(False))
+
+    def _views_drag(self, on: bool) -> None:
+        views = [self.viewport] + (list(self.split.panes) if self.split is not None else [])
+        for vp in views:
+            (vp.begin_drag if on else vp.end_drag)("slider")
+
     def _on_frame(self, ms: float) -> None:
         if not self._first_frame_done:  # the charts come after the first 3D frame
             self._first_frame_done = True
             QtCore.QTimer.singleShot(0, self.lobe.build)
-        self.frame_label.setText(
-            tr("{0} ms   {1} triangles   {2} shader builds").format(
-                f"{ms:6.1f}", f"{self.viewport.view.triangles:,}", self.viewport.view.builds.builds)
-        )
+        vp = self.viewport
+        text = tr("{0} ms   {1} triangles   {2} shader builds").format(
+            f"{ms:6.1f}", f"{vp.drawn_triangles:,}", vp.view.builds.builds)
+        if vp.previewing:  # a drag on a big scene: the coarser level of detail
+            text = tr("preview") + "   " + text
+        self.frame_label.setText(text)
 
     def _update_title(self) -> None:
         name = self.doc.path.name if self.doc.path else tr("untitled")

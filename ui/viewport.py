@@ -21,10 +21,14 @@ from vtkmodules.vtkRenderingCore import vtkTextActor
 
 from vislight.core.errors import VislightError
 from vislight.lab.autores import auto_resolutions
+from vislight.lab.lod import PreviewLOD
 from vislight.render.scene_view import SceneView, read_pixels
 
 #: how long after the last edit "auto" resolutions are re-chosen (ms)
 AUTO_PAUSE_MS = 500
+#: how long after a drag ends the full meshes come back (ms; the issue's bound is 300 ms,
+#: the full frame drawn then takes its own time on top)
+PREVIEW_RELEASE_MS = 100
 
 
 class QtViewport(QtWidgets.QWidget):
@@ -49,11 +53,15 @@ class QtViewport(QtWidgets.QWidget):
         A change the view could not draw (the last good picture stays).
     auto_changed(list)
         After a pause in editing, the objects whose ``"auto"`` resolution was re-chosen.
+    preview_changed(bool)
+        The coarser level of detail went on (a drag on a scene above
+        :data:`vislight.lab.lod.TRIANGLE_BUDGET` triangles) or off (after the drag).
     """
 
     rendered = QtCore.Signal(float)
     error = QtCore.Signal(str)
     auto_changed = QtCore.Signal(list)
+    preview_changed = QtCore.Signal(bool)
 
     def __init__(self, scene, base_dir=None, variant: Callable | None = None, title: str = "",
                  parent=None):
@@ -98,6 +106,7 @@ class QtViewport(QtWidgets.QWidget):
         self.fit_camera()
         rw.AddObserver(vtkCommand.StartEvent, self._on_render_begin)
         rw.AddObserver(vtkCommand.EndEvent, self._on_render_end)
+        self._init_preview()
 
     # -- following the document ---------------------------------------------------------
     def set_scene(self, scene, key: str = "", base_dir=None) -> bool:
@@ -156,6 +165,7 @@ class QtViewport(QtWidgets.QWidget):
                if i not in drawn and i not in self.view.resolutions]
         self.view.resolutions.update(auto_resolutions(shown, new))
         self.view.set_scene(shown, key)
+        self._sync_preview()
         if keep:  # a rebuild (another object, a new shape) leaves the user's camera
             cam.SetPosition(*pose[0])
             cam.SetFocalPoint(*pose[1])
@@ -175,8 +185,92 @@ class QtViewport(QtWidgets.QWidget):
             self.error.emit(exc.one_line())
             return
         if changed:
+            self._sync_preview()
             self.request_render()
             self.auto_changed.emit(changed)
+
+    # -- level of detail while dragging ---------------------------------------------------
+    def _init_preview(self) -> None:
+        self.lod = PreviewLOD(self.view)
+        self._lod_sig: tuple = ()
+        self._lod_ready = False
+        self._drags: set[str] = set()  # what is being dragged: "camera", "slider"
+        self.preview_stopped_at = 0.0  # perf_counter() when the full meshes came back
+        self._lod_timer = QtCore.QTimer(self, singleShot=True, interval=PREVIEW_RELEASE_MS)
+        self._lod_timer.timeout.connect(self._end_preview)
+        # the interactor style fires Start/EndInteraction around a camera drag
+        style = self.interactor.iren.interactor.GetInteractorStyle()
+        if style is not None:
+            style.AddObserver(vtkCommand.StartInteractionEvent,
+                              lambda *_a: self.begin_drag("camera"))
+            style.AddObserver(vtkCommand.EndInteractionEvent,
+                              lambda *_a: self.end_drag("camera"))
+        self._sync_preview()
+
+    def _sync_preview(self) -> None:
+        """New previews when the drawn geometry changed (the old ones show a stale shape)."""
+        sig = tuple((id(oa), id(oa.mesh), oa.mesh.n_faces) for oa in self.view.objects)
+        if sig == self._lod_sig:
+            return
+        old = self.lod
+        for oa in self.view.objects:  # an unchanged object still drawn coarse: full again
+            full, coarse = old._full.get(oa.index), old.previews.get(oa.index)
+            if full is not None and coarse is not None and oa.mapper.GetInput() is coarse:
+                oa.mapper.SetInputData(full)
+        self.lod = PreviewLOD(self.view)
+        self._lod_sig = sig
+        self._lod_ready = False
+        if self.lod.needed:  # build the previews before the first drag (meshes: a thread)
+            QtCore.QTimer.singleShot(0, self._prepare_preview)
+            if self._drags:
+                self._prepare_preview()
+                if self.lod.start():
+                    self.preview_changed.emit(True)
+        elif old.active:
+            self.preview_changed.emit(False)
+
+    def _prepare_preview(self) -> None:
+        if not self._lod_ready and self.lod.needed:
+            self._lod_ready = True
+            try:
+                self.lod.prepare()
+            except VislightError as exc:
+                self.error.emit(exc.one_line())
+
+    def begin_drag(self, what: str = "slider") -> None:
+        """A drag began (camera or slider): draw the previews if the scene is above budget."""
+        self._drags.add(what)
+        self._lod_timer.stop()
+        if not self.lod.needed:
+            return
+        self._prepare_preview()
+        if self.lod.start():
+            self.preview_changed.emit(True)
+
+    def end_drag(self, what: str = "slider") -> None:
+        """A drag ended: the full meshes come back :data:`PREVIEW_RELEASE_MS` later."""
+        self._drags.discard(what)
+        if not self._drags and self.lod.active:
+            self._lod_timer.start()
+
+    def _end_preview(self) -> None:
+        if self._drags or not self.lod.active:
+            return
+        self.lod.stop()
+        self.preview_stopped_at = time.perf_counter()
+        self.preview_changed.emit(False)
+        self.render_now()
+
+    @property
+    def previewing(self) -> bool:
+        """Whether the coarser level of detail is drawn now."""
+        return self.lod.active
+
+    @property
+    def drawn_triangles(self) -> int:
+        """Triangles the view's mappers hold now (fewer than the scene's while previewing)."""
+        return sum(oa.mapper.GetInput().GetNumberOfCells()
+                   for oa, o in zip(self.view.objects, self.view.scene.objects) if o.visible)
 
     def fit_camera(self) -> None:
         """Keep the scene window's horizontal field of view in a narrower view.
@@ -238,6 +332,7 @@ class QtViewport(QtWidgets.QWidget):
         """Release the plotter and its GL resources (call before the widget goes)."""
         self._timer.stop()
         self._auto_timer.stop()
+        self._lod_timer.stop()
         for ov in list(self.view.overlays):
             close = getattr(ov, "detach", None) or getattr(ov, "close", None)
             if close:
