@@ -27,9 +27,10 @@ from vislight.normals.computed import compute_normals
 TRIANGLE_BUDGET = 200_000
 #: the preview's tolerance, as a multiple of the scene's
 PREVIEW_FACTOR = 4.0
-#: never coarser than this (the mean error leaves the silhouette out: below it a sphere's
-#: outline turns visibly polygonal)
-MIN_PREVIEW_RESOLUTION = 24
+#: never coarser than this (the mean error leaves the silhouette out: at 24 segments a
+#: sphere's outline is visibly polygonal in the window's view, about 1.6 px off for a
+#: 190-px radius; at 64 it is 0.2 px, for 4,032 triangles)
+MIN_PREVIEW_RESOLUTION = 64
 
 
 def preview_resolution(scene, index: int, factor: float = PREVIEW_FACTOR) -> int:
