@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import time
 
+import numpy as np
 from vislight_ui.viewport import PREVIEW_RELEASE_MS
 
 from vislight.lab.lod import TRIANGLE_BUDGET
@@ -101,3 +102,28 @@ def test_below_the_budget_a_drag_changes_nothing(gui_window, qtbot):
     qtbot.wait(PREVIEW_RELEASE_MS + 50)
     assert not vp.previewing and vp.drawn_triangles == full
     assert "preview" not in win.frame_label.text()
+
+
+def test_a_mesh_file_is_previewed_by_its_decimated_copy(gui_window, qtbot, tmp_path,
+                                                         monkeypatch):
+    import pyvista as pv
+    from vislight_ui.viewport import QtViewport
+
+    from vislight.core.geometry import sphere
+
+    mesh = sphere(0.5, 180)  # 32,040 triangles, written as a mesh file
+    faces = np.hstack([np.full((mesh.n_faces, 1), 3), mesh.faces]).ravel()
+    pv.PolyData(mesh.points, faces).save(tmp_path / "ball.ply")
+    monkeypatch.setattr(QtViewport, "preview_budget", 8000)
+    win = gui_window({"window": {"size": [320, 240]},
+                      "objects": [{"shape": "mesh", "path": str(tmp_path / "ball.ply")}]})
+    vp = win.viewport
+    win.render_all()
+    full = vp.view.triangles
+    assert full > 8000
+    qtbot.waitUntil(lambda: 0 in vp.lod.previews, timeout=20000)  # built in a thread
+    release = _press_move(qtbot, vp.interactor)
+    assert vp.previewing
+    assert 6000 <= vp.drawn_triangles <= 9000  # the decimated copy, about the budget
+    release()
+    assert _full_within(qtbot, vp, full) < 0.3

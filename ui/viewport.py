@@ -21,7 +21,7 @@ from vtkmodules.vtkRenderingCore import vtkTextActor
 
 from vislight.core.errors import VislightError
 from vislight.lab.autores import auto_resolutions
-from vislight.lab.lod import PreviewLOD
+from vislight.lab.lod import TRIANGLE_BUDGET, PreviewLOD
 from vislight.render.scene_view import SceneView, read_pixels
 
 #: how long after the last edit "auto" resolutions are re-chosen (ms)
@@ -62,6 +62,8 @@ class QtViewport(QtWidgets.QWidget):
     error = QtCore.Signal(str)
     auto_changed = QtCore.Signal(list)
     preview_changed = QtCore.Signal(bool)
+    #: scenes with more triangles than this get the preview while dragging
+    preview_budget = TRIANGLE_BUDGET
 
     def __init__(self, scene, base_dir=None, variant: Callable | None = None, title: str = "",
                  parent=None):
@@ -191,7 +193,7 @@ class QtViewport(QtWidgets.QWidget):
 
     # -- level of detail while dragging ---------------------------------------------------
     def _init_preview(self) -> None:
-        self.lod = PreviewLOD(self.view)
+        self.lod = PreviewLOD(self.view, self.preview_budget)
         self._lod_sig: tuple = ()
         self._lod_ready = False
         self._drags: set[str] = set()  # what is being dragged: "camera", "slider"
@@ -217,7 +219,7 @@ class QtViewport(QtWidgets.QWidget):
             full, coarse = old._full.get(oa.index), old.previews.get(oa.index)
             if full is not None and coarse is not None and oa.mapper.GetInput() is coarse:
                 oa.mapper.SetInputData(full)
-        self.lod = PreviewLOD(self.view)
+        self.lod = PreviewLOD(self.view, self.preview_budget)
         self._lod_sig = sig
         self._lod_ready = False
         if self.lod.needed:  # build the previews before the first drag (meshes: a thread)
