@@ -3,7 +3,7 @@ program it replaced, and VTK's built-in Phong, side by side in one run.
 
 Same ~1M-triangle sphere, same window, MSAA off. Four variants are rendered in
 alternating blocks (this machine is shared and noisy) and the ratios of the medians are
-printed. Targets (issue 15): one light at most 1.05x the one-light program it replaced;
+printed. Targets: one light at most 1.05x the one-light program it replaced;
 8 lights at most 2x one light. The replaced program's GLSL is read from git
 (``--old-rev``, the last commit before several lights) and driven by its own uniforms.
 

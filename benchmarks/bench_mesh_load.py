@@ -10,7 +10,7 @@ peak memory (``resource.getrusage(RUSAGE_SELF).ru_maxrss``) is its own:
 - ``vtk``: ``vtkPLYReader`` + ``vtkPolyDataNormals`` (feature angle 30, splitting on).
 
 Each side runs ``--repeats`` times, alternating; the best time of each is compared.
-Targets (issue 11 §8): time ratio <= 3, peak memory ratio <= 2.
+Targets: time ratio <= 3, peak memory ratio <= 2.
 
     .venv/bin/python benchmarks/bench_mesh_load.py [--triangles 5000000] [--repeats 2]
 """

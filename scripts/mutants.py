@@ -104,7 +104,7 @@ MUTANTS = [
     M("glsl: specular uses kd", "glsl", (GLSL, "* vlKs", "* vlKd")),
     M("glsl: directional light sign (l = direction of travel)", "glsl",
       ((GLSL, ": -vlLight.xyz", ": vlLight.xyz"),  # one light (main today)
-       (SHADER_PY, "geom[i, 0] = [*(-d), 0.0]", "geom[i, 0] = [*d, 0.0]"))),  # issue 15
+       (SHADER_PY, "geom[i, 0] = [*(-d), 0.0]", "geom[i, 0] = [*d, 0.0]"))),
     # the lecture model
     M("glsl: lecture normal re-normalised", "glsl",
       (GLSL, "(lecture || vlRenormalize < 0.5)", "(vlRenormalize < 0.5)")),

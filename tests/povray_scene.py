@@ -87,7 +87,7 @@ def _finish(scene, i: int) -> str:
 
 def scene_to_pov(scene) -> str:
     """Return the POV-Ray 3.7 source of a vislight scene (corrected models only)."""
-    lights = getattr(scene, "lights", None)  # [[lights]] (issue 15) or the one [light]
+    lights = getattr(scene, "lights", None)  # [[lights]] or the one [light]
     if lights is not None and len(lights) != 1:
         raise ValueError("the POV-Ray comparison takes one light")
     li = lights[0] if lights is not None else scene.light

@@ -186,7 +186,7 @@ def test_the_cache_is_bounded_in_bytes(tmp_path, monkeypatch):
     assert cached[-1].info["path"] == str(paths[-1])  # the newest is kept
 
 
-#: issue 11: every format's header and size checked before VTK allocates; real causes
+#: every format's header and size checked before VTK allocates; real causes
 ERRORS_ISSUE_11 = {
     "huge_grid.vtk": "108,000,000 triangles, more than the limit",
     "huge_rectilinear.vtk": "more than the limit",

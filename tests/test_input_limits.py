@@ -1,4 +1,4 @@
-"""Issue 11, the input side: the whole bad-input corpus through every entry point, limits.
+"""The input side: the whole bad-input corpus through every entry point, limits.
 
 Every command that reads a scene (render, compare, normals, transforms, run, gui, paraview) goes
 through :func:`vislight.render.preflight.load_checked`; each corpus file must give the same
@@ -57,7 +57,7 @@ def test_the_whole_corpus_through_every_entry_point(command, tmp_path, capfd):
     assert not failures, f"{len(failures)} of {len(SCENES)} mishandled:\n" + "\n".join(failures)
 
 
-#: one corpus file per class of issue 11 (and a few older ones)
+#: one corpus file per class of bad input (and a few older ones)
 SAMPLE = ["resolution_inf", "shininess_huge_int", "nested_600", "preset_list",
           "light_specular_1e39", "light_position_1e20", "zero_width_space_bare_key",
           "long_string_value", "budget_eight_spheres", "mesh_huge_grid_vtk",

@@ -460,7 +460,7 @@ def _against_reference(view, scene, mode):
 
 @pytest.mark.render
 def test_ellipsoid_inverse_transpose_matches_the_exact_ellipsoid_and_naive_does_not():
-    """The core issue's tolerance: mean <= 1/255 on the interior pixels (measured 0.26/255,
+    """The tolerance: mean <= 1/255 on the interior pixels (measured 0.26/255,
     p99 0.58). The naive mat3(M) is far off: measured 25.8/255 mean, p99 116; the test asks
     for >= 10/255, a margin of 10x over the tolerance and 2.5x under the measurement."""
     scene = apply_override(load_scene(SCENES_DIR / "ellipsoid.toml"), "window.size", [240, 240])

@@ -77,7 +77,7 @@ def main() -> None:
         "all_zero_area.obj": obj([(0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0)],
                                  [(0, 1, 2), (1, 2, 3)]),
         "unknown_format.xyz": "0 0 0\n1 0 0\n0 1 0\n",
-        # issue 11: every format's header checked before VTK allocates
+        # every format's header checked before VTK allocates
         "huge_grid.vtk": "# vtk DataFile Version 3.0\nx\nASCII\nDATASET STRUCTURED_POINTS\n"
         "DIMENSIONS 3000 3000 3000\nSPACING 1 1 1\nORIGIN 0 0 0\n",
         "huge_rectilinear.vtk": "# vtk DataFile Version 3.0\nx\nASCII\nDATASET RECTILINEAR_GRID\n"
