@@ -100,3 +100,44 @@ def choose(qtbot, combo, text: str) -> None:
         key = QtCore.Qt.Key.Key_Down if target > before else QtCore.Qt.Key.Key_Up
         qtbot.keyClick(combo, key)
         assert combo.currentIndex() != before, f"{text}: the combo box did not move"
+
+
+def vtk_to_qt(widget, x: float, y: float):
+    """A VTK display position (origin bottom left) as the widget's ``QPoint``."""
+    from PySide6 import QtCore
+
+    return QtCore.QPoint(int(round(x)), widget.height() - 1 - int(round(y)))
+
+
+def mouse_drag(widget, points, on_step=None) -> None:
+    """Press the left button at ``points[0]``, move through the rest, release at the last.
+
+    Real ``QTest`` events on ``widget``; ``points`` are ``QPoint``. ``on_step(point)`` is
+    called after each move (the release included).
+    """
+    from PySide6 import QtCore, QtTest, QtWidgets
+
+    left, none = QtCore.Qt.MouseButton.LeftButton, QtCore.Qt.KeyboardModifier.NoModifier
+    QtTest.QTest.mousePress(widget, left, none, points[0])
+    for p in points[1:]:
+        QtTest.QTest.mouseMove(widget, p)
+        QtWidgets.QApplication.processEvents()
+        if on_step is not None:
+            on_step(p)
+    QtTest.QTest.mouseRelease(widget, left, none, points[-1])
+    QtWidgets.QApplication.processEvents()
+    if on_step is not None:
+        on_step(points[-1])
+
+
+def without_handles(win, img: np.ndarray, fill=0) -> np.ndarray:
+    """``img`` (a picture or a coverage mask of the main view) with the light handles'
+    disks blanked: they are drawn over the view, not lit by the scene."""
+    out = img.copy()
+    h = out.shape[0]
+    for handle in win.light_handles.handles:
+        if handle.visible:
+            x, y = (int(round(c)) for c in handle.spot)
+            y, r = h - 1 - y, int(handle.radius) + 6
+            out[max(y - r, 0):y + r + 1, max(x - r, 0):x + r + 1] = fill
+    return out

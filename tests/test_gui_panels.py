@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from gui_support import centre, choose, covered, type_value, wheel
+from gui_support import centre, choose, covered, type_value, wheel, without_handles
 
 from vislight.render.measure import read_coverage
 
@@ -63,7 +63,7 @@ def test_specular_term_box_clicked_removes_the_highlight(gui_window, qtbot):
     qtbot.mouseClick(box, QtCore.Qt.MouseButton.LeftButton, pos=QtCore.QPoint(6, box.height() // 2))
     assert win.doc.scene.shading.terms == ["ambient", "diffuse"]
     # kd green 0.3 * Id 1 at most, plus ka * Ia: nowhere near the white highlight
-    assert vp.image()[..., 1].max() <= round(255 * 0.4) + 2
+    assert without_handles(win, vp.image())[..., 1].max() <= round(255 * 0.4) + 2
 
 
 def test_material_preset_chosen_by_keyboard_changes_the_whole_material(gui_window, qtbot):
@@ -131,11 +131,11 @@ def test_transform_scale_typed_widens_the_silhouette_and_the_readout_follows(gui
     win = gui_window()
     vp = win.viewport
     vp.render_now()
-    mask0 = read_coverage(vp.interactor.ren_win)
+    mask0 = without_handles(win, read_coverage(vp.interactor.ren_win), False)
     type_value(qtbot, win.transform_panel.scale.boxes[0], "1.2")
     assert win.doc.scene.objects[0].transform.scale == [1.2, 1.0, 1.0]
     vp.render_now()
-    wide = read_coverage(vp.interactor.ren_win)
+    wide = without_handles(win, read_coverage(vp.interactor.ren_win), False)
 
     def span(m, axis):
         idx = np.nonzero(m.any(axis=axis))[0]

@@ -6,7 +6,7 @@ import argparse
 
 import numpy as np
 import pytest
-from gui_support import GUI_SCENE, answer_dialog, covered
+from gui_support import GUI_SCENE, answer_dialog, covered, without_handles
 
 from vislight.core.lighting import LightingParams, shade
 from vislight.render.shader import snippet_of
@@ -119,7 +119,7 @@ def test_a_broken_snippet_keeps_the_last_good_shader(gui_window):
     base = vp.image()
     assert ins.apply_snippet("fragOutput0.rgb = vec3(1.0) - fragOutput0.rgb;")
     inverted = vp.image()
-    mask = covered(base)
+    mask = without_handles(win, covered(base), False)  # the handle is not the shader's
     assert np.abs(inverted[mask].astype(int) - (255 - base[mask].astype(int))).max() <= 2
     assert "fragOutput0" in vp.view.builds.last_fragment and "user snippet" in \
         vp.view.builds.last_fragment
@@ -255,29 +255,94 @@ def test_screenshot_command_writes_the_window(qtbot, tmp_path):
     assert np.sum((r > 150) & (r > g + 60) & (g > b - 10)) > 2000
 
 
-def test_light_handle_drag_moves_the_light_in_one_undo_step(gui_window):
-    import vtk
+def _handle_pixels(img: np.ndarray, spot, radius: float) -> int:
+    """Pixels drawn (not background) in a box around the handle at VTK display ``spot``."""
+    from gui_support import covered
 
-    win = gui_window()
-    handle = win.light_handle
-    assert handle.widget.GetEnabled()
-    assert np.allclose(handle.widget.GetCenter(), win.doc.scene.light.position)
-    before = win.viewport.image()
+    h = img.shape[0]
+    x, y, r = int(round(spot[0])), h - 1 - int(round(spot[1])), int(radius) + 6
+    return int(covered(img[max(y - r, 0):y + r + 1, max(x - r, 0):x + r + 1]).sum())
+
+
+def test_light_handle_stays_under_the_cursor_in_one_undo_step(gui_window):
+    from gui_support import mouse_drag, vtk_to_qt
+    from vislight_ui.light_handles import to_display
+
+    # a light in view, up and right of the sphere
+    win = gui_window({**GUI_SCENE, "light": {"position": [0.4, 0.3, 0.8]}})
+    vp, handle = win.viewport, win.light_handle
+    ren, widget = vp.view.renderer, vp.interactor
+    before = vp.image()
+    assert handle.visible and not handle.on_edge
+    x0, y0, _ = to_display(ren, win.doc.scene.light.position)
+    assert handle.spot == pytest.approx((x0, y0), abs=0.5)
     n_undo = len(win.doc._undo)
-    for x in (1.0, 0.0, -1.5):  # a drag: the widget moves, VTK reports each step
-        handle.widget.SetCenter(x, 1.2, 2.0)
-        handle.widget.InvokeEvent(vtk.vtkCommand.InteractionEvent)
-    handle.widget.InvokeEvent(vtk.vtkCommand.EndInteractionEvent)
-    assert win.doc.scene.light.position == [-1.5, 1.2, 2.0]
+    cam = ren.GetActiveCamera()
+    pose = cam.GetPosition()
+    depth0 = float(np.dot(np.subtract(win.doc.scene.light.position, pose),
+                          cam.GetDirectionOfProjection()))
+    # a long drag right to left across the view, real mouse events
+    start = vtk_to_qt(widget, x0, y0)
+    w = widget.width()
+    path = [start] + [vtk_to_qt(widget, x, y0 - 0.3 * (x0 - x))
+                      for x in np.linspace(x0, 0.08 * w, 12)[1:]]
+    misses = []
+
+    def check(p):
+        x, y, _ = to_display(ren, win.doc.scene.light.position)
+        misses.append(np.hypot(x - p.x(), (widget.height() - 1 - y) - p.y()))
+
+    mouse_drag(widget, path, check)
+    assert max(misses) <= 2.0, misses  # under the cursor all the way
+    assert cam.GetPosition() == pytest.approx(pose)  # the camera did not turn
     assert len(win.doc._undo) == n_undo + 1
-    after = win.viewport.image()
+    light = np.asarray(win.doc.scene.light.position)
+    # moved in the plane through the light parallel to the screen: same depth, not far off
+    depth = float(np.dot(light - pose, cam.GetDirectionOfProjection()))
+    assert depth == pytest.approx(depth0, abs=1e-6)
+    assert -0.6 < light[0] < -0.2 and abs(light[1]) < 0.5
+    after = vp.image()
     # the lit side moved from the right half to the left half
     half = before.shape[1] // 2
     assert before[:, half:].mean() > before[:, :half].mean()
     assert after[:, :half].mean() > after[:, half:].mean()
     win.undo_action.trigger()
-    assert win.doc.scene.light.position == [1.5, 1.2, 2.0]
-    assert np.allclose(handle.widget.GetCenter(), [1.5, 1.2, 2.0])
+    assert win.doc.scene.light.position == [0.4, 0.3, 0.8]
+    assert handle.spot == pytest.approx((x0, y0), abs=0.5)
+
+
+def test_light_handle_is_reachable_and_a_fixed_size_on_screen(gui_window):
+    from gui_support import mouse_drag, vtk_to_qt
+    from vislight_ui.light_handles import HANDLE_RADIUS_PX
+
+    from vislight.core.resources import SCENES_DIR
+
+    win = gui_window(path=SCENES_DIR / "three_spheres.toml")
+    vp, handle = win.viewport, win.light_handle
+    ren, widget = vp.view.renderer, vp.interactor
+    img = vp.image()
+    # the light (1, 2, 4) is behind the camera (z = 3.2): the handle waits at the edge
+    assert handle.visible and handle.on_edge
+    h, w = img.shape[:2]
+    x, y = handle.spot
+    assert 0 < x < w and 0 < y < h
+    area = _handle_pixels(img, handle.spot, HANDLE_RADIUS_PX)
+    assert area > 0.5 * np.pi * HANDLE_RADIUS_PX ** 2
+    # zoomed far out, the handle keeps its size in pixels
+    cam = ren.GetActiveCamera()
+    cam.Dolly(0.15)
+    far = vp.image()
+    assert not handle.on_edge  # the camera moved back past the light: it is in view
+    assert abs(_handle_pixels(far, handle.spot, HANDLE_RADIUS_PX) - area) <= 0.2 * area
+    cam.Dolly(1 / 0.15)
+    vp.render_now()
+    # grabbed at the edge, it comes into view under the cursor (at the focal plane's depth)
+    target = (0.6 * w, 0.7 * h)
+    mouse_drag(widget, [vtk_to_qt(widget, x, y), vtk_to_qt(widget, *target)])
+    assert not handle.on_edge
+    assert handle.spot == pytest.approx(target, abs=2.0)
+    light = np.asarray(win.doc.scene.lights[0].position)
+    assert 0.0 < light[1] < 2.0 and abs(light[2]) < 0.5
 
 
 def test_the_layout_is_remembered(gui_window, tmp_path):

@@ -44,7 +44,7 @@ def test_light_list_adds_removes_and_enables_without_compiling(gui_window):
     panel.list.item(1).setCheckState(QtCore.Qt.CheckState.Unchecked)
     assert doc.scene.lights[1].enabled is False
     assert len(win.light_handles.cones) == 0
-    assert not win.light_handles.handles[1].widget.GetEnabled()
+    assert not win.light_handles.handles[1].visible
     assert np.abs(win.viewport.image().astype(int) - before).max() <= 1
     panel.remove_light()
     assert len(doc.scene.lights) == 1 and len(win.light_handles.handles) == 1

@@ -16,7 +16,6 @@ import numpy as np
 from PySide6 import QtCore, QtWidgets
 from pyvistaqt import QtInteractor
 from vtkmodules.vtkCommonCore import vtkCommand
-from vtkmodules.vtkInteractionWidgets import vtkSphereWidget
 from vtkmodules.vtkRenderingCore import vtkTextActor
 
 from vislight.core.errors import VislightError
@@ -244,57 +243,3 @@ class QtViewport(QtWidgets.QWidget):
                 close()
         self.interactor.close()
 
-
-class LightHandle:
-    """A draggable sphere in the 3D view at a point or spot light's position.
-
-    Dragging it calls ``on_move(position)``; :meth:`place` moves it when the model changes.
-    """
-
-    def __init__(self, viewport: QtViewport, on_move: Callable[[list[float]], None],
-                 radius: float = 0.06):
-        self.viewport = viewport
-        self.on_move = on_move
-        self._placing = False
-        widget = vtkSphereWidget()
-        widget.SetInteractor(viewport.interactor.iren.interactor)
-        widget.SetRadius(radius)
-        widget.SetRepresentationToSurface()
-        for prop, color in ((widget.GetSphereProperty(), (1.0, 0.9, 0.3)),
-                            (widget.GetSelectedSphereProperty(), (1.0, 1.0, 0.7))):
-            prop.SetColor(*color)
-            prop.SetAmbient(1.0)  # a flat, bright marker whatever the lighting
-            prop.SetDiffuse(0.0)
-            prop.SetSpecular(0.0)
-        widget.ScaleOff()
-        widget.AddObserver(vtkCommand.InteractionEvent, self._on_interaction)
-        widget.AddObserver(vtkCommand.EndInteractionEvent, self._on_end)
-        self.widget = widget
-        self.dragging = False
-
-    def place(self, light) -> None:
-        """Put the handle at the light (hidden for a directional or disabled light)."""
-        if light.type == "directional" or not light.enabled:
-            self.widget.Off()
-            return
-        self._placing = True
-        self.widget.SetCenter(*light.position)
-        self._placing = False
-        if not self.widget.GetEnabled():
-            self.widget.On()
-
-    def _on_interaction(self, *_a) -> None:
-        if self._placing:
-            return
-        self.dragging = True
-        self.on_move([float(x) for x in self.widget.GetCenter()], False)
-
-    def _on_end(self, *_a) -> None:
-        if self.dragging:
-            self.dragging = False
-            self.on_move([float(x) for x in self.widget.GetCenter()], True)
-
-    def close(self) -> None:
-        """Detach from the interactor."""
-        self.widget.Off()
-        self.widget.SetInteractor(None)
