@@ -113,6 +113,52 @@ def test_probe_numbers_are_on_screen_and_per_fragment_the_equations(gui_window, 
     assert not probe.active
 
 
+def test_probe_in_split_view_probes_the_pane_clicked_with_screen_size_arrows(gui_window, qtbot):
+    from PySide6 import QtCore
+    from vislight_ui.light_handles import to_display
+    from vislight_ui.probe import ARROW_PX
+
+    win = gui_window(size=(1300, 500))
+    win.set_split_mode("lecture | corrected")
+    probe, panes = win.probe, win.split.panes
+    win.render_all()
+    win.probe_action.trigger()
+    for pane, interpolation, model in ((panes[0], "vertex", "lecture"),
+                                       (panes[1], "fragment", "phong")):
+        widget = pane.interactor
+        pose = pane.view.renderer.GetActiveCamera().GetPosition()
+        at = widget.rect().center() + QtCore.QPoint(widget.width() // 12, -widget.height() // 12)
+        img = pane.image()  # before the arrows cover the point
+        qtbot.mouseClick(widget, QtCore.Qt.MouseButton.LeftButton, pos=at)
+        res = probe.result
+        assert res is not None and res.index == 0
+        # that pane's method was evaluated, and the numbers are that pane's pixel
+        assert res.interpolation == interpolation
+        assert pane.view.scene.objects[0].shading.model == model
+        assert pane.pane_title in probe.text.text()
+        assert np.abs(img[at.y(), at.x()].astype(float) - 255 * res.total).max() <= 8.0
+        assert probe._arrow_view is pane and len(probe._arrows) == 4
+        assert pane.view.renderer.GetActiveCamera().GetPosition() == pytest.approx(pose)
+    # the arrows are ARROW_PX long on screen, also zoomed out
+    ren = panes[1].view.renderer
+    cam = ren.GetActiveCamera()
+    for dolly in (1.0, 0.4):
+        cam.Dolly(dolly)
+        win.render_all()
+        size = probe._arrows[0].GetScale()[0]
+        p = res.point
+        tip = p + size * np.asarray(cam.GetViewUp())  # an arrow across the screen
+        x0, y0, _ = to_display(ren, p)
+        x1, y1, _ = to_display(ren, tip)
+        assert np.hypot(x1 - x0, y1 - y0) == pytest.approx(ARROW_PX, abs=1.5)
+    # probe mode off: the arrows go
+    win.probe_action.trigger()
+    assert probe._arrows == []
+    assert not any(k.startswith("probe-") for k in win.split.panes[1].interactor.actors)
+    win.set_split_mode("single")
+    assert probe.viewports == [win.viewport]
+
+
 def test_a_broken_snippet_keeps_the_last_good_shader(gui_window):
     win = gui_window()
     ins, vp = win.inspector, win.viewport

@@ -670,6 +670,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         if mode == self.split_mode:
             return
         if self.split is not None:
+            self.probe.set_views([self.viewport])  # off the panes before they close
             self.stack.removeWidget(self.split)
             self.split.close_views()
             self.split.deleteLater()
@@ -680,6 +681,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
             self.split.error.connect(self.show_error)
             self.stack.addWidget(self.split)
             self.stack.setCurrentWidget(self.split)
+            self.probe.set_views(self.split.panes)  # a click probes the pane clicked
             self.split.request_render()
         else:
             self.stack.setCurrentWidget(self.viewport)

@@ -216,15 +216,35 @@ def _row(a) -> str:
     return "".join(f"{x:9.4f}" for x in np.asarray(a, float))
 
 
+#: probe arrows are this long on screen, in pixels, whatever the zoom
+ARROW_PX = 70.0
+
+
+def pixel_size(renderer, point) -> float:
+    """The world length one pixel spans at ``point`` (in the view plane through it)."""
+    cam = renderer.GetActiveCamera()
+    h = max(renderer.GetSize()[1], 1)
+    if cam.GetParallelProjection():
+        return 2.0 * cam.GetParallelScale() / h
+    depth = float(np.dot(np.asarray(point, float) - np.asarray(cam.GetPosition(), float),
+                         np.asarray(cam.GetDirectionOfProjection(), float)))
+    return 2.0 * max(depth, 1e-6) * np.tan(np.radians(cam.GetViewAngle()) / 2.0) / h
+
+
 class QtProbePanel(QtPanel):
-    """Probe mode: a left click on the surface shows the vectors and the numbers."""
+    """Probe mode: a left click on the surface shows the vectors and the numbers.
+
+    It listens to every view shown (:meth:`set_views`): in a split view a click probes the
+    pane clicked, with that pane's method (its scene variant), and draws the arrows there.
+    """
 
     title = "Probe"
     watches = ("",)
 
     def __init__(self, doc, selection, viewport, parent=None):
         super().__init__(doc, selection, parent)
-        self.viewport = viewport
+        self.viewport = viewport  # the view probed last (or the main one)
+        self.viewports = [viewport]
         lay = QtWidgets.QVBoxLayout(self)
         lay.setContentsMargins(6, 6, 6, 6)
         self.active_box = QtWidgets.QCheckBox(tr("probe mode (P): click the surface"))
@@ -243,10 +263,26 @@ class QtProbePanel(QtPanel):
         self.result: ProbeResult | None = None
         self._pick_at: tuple[int, int] | None = None
         self._arrows: list = []
-        self._observer = None
+        self._arrow_view = None  # the viewport the arrows are drawn in
+        self._scale_observer = None
+        self._observers: dict = {}  # vtk interactor -> (viewport, observer tag)
         self.active = False
         self._timer = QtCore.QTimer(self, singleShot=True, interval=80)
         self._timer.timeout.connect(lambda: self._pick_at and self.pick(*self._pick_at))
+
+    def set_views(self, viewports) -> None:
+        """Probe in these views from now on (the split view's panes, or the main view).
+
+        The old views' arrows and click observers go (call before closing them).
+        """
+        was = self.active
+        self.set_active(False)
+        self._clear_arrows()
+        self.viewports = list(viewports)
+        self.viewport = self.viewports[0]
+        self.result, self._pick_at = None, None
+        self.text.setText(tr("(no point probed)"))
+        self.set_active(was)
 
     def set_active(self, on: bool) -> None:
         """Turn probe mode on or off (left clicks pick instead of rotating while on)."""
@@ -257,26 +293,37 @@ class QtProbePanel(QtPanel):
         self.active_box.blockSignals(True)
         self.active_box.setChecked(on)
         self.active_box.blockSignals(False)
-        iren = self.viewport.interactor.iren.interactor
         if on:
-            self._observer = iren.AddObserver(vtkCommand.LeftButtonPressEvent,
-                                              self._on_click, 10.0)
-        elif self._observer is not None:
-            iren.RemoveObserver(self._observer)
-            self._observer = None
-        if not on:  # the arrows belong to probe mode: they go with it
-            self._clear_arrows()
-            self.viewport.request_render()
+            for vp in self.viewports:
+                iren = vp.interactor.iren.interactor
+                tag = iren.AddObserver(vtkCommand.LeftButtonPressEvent, self._on_click, 10.0)
+                self._observers[iren] = (vp, tag)
+        else:
+            for iren, (_vp, tag) in self._observers.items():
+                iren.RemoveObserver(tag)
+            self._observers = {}
+            self._clear_arrows()  # the arrows belong to probe mode: they go with it
+            for vp in self.viewports:
+                vp.request_render()
 
     def _on_click(self, iren, _event) -> None:
+        vp, tag = self._observers.get(iren, (None, None))
+        if vp is None:
+            return
         x, y = iren.GetEventPosition()
-        self.pick(x, y)
-        cmd = iren.GetCommand(self._observer) if self._observer is not None else None
+        self.pick(x, y, vp)
+        cmd = iren.GetCommand(tag)
         if cmd is not None:
             cmd.SetAbortFlag(1)  # no camera rotation from a probe click
 
-    def pick(self, x: int, y: int) -> ProbeResult | None:
-        """Probe at display position ``(x, y)`` (VTK's: origin bottom left)."""
+    def pick(self, x: int, y: int, viewport=None) -> ProbeResult | None:
+        """Probe at display position ``(x, y)`` (VTK's: origin bottom left) of ``viewport``.
+
+        ``viewport`` is one of :meth:`set_views`' (default: the one probed last); its own
+        scene is evaluated (a split pane's method).
+        """
+        if viewport is not None:
+            self.viewport = viewport
         view = self.viewport.view
         self._pick_at = (x, y)
         self.picker.InitializePickList()
@@ -287,6 +334,7 @@ class QtProbePanel(QtPanel):
             self.text.setText(tr("(missed: no surface there)"))
             self.result = None
             self._clear_arrows()
+            self.viewport.request_render()
             return None
         actor = self.picker.GetActor()
         index = next((oa.index for oa in view.objects if oa.actor is actor), None)
@@ -296,7 +344,11 @@ class QtProbePanel(QtPanel):
         res = probe_point(view.scene, view, index, self.picker.GetCellId(),
                           _weights(self.picker), point)
         self.result = res
-        self.text.setText(format_result(res, view.scene))
+        text = format_result(res, view.scene)
+        title = getattr(self.viewport, "pane_title", "")
+        if title:
+            text = tr("in the pane \"{0}\"").format(title) + "\n" + text
+        self.text.setText(text)
         self._draw_arrows(res)
         return res
 
@@ -305,23 +357,45 @@ class QtProbePanel(QtPanel):
         if self.result is not None and self._pick_at is not None:
             self._timer.start()
 
+    def arrow_length(self) -> float:
+        """The arrows' world length now: :data:`ARROW_PX` pixels at the probed point."""
+        if self.result is None or self._arrow_view is None:
+            return 0.0
+        return ARROW_PX * pixel_size(self._arrow_view.view.renderer, self.result.point)
+
     def _draw_arrows(self, res: ProbeResult) -> None:
         self._clear_arrows()
         plotter = self.viewport.interactor
-        size = 0.3 * max(self.viewport.view.renderer.ComputeVisiblePropBounds()[1::2][0] -
-                         self.viewport.view.renderer.ComputeVisiblePropBounds()[0::2][0], 0.5)
+        self._arrow_view = self.viewport
         for name, vec in (("n", unit(res.normal)), ("l", res.l), ("r", res.r), ("v", res.v)):
-            arrow = pv.Arrow(start=res.point, direction=vec, scale=size, tip_length=0.25,
+            # a unit arrow placed and scaled per frame: a fixed length on screen
+            arrow = pv.Arrow(start=(0.0, 0.0, 0.0), direction=vec, scale=1.0, tip_length=0.25,
                              tip_radius=0.06, shaft_radius=0.02)
             actor = plotter.add_mesh(arrow, color=ARROW_COLORS[name], reset_camera=False,
                                      pickable=False, name=f"probe-{name}", lighting=False)
+            actor.SetPosition(*res.point)
             self._arrows.append(actor)
+        self._scale_observer = self.viewport.view.renderer.AddObserver(
+            vtkCommand.StartEvent, self._scale_arrows)
+        self._scale_arrows()
         self.viewport.request_render()
 
-    def _clear_arrows(self) -> None:
+    def _scale_arrows(self, *_a) -> None:
+        size = self.arrow_length()
         for a in self._arrows:
-            self.viewport.interactor.remove_actor(a, render=False)
+            a.SetScale(size, size, size)
+
+    def _clear_arrows(self) -> None:
+        view = self._arrow_view
+        if view is not None:
+            if self._scale_observer is not None:
+                view.view.renderer.RemoveObserver(self._scale_observer)
+            for a in self._arrows:
+                view.interactor.remove_actor(a, render=False)
+            view.request_render()
+        self._scale_observer = None
         self._arrows = []
+        self._arrow_view = None
 
     def detach(self) -> None:
         """Stop following the document and drop the arrows."""

@@ -73,6 +73,7 @@ class QtSplitView(QtWidgets.QWidget):
         self.panes: list[QtViewport] = []
         for title, fields in SPLIT_MODES[mode]:
             pane = QtViewport(scene, base_dir, variant=shading_variant(fields), title=tr(title))
+            pane.pane_title = tr(title)  # the probe names the pane it probed
             pane.error.connect(self.error.emit)
             self.splitter.addWidget(pane)
             self.panes.append(pane)
