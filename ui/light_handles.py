@@ -52,7 +52,7 @@ def cone_geometry(light, length: float) -> tuple[np.ndarray, np.ndarray, float, 
     axis = axis / np.linalg.norm(axis)
     apex = np.asarray(light.position, float)
     half = min(float(light.spot_cutoff), MAX_DRAWN_CUTOFF)
-    return apex + axis * length / 2.0, -axis, float(length), length * math.tan(math.radians(half))
+    return apex + axis * length / 2.0, 0.0 - axis, float(length), length * math.tan(math.radians(half))
 
 
 def _in_front(renderer, point) -> float:
