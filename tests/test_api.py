@@ -50,6 +50,10 @@ def test_import_vislight_and_the_cli_parser_import_no_vtk_or_pyvista():
 
 
 def test_api_names_load_on_first_use():
+    import vislight.api
+
+    # the lazy list of vislight/__init__ and vislight.api's __all__ are kept by hand: same names
+    assert sorted(vl.API_NAMES) == sorted(vislight.api.__all__)
     for name in vl.API_NAMES:
         assert getattr(vl, name) is not None
         assert name in dir(vl)
