@@ -78,7 +78,9 @@ def old_actor(view: SceneView, rev: str) -> vtk.vtkActor:
     for stage in (sp.GetVertexCustomUniforms(), sp.GetFragmentCustomUniforms()):
         stage.SetUniform4f("vlLight", [*(np.asarray(li.position) - eye), 1.0])
         for name, v in (("vlIa", li.ambient), ("vlId", li.diffuse), ("vlIs", li.specular),
-                        ("vlKa", m.ka), ("vlKd", m.kd), ("vlKs", m.ks)):
+                        ("vlKa", m.ka), ("vlKd", m.kd), ("vlKs", m.ks),
+                        ("vlTerms", [float(t in scene.shading.terms)
+                                     for t in ("ambient", "diffuse", "specular")])):
             stage.SetUniform3f(name, [float(x) for x in v])
         stage.SetUniformf("vlTwoSided", 0.0)
     return actor

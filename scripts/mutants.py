@@ -86,7 +86,7 @@ REFL_GLSL = (GLSL, "dot(reflect(-l, n), v)", "dot(reflect(l, n), v)")
 REFL_NP = (NUMPY, "cos = _dot(reflect(-l_vec, n), v)", "cos = _dot(reflect(l_vec, n), v)")
 LECT16_GLSL = (GLSL, "lecture ? 8.0", "lecture ? 16.0")
 LECT16_NP = (NUMPY, "LECTURE_SHININESS = 8.0", "LECTURE_SHININESS = 16.0")
-AMBKD_GLSL = (GLSL, "* vlKa", "* vlKd")
+AMBKD_GLSL = (SHADER_PY, "* np.asarray(li.ambient, float) * ka", "* np.asarray(li.ambient, float) * kd")
 AMBKD_NP = (NUMPY, "* p.ka", "* p.kd")
 
 MUTANTS = [
@@ -100,8 +100,9 @@ MUTANTS = [
     M("glsl: v = normalize(p) (towards the scene)", "glsl",
       (GLSL, "vlSafeNormalize(-p)", "vlSafeNormalize(p)")),
     M("glsl: normal not re-normalised", "glsl", (GLSL, "? n : vlSafeNormalize(n)", "? n : n")),
-    M("glsl: ambient uses kd", "glsl", AMBKD_GLSL),
-    M("glsl: specular uses kd", "glsl", (GLSL, "* vlKs", "* vlKd")),
+    M("shader.py: ambient uses kd", "glsl", AMBKD_GLSL),
+    M("shader.py: specular uses kd", "glsl",
+      (SHADER_PY, "* np.asarray(li.specular, float) * ks", "* np.asarray(li.specular, float) * kd")),
     M("glsl: directional light sign (l = direction of travel)", "glsl",
       ((GLSL, ": -vlLight.xyz", ": vlLight.xyz"),  # one light (main today)
        (SHADER_PY, "geom[i, 0] = [*(-d), 0.0]", "geom[i, 0] = [*d, 0.0]"))),
@@ -109,8 +110,9 @@ MUTANTS = [
     M("glsl: lecture normal re-normalised", "glsl",
       (GLSL, "(lecture || vlRenormalize < 0.5)", "(vlRenormalize < 0.5)")),
     M("glsl: lecture exponent 16", "glsl", LECT16_GLSL),
-    M("glsl: lecture diffuse 0.25 b", "glsl",
-      (GLSL, "dif = vlTerms.y * 0.5 *", "dif = vlTerms.y * 0.25 *")),
+    M("shader.py: lecture diffuse 0.25 b", "glsl",
+      (SHADER_PY, 'colors[i, 1, :3] = on["diffuse"] * 0.5 * kd',
+       'colors[i, 1, :3] = on["diffuse"] * 0.25 * kd')),
     # interpolation, flat normals, two-sided lighting, normal matrices in the shaders
     M("glsl: Gouraud colours not clamped before interpolation", "glsl",
       (VS, "c = vlModel == 3 ? c : clamp(c, 0.0, 1.0);", "c = c;")),
@@ -155,6 +157,13 @@ MUTANTS = [
       (TRANSFORMS, "return cof / det", "return cof.T / det")),
     M("both: normal matrix loses det's sign (mirrors)", "both",
       (TRANSFORMS, "return cof / det", "return cof / abs(det)")),
+    # the products light_products multiplies on the CPU for the shader
+    M("shader.py: global ambient not times ka", "glsl",
+      (SHADER_PY, "+ np.asarray(global_ambient, float) * ka)", "+ np.asarray(global_ambient, float))")),
+    M("shader.py: lambert gets the specular term", "glsl",
+      (SHADER_PY, 'spec = on["specular"] * (model != "lambert")', 'spec = on["specular"]')),
+    M("shader.py: a term switched off still drawn (diffuse)", "glsl",
+      (SHADER_PY, 'colors[i, 1, :3] = on["diffuse"] * np.asarray', "colors[i, 1, :3] = np.asarray")),
     M("shader.py: the scene's normal matrix ignored (always mat3(M))", "glsl",
       (SHADER_PY, "nm = normal_matrix(self.world_matrix, mode)",
        'nm = normal_matrix(self.world_matrix, "model")')),

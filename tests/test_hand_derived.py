@@ -51,6 +51,7 @@ from vislight.scene import parse_scene
 IA, ID, IS = [1.0, 0.5, 0.8], [0.9, 1.0, 0.6], [1.0, 0.8, 0.5]
 KA, KD, KS = [0.1, 0.2, 0.15], [0.5, 0.3, 0.4], [0.3, 0.4, 0.5]
 ALL = ("ambient", "diffuse", "specular")
+EM, GA = [0.05, 0.1, 0.02], [0.6, 0.3, 0.9]
 
 
 def cosd(deg: float) -> float:
@@ -60,7 +61,8 @@ def cosd(deg: float) -> float:
 def plane_scene(a, b=0.0, *, model="phong", terms=ALL, light="point", shininess=10.0,
                 interpolation="fragment", transform=None, normal_matrix="inverse-transpose",
                 size=0.02, resolution=3, light_pos=None, light_colours=(IA, ID, IS),
-                kd=KD, window=31, camera_distance=3.0, view_angle=1.0):
+                kd=KD, window=31, camera_distance=3.0, view_angle=1.0, emission=None,
+                global_ambient=None):
     """The scene of the module docstring (light at angle ``a``, camera at angle ``b``)."""
     la, lb = math.radians(a), math.radians(b)
     lvec = [math.sin(la), 0.0, math.cos(la)]
@@ -74,7 +76,8 @@ def plane_scene(a, b=0.0, *, model="phong", terms=ALL, light="point", shininess=
         # and a directional light must ignore its position
         light_d |= {"direction": [-x for x in lvec], "position": [0.0, -5.0, 0.1]}
     obj = {"shape": "plane", "size": [size, size], "resolution": resolution,
-           "material": {"ka": KA, "kd": kd, "ks": KS, "shininess": shininess}}
+           "material": {"ka": KA, "kd": kd, "ks": KS, "shininess": shininess,
+                        **({"emission": emission} if emission else {})}}
     if transform:
         obj["transform"] = transform
     return parse_scene({
@@ -85,6 +88,7 @@ def plane_scene(a, b=0.0, *, model="phong", terms=ALL, light="point", shininess=
         "shading": {"model": model, "terms": list(terms), "interpolation": interpolation,
                     "normal_matrix": normal_matrix},
         "objects": [obj],
+        **({"lighting": {"global_ambient": global_ambient}} if global_ambient else {}),
     })
 
 
@@ -141,6 +145,13 @@ CASES = [
      corrected(cosd(20), cosd(15) ** 10, ("specular",)), N),
     ("blinn-specular-only", dict(a=20, b=-5, terms=("specular",), model="blinn-phong"),
      corrected(cosd(20), cosd(7.5) ** 10, ("specular",)), N),
+    # emission e and the global ambient Ga (GL_LIGHT_MODEL_AMBIENT) join the ambient term:
+    # I = e + Ga ka + Ia ka + ... (both off with it, neither scaled by a light)
+    ("emission-and-global-ambient", dict(a=30, emission=EM, global_ambient=GA),
+     corrected(cosd(30), cosd(30) ** 10) + np.array(EM) + np.array(GA) * np.array(KA), N),
+    ("emission-and-global-ambient-off", dict(a=30, emission=EM, global_ambient=GA,
+                                             terms=("diffuse", "specular")),
+     corrected(cosd(30), cosd(30) ** 10, ("diffuse", "specular")), N),
     # l = v with a tilted normal: the plane turned 25 deg about y, light and camera on z
     # (light at 2 z, camera at 3 z). n = (sin 25, 0, cos 25), n.l = cos 25,
     # r.v = 2 (n.l)^2 - 1 = cos 50 (Phong) and h = v, so n.h = cos 25 (Blinn-Phong)

@@ -12,10 +12,12 @@ against 1.13x without it). So:
 * ``"gouraud_flat"`` (interpolation = "vertex" or "flat"): lit per vertex, or per face.
 
 Everything else (model, terms, normal matrix, material, the lights, flat vs vertex) is a
-uniform. The lights are uniform arrays of :data:`MAX_LIGHTS` with a count, so adding,
-removing, enabling or editing a light never compiles a shader. Going from one program to
-the other swaps the replacements; the scene view has VTK build both in its first frame,
-and VTK's program cache (keyed by source) makes every swap free:
+uniform; what does not vary over the surface is multiplied here, once, not per fragment
+(:func:`light_products`: on llvmpipe each uniform a fragment reads costs more than the
+arithmetic done with it, measured). The lights are uniform arrays of :data:`MAX_LIGHTS`
+with a count, so adding, removing, enabling or editing a light never compiles a shader.
+Going from one program to the other swaps the replacements; the scene view has VTK build
+both in its first frame, and VTK's program cache (keyed by source) makes every swap free:
 :class:`ShaderBuildCounter` counts the distinct programs used, two per snippet.
 """
 
@@ -162,6 +164,62 @@ def use_program(actor: vtk.vtkActor, interpolation: str) -> bool:
     return True
 
 
+def light_products(model: str, terms, material, lights, global_ambient) -> tuple:
+    """The colours the shader sums: the material times the lights, per term.
+
+    ``I = E + sum_i f_i (A_i + D_i dn_i + S_i S'_i)`` (``vislight/shaders/lighting.glsl``),
+    where only ``f_i`` (spot and attenuation), ``dn_i`` (n.l) and ``S'_i`` (the highlight)
+    vary over the surface.
+
+    Parameters
+    ----------
+    model : str
+        The lighting model (``"lambert"``, ``"phong"``, ``"blinn-phong"``, ``"lecture"``).
+    terms : collection of str
+        The terms drawn, of ``"ambient"``, ``"diffuse"``, ``"specular"``.
+    material : Material
+        ``emission``, ``ka``, ``kd``, ``ks``.
+    lights : list of Light
+        The enabled lights, as the shader's arrays hold them (``ambient``, ``diffuse``,
+        ``specular``).
+    global_ambient : sequence of float
+        ``[lighting] global_ambient``, ``Ga``.
+
+    Returns
+    -------
+    base : ndarray, shape (3,)
+        ``E = e + Ga*ka`` (0 with the ambient term off, and for the lecture model).
+    colors : ndarray, shape (MAX_LIGHTS, 4, 4)
+        ``vlLightColor``: columns ``A_i = Ia_i*ka``, ``D_i = Id_i*kd``, ``S_i = Is_i*ks``
+        (each 0 with its term off; lambert has no specular). The lecture model ignores
+        the lights' colours: ``A_i = 0``, ``D_i = S_i = 0.5*kd``.
+
+    Examples
+    --------
+    >>> from vislight.scene.schema import Light, Material
+    >>> m = Material(ka=[0.1, 0.1, 0.1], kd=[0.8, 0.4, 0.2], ks=[1, 1, 1])
+    >>> base, colors = light_products("phong", ["diffuse"], m, [Light()], [0.2, 0.2, 0.2])
+    >>> base.tolist(), colors[0, 1, :3].tolist(), colors[0, 2, :3].tolist()
+    ([0.0, 0.0, 0.0], [0.8, 0.4, 0.2], [0.0, 0.0, 0.0])
+    """
+    on = {t: float(t in terms) for t in ("ambient", "diffuse", "specular")}
+    ka, kd, ks = (np.asarray(x, float) for x in (material.ka, material.kd, material.ks))
+    colors = np.zeros((MAX_LIGHTS, 4, 4))
+    if model == "lecture":
+        for i in range(len(lights)):
+            colors[i, 1, :3] = on["diffuse"] * 0.5 * kd
+            colors[i, 2, :3] = on["specular"] * 0.5 * kd
+        return np.zeros(3), colors
+    spec = on["specular"] * (model != "lambert")
+    for i, li in enumerate(lights):
+        colors[i, 0, :3] = on["ambient"] * np.asarray(li.ambient, float) * ka
+        colors[i, 1, :3] = on["diffuse"] * np.asarray(li.diffuse, float) * kd
+        colors[i, 2, :3] = spec * np.asarray(li.specular, float) * ks
+    base = on["ambient"] * (np.asarray(material.emission, float)
+                            + np.asarray(global_ambient, float) * ka)
+    return base, colors
+
+
 class LightingUniforms:
     """Sets our uniforms on one actor from a scene object (vertex and fragment stage)."""
 
@@ -171,7 +229,11 @@ class LightingUniforms:
         self._stages = (sp.GetVertexCustomUniforms(), sp.GetFragmentCustomUniforms())
         self.world_matrix = np.eye(4)
         self.lights: list = []  # the enabled lights (schema Light), set by set_lights
-        self.model = "phong"  # set_shading: the lecture model gets colourless lights
+        # what light_products multiplies: set by set_shading, set_material, set_lights
+        self.model = "phong"
+        self.terms: tuple = ("ambient", "diffuse", "specular")
+        self.material = None
+        self.global_ambient = (0.0, 0.0, 0.0)  # the schema's default
         self.local_viewer = True
         self.view_direction = np.array([0.0, 0.0, 1.0])
         self.two_sided_setting: bool | str = "auto"
@@ -180,6 +242,7 @@ class LightingUniforms:
         self._eye_key: bytes | None = None  # the eye set_eye last set for (None: stale)
         self._mat4v("vlLightGeom", np.zeros((MAX_LIGHTS, 4, 4)))
         self._mat4v("vlLightColor", np.zeros((MAX_LIGHTS, 4, 4)))
+        self._vec3("vlBaseColor", np.zeros(3))
         self._int("vlLightCount", 0)
 
     def _vec3(self, name: str, v) -> None:
@@ -215,21 +278,16 @@ class LightingUniforms:
     def set_shading(self, shading) -> None:
         """Model, interpolation and terms (and the program that draws the interpolation)."""
         use_program(self.actor, shading.interpolation)
-        if (shading.model == "lecture") != (self.model == "lecture"):
-            self.model = shading.model
-            self._upload_colors()
-        self.model = shading.model
+        self.model, self.terms = shading.model, tuple(shading.terms)
         self._int("vlModel", MODEL_CODES[shading.model])
         self._int("vlInterp", INTERPOLATION_CODES[shading.interpolation])
-        self._vec3("vlTerms", [float(t in shading.terms) for t in ("ambient", "diffuse", "specular")])
+        self._upload_colors()
 
     def set_material(self, material) -> None:
         """ka, kd, ks, shininess and emission."""
-        self._vec3("vlEmission", material.emission)
-        self._vec3("vlKa", material.ka)
-        self._vec3("vlKd", material.kd)
-        self._vec3("vlKs", material.ks)
+        self.material = material
         self._float("vlShininess", material.shininess)
+        self._upload_colors()
 
     def set_lights(self, lights, lighting=None, camera=None) -> None:
         """The scene's lights (the enabled ones, packed), and ``[lighting]``.
@@ -245,27 +303,25 @@ class LightingUniforms:
             For the infinite viewer's direction.
         """
         self.lights = [li for li in lights if li.enabled][:MAX_LIGHTS]
-        self._upload_colors()
         self._int("vlLightCount", len(self.lights))
         if lighting is not None:
-            self._vec3("vlGlobalAmbient", lighting.global_ambient)
+            self.global_ambient = tuple(lighting.global_ambient)
             self.local_viewer = bool(lighting.local_viewer)
             self.two_sided_setting = lighting.two_sided
             self._update_two_sided()
+        self._upload_colors()
         if camera is not None:
             d = np.asarray(camera.position, float) - np.asarray(camera.focal_point, float)
             self.view_direction = d / np.linalg.norm(d)
         self._eye_key = None
 
     def _upload_colors(self) -> None:
-        """vlLightColor: Ia, Id, Is per light (all 1 for the lecture model, which has none)."""
-        colors = np.zeros((MAX_LIGHTS, 4, 4))
-        for i, li in enumerate(self.lights):
-            if self.model == "lecture":
-                colors[i, :3, :3] = 1.0
-            else:
-                colors[i, 0, :3], colors[i, 1, :3], colors[i, 2, :3] = (
-                    li.ambient, li.diffuse, li.specular)
+        """Upload vlBaseColor and vlLightColor (:func:`light_products`) once a material is known."""
+        if self.material is None:
+            return
+        base, colors = light_products(self.model, self.terms, self.material, self.lights,
+                                      self.global_ambient)
+        self._vec3("vlBaseColor", base)
         self._mat4v("vlLightColor", colors)
 
     def _light_geometry(self, eye: np.ndarray) -> np.ndarray:

@@ -13,8 +13,7 @@
   vlFace = dot(vlFace, vlPosOrColor) > 0.0 ? -vlFace : vlFace;
   vlFace = (vlFrontFace || vlTwoSided > 0.5) ? vlFace : -vlFace;
   vec3 vlN = vlFaceNormalMatrix * vlSafeNormalize(vlFaceToObject * vlFace);
-  vec3 vlA, vlD, vlS;
-  vec3 vlColor = vlShade(vlN, vlPosOrColor, vlA, vlD, vlS);
+  vec3 vlColor = vlShade(vlN, vlPosOrColor);
   // vertex (Gouraud): the colour was lit at the vertices and interpolated; the front or
   // the back one, by facing (GL_LIGHT_MODEL_TWO_SIDE)
   vlColor = vlInterp == 1 ? (vlFrontFace ? vlPosOrColor : vlBackColor) : vlColor;

@@ -15,24 +15,33 @@
 //     b = dot(normalize(light - p), n)        n not re-normalised, b not clamped
 //     I = sum_i f_i * (0.5*b + 0.5*max(dot(reflect(-l, n), c), 0)^8) * kd
 //
+// What does not vary over the surface is multiplied once, on the CPU
+// (vislight/render/shader.py, light_products): the products of the material, the lights'
+// colours, the terms switched on and the model's constants arrive as the per-light
+// colours A_i, D_i, S_i and the base colour E, so the shader reads few uniforms (on
+// llvmpipe, a software rasteriser, a uniform read costs far more than the arithmetic):
+//
+//     I = E + sum_i f_i * (A_i + D_i * dn_i + S_i * S'_i)
+//     (E = e + Ga*ka, A_i = Ia_i*ka, D_i = Id_i*kd, S_i = Is_i*ks; each 0 with its term
+//     off; lecture: E = A_i = 0, D_i = S_i = 0.5*kd, the lights' colours ignored)
+//
 // The uniforms are declared by VTK (custom uniforms, at the CustomUniforms::Dec tag):
 //   int  vlModel        0 lambert, 1 phong, 2 blinn-phong, 3 lecture
 //   int  vlInterp       0 flat, 1 vertex (Gouraud), 2 fragment (Phong shading)
-//   vec3 vlTerms        1 or 0 for the ambient (with emission), diffuse and specular terms
 //   int  vlLightCount   the enabled lights (0..8), packed at the front of the arrays:
 //   mat4 vlLightGeom[8] columns: [0] xyz camera-relative position (w = 1), or the unit
 //                       direction to the light (w = 0); [1] xyz spot axis (unit), w cos(cutoff)
 //                       (-2: no cone); [2] kc, kl, kq, spot exponent
-//   mat4 vlLightColor[8] columns: [0] Ia, [1] Id, [2] Is (xyz); all 1 for the lecture model,
-//                       which ignores the lights' colours (one select fewer per light)
+//   mat4 vlLightColor[8] columns: [0] A_i, [1] D_i, [2] S_i (xyz), as above (0 for lambert's
+//                       S_i, which has no specular term)
+//   vec3 vlBaseColor    E, as above
 //   vec4 vlViewer       w = 1: a local viewer (v = normalize(eye - p)); w = 0: xyz is v
-//   vec3 vlEmission, vlGlobalAmbient, vlKa, vlKd, vlKs;  float vlShininess
+//   float vlShininess   the material's exponent (the lecture's 8 is fixed here)
 //   float vlRenormalize  1: re-normalise n (always, but for the transform lab's
 //                        "inverse-transpose-unnormalized" experiment, 0)
 //
-// Light 0 is lit outside the loop, the others in a loop to the uniform count; the body
-// has no branch (a software rasteriser,
-// llvmpipe, runs both sides of every branch): the models share one reflect and one pow.
+// The lights are lit in a loop to the uniform count; the body has no branch (llvmpipe runs
+// both sides of every branch): the models share one reflect and one pow.
 
 vec3 vlSafeNormalize(vec3 v)
 {
@@ -40,10 +49,9 @@ vec3 vlSafeNormalize(vec3 v)
   return len2 > 1e-30 ? v * inversesqrt(len2) : vec3(0.0);
 }
 
-// Light i's share at p (n, v as vlShade has them): added to sa, sd, ss (before the
-// material's coefficients).
-void vlAddLight(int i, vec3 n, vec3 p, vec3 v, bool lecture, bool blinn, float shininess,
-                float specOn, inout vec3 sa, inout vec3 sd, inout vec3 ss)
+// Light i's share at p (n, v as vlShade has them), added to col.
+vec3 vlAddLight(int i, vec3 n, vec3 p, vec3 v, bool lecture, bool blinn, float shininess,
+                vec3 col)
 {
   mat4 g = vlLightGeom[i];
   vec3 toL = g[0].xyz - g[0].w * p;
@@ -56,18 +64,15 @@ void vlAddLight(int i, vec3 n, vec3 p, vec3 v, bool lecture, bool blinn, float s
   float f = spot / (g[2].x + d * (g[2].y + d * g[2].z));
   float ndl = dot(n, l);
   float c = blinn ? dot(n, vlSafeNormalize(l + v)) : dot(reflect(-l, n), v);
-  float s = pow(max(c, 0.0), shininess) * ((lecture || ndl > 0.0) ? specOn : 0.0);
-  // the lecture does not clamp n.l (and ignores the lights' colours: Python uploads 1s)
+  float s = (lecture || ndl > 0.0) ? pow(max(c, 0.0), shininess) : 0.0;
+  // the lecture does not clamp n.l
   float dn = lecture ? ndl : max(ndl, 0.0);
   mat4 k = vlLightColor[i];
-  sa += f * k[0].xyz;
-  sd += (f * dn) * k[1].xyz;
-  ss += (f * s) * k[2].xyz;
+  return col + f * (k[0].xyz + dn * k[1].xyz + s * k[2].xyz);
 }
 
-// n: the normal (as given), p: the camera-relative position. Returns the unclamped sum;
-// the three terms are written to amb (emission included), dif and spe.
-vec3 vlShade(vec3 n, vec3 p, out vec3 amb, out vec3 dif, out vec3 spe)
+// n: the normal (as given), p: the camera-relative position. Returns the unclamped colour.
+vec3 vlShade(vec3 n, vec3 p)
 {
   bool lecture = vlModel == 3;
   bool blinn = vlModel == 2;
@@ -76,28 +81,15 @@ vec3 vlShade(vec3 n, vec3 p, out vec3 amb, out vec3 dif, out vec3 spe)
   n = (lecture || vlRenormalize < 0.5) ? n : vlSafeNormalize(n);
   vec3 v = vlViewer.w > 0.5 ? vlSafeNormalize(-p) : vlViewer.xyz;
   float shininess = lecture ? 8.0 : vlShininess;
-  float specOn = vlModel > 0 ? 1.0 : 0.0;
-  vec3 sa = vec3(0.0), sd = vec3(0.0), ss = vec3(0.0);
+  vec3 col = vlBaseColor;
   // a do-while: llvmpipe tests a loop's condition at its end, so a for loop would run
   // its body once more with every lane masked off (measured: one light cost as two).
   // With no light on, slot 0 holds zero colours and adds nothing.
   int i = 0;
   do
   {
-    vlAddLight(i, n, p, v, lecture, blinn, shininess, specOn, sa, sd, ss);
+    col = vlAddLight(i, n, p, v, lecture, blinn, shininess, col);
     ++i;
   } while (i < vlLightCount);
-  if (lecture)
-  {
-    amb = vec3(0.0);
-    dif = vlTerms.y * 0.5 * sd * vlKd;   // not clamped: negative on the dark side
-    spe = vlTerms.z * 0.5 * ss * vlKd;
-  }
-  else
-  {
-    amb = vlTerms.x * (vlEmission + (vlGlobalAmbient + sa) * vlKa);
-    dif = vlTerms.y * sd * vlKd;
-    spe = vlTerms.z * ss * vlKs;
-  }
-  return amb + dif + spe;
+  return col;
 }

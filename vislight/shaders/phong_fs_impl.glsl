@@ -2,7 +2,5 @@
   // The normal is interpolated and lit here. Two-sided (vlTwoSided = 1), a back face is lit
   // with the negated normal; one-sided, with the front normal (as OpenGL does).
   bool vlFrontFace = gl_FrontFacing == (vlFrontSign > 0.0);
-  vec3 vlA, vlD, vlS;
-  vec3 vlColor = vlShade((vlFrontFace || vlTwoSided < 0.5) ? vlNormal : -vlNormal, vlPos,
-                         vlA, vlD, vlS);
+  vec3 vlColor = vlShade((vlFrontFace || vlTwoSided < 0.5) ? vlNormal : -vlNormal, vlPos);
   fragOutput0 = vec4(clamp(vlColor, 0.0, 1.0), opacity);
