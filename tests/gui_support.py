@@ -109,15 +109,18 @@ def vtk_to_qt(widget, x: float, y: float):
     return QtCore.QPoint(int(round(x)), widget.height() - 1 - int(round(y)))
 
 
-def mouse_drag(widget, points, on_step=None) -> None:
-    """Press the left button at ``points[0]``, move through the rest, release at the last.
+def mouse_drag(widget, points, on_step=None, button=None) -> None:
+    """Press a button (the left one by default) at ``points[0]``, move through the rest,
+    release at the last.
 
     Real ``QTest`` events on ``widget``; ``points`` are ``QPoint``. ``on_step(point)`` is
-    called after each move (the release included).
+    called after each move (the release included). In the 3D view the left button
+    rotates, the middle one pans, the right one zooms.
     """
     from PySide6 import QtCore, QtTest, QtWidgets
 
-    left, none = QtCore.Qt.MouseButton.LeftButton, QtCore.Qt.KeyboardModifier.NoModifier
+    left = QtCore.Qt.MouseButton.LeftButton if button is None else button
+    none = QtCore.Qt.KeyboardModifier.NoModifier
     QtTest.QTest.mousePress(widget, left, none, points[0])
     for p in points[1:]:
         QtTest.QTest.mouseMove(widget, p)
@@ -128,6 +131,16 @@ def mouse_drag(widget, points, on_step=None) -> None:
     QtWidgets.QApplication.processEvents()
     if on_step is not None:
         on_step(points[-1])
+
+
+def drag_across(widget, dx: int, dy: int = 0, steps: int = 12, button=None) -> None:
+    """A real mouse drag from the middle of ``widget`` by ``(dx, dy)`` pixels (Qt's axes)."""
+    from PySide6 import QtCore
+
+    c = widget.rect().center()
+    points = [QtCore.QPoint(c.x() + round(dx * k / steps), c.y() + round(dy * k / steps))
+              for k in range(steps + 1)]
+    mouse_drag(widget, points, button=button)
 
 
 def without_handles(win, img: np.ndarray, fill=0) -> np.ndarray:

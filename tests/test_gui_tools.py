@@ -222,11 +222,16 @@ def test_split_view_cameras_stay_linked(gui_window, qtbot):
     win.render_all()
     cams = [p.view.renderer.GetActiveCamera() for p in split.panes]
     counts = [p.render_count for p in split.panes]
+    start = list(win.doc.scene.camera.position)
     _drag(qtbot, split.panes[1].interactor, 60)  # rotate with the mouse in the middle pane
     assert all(p.render_count > n for p, n in zip(split.panes, counts))  # all redrawn
     positions = [np.asarray(c.GetPosition()) for c in cams]
     assert all(np.allclose(positions[0], q) for q in positions[1:])
-    assert not np.allclose(positions[0], win.doc.scene.camera.position)
+    assert not np.allclose(positions[0], start)
+    # the pane's drag went into the document, and the (hidden) main view follows it
+    assert win.doc.scene.camera.position == pytest.approx(positions[0])
+    main_cam = win.viewport.view.renderer.GetActiveCamera()
+    assert main_cam.GetPosition() == pytest.approx(positions[0])
     imgs = [p.image() for p in split.panes]
     w = min(i.shape[1] for i in imgs)  # the panes may differ by a pixel
     imgs = [i[:, :w] for i in imgs]
@@ -438,10 +443,13 @@ def test_the_reference_panel_shows_both_errors_marks_stale_and_runs_live(gui_win
     assert same.mean < 2.0 and correct.mean > 4.0 * max(same.mean, 0.5), (same, correct)
     text = mp.error_text.text()
     assert "lit the same way" in text and "inverse-transpose" in text and "STALE" not in text
-    # the camera turns: the numbers are marked stale at the next frame
-    win.viewport.view.renderer.GetActiveCamera().Azimuth(10.0)
-    win.viewport.render_now()
+    # the user turns the camera (a real drag): the document's camera changes once, and
+    # the numbers are marked stale
+    changes = []
+    win.doc.changed.connect(changes.append)
+    _drag(qtbot, win.viewport.interactor, 40)
     left = QtCore.Qt.MouseButton.LeftButton
+    assert changes == ["camera"]
     assert mp.stale and mp.error_text.text().startswith("STALE")
     # live at this view size (over the live limit): measured at a reduced size
     w, h = win.viewport.view.plotter.ren_win.GetSize()

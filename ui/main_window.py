@@ -3,6 +3,13 @@
 One :class:`~vislight.scene.SceneDocument` is the model. Panels edit it through
 ``doc.set``; the window listens to ``doc.changed`` and hands each change to the viewport(s),
 which render once per event-loop turn however many edits arrive.
+
+The camera has one owner too, the document: the end of each camera interaction in any view
+(a drag, a wheel notch, a split pane's), View > Reset camera and the split view's start all
+go through :meth:`~vislight.scene.SceneDocument.set_camera` (one change, no undo step), and
+the views, the lights' cones, the probe and the Metrics panel follow its ``camera`` change.
+No loop: applying the document's camera to VTK fires no interaction event, and a camera
+equal to the stored one is no change.
 """
 
 from __future__ import annotations
@@ -35,6 +42,7 @@ from vislight.core.errors import VislightError
 from vislight.render.arrows import NormalArrows
 from vislight.render.preflight import load_checked
 from vislight.scene import SceneDocument, autosave
+from vislight.scene.document import Change
 
 SCENE_FILTER = "Scenes (*.toml);;All files (*)"
 PNG_FILTER = "PNG images (*.png)"
@@ -88,7 +96,9 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.setCentralWidget(self.stack)
         self.viewport = QtViewport(doc.scene, doc.base_dir)
         self.viewport.error.connect(self.show_error)
+        self.viewport.camera_moved.connect(lambda: self.store_camera(self.viewport))
         self.stack.addWidget(self.viewport)
+        self._home_camera = doc.get("camera")  # View > Reset camera: the file's camera
         self.split: QtSplitView | None = None
         self.split_mode = "single"
         # every SceneView carries its normals overlay, driven by the scene's [arrows] table
@@ -355,12 +365,16 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
     # -- model -> views -----------------------------------------------------------------
     def _on_doc_change(self, key: str) -> None:
+        change = key if isinstance(key, Change) else Change(key)
         # the document checked that the view can draw it: this does not fail (and does
         # not draw twice)
         ok = self.viewport.set_scene(self.doc.scene, key, self.doc.base_dir)
         if self.split is not None:
             self.split.set_scene(self.doc.scene, key, self.doc.base_dir)
-        if not key or key.startswith("light") or key.startswith("camera"):
+        if change.whole_scene:
+            self._home_camera = self.doc.get("camera")
+        if change.whole_scene or change.section in ("light", "lights") or change.camera:
+            # the spot cones reach to the document's focal point
             self.light_handles.place(self.doc.scene.lights)
         if ok and not key:
             self.selection.set(min(self.selection.index, len(self.doc.scene.objects) - 1))
@@ -526,11 +540,13 @@ class QtMainWindow(QtWidgets.QMainWindow):
         return True
 
     def save_file(self, path: str | Path | None = None) -> bool:
-        """Save the scene (with the current camera) to ``path`` or its own file."""
+        """Save the scene to ``path`` or its own file.
+
+        Its camera is the document's: where the user left the view.
+        """
         target = path or self.doc.path
         if target is None:
             return self._on_save_as_click()
-        self._store_camera()
         try:
             saved = self.doc.save(target)
         except (OSError, VislightError) as exc:
@@ -541,16 +557,23 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.statusBar().showMessage(tr("saved {0}").format(saved), 5000)
         return True
 
-    def _store_camera(self) -> None:
-        cam = self.viewport.view.renderer.GetActiveCamera()
-        # the view angle stays the scene's: the view only widens it to fit its own shape
-        value = {"position": list(cam.GetPosition()), "focal_point": list(cam.GetFocalPoint()),
-                 "view_up": list(cam.GetViewUp()),
-                 "view_angle": self.doc.scene.camera.view_angle}
+    def store_camera(self, viewport: QtViewport) -> bool:
+        """Put the camera ``viewport`` shows into the document (a camera interaction ended).
+
+        One document change per interaction, none when the camera did not move; not an undo
+        step. Returns whether the stored camera changed.
+        """
         try:
-            self.doc.set("camera", value, record=False)
-        except VislightError:
-            pass
+            return self.doc.set_camera(viewport.camera_value())
+        except VislightError as exc:  # e.g. rolled onto the view direction: not a camera
+            self.show_error(exc.one_line())
+            for vp in self.views():
+                vp.show_camera()  # back to the document's
+            return False
+
+    def views(self) -> list[QtViewport]:
+        """Every 3D view: the main one and the split view's panes."""
+        return [self.viewport, *(self.split.panes if self.split is not None else [])]
 
     def _add_recent(self, path) -> None:
         path = str(Path(path).resolve())
@@ -598,6 +621,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         return bool(path) and self.save_file(path)
 
     def _on_doc_saved(self, path) -> None:
+        self._home_camera = self.doc.get("camera")  # the file's camera now
         # the work is in a file now: no recovery of it (under any name) is offered again
         self._forget_recoveries()
         autosave.discard(path)
@@ -666,11 +690,10 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self._update_title()
 
     def _on_reset_camera_click(self) -> None:
-        self.viewport.view.apply_camera()
-        self.viewport.fit_camera()
-        self.viewport.request_render()
-        if self.split is not None:
-            self.split.reset_camera()
+        """View > Reset camera: the camera of the file as opened (or last saved)."""
+        self.doc.set_camera(self._home_camera)  # one change; the views follow it
+        for vp in self.views():
+            vp.show_camera()  # drawn again even when the document had it already
 
     def _on_probe_toggle(self, on: bool) -> None:
         self.probe.set_active(on)
@@ -692,9 +715,12 @@ class QtMainWindow(QtWidgets.QMainWindow):
             self.split.deleteLater()
             self.split = None
         if mode != "single":
-            cam = self.viewport.view.renderer.GetActiveCamera()
-            self.split = QtSplitView(self.doc.scene, mode, self.doc.base_dir, camera=cam)
+            # the panes start from the document's camera (one for all of them), and write
+            # it back at the end of each of their interactions
+            self.split = QtSplitView(self.doc.scene, mode, self.doc.base_dir)
             self.split.error.connect(self.show_error)
+            for pane in self.split.panes:
+                pane.camera_moved.connect(lambda p=pane: self.store_camera(p))
             self.stack.addWidget(self.split)
             self.stack.setCurrentWidget(self.split)
             self.probe.set_views(self.split.panes)  # a click probes the pane clicked

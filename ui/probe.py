@@ -30,6 +30,7 @@ from vtkmodules.vtkRenderingCore import vtkCellPicker
 
 from vislight.core.lighting import LightingParams, light_vectors, reflect, shade, two_sided
 from vislight.core.transforms import normal_matrix, transform_points, unit
+from vislight.scene.document import Change
 
 ARROW_COLORS = {"n": (1.0, 1.0, 1.0), "l": (1.0, 0.85, 0.2), "r": (0.3, 0.9, 1.0),
                 "v": (1.0, 0.4, 1.0)}
@@ -100,7 +101,9 @@ def probe_point(scene, view, index: int, cell: int, weights: np.ndarray,
     oa = view.objects[index]
     sh = scene.shading_for(index)
     params = LightingParams.from_scene(scene, index)
-    params = _with_camera(params, view.eye(), oa.uniforms.view_direction)
+    # the eye is the document's camera (the one the view draws once an interaction ends)
+    eye = np.asarray(scene.camera.position, float)
+    params = _with_camera(params, eye, unit(eye - np.asarray(scene.camera.focal_point, float)))
     tri = oa.mesh.faces[cell]
     nm = normal_matrix(oa.world, sh.normal_matrix)
     if sh.interpolation == "flat":
@@ -262,13 +265,17 @@ class QtProbePanel(QtPanel):
         self.picker.SetTolerance(1e-4)
         self.result: ProbeResult | None = None
         self._pick_at: tuple[int, int] | None = None
+        self._picked: tuple | None = None  # (object, cell, weights, world point) picked last
         self._arrows: list = []
         self._arrow_view = None  # the viewport the arrows are drawn in
         self._scale_observer = None
         self._observers: dict = {}  # vtk interactor -> (viewport, observer tag)
         self.active = False
         self._timer = QtCore.QTimer(self, singleShot=True, interval=80)
-        self._timer.timeout.connect(lambda: self._pick_at and self.pick(*self._pick_at))
+        # a re-pick after an edit keeps the arrows only if they are shown (not after
+        # probe mode went off)
+        self._timer.timeout.connect(lambda: self._pick_at and self.pick(
+            *self._pick_at, arrows=bool(self._arrows)))
 
     def set_views(self, viewports) -> None:
         """Probe in these views from now on (the split view's panes, or the main view).
@@ -280,7 +287,7 @@ class QtProbePanel(QtPanel):
         self._clear_arrows()
         self.viewports = list(viewports)
         self.viewport = self.viewports[0]
-        self.result, self._pick_at = None, None
+        self.result, self._pick_at, self._picked = None, None, None
         self.text.setText(tr("(no point probed)"))
         self.set_active(was)
 
@@ -316,11 +323,11 @@ class QtProbePanel(QtPanel):
         if cmd is not None:
             cmd.SetAbortFlag(1)  # no camera rotation from a probe click
 
-    def pick(self, x: int, y: int, viewport=None) -> ProbeResult | None:
+    def pick(self, x: int, y: int, viewport=None, arrows: bool = True) -> ProbeResult | None:
         """Probe at display position ``(x, y)`` (VTK's: origin bottom left) of ``viewport``.
 
         ``viewport`` is one of :meth:`set_views`' (default: the one probed last); its own
-        scene is evaluated (a split pane's method).
+        scene is evaluated (a split pane's method). ``arrows``: draw n, l, r, v there.
         """
         if viewport is not None:
             self.viewport = viewport
@@ -341,16 +348,40 @@ class QtProbePanel(QtPanel):
         if index is None:
             return None
         point = np.asarray(self.picker.GetPickPosition(), float)
-        res = probe_point(view.scene, view, index, self.picker.GetCellId(),
-                          _weights(self.picker), point)
+        self._picked = (index, self.picker.GetCellId(), _weights(self.picker), point)
+        return self._evaluate(arrows)
+
+    def _evaluate(self, arrows: bool) -> ProbeResult | None:
+        """The numbers and arrows of the point picked last, in the scene as it is now."""
+        view = self.viewport.view
+        index, cell, weights, point = self._picked
+        if index >= len(view.objects) or cell >= len(view.objects[index].mesh.faces):
+            return None
+        res = probe_point(view.scene, view, index, cell, weights, point)
         self.result = res
         text = format_result(res, view.scene)
         title = getattr(self.viewport, "pane_title", "")
         if title:
             text = tr("in the pane \"{0}\"").format(title) + "\n" + text
         self.text.setText(text)
-        self._draw_arrows(res)
+        if arrows:
+            self._draw_arrows(res)
         return res
+
+    def _on_doc_change(self, key: str) -> None:
+        # the camera moved (the document's camera changed): the same surface point seen
+        # from the new eye (v, r.v and the specular term change), not whatever now lies
+        # under the old screen position
+        if Change(key).camera:
+            if self.result is not None and self._picked is not None:
+                from vislight_ui.light_handles import to_display
+
+                # where the point is on screen now: a later edit re-picks there
+                x, y, _ = to_display(self.viewport.view.renderer, self._picked[3])
+                self._pick_at = (int(round(x)), int(round(y)))
+                self._evaluate(arrows=bool(self._arrows))  # arrows only if shown
+            return
+        super()._on_doc_change(key)
 
     def refresh(self) -> None:
         """Re-evaluate the probed point after a change (same screen position)."""

@@ -57,6 +57,7 @@ def split_picture(out: Path) -> None:
     win.doc.set("objects.0.material.shininess", 60.0)
     win.set_split_mode("flat | Gouraud | Phong")
     win.split.camera.Dolly(1.55)  # the panes are narrow: step closer (one camera for all)
+    win.store_camera(win.split.panes[0])  # as a wheel zoom does: the document's camera
     win.docks["Probe"].hide()
     win.docks["Shader"].hide()
     screenshot(win, out)

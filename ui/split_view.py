@@ -1,7 +1,9 @@
 """Two or three viewports side by side, one scene drawn with different methods.
 
 All panes share one ``vtkCamera``, so rotating or zooming any of them moves them all; a
-camera change in one requests a (coalesced) render of the others.
+camera change in one requests a (coalesced) render of the others. The camera starts as the
+scene's (the document's), and each pane's ``camera_moved`` tells the window to store it back
+there at the end of an interaction.
 """
 
 from __future__ import annotations
@@ -62,8 +64,7 @@ class QtSplitView(QtWidgets.QWidget):
 
     error = QtCore.Signal(str)
 
-    def __init__(self, scene, mode: str, base_dir=None, camera: vtkCamera | None = None,
-                 parent=None):
+    def __init__(self, scene, mode: str, base_dir=None, parent=None):
         super().__init__(parent)
         self.mode = mode
         lay = QtWidgets.QHBoxLayout(self)
@@ -77,9 +78,7 @@ class QtSplitView(QtWidgets.QWidget):
             pane.error.connect(self.error.emit)
             self.splitter.addWidget(pane)
             self.panes.append(pane)
-        self.camera = self.panes[0].view.renderer.GetActiveCamera()
-        if camera is not None:
-            self.camera.DeepCopy(camera)
+        self.camera: vtkCamera = self.panes[0].view.renderer.GetActiveCamera()
         for pane in self.panes[1:]:
             pane.view.renderer.SetActiveCamera(self.camera)
         self._cam_observer = self.camera.AddObserver(vtkCommand.ModifiedEvent,
@@ -102,12 +101,6 @@ class QtSplitView(QtWidgets.QWidget):
         """Follow a change of the document in every pane."""
         for pane in self.panes:
             pane.set_scene(scene, key, base_dir)
-
-    def reset_camera(self) -> None:
-        """Back to the scene's camera."""
-        self.panes[0].view.apply_camera()
-        self.panes[0].fit_camera()
-        self.request_render()
 
     def request_render(self) -> None:
         """Render every pane at the next event-loop turn."""

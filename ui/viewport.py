@@ -55,12 +55,18 @@ class QtViewport(QtWidgets.QWidget):
     preview_changed(bool)
         The coarser level of detail went on (a drag on a scene above
         :data:`vislight.lab.lod.TRIANGLE_BUDGET` triangles) or off (after the drag).
+    camera_moved()
+        A camera interaction ended (a drag, a wheel notch): the owner stores
+        :meth:`camera_value` in the document, the camera's one owner. VTK's camera runs
+        ahead of the document only during the interaction; the view never writes it
+        elsewhere (a resize only widens the drawn angle, see :meth:`fit_camera`).
     """
 
     rendered = QtCore.Signal(float)
     error = QtCore.Signal(str)
     auto_changed = QtCore.Signal(list)
     preview_changed = QtCore.Signal(bool)
+    camera_moved = QtCore.Signal()
     #: scenes with more triangles than this get the preview while dragging
     preview_budget = TRIANGLE_BUDGET
 
@@ -204,9 +210,29 @@ class QtViewport(QtWidgets.QWidget):
         if style is not None:
             style.AddObserver(vtkCommand.StartInteractionEvent,
                               lambda *_a: self.begin_drag("camera"))
-            style.AddObserver(vtkCommand.EndInteractionEvent,
-                              lambda *_a: self.end_drag("camera"))
+            style.AddObserver(vtkCommand.EndInteractionEvent, self._on_camera_interaction_end)
         self._sync_preview()
+
+    def _on_camera_interaction_end(self, *_a) -> None:
+        # the interactor style ends every drag and every wheel notch with this event
+        self.end_drag("camera")
+        self.camera_moved.emit()
+
+    def camera_value(self) -> dict:
+        """The camera VTK shows now, as the scene's ``[camera]`` table (plain data).
+
+        The view angle is the scene's: the view only widens it to fit its own shape.
+        """
+        cam = self.view.renderer.GetActiveCamera()
+        return {"position": list(cam.GetPosition()), "focal_point": list(cam.GetFocalPoint()),
+                "view_up": list(cam.GetViewUp()),
+                "view_angle": float(self._scene.camera.view_angle)}
+
+    def show_camera(self) -> None:
+        """Draw the scene's own camera again (what the document holds)."""
+        self.view.apply_camera()
+        self.fit_camera()
+        self.request_render()
 
     def _sync_preview(self) -> None:
         """New previews when the drawn geometry changed (the old ones show a stale shape)."""

@@ -14,6 +14,7 @@ from vislight_ui.widgets import mono_label
 
 from vislight.core.errors import VislightError
 from vislight.core.regimes import regime_warnings
+from vislight.scene.document import same_view
 
 #: the largest view (pixels) for which the error is recomputed after every change
 LIVE_PIXELS = 320 * 240
@@ -70,6 +71,9 @@ class QtMetricsPanel(QtPanel):
     def _on_frame(self, ms: float) -> None:
         self.frames.append(ms)
         self._show_numbers()
+
+    def _show_stale(self) -> None:
+        """Mark the numbers shown STALE once the document's camera left the measured one."""
         if self._result_text and self.stale and not self._stale_shown:
             self._stale_shown = True
             self.error_text.setText(tr("STALE: the camera moved since (Compare again)\n")
@@ -94,22 +98,18 @@ class QtMetricsPanel(QtPanel):
         warns = regime_warnings(self.doc.scene)
         self.warnings.setText("\n".join(f"- {w}" for w in warns) if warns else tr("none"))
         self._show_numbers()
+        self._show_stale()  # a camera change is a change of the document like any other
         if self.live.isChecked():
             self._error_timer.start()
 
     def _on_live_timer(self) -> None:
         self.compare_now(live=True)  # a large view is measured at a reduced size
 
-    def _camera_pose(self):
-        cam = self.viewport.view.renderer.GetActiveCamera()
-        return (tuple(round(x, 6) for x in cam.GetPosition()),
-                tuple(round(x, 6) for x in cam.GetFocalPoint()),
-                tuple(round(x, 6) for x in cam.GetViewUp()), round(cam.GetViewAngle(), 6))
-
     @property
     def stale(self) -> bool:
-        """Whether the numbers shown were measured with another camera."""
-        return self._measured_pose is not None and self._camera_pose() != self._measured_pose
+        """Whether the numbers shown were measured with another camera (the document's)."""
+        return self._measured_pose is not None and not same_view(
+            self.doc.get("camera"), self._measured_pose)
 
     def compare_now(self, live: bool = False) -> bool:
         """Measure the view against both references and show the heatmap.
@@ -136,7 +136,7 @@ class QtMetricsPanel(QtPanel):
             self.error_text.setText(tr("no reference: {0}").format(msg))
             return False
         self.comparison, self.correct_comparison = comp, correct
-        self._measured_pose = self._camera_pose()
+        self._measured_pose = self.doc.get("camera")
         k = shrink_factor(tuple(view.plotter.ren_win.GetSize()), limit)
         size_note = tr("  (at 1/{0} size)").format(k) if k > 1 else ""
 
@@ -152,6 +152,7 @@ class QtMetricsPanel(QtPanel):
                  else tr("  the same: every object uses"),
                  "" if correct is not None else tr("  the inverse transpose")]
         self._result_text = "\n".join(x for x in lines if x)
+        self._stale_shown = False
         self.error_text.setText(self._result_text)
         self.error_map.show_map(err, "max over channels")
         if self.overlay_box.isChecked():

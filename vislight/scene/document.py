@@ -6,11 +6,20 @@ offered to the document's ``checks`` (a view that must be able to draw it), and 
 committed. So the document always holds a valid, drawable scene, and every undo step is
 one the user can see. Undo/redo is a list of steps, each a list of (key, old, new);
 :meth:`SceneDocument.record` makes a whole drag one step.
+
+The document is the one owner of the camera too: a view writes its camera here once at the
+end of each camera interaction (:meth:`SceneDocument.set_camera`), and everything that needs
+the camera (saving, the recovery copy, the lights' cones, the probe, the reference error's
+stale mark, the other views) reads it from here. Camera changes are kept out of the undo
+history, as ParaView keeps camera moves out of its main undo stack: Undo takes back what
+the scene is and how it is lit, never where the user looked from. They do mark the document
+unsaved: the camera is part of the scene file.
 """
 
 from __future__ import annotations
 
 import contextlib
+import math
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
@@ -22,6 +31,42 @@ from vislight.scene.schema import Scene
 
 #: a step of the undo history: the edits it made, in order
 Step = list[tuple[str, Any, Any]]
+
+
+def same_view(a: Any, b: Any, tol: float = 1e-9) -> bool:
+    """Whether two ``[camera]`` tables (dicts) give the same picture.
+
+    Positions and focal points equal within ``tol`` of the camera's distance, the view-up
+    vectors the same once made unit and square to the view direction (as VTK keeps them:
+    ``[0, 2, 0]`` and a ``[0, 1, 0]`` tilted towards the view direction draw the same
+    picture), the same view angle.
+
+    >>> a = {"position": [0, 0, 2], "focal_point": [0, 0, 0], "view_up": [0, 2, 0],
+    ...      "view_angle": 30.0}
+    >>> same_view(a, dict(a, view_up=[0.0, 1.0, 0.5])), same_view(a, dict(a, position=[0, 0, 3]))
+    (True, False)
+    """
+    pa, pb = _vec(a["position"]), _vec(b["position"])
+    fa, fb = _vec(a["focal_point"]), _vec(b["focal_point"])
+    scale = max(math.dist(pa, fa), 1e-12)
+    if math.dist(pa, pb) > tol * scale or math.dist(fa, fb) > tol * scale:
+        return False
+    d = [(f - p) / scale for f, p in zip(fa, pa)]
+    return (math.dist(_square_up(a["view_up"], d), _square_up(b["view_up"], d)) <= 1e-7
+            and abs(float(a["view_angle"]) - float(b["view_angle"])) <= tol)
+
+
+def _vec(v: Any) -> list[float]:
+    return [float(x) for x in v]
+
+
+def _square_up(up: Any, d: list[float]) -> list[float]:
+    """``up`` made square to the unit view direction ``d``, and unit."""
+    u = _vec(up)
+    k = sum(x * y for x, y in zip(u, d))
+    u = [x - k * y for x, y in zip(u, d)]
+    n = math.hypot(*u) or 1.0
+    return [x / n for x in u]
 
 
 def get_value(scene: Scene, key: str) -> Any:
@@ -66,6 +111,11 @@ class Change(str):
     def whole_scene(self) -> bool:
         """A new scene (open, new, restore): everything changed."""
         return not self
+
+    @property
+    def camera(self) -> bool:
+        """A change of the camera only (the view moved; nothing lit changed)."""
+        return self.section == "camera"
 
     @property
     def object_field(self) -> str:
@@ -140,6 +190,9 @@ class SceneDocument:
     def set(self, key: str, value: Any, *, record: bool = True) -> None:
         """Validate, check and apply one edit, then emit ``changed(key)``.
 
+        A camera key (``camera``, ``camera.position``...) is never an undo step (see
+        :meth:`set_camera`), whatever ``record`` says.
+
         Raises
         ------
         VislightError
@@ -150,12 +203,53 @@ class SceneDocument:
         if old == value:
             return
         self._commit(key, value)
+        if Change(key).camera:
+            return  # out of the undo history (and out of a drag being recorded)
         if self._recording is not None:
             self._recording.append((key, old, value))
         elif record:
             self._undo.append([(key, old, value)])
             self._redo.clear()
             self.history_changed.emit()
+
+    def set_camera(self, camera: dict[str, Any]) -> bool:
+        """Store the camera a view shows now (the end of a camera interaction).
+
+        One ``changed("camera")`` when the view differs from the stored one (see
+        :func:`same_view`: a camera equal up to VTK's rounding is no change, so a view that
+        applies the stored camera and reports it back changes nothing); no undo step,
+        even while a drag is recorded: camera moves stay out of the undo history, as in
+        ParaView. The document becomes unsaved (the file's ``[camera]`` differs).
+
+        Parameters
+        ----------
+        camera : dict
+            ``position``, ``focal_point``, ``view_up`` and ``view_angle``; keys left out
+            keep their stored values.
+
+        Returns
+        -------
+        bool
+            Whether the stored camera changed.
+
+        Raises
+        ------
+        VislightError
+            A camera the scene format refuses (the document is left unchanged).
+
+        >>> doc = SceneDocument()
+        >>> doc.set_camera({"position": [0.0, 0.0, 4.0]}), doc.can_undo, doc.dirty
+        (True, False, True)
+        >>> doc.set_camera({"position": [0.0, 0.0, 4.0]})
+        False
+        """
+        old = self.get("camera")
+        new = {**old, **{k: [float(x) for x in v] if isinstance(v, (list, tuple)) else v
+                         for k, v in camera.items()}}
+        if same_view(old, new):
+            return False
+        self._commit("camera", new)
+        return True
 
     def _commit(self, key: str, value: Any) -> None:
         change = Change(key)
