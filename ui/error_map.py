@@ -121,7 +121,7 @@ class QtErrorMap(QtWidgets.QWidget):
         lay.setContentsMargins(0, 0, 0, 0)
         self.figure = Figure(figsize=(3.2, 2.4), dpi=90, layout="constrained")
         self.canvas = FigureCanvasQTAgg(self.figure)
-        self.canvas.setMinimumHeight(160)
+        self.canvas.setMinimumHeight(150)
         lay.addWidget(self.canvas)
         self.ax = self.figure.add_subplot(111)
         self.ax.set_axis_off()

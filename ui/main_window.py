@@ -236,21 +236,27 @@ class QtMainWindow(QtWidgets.QMainWindow):
             lambda _t: self._update_dock_titles())
 
     def fit_docks_to_height(self) -> None:
-        """In a short window (under 820 px) make the right column one tab group.
+        """In a short window (under 820 px): the right column one tab group, the probe left.
 
-        The Transform panel and the lobe do not both fit its height.
+        The Transform panel and the lobe do not both fit the right column's height; the
+        strip under the view is too short for the probe's point and terms (about 20 lines
+        in a column 360 px wide).
         """
         if self.height() >= 820 or self._compact:
             return
         self._compact = True
         d = self.docks
         right = QtCore.Qt.DockWidgetArea.RightDockWidgetArea
-        for name in ("Specular lobe",):
+        left = QtCore.Qt.DockWidgetArea.LeftDockWidgetArea
+        for name, area, beside in (("Specular lobe", right, "Metrics"), ("Probe", left, "Light")):
+            hidden = d[name].isHidden()  # closed by the user (or a test): stays closed
             self.removeDockWidget(d[name])
-            self.addDockWidget(right, d[name])
-            self.tabifyDockWidget(d["Metrics"], d[name])
-            d[name].show()
+            self.addDockWidget(area, d[name])
+            self.tabifyDockWidget(d[beside], d[name])
+            d[name].setHidden(hidden)
         d["Transform"].raise_()
+        d["Scene"].raise_()
+        d["Shader"].raise_()
         d["Specular lobe"].setWindowTitle(tr("Lobe"))  # four tab names in a narrow column
         self._default_sizes = ([d["Shader"]], [190], [d["Scene"], d["Transform"]],
                                [LEFT_WIDTH, 305])

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pyvista as pv
-from PySide6 import QtCore, QtWidgets
+from PySide6 import QtCore, QtGui, QtWidgets
 from vislight_ui.panels.base import QtPanel
 from vislight_ui.translation import tr
 from vislight_ui.widgets import mono_label
@@ -169,50 +169,87 @@ def _with_camera(params: LightingParams, eye: np.ndarray,
     return out
 
 
-def format_result(res: ProbeResult, scene) -> str:
-    """The probe's numbers as the lecture writes the equation, per channel and per light."""
+def _vec(a) -> str:
+    return "(" + ", ".join(f"{x:6.3f}" for x in np.asarray(a, float)) + ")"
+
+
+#: the width of the terms table's row names (``"  Is ks (r.v)^n"``)
+_LABEL = 16
+
+
+def format_point(res: ProbeResult, scene) -> list[str]:
+    """The probed point's lines: where, the vectors n, l, r, v and their dot products."""
     obj = scene.objects[res.index]
-    m = obj.material
     ndl = float(np.dot(unit(res.normal), res.l))
     rdv = float(np.dot(res.r, res.v))
-
-    def vec(a) -> str:
-        return "(" + ", ".join(f"{x:6.3f}" for x in np.asarray(a, float)) + ")"
-
-    total_label, screen_label = tr("sum"), tr("on screen")
     lines = [
-        tr("object {0} ({1}) at p = {2}   [{3}]").format(res.index, obj.shape, vec(res.point),
-                                                       res.interpolation),
-        f"n = {vec(res.normal)}   l = {vec(res.l)}",
-        f"r = {vec(res.r)}   v = {vec(res.v)}",
-        tr("n.l = {0}   r.v = {1}   shininess n = {2}").format(f"{ndl:.4f}", f"{rdv:.4f}",
-                                                               f"{m.shininess:g}")
+        tr("object {0} ({1})   [{2}]").format(res.index, obj.shape, res.interpolation),
+        f"p = {_vec(res.point)}",
+        f"n = {_vec(res.normal)}",
+        f"l = {_vec(res.l)}",
+        f"r = {_vec(res.r)}",
+        f"v = {_vec(res.v)}",
+        f"n.l = {ndl:.4f}   r.v = {rdv:.4f}",
+        tr("shininess n = {0}").format(f"{obj.material.shininess:g}")
         + ("" if scene.lighting.local_viewer else "   " + tr("(infinite viewer)")),
-        "",
-        f"{'':14}{'R':>9}{'G':>9}{'B':>9}",
-        f"{'e + Ga ka':14}{_row(res.emission)}    e = {vec(m.emission)}  "
-        f"Ga = {vec(scene.lighting.global_ambient)}",
     ]
+    if res.interpolation == "vertex":
+        lines += tr("(Gouraud: lit at the triangle's vertices,\nthe colours interpolated)"
+                    ).split("\n")
+    return lines
+
+
+def format_terms(res: ProbeResult, scene) -> list[str]:
+    """The equation's terms per channel (R, G, B), per light, their sum and the screen's."""
+    total_label, screen_label = tr("sum"), tr("on screen")
+    lines = [f"{'':{_LABEL}}{'R':>9}{'G':>9}{'B':>9}",
+             f"{'e + Ga ka':{_LABEL}}{_row(res.emission)}"]
     for lp in res.lights:
-        li = scene.lights[lp.index]
         lines += [
-            tr("light {0} ({1}): n.l = {2}  att = {3}  spot = {4}").format(
-                lp.index, lp.type, f"{lp.ndl:.4f}", f"{lp.attenuation:.4f}", f"{lp.spot:.4f}"),
-            f"{'  Ia ka':14}{_row(lp.ambient)}    Ia = {vec(li.ambient)}  ka = {vec(m.ka)}",
-            f"{'  Id kd (n.l)':14}{_row(lp.diffuse)}    Id = {vec(li.diffuse)}  kd = {vec(m.kd)}",
-            f"{'  Is ks (r.v)^n':14}{_row(lp.specular)}    Is = {vec(li.specular)}  "
-            f"ks = {vec(m.ks)}",
+            tr("light {0} ({1}): n.l = {2}").format(lp.index, lp.type, f"{lp.ndl:.4f}"),
+            "  " + tr("att = {0}  spot = {1}").format(f"{lp.attenuation:.4f}", f"{lp.spot:.4f}"),
+            f"{'  Ia ka':{_LABEL}}{_row(lp.ambient)}",
+            f"{'  Id kd (n.l)':{_LABEL}}{_row(lp.diffuse)}",
+            f"{'  Is ks (r.v)^n':{_LABEL}}{_row(lp.specular)}",
         ]
     if not res.lights:
         lines.append(tr("(no light on)"))
     lines += [
-        f"{total_label:14}{_row(res.emission + res.ambient + res.diffuse + res.specular)}",
-        f"{screen_label:14}{_row(res.total)}    = "
-        f"{tuple(int(round(255 * x)) for x in res.total)} / 255",
+        f"{total_label:{_LABEL}}{_row(res.emission + res.ambient + res.diffuse + res.specular)}",
+        f"{screen_label:{_LABEL}}{_row(res.total)}",
+        f"{'':{_LABEL}} = {tuple(int(round(255 * x)) for x in res.total)} / 255",
     ]
-    if res.interpolation == "vertex":
-        lines.append(tr("(Gouraud: lit at the triangle's vertices, the colours interpolated)"))
+    return lines
+
+
+def format_factors(res: ProbeResult, scene) -> str:
+    """The factors of the terms (the material's and each light's colours), one per line."""
+    m = scene.objects[res.index].material
+    lines = [f"e = {_vec(m.emission)}   Ga = {_vec(scene.lighting.global_ambient)}",
+             f"ka = {_vec(m.ka)}   kd = {_vec(m.kd)}   ks = {_vec(m.ks)}"]
+    for lp in res.lights:
+        li = scene.lights[lp.index]
+        lines.append(tr("light {0}").format(lp.index) + f": Ia = {_vec(li.ambient)}   "
+                     f"Id = {_vec(li.diffuse)}   Is = {_vec(li.specular)}")
     return "\n".join(lines)
+
+
+def side_by_side(left: list[str], right: list[str], gap: int = 3) -> list[str]:
+    """Two blocks of fixed-width lines as columns.
+
+    >>> side_by_side(["ab", "c"], ["1", "2", "3"])
+    ['ab   1', 'c    2', '     3']
+    """
+    width = max((len(x) for x in left), default=0) + gap
+    n = max(len(left), len(right))
+    left = left + [""] * (n - len(left))
+    right = right + [""] * (n - len(right))
+    return [(a.ljust(width) + b).rstrip() for a, b in zip(left, right)]
+
+
+def format_result(res: ProbeResult, scene) -> str:
+    """The probe's numbers as the lecture writes the equation: the point, then the terms."""
+    return "\n".join([*format_point(res, scene), "", *format_terms(res, scene)])
 
 
 def _row(a) -> str:
@@ -261,6 +298,10 @@ class QtProbePanel(QtPanel):
         self.text = mono_label(tr("(no point probed)"))
         self.text.setAlignment(QtCore.Qt.AlignmentFlag.AlignLeft | QtCore.Qt.AlignmentFlag.AlignTop)
         lay.addWidget(self.text, 1)
+        # the point and the terms: side by side where the dock is wide enough (the strip
+        # under the view), one above the other in a narrow column
+        self._blocks: tuple[list[str], list[str]] | None = None
+        self._watched = None  # the scroll area's viewport, whose width decides
         self.picker = vtkCellPicker()
         self.picker.SetTolerance(1e-4)
         self.result: ProbeResult | None = None
@@ -288,6 +329,7 @@ class QtProbePanel(QtPanel):
         self.viewports = list(viewports)
         self.viewport = self.viewports[0]
         self.result, self._pick_at, self._picked = None, None, None
+        self._blocks = None
         self.text.setText(tr("(no point probed)"))
         self.set_active(was)
 
@@ -338,6 +380,7 @@ class QtProbePanel(QtPanel):
             self.picker.AddPickList(oa.actor)
         self.picker.PickFromListOn()
         if not self.picker.Pick(x, y, 0, view.renderer):
+            self._blocks = None
             self.text.setText(tr("(missed: no surface there)"))
             self.result = None
             self._clear_arrows()
@@ -359,14 +402,45 @@ class QtProbePanel(QtPanel):
             return None
         res = probe_point(view.scene, view, index, cell, weights, point)
         self.result = res
-        text = format_result(res, view.scene)
+        point = format_point(res, view.scene)
         title = getattr(self.viewport, "pane_title", "")
         if title:
-            text = tr("in the pane \"{0}\"").format(title) + "\n" + text
-        self.text.setText(text)
+            point.insert(0, tr("in the pane \"{0}\"").format(title))
+        self._blocks = (point, format_terms(res, view.scene))
+        self._arrange()
+        self.text.setToolTip(tr("the factors:") + "\n" + format_factors(res, view.scene))
         if arrows:
             self._draw_arrows(res)
         return res
+
+    def _available_width(self) -> int:
+        """The width the panel may take: its scroll area's, when it is in one."""
+        parent = self.parentWidget()
+        if parent is not None and parent is not self._watched:
+            if self._watched is not None:
+                self._watched.removeEventFilter(self)
+            self._watched = parent
+            parent.installEventFilter(self)
+        m = self.layout().contentsMargins()
+        return (parent.width() if parent is not None else self.width()) - m.left() - m.right()
+
+    def _arrange(self) -> None:
+        """Lay the point's and the terms' lines out for the width the panel has."""
+        if self._blocks is None:
+            return
+        point, terms = self._blocks
+        fm = QtGui.QFontMetrics(self.text.font())
+        both = side_by_side(point, terms)
+        fits = max(fm.horizontalAdvance(x) for x in both) <= self._available_width() - 4
+        text = "\n".join(both if fits else [*point, "", *terms])
+        if text != self.text.text():
+            self.text.setText(text)
+
+    def eventFilter(self, obj, event) -> bool:  # noqa: N802 - Qt's name
+        """Re-arrange the text when the scroll area around the panel changes width."""
+        if obj is self._watched and event.type() == QtCore.QEvent.Type.Resize:
+            self._arrange()
+        return False
 
     def _on_doc_change(self, key: str) -> None:
         # the camera moved (the document's camera changed): the same surface point seen

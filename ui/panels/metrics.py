@@ -76,7 +76,7 @@ class QtMetricsPanel(QtPanel):
         """Mark the numbers shown STALE once the document's camera left the measured one."""
         if self._result_text and self.stale and not self._stale_shown:
             self._stale_shown = True
-            self.error_text.setText(tr("STALE: the camera moved since (Compare again)\n")
+            self.error_text.setText(tr("STALE: the camera moved since\n")
                                     + self._result_text)
         elif self._stale_shown and not self.stale:
             self._stale_shown = False
@@ -141,12 +141,12 @@ class QtMetricsPanel(QtPanel):
         size_note = tr("  (at 1/{0} size)").format(k) if k > 1 else ""
 
         def stats(e) -> str:
-            return tr("  mean {0}  rmse {1}  p99 {2}  max {3}").format(
+            return tr("  mean {0}  rmse {1}\n  p99 {2}  max {3}").format(
                 f"{e.mean:.2f}", f"{e.rmse:.2f}", f"{e.p99:.1f}", f"{e.max:.0f}")
 
         lines = [tr("in 1/255, {0} px{1}").format(f"{comp.error.pixels:,}", size_note),
                  tr("vs the exact surface, lit the same way"),
-                 tr("(tessellation and interpolation error):"), stats(comp.error),
+                 tr("(tessellation, interpolation error):"), stats(comp.error),
                  tr("vs the correct lighting"), tr("(inverse-transpose normals):"),
                  stats(correct.error) if correct is not None
                  else tr("  the same: every object uses"),
