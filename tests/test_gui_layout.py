@@ -57,6 +57,13 @@ def _cut(win) -> list[str]:
         if need.width() > have.width() or need.height() > have.height():
             cut.append(f"{name}: needs {need.width()}x{need.height()}, "
                        f"has {have.width()}x{have.height()}")
+        # what the user sees: a panel with word-wrapped text is laid out at its preferred
+        # height for the width (not its minimum), and a scroll bar shows when that is more
+        for bar in (area.verticalScrollBar(), area.horizontalScrollBar()):
+            if bar.isVisible():
+                size = area.widget().size()
+                cut.append(f"{name}: scrolls ({size.width()}x{size.height()} in "
+                           f"{have.width()}x{have.height()})")
     # and no dock tab's name is cut short
     for tb in win.findChildren(QtWidgets.QTabBar):
         if not tb.isVisible() or tb.window() is not win:

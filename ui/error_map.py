@@ -119,9 +119,11 @@ class QtErrorMap(QtWidgets.QWidget):
         super().__init__(parent)
         lay = QtWidgets.QVBoxLayout(self)
         lay.setContentsMargins(0, 0, 0, 0)
-        self.figure = Figure(figsize=(3.2, 2.4), dpi=90, layout="constrained")
+        # 288 x 135 px asked for (its size hint): the Metrics panel lays it out at that
+        # height, so the panel fits the right column at 1400x900 and 1024x700
+        self.figure = Figure(figsize=(3.2, 1.5), dpi=90, layout="constrained")
         self.canvas = FigureCanvasQTAgg(self.figure)
-        self.canvas.setMinimumHeight(150)
+        self.canvas.setMinimumHeight(130)
         lay.addWidget(self.canvas)
         self.ax = self.figure.add_subplot(111)
         self.ax.set_axis_off()
@@ -137,7 +139,7 @@ class QtErrorMap(QtWidgets.QWidget):
             self._image = self.ax.imshow(err, cmap="inferno", vmin=0, vmax=vmax,
                                          interpolation="nearest")
             self._bar = self.figure.colorbar(self._image, ax=self.ax, shrink=0.9)
-            self._bar.set_label("|render - reference| (1/255)")
+            self._bar.set_label("error (1/255)", fontsize=7)  # as the overlay's bar
         else:
             self._image.set_data(err)
             self._image.set_clim(0, vmax)

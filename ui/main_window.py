@@ -229,7 +229,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
             self.tabifyDockWidget(a, b)
         for d in (d_scene, d_transform, d_lobe, d_shader):
             d.raise_()
-        self._default_sizes = ([d_transform, d_lobe, d_shader], [420, 230, 270],
+        self._default_sizes = ([d_transform, d_lobe, d_shader], [480, 230, 270],
                                [d_scene, d_transform], [LEFT_WIDTH, 330])
         self._layout_sizes = self._default_sizes
         self.shading_panel.scope.currentTextChanged.connect(

@@ -32,6 +32,7 @@ class QtMetricsPanel(QtPanel):
         self.frames: deque[float] = deque(maxlen=30)
         lay = QtWidgets.QVBoxLayout(self)
         lay.setContentsMargins(6, 6, 6, 6)
+        lay.setSpacing(3)  # with the heatmap it fits the column at 1400x900 unscrolled
         self.numbers = mono_label()
         lay.addWidget(self.numbers)
         lay.addWidget(QtWidgets.QLabel(tr("<b>Known failure regimes</b>")))
