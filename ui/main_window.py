@@ -5,9 +5,10 @@ One :class:`~vislight.scene.SceneDocument` is the model. Panels edit it through
 which render once per event-loop turn however many edits arrive.
 
 The camera has one owner too, the document: the end of each camera interaction in any view
-(a drag, a wheel notch, a split pane's), View > Reset camera and the split view's start all
-go through :meth:`~vislight.scene.SceneDocument.set_camera` (one change, no undo step), and
-the views, the lights' cones, the probe and the Metrics panel follow its ``camera`` change.
+(a drag, a wheel notch, a split pane's) and View > Reset camera go through
+:meth:`~vislight.scene.SceneDocument.set_camera` (one change, no undo step); a split view
+starts from the document's camera, and the views, the lights' cones, the probe and the
+Metrics panel follow its ``camera`` change.
 No loop: applying the document's camera to VTK fires no interaction event, and a camera
 equal to the stored one is no change.
 """
