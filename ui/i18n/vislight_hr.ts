@@ -113,6 +113,20 @@
         <translation>iscrtaj toplinsku kartu preko 3D prikaza (dok se ne promijeni)</translation>
     </message>
     <message>
+        <source>STALE: the camera moved since
+(Compare again)
+</source>
+        <translation type="vanished">ZASTARJELO: kamera se pomaknula
+(Usporedi ponovno)
+</translation>
+    </message>
+    <message>
+        <source>STALE: the camera moved since
+</source>
+        <translation>ZASTARJELO: kamera se pomaknula
+</translation>
+    </message>
+    <message>
         <source>frame time     {0} ms
   mean of {1}   {2} ms
 triangles      {3}
@@ -125,6 +139,16 @@ prevođenja     {4}</translation>
     <message>
         <source>none</source>
         <translation>nema</translation>
+    </message>
+    <message>
+        <source>  mean {0}  rmse {1}
+  p99 {2}  max {3}</source>
+        <translation>  srednja {0}  rmse {1}
+  p99 {2}  maks {3}</translation>
+    </message>
+    <message>
+        <source>(tessellation, interpolation error):</source>
+        <translation>(pogreška teselacije, interpolacije):</translation>
     </message>
     <message>
         <source>view {0}x{1} is large: press Compare now</source>
@@ -467,6 +491,21 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
         <translation>odaberi boju</translation>
     </message>
     <message>
+        <source>object {0} ({1})   [{2}]</source>
+        <extracomment>the width of the terms table&apos;s row names (``&quot; Is ks (r.v)^n&quot;``)</extracomment>
+        <translation>objekt {0} ({1})   [{2}]</translation>
+    </message>
+    <message>
+        <source>shininess n = {0}</source>
+        <translation>sjajnost n = {0}</translation>
+    </message>
+    <message>
+        <source>(Gouraud: lit at the triangle&apos;s vertices,
+the colours interpolated)</source>
+        <translation>(Gouraud: osvijetljeni vrhovi trokuta,
+boje interpolirane)</translation>
+    </message>
+    <message>
         <source>sum</source>
         <translation>zbroj</translation>
     </message>
@@ -475,12 +514,28 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
         <translation>na zaslonu</translation>
     </message>
     <message>
+        <source>light {0} ({1}): n.l = {2}</source>
+        <translation>svjetlo {0} ({1}): n.l = {2}</translation>
+    </message>
+    <message>
+        <source>att = {0}  spot = {1}</source>
+        <translation>prig. = {0}  refl. = {1}</translation>
+    </message>
+    <message>
+        <source>light {0}</source>
+        <translation>svjetlo {0}</translation>
+    </message>
+    <message>
+        <source>the factors:</source>
+        <translation>faktori:</translation>
+    </message>
+    <message>
         <source>object {0} ({1}) at p = {2}   [{3}]</source>
-        <translation>objekt {0} ({1}) u p = {2}   [{3}]</translation>
+        <translation type="vanished">objekt {0} ({1}) u p = {2}   [{3}]</translation>
     </message>
     <message>
         <source>n.l = {0}   r.v = {1}   shininess n = {2}</source>
-        <translation>n.l = {0}   r.v = {1}   sjajnost n = {2}</translation>
+        <translation type="vanished">n.l = {0}   r.v = {1}   sjajnost n = {2}</translation>
     </message>
     <message>
         <source>(infinite viewer)</source>
@@ -488,7 +543,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>light {0} ({1}): n.l = {2}  att = {3}  spot = {4}</source>
-        <translation>svjetlo {0} ({1}): n.l = {2}  prig. = {3}  refl. = {4}</translation>
+        <translation type="vanished">svjetlo {0} ({1}): n.l = {2}  prig. = {3}  refl. = {4}</translation>
     </message>
     <message>
         <source>(no light on)</source>
@@ -496,7 +551,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>(Gouraud: lit at the triangle&apos;s vertices, the colours interpolated)</source>
-        <translation>(Gouraud: osvijetljeni vrhovi trokuta, boje interpolirane)</translation>
+        <translation type="vanished">(Gouraud: osvijetljeni vrhovi trokuta, boje interpolirane)</translation>
     </message>
     <message>
         <source>in the pane &quot;{0}&quot;</source>
@@ -1095,7 +1150,7 @@ Naše GLSL osvjetljavanje u VTK-u, točne referentne slike, normale i transforma
     <message>
         <source>STALE: the camera moved since (Compare again)
 </source>
-        <translation>ZASTARJELO: kamera se pomaknula (Usporedi ponovno)
+        <translation type="vanished">ZASTARJELO: kamera se pomaknula (Usporedi ponovno)
 </translation>
     </message>
     <message>
@@ -1104,7 +1159,7 @@ Naše GLSL osvjetljavanje u VTK-u, točne referentne slike, normale i transforma
     </message>
     <message>
         <source>  mean {0}  rmse {1}  p99 {2}  max {3}</source>
-        <translation>  srednja {0}  rmse {1}  p99 {2}  maks {3}</translation>
+        <translation type="vanished">  srednja {0}  rmse {1}  p99 {2}  maks {3}</translation>
     </message>
     <message>
         <source>in 1/255, {0} px{1}</source>
@@ -1116,7 +1171,7 @@ Naše GLSL osvjetljavanje u VTK-u, točne referentne slike, normale i transforma
     </message>
     <message>
         <source>(tessellation and interpolation error):</source>
-        <translation>(pogreška teselacije i interpolacije):</translation>
+        <translation type="vanished">(pogreška teselacije i interpolacije):</translation>
     </message>
     <message>
         <source>vs the correct lighting</source>

@@ -14,6 +14,7 @@ from vislight_ui.widgets import mono_label
 
 from vislight.core.errors import VislightError
 from vislight.core.regimes import regime_warnings
+from vislight.scene.document import same_view
 
 #: the largest view (pixels) for which the error is recomputed after every change
 LIVE_PIXELS = 320 * 240
@@ -31,6 +32,7 @@ class QtMetricsPanel(QtPanel):
         self.frames: deque[float] = deque(maxlen=30)
         lay = QtWidgets.QVBoxLayout(self)
         lay.setContentsMargins(6, 6, 6, 6)
+        lay.setSpacing(3)  # with the heatmap it fits the column at 1400x900 unscrolled
         self.numbers = mono_label()
         lay.addWidget(self.numbers)
         lay.addWidget(QtWidgets.QLabel(tr("<b>Known failure regimes</b>")))
@@ -70,9 +72,12 @@ class QtMetricsPanel(QtPanel):
     def _on_frame(self, ms: float) -> None:
         self.frames.append(ms)
         self._show_numbers()
+
+    def _show_stale(self) -> None:
+        """Mark the numbers shown STALE once the document's camera left the measured one."""
         if self._result_text and self.stale and not self._stale_shown:
             self._stale_shown = True
-            self.error_text.setText(tr("STALE: the camera moved since (Compare again)\n")
+            self.error_text.setText(tr("STALE: the camera moved since\n")
                                     + self._result_text)
         elif self._stale_shown and not self.stale:
             self._stale_shown = False
@@ -94,22 +99,18 @@ class QtMetricsPanel(QtPanel):
         warns = regime_warnings(self.doc.scene)
         self.warnings.setText("\n".join(f"- {w}" for w in warns) if warns else tr("none"))
         self._show_numbers()
+        self._show_stale()  # a camera change is a change of the document like any other
         if self.live.isChecked():
             self._error_timer.start()
 
     def _on_live_timer(self) -> None:
         self.compare_now(live=True)  # a large view is measured at a reduced size
 
-    def _camera_pose(self):
-        cam = self.viewport.view.renderer.GetActiveCamera()
-        return (tuple(round(x, 6) for x in cam.GetPosition()),
-                tuple(round(x, 6) for x in cam.GetFocalPoint()),
-                tuple(round(x, 6) for x in cam.GetViewUp()), round(cam.GetViewAngle(), 6))
-
     @property
     def stale(self) -> bool:
-        """Whether the numbers shown were measured with another camera."""
-        return self._measured_pose is not None and self._camera_pose() != self._measured_pose
+        """Whether the numbers shown were measured with another camera (the document's)."""
+        return self._measured_pose is not None and not same_view(
+            self.doc.get("camera"), self._measured_pose)
 
     def compare_now(self, live: bool = False) -> bool:
         """Measure the view against both references and show the heatmap.
@@ -136,22 +137,23 @@ class QtMetricsPanel(QtPanel):
             self.error_text.setText(tr("no reference: {0}").format(msg))
             return False
         self.comparison, self.correct_comparison = comp, correct
-        self._measured_pose = self._camera_pose()
+        self._measured_pose = self.doc.get("camera")
         k = shrink_factor(tuple(view.plotter.ren_win.GetSize()), limit)
         size_note = tr("  (at 1/{0} size)").format(k) if k > 1 else ""
 
         def stats(e) -> str:
-            return tr("  mean {0}  rmse {1}  p99 {2}  max {3}").format(
+            return tr("  mean {0}  rmse {1}\n  p99 {2}  max {3}").format(
                 f"{e.mean:.2f}", f"{e.rmse:.2f}", f"{e.p99:.1f}", f"{e.max:.0f}")
 
         lines = [tr("in 1/255, {0} px{1}").format(f"{comp.error.pixels:,}", size_note),
                  tr("vs the exact surface, lit the same way"),
-                 tr("(tessellation and interpolation error):"), stats(comp.error),
+                 tr("(tessellation, interpolation error):"), stats(comp.error),
                  tr("vs the correct lighting"), tr("(inverse-transpose normals):"),
                  stats(correct.error) if correct is not None
                  else tr("  the same: every object uses"),
                  "" if correct is not None else tr("  the inverse transpose")]
         self._result_text = "\n".join(x for x in lines if x)
+        self._stale_shown = False
         self.error_text.setText(self._result_text)
         self.error_map.show_map(err, "max over channels")
         if self.overlay_box.isChecked():
