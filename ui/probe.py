@@ -1,10 +1,13 @@
 """The point probe: click the surface, see n, l, r, v there and each lighting term.
 
-A ``vtkCellPicker`` finds the triangle and the point under the mouse. The normal is the one
-the shader uses there: the mesh's object-space vertex normals interpolated with the pick's
-barycentric weights (or the face normal for flat shading) and taken to world space by the
-scene's normal matrix. The numbers are :func:`vislight.core.lighting.shade` at that point, the
-numpy twin of the GLSL, per RGB channel, as the lecture writes them, for every light::
+:func:`vislight.render.pick.pick_surface` finds the triangle and the point under the mouse:
+the intersection of the pixel's ray with the triangles nearest to the eye, the point the
+view shows (not VTK's cell picker, which can prefer a far triangle where the ray runs
+through a vertex or along an edge). The normal is the one the shader uses there: the
+mesh's object-space vertex normals interpolated with the pick's barycentric weights (or
+the face normal for flat shading) and taken to world space by the scene's normal matrix.
+The numbers are :func:`vislight.core.lighting.shade` at that point, the numpy twin of the
+GLSL, per RGB channel, as the lecture writes them, for every light::
 
     I = e + Ga ka + sum_i att_i spot_i (Ia_i ka + Id_i kd (n.l_i) + Is_i ks (r_i.v)^n)
 
@@ -26,10 +29,10 @@ from vislight_ui.panels.base import QtPanel
 from vislight_ui.translation import tr
 from vislight_ui.widgets import mono_label
 from vtkmodules.vtkCommonCore import vtkCommand
-from vtkmodules.vtkRenderingCore import vtkCellPicker
 
 from vislight.core.lighting import LightingParams, light_vectors, reflect, shade, two_sided
 from vislight.core.transforms import normal_matrix, transform_points, unit
+from vislight.render.pick import pick_surface
 from vislight.scene.document import Change
 
 ARROW_COLORS = {"n": (1.0, 1.0, 1.0), "l": (1.0, 0.85, 0.2), "r": (0.3, 0.9, 1.0),
@@ -74,11 +77,6 @@ class LightProbe:
     ambient: np.ndarray
     diffuse: np.ndarray
     specular: np.ndarray
-
-
-def _weights(picker: vtkCellPicker) -> np.ndarray:
-    r, s, _ = picker.GetPCoords()
-    return np.array([1.0 - r - s, r, s])
 
 
 def probe_point(scene, view, index: int, cell: int, weights: np.ndarray,
@@ -302,8 +300,6 @@ class QtProbePanel(QtPanel):
         # under the view), one above the other in a narrow column
         self._blocks: tuple[list[str], list[str]] | None = None
         self._watched = None  # the scroll area's viewport, whose width decides
-        self.picker = vtkCellPicker()
-        self.picker.SetTolerance(1e-4)
         self.result: ProbeResult | None = None
         self._pick_at: tuple[int, int] | None = None
         self._picked: tuple | None = None  # (object, cell, weights, world point) picked last
@@ -375,23 +371,15 @@ class QtProbePanel(QtPanel):
             self.viewport = viewport
         view = self.viewport.view
         self._pick_at = (x, y)
-        self.picker.InitializePickList()
-        for oa in view.objects:
-            self.picker.AddPickList(oa.actor)
-        self.picker.PickFromListOn()
-        if not self.picker.Pick(x, y, 0, view.renderer):
+        hit = pick_surface(view, x, y)
+        if hit is None:
             self._blocks = None
             self.text.setText(tr("(missed: no surface there)"))
             self.result = None
             self._clear_arrows()
             self.viewport.request_render()
             return None
-        actor = self.picker.GetActor()
-        index = next((oa.index for oa in view.objects if oa.actor is actor), None)
-        if index is None:
-            return None
-        point = np.asarray(self.picker.GetPickPosition(), float)
-        self._picked = (index, self.picker.GetCellId(), _weights(self.picker), point)
+        self._picked = (hit.index, hit.cell, hit.weights, hit.point)
         return self._evaluate(arrows)
 
     def _evaluate(self, arrows: bool) -> ProbeResult | None:

@@ -56,6 +56,24 @@ def read_coverage(ren_win: vtk.vtkRenderWindow) -> np.ndarray:
     return np.ascontiguousarray(_read_buffer(ren_win, zbuffer=True)[:, :, 0] < 1.0)
 
 
+def read_depth(ren_win: vtk.vtkRenderWindow) -> np.ndarray:
+    """The last frame's depth buffer, row 0 at the top: 0 at the near plane, 1 at the far.
+
+    Parameters
+    ----------
+    ren_win : vtk.vtkRenderWindow
+        A window that has rendered (the frame is not re-rendered).
+
+    Returns
+    -------
+    ndarray
+        ``(height, width)`` float32; 1.0 where nothing was drawn. With
+        :meth:`vtkRenderer.DisplayToWorld` at ``(column + 0.5, height - 1 - row + 0.5,
+        depth)`` it gives the world point a pixel shows.
+    """
+    return np.ascontiguousarray(_read_buffer(ren_win, zbuffer=True)[:, :, 0])
+
+
 def read_frame(ren_win: vtk.vtkRenderWindow) -> tuple[np.ndarray, np.ndarray]:
     """The last frame's pixels and coverage: ``(read_pixels(w), read_coverage(w))``.
 

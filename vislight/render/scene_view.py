@@ -156,6 +156,8 @@ class ObjectActor:
     uniforms: LightingUniforms
     resolution: int | None = None
     world: np.ndarray = field(default_factory=lambda: np.eye(4))
+    pick_cache: tuple | None = field(default=None, repr=False)
+    """(mesh, matrix, world triangles) of the last pick (:mod:`vislight.render.pick`)."""
 
 
 class SceneView:
