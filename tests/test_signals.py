@@ -78,6 +78,141 @@ def test_render_interrupted_at_any_moment(tmp_path, sig, moment):
     assert_clean(out)
 
 
+# --- the first moments: before, while and after the handler goes in ------------------------
+
+#: the files a KeyboardInterrupt's traceback may pass through when Ctrl-C lands before the
+#: handler is in: the console script's own import line, the import machinery, and the
+#: modules on the way to the handler (vislight_ui/__init__.py's first statement imports
+#: vislight.core.interrupt and installs it; for ``python -m vislight``, vislight/__init__.py
+#: does). A frame anywhere else (ui/main.py, vislight/cli/...) means it went in too late.
+BOOTSTRAP_FILES = ("ui/__init__.py", "vislight/__init__.py", "vislight/core/__init__.py",
+                   "vislight/core/interrupt.py", "runpy.py")
+#: Python's own start-up failing on the KeyboardInterrupt, before any vislight line runs
+#: (while ``site`` imports the .pth files: setuptools' editable finder is one)
+STARTUP_FAILURES = ("Fatal Python error: init_", "python: failed to set __main__.__loader__")
+
+
+def early_outcome(sig, rc: int, err: str) -> str:
+    """What a signal early in the start-up gave: "clean", "before" (Python not yet ours) or
+    "late: ..." (a traceback from code run after the first vislight module began)."""
+    if (rc, err) == CODES[sig]:
+        return "clean"
+    if rc == -sig and err == "":  # killed by the signal before Python installed its handler
+        return "before"
+    if sig == signal.SIGINT and err.startswith(STARTUP_FAILURES):
+        return "before"
+    if sig == signal.SIGINT and err.startswith("Traceback") and err.rstrip().endswith(
+            "KeyboardInterrupt"):
+        files = [ln.split('"')[1] for ln in err.splitlines() if ln.startswith('  File "')]
+        ours = [f for f in files if not (f.startswith("<frozen") or f == str(VISLIGHT)
+                                         or f.endswith(BOOTSTRAP_FILES))]
+        if not ours:
+            return "before"
+        return f"late: a traceback through {ours[0]}"
+    return f"late: exit {rc}, stderr {err[-300:]!r}"
+
+
+COMMANDS = {"script": [VISLIGHT], "module": [sys.executable, "-m", "vislight"]}
+
+
+@pytest.mark.parametrize("command", ["script", "module"])
+def test_ctrl_c_in_the_first_milliseconds(tmp_path, command):
+    """Ctrl-C / SIGTERM 0, 5, 10, 20, 40 (and up to 100) ms after the start.
+
+    Whatever the moment and the machine's load, each outcome must be one of: the one line
+    and exit 130 / 143, or a death before any vislight line ran (the interpreter's own
+    start-up). The moments that land after the handler prove it says one line; the ones
+    before it (here a few tens of ms) cannot be judged by timing alone, and the next test
+    checks deterministically that nothing runs between our first module and the handler.
+    """
+    (tmp_path / "s.toml").write_text(SCENE)
+    cmd = [*COMMANDS[command], "render", "s.toml", "-o", tmp_path / "out" / "x.png"]
+    outcomes: dict[str, list] = {}
+    for ms in (0, 5, 10, 20, 40, 0, 5, 10, 20, 40, 15, 30, 60, 100):
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            proc = start(cmd, tmp_path)
+            t0 = time.perf_counter()
+            while time.perf_counter() - t0 < ms / 1000:  # sleep() is too coarse here
+                pass
+            rc, err = finish(proc, sig)
+            outcomes.setdefault(early_outcome(sig, rc, err), []).append((ms, sig.name, err))
+            assert_clean(tmp_path / "out")
+    late = {k: v for k, v in outcomes.items() if k.startswith("late")}
+    assert not late, late
+    # under a heavy load every moment above may fall in the interpreter's start-up: then go
+    # later until one lands after the handler (proves the test saw our handler at all)
+    delay = 0.15
+    while "clean" not in outcomes and delay < 5:
+        proc = start(cmd, tmp_path)
+        time.sleep(delay)
+        rc, err = finish(proc, signal.SIGINT)
+        outcomes.setdefault(early_outcome(signal.SIGINT, rc, err), []).append((delay, err))
+        delay *= 2
+    assert set(outcomes) <= {"clean", "before"}, outcomes
+    assert "clean" in outcomes, outcomes
+
+
+#: a sitecustomize (run by ``site``, before the command's first line) that records, with an
+#: audit hook, every module imported while Python's own SIGINT handler is still the one
+IMPORTS_BEFORE_HANDLER = """
+import _signal, atexit, os, sys
+
+_default = _signal.getsignal(_signal.SIGINT)
+_seen = []
+
+def _hook(event, args):
+    if event == "import" and _signal.getsignal(_signal.SIGINT) is _default:
+        _seen.append(args[0])
+
+def _report():
+    handler = _signal.getsignal(_signal.SIGINT)
+    with open(os.environ["IMPORTS_LOG"], "w") as f:
+        f.write(getattr(handler, "__module__", None) or repr(handler))
+        f.write("\\n" + "\\n".join(_seen) + "\\n")
+
+sys.addaudithook(_hook)
+atexit.register(_report)
+"""
+
+
+@pytest.mark.parametrize("command", ["script", "module"])
+def test_nothing_is_imported_before_the_handler_but_its_own_module(tmp_path, command):
+    """Deterministic: from the first vislight module to the handler, no other import.
+
+    Today's bug (the handler installed by vislight.cli, after argparse, pathlib and the
+    rest) shows here as a list of modules imported in between, whatever the timing.
+    """
+    (tmp_path / "site" / "sitecustomize.py").parent.mkdir()
+    (tmp_path / "site" / "sitecustomize.py").write_text(IMPORTS_BEFORE_HANDLER)
+    log = tmp_path / "imports.log"
+    env = {**os.environ, "PYTHONPATH": str(tmp_path / "site"), "IMPORTS_LOG": str(log)}
+    r = subprocess.run([str(a) for a in COMMANDS[command]] + ["--version"], cwd=tmp_path,
+                       env=env, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and "vislight" in r.stdout, r.stderr
+    assert log.exists(), r.stderr + r.stdout
+    handler, *imported = log.read_text().splitlines()
+    assert handler.startswith("vislight."), handler  # ours was in for the rest of the run
+    first = next(i for i, m in enumerate(imported) if m.startswith("vislight"))
+    between = imported[first:]  # (a submodule's audit event comes before its parent's)
+    expected = {"vislight", "vislight.core", "vislight.core.interrupt"}
+    if command == "script":
+        expected |= {"vislight_ui", "vislight_ui.main"}  # the console script's line
+    assert sorted(between) == sorted(expected), between
+
+
+def test_import_vislight_installs_no_handler():
+    """The API's ``import vislight`` (and vislight_ui, and the bootstrap module) keep the
+    program's own handlers: only the vislight command installs ours."""
+    code = ("import signal, vislight, vislight_ui, vislight.core.interrupt, vislight.api\n"
+            "print(signal.getsignal(signal.SIGINT) is signal.default_int_handler,"
+            " signal.getsignal(signal.SIGTERM) is signal.SIG_DFL)")
+    for args in (["-c", code], ["-m", "vislight_ui.__init__"]):
+        r = subprocess.run([sys.executable, *args], capture_output=True, text=True, timeout=120)
+        assert r.returncode == 0, r.stderr
+        if args[0] == "-c":
+            assert r.stdout.split() == ["True", "True"], r.stdout
+
+
 VTK_CALLBACK = """
 import os, signal, sys
 if sys.argv[1] == "ours":

@@ -9,11 +9,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from vislight.cli import signals
-
-signals.install_for_console()  # first: a Ctrl-C during the imports is one line too
-
-from vislight import cli  # noqa: E402
+from vislight import cli  # the Ctrl-C handler is in already: vislight_ui/__init__.py
 
 
 def has_display() -> bool:

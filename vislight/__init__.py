@@ -29,7 +29,16 @@ Nothing in ``vislight`` imports Qt; the GUI is the ``vislight_ui`` package.
 
 from __future__ import annotations
 
-import types
+import sys as _sys
+
+if _sys.argv[:1] == ["-m"]:
+    # runpy is importing the package: for ``python -m vislight`` (not a user's ``import
+    # vislight``, not ``python -m other``) the Ctrl-C handler goes in now, before the rest
+    from vislight.core import interrupt as _interrupt
+
+    _interrupt.install_for_console()
+
+import types  # noqa: E402
 
 __version__ = "0.1.0"
 

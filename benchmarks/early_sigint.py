@@ -1,0 +1,119 @@
+"""Ctrl-C in the first moments of ``vislight``: how many runs still print a traceback.
+
+Starts the real console script (``.venv/bin/vislight render ...``) and ``python -m vislight
+render ...``, sends SIGINT ``d`` ms after the process was started (``d`` = 0, 1, ... 120 by
+default, several runs each) and sorts what came back:
+
+* ``clean``: exit 130 and stderr exactly ``interrupted``;
+* ``killed``: death by SIGINT itself (the signal came before Python installed any handler;
+  the shell reports 130 too, nothing is printed);
+* ``BAD site``: Python's "Fatal Python error: init_import_site" and a traceback: the Ctrl-C
+  came while the interpreter imported ``site`` (the ``.pth`` files), before any line of
+  vislight ran;
+* ``BAD ours``: anything else: a ``Traceback``, more than one line on stderr, another exit
+  code, once vislight's first module has begun.
+
+Usage::
+
+    .venv/bin/python benchmarks/early_sigint.py [--runs 3] [--max-ms 120] [--scene default]
+
+Prints one line per command: the counts, and the delays at which a bad run happened.
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def one_run(cmd: list[str], delay_s: float, cwd: str) -> tuple[str, str, str]:
+    proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    t0 = time.perf_counter()
+    while time.perf_counter() - t0 < delay_s:  # busy wait: sleep() is too coarse at 1 ms
+        pass
+    proc.send_signal(signal.SIGINT)
+    try:
+        _, err = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.communicate()
+        return "BAD ours", "hung", ""
+    text = err.decode(errors="replace")
+    if proc.returncode == -signal.SIGINT and text == "":
+        return "killed", "", text
+    if proc.returncode == 130 and text == "interrupted\n":
+        return "clean", "", text
+    if text.startswith("Fatal Python error: init_import_site"):
+        # a KeyboardInterrupt while the interpreter imports ``site`` (the .pth files: here
+        # setuptools' editable finder), before the first line of vislight runs
+        return "BAD site", "", text
+    lines = text.strip().splitlines()
+    return "BAD ours", f"rc={proc.returncode} {lines[:1]} ... {lines[-3:]}", text
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", type=int, default=3, help="runs per delay")
+    ap.add_argument("--max-ms", type=int, default=120)
+    ap.add_argument("--step-ms", type=int, default=1)
+    ap.add_argument("--scene", default="default")
+    ap.add_argument("--only", choices=("script", "module"), default=None)
+    a = ap.parse_args()
+    venv_bin = Path(sys.executable).parent
+    scene = str(ROOT / "data" / "scenes" / f"{a.scene}.toml")
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "x.png")
+        commands = {
+            "script": [str(venv_bin / "vislight"), "render", scene, "-o", out],
+            "module": [sys.executable, "-m", "vislight", "render", scene, "-o", out],
+        }
+        print(f"load: {os.getloadavg()[0]:.2f} {os.getloadavg()[1]:.2f} {os.getloadavg()[2]:.2f}; "
+              f"delays 0..{a.max_ms} ms step {a.step_ms}, {a.runs} runs each")
+        for name, cmd in commands.items():
+            if a.only and name != a.only:
+                continue
+            counts: collections.Counter = collections.Counter()
+            bad: dict[int, list[str]] = collections.defaultdict(list)
+            at: dict[str, list[int]] = collections.defaultdict(list)
+            for _ in range(a.runs):
+                for ms in range(0, a.max_ms + 1, a.step_ms):
+                    kind, why, text = one_run(cmd, ms / 1000, tmp)
+                    counts["traceback"] += "Traceback" in text
+                    counts["multi-line"] += len(text.splitlines()) > 1
+                    counts[kind] += 1
+                    at[kind].append(ms)
+                    if kind == "BAD ours":
+                        bad[ms].append(why)
+                    leftover = [p for p in os.listdir(tmp)]
+                    if leftover:
+                        counts["files left"] += 1
+                        print(f"       left at {ms} ms: {leftover}")
+                        for p in leftover:
+                            os.remove(os.path.join(tmp, p))
+            total = sum(counts[k] for k in ("clean", "killed", "BAD site", "BAD ours"))
+            def seen(kind, counts=counts, at=at):
+                return f"{counts[kind]}" + (f" (at {min(at[kind])}..{max(at[kind])} ms)"
+                                            if at[kind] else "")
+
+            print(f"{name:6s} {' '.join(cmd[:2])} ...: {total} runs: clean {seen('clean')}, "
+                  f"killed by SIGINT {seen('killed')}, BAD site {seen('BAD site')}, "
+                  f"BAD ours {seen('BAD ours')}; stderr with 'Traceback' {counts['traceback']}, "
+                  f"with more than one line {counts['multi-line']}, "
+                  f"files left {counts['files left']}")
+            if bad:
+                print(f"       bad at ms: {sorted(bad)[:40]}{' ...' if len(bad) > 40 else ''}; "
+                      f"e.g. {next(iter(bad.values()))[0]}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
