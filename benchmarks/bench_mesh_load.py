@@ -4,13 +4,15 @@ Writes a binary PLY of about ``--triangles`` triangles (a UV sphere, default 5,0
 documented limit) into a temporary folder, then measures, each in a fresh subprocess so
 peak memory (``resource.getrusage(RUSAGE_SELF).ru_maxrss``) is its own:
 
-- ``ours``: ``vislight.mesh.read.read_mesh`` (header check, VTK's reader, triangulation,
-  the mesh checks: finite, indices, zero area, closed/winding) and
+- ``ours``: ``vislight.mesh.read.read_mesh`` (header check, the file read: with numpy for
+  this layout, a binary PLY of float triangles, through VTK's reader for others; the mesh
+  checks: finite, indices, zero area, closed/winding) and
   ``vislight.normals.computed.compute_normals`` (welding, feature-angle splitting);
 - ``vtk``: ``vtkPLYReader`` + ``vtkPolyDataNormals`` (feature angle 30, splitting on).
 
-Each side runs ``--repeats`` times, alternating; the best time of each is compared.
-Targets: time ratio <= 3, peak memory ratio <= 2.
+Each side runs ``--repeats`` times, alternating; the best time of each is compared, and
+each repeat's pair (run back to back) and the CPU times are printed too, since the machine
+is shared. Targets: time ratio <= 3, peak memory ratio <= 2.
 
     .venv/bin/python benchmarks/bench_mesh_load.py [--triangles 5000000] [--repeats 2]
 """
@@ -32,6 +34,7 @@ from vislight import _vtk as vtk
 from vislight.mesh.read import read_mesh
 from vislight.normals.computed import compute_normals
 base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+c0 = time.process_time()
 t0 = time.perf_counter()
 if side == "ours":
     mesh = read_mesh(path)
@@ -50,8 +53,9 @@ else:
     f.Update()
     n = f.GetOutput().GetNumberOfPoints()
 t2 = time.perf_counter()
+c2 = time.process_time()
 peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-print(json.dumps({"seconds": t2 - t0, "read_s": t1 - t0, "normals_s": t2 - t1,
+print(json.dumps({"seconds": t2 - t0, "cpu_s": c2 - c0, "read_s": t1 - t0, "normals_s": t2 - t1,
                   "peak_mb": peak / 1024, "import_mb": base / 1024, "points": n}))
 """
 
@@ -107,14 +111,19 @@ def main(argv: list[str] | None = None) -> int:
             for side in ("vtk", "ours"):
                 r = measure(path, side)
                 runs[side].append(r)
-                print(f"  {side:4s} {r['seconds']:7.2f} s (read {r['read_s']:.2f}, normals "
+                print(f"  {side:4s} {r['seconds']:7.2f} s, cpu {r['cpu_s']:6.2f} s (read "
+                      f"{r['read_s']:.2f}, normals "
                       f"{r['normals_s']:.2f}), peak {r['peak_mb']:7.0f} MB "
                       f"(after imports {r['import_mb']:.0f}), {r['points']:,} points out")
     best = {s: min(r["seconds"] for r in rs) for s, rs in runs.items()}
+    cpu = {s: min(r["cpu_s"] for r in rs) for s, rs in runs.items()}
     peak = {s: min(r["peak_mb"] for r in rs) for s, rs in runs.items()}
     t_ratio, m_ratio = best["ours"] / best["vtk"], peak["ours"] / peak["vtk"]
-    print(f"time ours/vtk: {t_ratio:.2f} (target <= 3); peak memory ours/vtk: {m_ratio:.2f} "
-          f"(target <= 2)")
+    # each repeat's own pair, run back to back: the spread says how much the load moved
+    pairs = [o["seconds"] / v["seconds"] for o, v in zip(runs["ours"], runs["vtk"])]
+    print(f"time ours/vtk: {t_ratio:.2f} (target <= 3; per repeat "
+          f"{', '.join(f'{x:.2f}' for x in pairs)}); cpu time ours/vtk: "
+          f"{cpu['ours'] / cpu['vtk']:.2f}; peak memory ours/vtk: {m_ratio:.2f} (target <= 2)")
     return 0
 
 

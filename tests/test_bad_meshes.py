@@ -287,3 +287,120 @@ def test_every_legacy_vtk_dataset_still_reads(tmp_path, binary, capfd):
             ds.save(path, binary=binary)
             assert read_mesh(path).n_faces == ds.n_cells
     assert capfd.readouterr().err == ""
+
+
+# -- binary PLY read with numpy (the big-mesh path) against VTK's reader ------------------------
+
+
+def _ply(path: Path, points, faces, *, order="<", coord="float", index="int", count="uchar",
+         extra_vertex="", extra_element="", trailing=b"", counts=None) -> Path:
+    """A binary PLY of float x, y, z and triangles (variants by the keywords)."""
+    points = np.asarray(points, float)
+    faces = np.asarray(faces)
+    fmt = "binary_little_endian" if order == "<" else "binary_big_endian"
+    head = (f"ply\nformat {fmt} 1.0\ncomment made by a test\nelement vertex {len(points)}\n"
+            f"property {coord} x\nproperty {coord} y\nproperty {coord} z\n{extra_vertex}"
+            f"element face {len(faces)}\nproperty list {count} {index} vertex_indices\n"
+            f"{extra_element}end_header\n")
+    vdt = [("x", order + ("f4" if coord == "float" else "f8")),
+           ("y", order + ("f4" if coord == "float" else "f8")),
+           ("z", order + ("f4" if coord == "float" else "f8"))]
+    if extra_vertex:
+        vdt.append(("nx", order + "f4"))
+    rows = np.zeros(len(points), vdt)
+    rows["x"], rows["y"], rows["z"] = points.T
+    idt = order + ("i4" if index == "int" else "u4")
+    frows = np.zeros(len(faces), [("n", "u1"), ("i", idt, (3,))])
+    frows["n"] = 3 if counts is None else counts
+    frows["i"] = faces
+    path.write_bytes(head.encode() + rows.tobytes() + frows.tobytes() + trailing)
+    return path
+
+
+def _octahedron_arrays():
+    pts = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], float)
+    faces = np.array([[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4],
+                      [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]])
+    return pts, faces
+
+
+def _read_both(path: Path, monkeypatch):
+    """read_mesh's outcome with the numpy path, and with VTK's reader forced."""
+    from vislight.mesh import read as meshio
+
+    def outcome():
+        meshio._CACHE.clear()
+        try:
+            m = read_mesh(path)
+        except MeshError as exc:
+            return ("error", exc.message)
+        return ("mesh", m.points, m.faces, m.normals, m.info["warnings"])
+
+    fast = outcome()
+    with monkeypatch.context() as mp:
+        mp.setattr(meshio, "_binary_ply_triangles", lambda data: None)
+        slow = outcome()
+    return fast, slow
+
+
+def _same(a, b) -> bool:
+    if a[0] != b[0] or len(a) != len(b):
+        return False
+    return all(np.array_equal(x, y) if isinstance(x, np.ndarray) else x == y
+               for x, y in zip(a[1:], b[1:]))
+
+
+PLY_CASES = {
+    "outward": lambda p, f: (p, f),
+    "inward (flipped)": lambda p, f: (p, f[:, [0, 2, 1]]),
+    "open, inward (left alone)": lambda p, f: (p, f[1:, [0, 2, 1]]),
+    "index past the end": lambda p, f: (p, np.vstack([f, [[0, 1, 6]]])),
+    "negative index": lambda p, f: (p, np.vstack([f, [[0, -1, 2]]])),
+    "NaN vertex": lambda p, f: (np.vstack([p[:5], [[np.nan, 0, 0]]]), f),
+    "Inf vertex": lambda p, f: (np.vstack([p[:5], [[0, np.inf, 0]]]), f),
+    "zero-area faces": lambda p, f: (p, np.vstack([f, [[0, 0, 1], [2, 2, 2]]])),
+    "all zero area": lambda p, f: (p, np.array([[0, 0, 1], [2, 2, 2]])),
+    "unused vertices": lambda p, f: (np.vstack([p, [[5, 5, 5]]]), f),
+}
+
+
+@pytest.mark.parametrize("order", ["<", ">"])
+@pytest.mark.parametrize("case", list(PLY_CASES))
+def test_binary_ply_read_with_numpy_gives_what_vtks_reader_gives(tmp_path, monkeypatch, case,
+                                                                 order):
+    """Every defect the checks catch in a binary PLY is caught the same way (the same
+    error, or the same arrays and warnings) whether numpy or VTK's reader read it."""
+    from vislight.mesh import read as meshio
+
+    pts, faces = PLY_CASES[case](*_octahedron_arrays())
+    path = _ply(tmp_path / "m.ply", pts, faces, order=order)
+    assert meshio._binary_ply_triangles(path.read_bytes()) is not None  # the fast path ran
+    fast, slow = _read_both(path, monkeypatch)
+    assert _same(fast, slow), (fast, slow)
+    if case.startswith("inward"):
+        assert any("wound inward" in w for w in fast[4])
+    if case.startswith("open"):
+        assert fast[4] == []
+
+
+def test_a_big_sphere_reads_the_same_both_ways(tmp_path, monkeypatch):
+    from vislight.core.geometry import sphere
+
+    s = sphere(0.5, 120)
+    fast, slow = _read_both(_ply(tmp_path / "s.ply", s.points, s.faces), monkeypatch)
+    assert fast[0] == "mesh" and _same(fast, slow)
+
+
+@pytest.mark.parametrize("variant", [
+    {"coord": "double"}, {"index": "uint"}, {"count": "int"},
+    {"extra_vertex": "property float nx\n"}, {"trailing": b"\0"},
+    {"extra_element": "element edge 0\nproperty int vertex1\n"}, {"counts": [3] * 7 + [4]},
+])
+def test_other_ply_layouts_go_to_vtks_reader(tmp_path, variant):
+    """The numpy path reads one layout exactly; any other is left to VTK (None)."""
+    from vislight.mesh import read as meshio
+
+    pts, faces = _octahedron_arrays()
+    path = _ply(tmp_path / "m.ply", pts, faces, **variant)
+    assert meshio._binary_ply_triangles(path.read_bytes()) is None
+    assert meshio._binary_ply_triangles(_ply(tmp_path / "ok.ply", pts, faces).read_bytes())

@@ -327,3 +327,20 @@ def test_sigterm_in_the_gui_keeps_the_unsaved_scene(tmp_path):
     kept = list(rec.glob("*.toml"))
     assert len(kept) == 1 and "0.75" in kept[0].read_text(), kept
     assert scene.read_text() == SCENE  # the user's file itself is untouched
+
+
+def test_a_keyboardinterrupt_that_escapes_is_one_line_too():
+    """The command's excepthook: a KeyboardInterrupt raised with Python's own handler back
+    (a library that restores it, or raises it itself) still ends in one line and 130."""
+    code = ("import sys; sys.argv[0] = '/usr/bin/vislight'\n"
+            "import signal, vislight_ui\n"
+            "assert signal.getsignal(signal.SIGINT).__module__ == 'vislight.core.interrupt'\n"
+            "signal.signal(signal.SIGINT, signal.default_int_handler)\n"
+            "import os; os.kill(os.getpid(), signal.SIGINT)\n"
+            "import time; time.sleep(5)\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert (r.returncode, r.stderr) == (130, "interrupted\n")
+    # and a program that only imports vislight_ui keeps Python's traceback and exit
+    r = subprocess.run([sys.executable, "-c", code.replace("/usr/bin/vislight", "other")],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode != 130 and "AssertionError" in r.stderr

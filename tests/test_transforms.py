@@ -527,3 +527,29 @@ def test_transforms_json_prints_only_the_json_object(tmp_path, capsys):
     data = json.loads(out.out)  # the whole of stdout: no report lines around it
     assert data["objects"][0]["det"] == pytest.approx(3.0)
     assert set(data["sweeps"]) == {"anisotropy", "shear"}
+
+
+@pytest.mark.parametrize("shape", [(3,), (7, 3), (4, 5, 3), (0, 3), (2,), (6, 4)])
+@pytest.mark.parametrize("dtype", [np.float64, np.float32, np.int64])
+def test_unit_is_the_norm_formula_bit_for_bit(shape, dtype):
+    """unit()'s fast path for 3-vectors (big meshes) gives exactly what np.linalg.norm
+    gives, for one vector (a scalar norm), stacks, float32, integers and zero vectors."""
+    from vislight.core.transforms import unit
+
+    rng = np.random.default_rng(len(shape))
+    v = (rng.normal(size=shape) * 10).astype(dtype)
+    if v.size:
+        v.reshape(-1, shape[-1])[0] = 0  # a zero vector stays zero
+    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    want = np.divide(v, n, out=np.zeros_like(v, dtype=float), where=n > 0)
+    got = unit(v)
+    assert got.dtype == want.dtype and got.shape == want.shape
+    assert np.array_equal(got, want)
+
+
+def test_bounds_are_min_and_max_per_column():
+    from vislight.core.geometry import bounds
+
+    p = np.random.default_rng(0).normal(size=(1000, 3))
+    low, high = bounds(p)
+    assert np.array_equal(low, p.min(0)) and np.array_equal(high, p.max(0))

@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from vislight.core.errors import MeshError
+from vislight.core.geometry import bounds
 
 #: a face whose area is below this fraction of the squared bounding-box diagonal is zero
 ZERO_AREA = 1e-14
@@ -75,7 +76,7 @@ def is_closed(faces: np.ndarray) -> bool:
         lo, hi = faces[:, j], faces[:, (j + 1) % 3]
         np.multiply(np.minimum(lo, hi), n, out=keys[j * m:(j + 1) * m], dtype=np.int64)
         keys[j * m:(j + 1) * m] += np.maximum(lo, hi)
-    keys.sort()
+    keys.sort(kind="stable")  # a merge sort: fast on the runs a file's faces come in
     if len(keys) % 2:
         return False
     first, second = keys[0::2], keys[1::2]
@@ -139,7 +140,8 @@ def _check_mesh(points, faces, normals, file, max_triangles):
         raise MeshError(
             f"{bad} faces refer to vertices that do not exist (the file has {len(points)})", file
         )
-    extent = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
+    low, high = bounds(points)
+    extent = float(np.linalg.norm(high - low))
     fv, vol6 = face_vectors(points, faces)
     area2 = np.sqrt(np.einsum("ij,ij->i", fv, fv))
     zero = area2 <= ZERO_AREA * max(extent, 1e-300) ** 2
@@ -160,7 +162,8 @@ def _check_mesh(points, faces, normals, file, max_triangles):
         elif not np.all(np.isfinite(normals)):
             warnings.append("the file's normals hold NaN or Inf; ignored")
             normals = None
-    if is_closed(faces) and np.sum(vol6) < 0:  # six times the signed volume
+    # six times the signed volume; the closedness sort only where its answer is used
+    if np.sum(vol6) < 0 and is_closed(faces):
         faces = faces[:, [0, 2, 1]]
         warnings.append("the faces are wound inward (negative signed volume); flipped outward")
         if normals is not None:

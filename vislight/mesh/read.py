@@ -90,6 +90,8 @@ def read_mesh(path: str | Path, max_triangles: int | None = None) -> TriMesh:
     if mesh is None:
         mesh = _read(*key)
         _remember(key, mesh)
+        if key not in _CACHE:  # too big to keep: nobody else holds it, no copy needed
+            return mesh
     return TriMesh(
         mesh.points.copy(),
         mesh.faces.copy(),
@@ -124,10 +126,16 @@ def _read(resolved: str, file: str, _mtime: int, _size: int, limit: int) -> TriM
     suffix = Path(resolved).suffix.lower()
     header = check_header(data, suffix, file, limit)
     _check_float32_range(data, suffix, header, file)
+    fast = _binary_ply_triangles(data) if suffix == ".ply" else None
     del data
-    poly = _vtk_read(resolved, suffix, file)
-    points, faces, normals, warnings = _triangles(poly, file)
-    del poly  # VTK's copy of the arrays: freed before the checks allocate theirs
+    if fast is not None:  # the common big file: read with numpy, as VTK would read it
+        points, faces = fast
+        normals, warnings = None, []
+        del fast
+    else:
+        poly = _vtk_read(resolved, suffix, file)
+        points, faces, normals, warnings = _triangles(poly, file)
+        del poly  # VTK's copy of the arrays: freed before the checks allocate theirs
     try:
         points, faces, normals, more = check_mesh(points, faces, normals, file, limit)
     except MeshError as exc:
@@ -195,6 +203,69 @@ def _overflowed(resolved: str, suffix: str, header) -> bool:
     if b"\x00" in data[:4096] and suffix != ".obj":
         return False  # other binary files: the NaN/Inf may be in the file
     return re.search(rb"(?i)(?<![a-z])[+-]?(nan|inf)", data) is None
+
+
+#: the PLY names of the scalar types :func:`_binary_ply_triangles` reads
+_PLY_FLOAT = ("float", "float32")
+_PLY_COUNT = ("uchar", "uint8")
+_PLY_INDEX = ("int", "int32")
+
+
+def _binary_ply_triangles(data: bytes) -> tuple[np.ndarray, np.ndarray] | None:
+    """Points and triangles of the commonest big PLY, read with numpy; else ``None``.
+
+    The layout read: binary (either byte order), a ``vertex`` element of float ``x y z``
+    only, then a ``face`` element of one ``list uchar int vertex_indices`` property, every
+    face a triangle, and exactly the bytes that promises. That is what VTK's reader gives
+    for such a file (float32 points, the indices as written; the indices are checked by
+    :func:`~vislight.mesh.checks.check_mesh` either way), several times faster. Anything
+    else (ASCII, doubles, normals or colours, polygons, other elements, no vertices or no
+    faces, trailing bytes) returns ``None``: VTK reads it and :func:`_triangles` converts.
+    Called after :func:`~vislight.mesh.headers.check_header` has accepted the header.
+    """
+    from vislight.mesh.headers import MAX_HEADER
+
+    end = re.search(rb"end_header\r?\n", data[:MAX_HEADER])
+    if end is None:
+        return None
+    try:
+        lines = data[:end.start()].decode("ascii").splitlines()
+    except UnicodeDecodeError:
+        return None
+    fmt, elements = None, []
+    for line in lines[1:]:
+        w = line.split()
+        if not w or w[0] in ("comment", "obj_info"):
+            continue
+        if w[0] == "format" and len(w) == 3:
+            fmt = w[1]
+        elif w[0] == "element" and len(w) == 3 and w[2].isdigit():
+            elements.append((w[1], int(w[2]), []))
+        elif w[0] == "property" and elements:
+            elements[-1][2].append(tuple(w[1:]))
+        else:
+            return None
+    if fmt not in ("binary_little_endian", "binary_big_endian"):
+        return None
+    if [e[0] for e in elements] != ["vertex", "face"]:
+        return None
+    (_, nv, vprops), (_, nf, fprops) = elements
+    if [p[1:] for p in vprops] != [("x",), ("y",), ("z",)] or any(
+            p[0] not in _PLY_FLOAT for p in vprops):
+        return None
+    if len(fprops) != 1 or len(fprops[0]) != 4 or fprops[0][0] != "list" or (
+            fprops[0][1] not in _PLY_COUNT or fprops[0][2] not in _PLY_INDEX
+            or fprops[0][3] not in ("vertex_indices", "vertex_index")):
+        return None
+    if nv == 0 or nf == 0 or len(data) - end.end() != 12 * nv + 13 * nf:
+        return None
+    order = "<" if fmt == "binary_little_endian" else ">"
+    xyz = np.frombuffer(data, f"{order}f4", count=3 * nv, offset=end.end())
+    rows = np.frombuffer(data, np.dtype([("n", "u1"), ("i", f"{order}i4", (3,))]), count=nf,
+                         offset=end.end() + 12 * nv)
+    if np.any(rows["n"] != 3):
+        return None
+    return xyz.astype(np.float64).reshape(nv, 3), rows["i"].astype(np.int64)
 
 
 def _ply_vertex_block(data: bytes):

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vislight.core.geometry import PART_BOTTOM, PART_SURFACE, PART_TOP, TriMesh
+from vislight.core.geometry import PART_BOTTOM, PART_SURFACE, PART_TOP, TriMesh, bounds
 from vislight.core.transforms import unit
 
 #: rows handled at once by the chunked loops (2-3x faster than whole 5M-row arrays)
@@ -103,8 +103,10 @@ def weld(points: np.ndarray, tolerance: float | None = None,
     """Merge vertices closer than ``tolerance`` (default 1e-9 of the bounding box diagonal).
 
     ``ordered``: the welded vertices in lexicographic order of position (as
-    ``np.unique(axis=0)``); without it, in an order of a hash of the position (one sort of
-    one key, faster; the groups and each group's first vertex are the same).
+    ``np.unique(axis=0)``); without it, in the order of their first vertex (one sort of a
+    hash of the position, faster; the groups and each group's first vertex are the same).
+    That order keeps the file's locality: faces that were near in memory stay near, so
+    the gathers of :func:`compute_normals` stay in cache.
 
     Returns
     -------
@@ -116,10 +118,11 @@ def weld(points: np.ndarray, tolerance: float | None = None,
     points = np.asarray(points, float)
     if len(points) == 0:
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    low, high = bounds(points)
     if tolerance is None:
-        diag = float(np.linalg.norm(points.max(0) - points.min(0)))
+        diag = float(np.linalg.norm(high - low))
         tolerance = max(diag, 1e-300) * 1e-9
-    key = np.round((points - points.min(0)) / tolerance).astype(np.int64)
+    key = np.round((points - low) / tolerance).astype(np.int64)
     if not ordered:
         found = _weld_by_hash(key)
         if found is not None:
@@ -145,12 +148,19 @@ def _weld_by_hash(key: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
     hs = h[order]
     start = np.ones(len(order), bool)
     start[1:] = hs[1:] != hs[:-1]
-    ks = key[order]
-    if np.any(~start[1:] & np.any(ks[1:] != ks[:-1], axis=1)):
+    # within a run of equal hashes every key must be equal too: compare each vertex after a
+    # run's first with the one before it (only those rows are gathered: few, usually)
+    dup = np.flatnonzero(~start[1:]) + 1
+    if np.any(key[order[dup]] != key[order[dup - 1]]):
         return None  # two positions share a hash: the ordered path decides
-    inverse = np.empty(len(order), np.int64)
-    inverse[order] = np.cumsum(start) - 1
-    return order[start], inverse
+    group = np.empty(len(order), np.int64)  # each vertex's group, numbered in hash order
+    group[order] = np.cumsum(start) - 1
+    first = order[start]  # each group's lowest vertex (the sort is stable)
+    # renumber the groups by their first vertex: no second sort, a running count will do
+    is_first = np.zeros(len(order), bool)
+    is_first[first] = True
+    rank = np.cumsum(is_first) - 1
+    return np.flatnonzero(is_first), rank[first[group]]
 
 
 def _components(n: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -216,7 +226,10 @@ def _edge_corners(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray
         lo, hi = faces[:, j], faces[:, (j + 1) % 3]
         np.multiply(np.minimum(lo, hi), n, out=key[j * m:(j + 1) * m], dtype=np.int64)
         key[j * m:(j + 1) * m] += np.maximum(lo, hi)
-    order = np.argsort(key)
+    # stable: a merge sort that runs along the stretches already in order (a file's faces
+    # mostly come in order: each block is nearly sorted), 4-10x faster than the default
+    # here, and no slower on shuffled faces; ties (the two faces of an edge) in face order
+    order = np.argsort(key, kind="stable")
     key = key[order]
     start = np.ones(len(order) + 2, bool)  # start[i]: sorted edge i opens a group
     start[1:len(order)] = key[1:] != key[:-1]
@@ -234,9 +247,13 @@ def _edge_corners(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray
     return i0, i1, a[i0] == a[i1]
 
 
+#: corner 3f + k -> the next corner of the same face, 3f + (k + 1) % 3, by k
+_NEXT_STEP = np.array([1, 1, -2], np.int8)
+
+
 def _next_corner(c: np.ndarray) -> np.ndarray:
     """The next corner of the same face: ``3f + k`` -> ``3f + (k + 1) % 3``."""
-    return c + 1 - 3 * (c % 3 == 2)
+    return c + _NEXT_STEP[c % 3].astype(c.dtype)
 
 
 def compute_normals(
