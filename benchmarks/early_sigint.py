@@ -7,11 +7,13 @@ default, several runs each) and sorts what came back:
 * ``clean``: exit 130 and stderr exactly ``interrupted``;
 * ``killed``: death by SIGINT itself (the signal came before Python installed any handler;
   the shell reports 130 too, nothing is printed);
-* ``BAD site``: Python's "Fatal Python error: init_import_site" and a traceback: the Ctrl-C
-  came while the interpreter imported ``site`` (the ``.pth`` files), before any line of
-  vislight ran;
-* ``BAD ours``: anything else: a ``Traceback``, more than one line on stderr, another exit
-  code, once vislight's first module has begun.
+* ``BAD start-up``: Python's own start-up printed a traceback, before any vislight line
+  but the import of its handler ran: "Fatal Python error: init_import_site" (``site`` and
+  the ``.pth`` files; here setuptools' editable finder), a ``KeyboardInterrupt`` in the
+  import machinery or the console script's import line, or "Failed checking if argv[0] is
+  an import path entry" (CPython prints it and goes on: the handler then exits 130);
+* ``BAD ours``: anything else: a traceback through vislight's code past its first module,
+  another exit code, a lost Ctrl-C (a render that finished).
 
 Usage::
 
@@ -52,12 +54,30 @@ def one_run(cmd: list[str], delay_s: float, cwd: str) -> tuple[str, str, str]:
         return "killed", "", text
     if proc.returncode == 130 and text == "interrupted\n":
         return "clean", "", text
-    if text.startswith("Fatal Python error: init_import_site"):
-        # a KeyboardInterrupt while the interpreter imports ``site`` (the .pth files: here
-        # setuptools' editable finder), before the first line of vislight runs
-        return "BAD site", "", text
     lines = text.strip().splitlines()
-    return "BAD ours", f"rc={proc.returncode} {lines[:1]} ... {lines[-3:]}", text
+    why = f"rc={proc.returncode} {lines[:1]} ... {lines[-3:]}"
+    if text.startswith(STARTUP_FAILURES):
+        return "BAD start-up", why, text
+    if text.startswith(CPYTHON_WENT_ON):  # Python printed the Ctrl-C and went on
+        return ("BAD start-up" if proc.returncode == 130 and text.endswith("interrupted\n")
+                else "BAD ours"), why, text
+    if text.startswith("Traceback") and text.rstrip().endswith("KeyboardInterrupt"):
+        files = [ln.split('"')[1] for ln in lines if ln.startswith('  File "')]
+        ours = [f for f in files if not (f.startswith("<frozen") or f == cmd[0]
+                                         or f.endswith(BOOTSTRAP_FILES))]
+        return ("BAD ours" if ours else "BAD start-up"), why, text
+    return "BAD ours", why, text
+
+
+#: the files a traceback may pass through when Ctrl-C lands before vislight's handler is
+#: in, without any of vislight's code but the way to the handler having run (the same list
+#: as tests/test_signals.py)
+BOOTSTRAP_FILES = ("ui/__init__.py", "vislight/__init__.py", "vislight/core/__init__.py",
+                   "vislight/core/interrupt.py", "runpy.py")
+#: Python's own start-up failing on the KeyboardInterrupt
+STARTUP_FAILURES = ("Fatal Python error: init_", "python: failed to set __main__.__loader__")
+#: Python's start-up printing the KeyboardInterrupt and going on (CPython's main.c)
+CPYTHON_WENT_ON = "Failed checking if argv[0] is an import path entry"
 
 
 def main() -> int:
@@ -99,13 +119,13 @@ def main() -> int:
                         print(f"       left at {ms} ms: {leftover}")
                         for p in leftover:
                             os.remove(os.path.join(tmp, p))
-            total = sum(counts[k] for k in ("clean", "killed", "BAD site", "BAD ours"))
+            total = sum(counts[k] for k in ("clean", "killed", "BAD start-up", "BAD ours"))
             def seen(kind, counts=counts, at=at):
                 return f"{counts[kind]}" + (f" (at {min(at[kind])}..{max(at[kind])} ms)"
                                             if at[kind] else "")
 
             print(f"{name:6s} {' '.join(cmd[:2])} ...: {total} runs: clean {seen('clean')}, "
-                  f"killed by SIGINT {seen('killed')}, BAD site {seen('BAD site')}, "
+                  f"killed by SIGINT {seen('killed')}, BAD start-up {seen('BAD start-up')}, "
                   f"BAD ours {seen('BAD ours')}; stderr with 'Traceback' {counts['traceback']}, "
                   f"with more than one line {counts['multi-line']}, "
                   f"files left {counts['files left']}")

@@ -90,6 +90,9 @@ BOOTSTRAP_FILES = ("ui/__init__.py", "vislight/__init__.py", "vislight/core/__in
 #: Python's own start-up failing on the KeyboardInterrupt, before any vislight line runs
 #: (while ``site`` imports the .pth files: setuptools' editable finder is one)
 STARTUP_FAILURES = ("Fatal Python error: init_", "python: failed to set __main__.__loader__")
+#: CPython's start-up printing a KeyboardInterrupt and going on (Modules/main.c, checking the
+#: console script's path as an import path entry); a render would then finish, the Ctrl-C lost
+CPYTHON_WENT_ON = "Failed checking if argv[0] is an import path entry"
 
 
 def early_outcome(sig, rc: int, err: str) -> str:
@@ -101,6 +104,11 @@ def early_outcome(sig, rc: int, err: str) -> str:
         return "before"
     if sig == signal.SIGINT and err.startswith(STARTUP_FAILURES):
         return "before"
+    if sig == signal.SIGINT and err.startswith(CPYTHON_WENT_ON):
+        # CPython printed the Ctrl-C of its start-up and went on: the handler must end it
+        if rc == 130 and err.endswith("KeyboardInterrupt\ninterrupted\n"):
+            return "before"
+        return f"late: Python went on from a Ctrl-C, exit {rc}"
     if sig == signal.SIGINT and err.startswith("Traceback") and err.rstrip().endswith(
             "KeyboardInterrupt"):
         files = [ln.split('"')[1] for ln in err.splitlines() if ln.startswith('  File "')]
@@ -327,6 +335,18 @@ def test_sigterm_in_the_gui_keeps_the_unsaved_scene(tmp_path):
     kept = list(rec.glob("*.toml"))
     assert len(kept) == 1 and "0.75" in kept[0].read_text(), kept
     assert scene.read_text() == SCENE  # the user's file itself is untouched
+
+
+def test_a_ctrl_c_python_printed_at_start_up_and_went_on_from_still_ends_the_command():
+    """CPython prints a KeyboardInterrupt raised while it checks the script's path (before
+    any of our code) and goes on: without a look at ``sys.last_value`` the Ctrl-C is lost
+    and the render runs to the end (seen about once in 300 early signals)."""
+    code = ("import sys; sys.argv[0] = '/usr/bin/vislight'\n"
+            "sys.last_value = KeyboardInterrupt()  # as PyErr_Print leaves it\n"
+            "import vislight_ui\n"
+            "print('went on')\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert (r.returncode, r.stderr, r.stdout) == (130, "interrupted\n", "")
 
 
 def test_a_keyboardinterrupt_that_escapes_is_one_line_too():

@@ -174,6 +174,11 @@ def install_for_console() -> bool:
     if not is_console():
         return False
     install()
+    if isinstance(getattr(sys, "last_exc", None) or getattr(sys, "last_value", None),
+                  KeyboardInterrupt):
+        # a Ctrl-C during the interpreter's start-up that it printed and then went on from
+        # ("Failed checking if argv[0] is an import path entry"): honour it now
+        leave(SIGINT)
     if sys.excepthook is not excepthook:
         _previous_excepthook = sys.excepthook
         sys.excepthook = excepthook
