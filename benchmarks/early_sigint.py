@@ -12,6 +12,9 @@ default, several runs each) and sorts what came back:
   the ``.pth`` files; here setuptools' editable finder), a ``KeyboardInterrupt`` in the
   import machinery or the console script's import line, or "Failed checking if argv[0] is
   an import path entry" (CPython prints it and goes on: the handler then exits 130);
+* ``lost at start-up``: the ``KeyboardInterrupt`` hit a weakref callback of importlib's
+  module locks, which Python prints as "Exception ignored" and goes on from: the command
+  runs to its end (Python's, before vislight's first line: nothing to catch it with);
 * ``BAD ours``: anything else: a traceback through vislight's code past its first module,
   another exit code, a lost Ctrl-C (a render that finished).
 
@@ -58,6 +61,10 @@ def one_run(cmd: list[str], delay_s: float, cwd: str) -> tuple[str, str, str]:
     why = f"rc={proc.returncode} {lines[:1]} ... {lines[-3:]}"
     if text.startswith(STARTUP_FAILURES):
         return "BAD start-up", why, text
+    if text.startswith(IMPORTLIB_SWALLOWED):
+        # the KeyboardInterrupt hit a weakref callback of the import machinery, which Python
+        # reports as "ignored" and goes on: the Ctrl-C is lost (before vislight's handler)
+        return "lost at start-up", why, text
     if text.startswith(CPYTHON_WENT_ON):  # Python printed the Ctrl-C and went on
         return ("BAD start-up" if proc.returncode == 130 and text.endswith("interrupted\n")
                 else "BAD ours"), why, text
@@ -73,9 +80,12 @@ def one_run(cmd: list[str], delay_s: float, cwd: str) -> tuple[str, str, str]:
 #: in, without any of vislight's code but the way to the handler having run (the same list
 #: as tests/test_signals.py)
 BOOTSTRAP_FILES = ("ui/__init__.py", "vislight/__init__.py", "vislight/core/__init__.py",
-                   "vislight/core/interrupt.py", "runpy.py")
+                   "vislight/core/interrupt.py", "runpy.py", "_finder.py")  # (the last:
+# setuptools' editable finder, part of the import machinery of a ``pip install -e``)
 #: Python's own start-up failing on the KeyboardInterrupt
 STARTUP_FAILURES = ("Fatal Python error: init_", "python: failed to set __main__.__loader__")
+#: a KeyboardInterrupt in importlib's module-lock weakref callback: "ignored" (unraisable)
+IMPORTLIB_SWALLOWED = "Exception ignored in: <function _get_module_lock.<locals>.cb"
 #: Python's start-up printing the KeyboardInterrupt and going on (CPython's main.c)
 CPYTHON_WENT_ON = "Failed checking if argv[0] is an import path entry"
 
@@ -119,13 +129,15 @@ def main() -> int:
                         print(f"       left at {ms} ms: {leftover}")
                         for p in leftover:
                             os.remove(os.path.join(tmp, p))
-            total = sum(counts[k] for k in ("clean", "killed", "BAD start-up", "BAD ours"))
+            total = sum(counts[k] for k in ("clean", "killed", "BAD start-up", "lost at start-up",
+                                             "BAD ours"))
             def seen(kind, counts=counts, at=at):
                 return f"{counts[kind]}" + (f" (at {min(at[kind])}..{max(at[kind])} ms)"
                                             if at[kind] else "")
 
             print(f"{name:6s} {' '.join(cmd[:2])} ...: {total} runs: clean {seen('clean')}, "
                   f"killed by SIGINT {seen('killed')}, BAD start-up {seen('BAD start-up')}, "
+                  f"lost at start-up {seen('lost at start-up')}, "
                   f"BAD ours {seen('BAD ours')}; stderr with 'Traceback' {counts['traceback']}, "
                   f"with more than one line {counts['multi-line']}, "
                   f"files left {counts['files left']}")
