@@ -13,8 +13,9 @@ default, several runs each) and sorts what came back:
   import machinery or the console script's import line, or "Failed checking if argv[0] is
   an import path entry" (CPython prints it and goes on: the handler then exits 130);
 * ``lost at start-up``: the ``KeyboardInterrupt`` hit a weakref callback of importlib's
-  module locks, which Python prints as "Exception ignored" and goes on from: the command
-  runs to its end (Python's, before vislight's first line: nothing to catch it with);
+  module locks, which Python prints as "Exception ignored" and goes on from, or a ``.pth``
+  line, where ``site`` prints "Error processing line" and goes on: the command runs to its
+  end (Python's, before vislight's first line: nothing there to catch it with);
 * ``BAD ours``: anything else: a traceback through vislight's code past its first module,
   another exit code, a lost Ctrl-C (a render that finished).
 
@@ -61,6 +62,11 @@ def one_run(cmd: list[str], delay_s: float, cwd: str) -> tuple[str, str, str]:
     why = f"rc={proc.returncode} {lines[:1]} ... {lines[-3:]}"
     if text.startswith(STARTUP_FAILURES):
         return "BAD start-up", why, text
+    if text.startswith(SITE_SWALLOWED):
+        # site.py runs each .pth line under "except Exception": a KeyboardInterrupt that
+        # Python wrapped (a RuntimeError from __set_name__) is printed and skipped, the rest
+        # of the .pth (here the editable finder) ignored; the command then runs on
+        return ("lost at start-up" if proc.returncode == 0 else "BAD start-up"), why, text
     if text.startswith(IMPORTLIB_SWALLOWED):
         # the KeyboardInterrupt hit a weakref callback of the import machinery, which Python
         # reports as "ignored" and goes on: the Ctrl-C is lost (before vislight's handler)
@@ -70,8 +76,10 @@ def one_run(cmd: list[str], delay_s: float, cwd: str) -> tuple[str, str, str]:
                 else "BAD ours"), why, text
     if text.startswith("Traceback") and text.rstrip().endswith("KeyboardInterrupt"):
         files = [ln.split('"')[1] for ln in lines if ln.startswith('  File "')]
-        ours = [f for f in files if not (f.startswith("<frozen") or f == cmd[0]
-                                         or f.endswith(BOOTSTRAP_FILES))]
+        # a late Ctrl-C has a frame in one of vislight's modules (the import that was
+        # running): judge by those; the standard library's and the import machinery's
+        # frames alone are Python's start-up
+        ours = [f for f in files if f.startswith(OUR_FOLDERS) and not f.endswith(BOOTSTRAP_FILES)]
         return ("BAD ours" if ours else "BAD start-up"), why, text
     return "BAD ours", why, text
 
@@ -82,10 +90,15 @@ def one_run(cmd: list[str], delay_s: float, cwd: str) -> tuple[str, str, str]:
 BOOTSTRAP_FILES = ("ui/__init__.py", "vislight/__init__.py", "vislight/core/__init__.py",
                    "vislight/core/interrupt.py", "runpy.py", "_finder.py")  # (the last:
 # setuptools' editable finder, part of the import machinery of a ``pip install -e``)
+#: where vislight's own modules are
+OUR_FOLDERS = (str(ROOT / "vislight") + os.sep, str(ROOT / "ui") + os.sep)
 #: Python's own start-up failing on the KeyboardInterrupt
-STARTUP_FAILURES = ("Fatal Python error: init_", "python: failed to set __main__.__loader__")
+STARTUP_FAILURES = ("Fatal Python error: init_", "python: failed to set __main__.__loader__",
+                    "Could not import runpy module")
 #: a KeyboardInterrupt in importlib's module-lock weakref callback: "ignored" (unraisable)
 IMPORTLIB_SWALLOWED = "Exception ignored in: <function _get_module_lock.<locals>.cb"
+#: site.py reporting a .pth line that raised (a wrapped KeyboardInterrupt) and going on
+SITE_SWALLOWED = "Error processing line "
 #: Python's start-up printing the KeyboardInterrupt and going on (CPython's main.c)
 CPYTHON_WENT_ON = "Failed checking if argv[0] is an import path entry"
 

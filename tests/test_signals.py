@@ -89,9 +89,12 @@ def test_render_interrupted_at_any_moment(tmp_path, sig, moment):
 BOOTSTRAP_FILES = ("ui/__init__.py", "vislight/__init__.py", "vislight/core/__init__.py",
                    "vislight/core/interrupt.py", "runpy.py", "_finder.py")  # (the last:
 # setuptools' editable finder, part of the import machinery of a ``pip install -e``)
+#: where our modules are
+OUR_FOLDERS = tuple(str(Path(__file__).resolve().parents[1] / d) + os.sep for d in ("vislight", "ui"))
 #: Python's own start-up failing on the KeyboardInterrupt, before any vislight line runs
 #: (while ``site`` imports the .pth files: setuptools' editable finder is one)
-STARTUP_FAILURES = ("Fatal Python error: init_", "python: failed to set __main__.__loader__")
+STARTUP_FAILURES = ("Fatal Python error: init_", "python: failed to set __main__.__loader__",
+                    "Could not import runpy module")
 #: CPython's start-up printing a KeyboardInterrupt and going on (Modules/main.c, checking the
 #: console script's path as an import path entry); a render would then finish, the Ctrl-C lost
 CPYTHON_WENT_ON = "Failed checking if argv[0] is an import path entry"
@@ -99,6 +102,9 @@ CPYTHON_WENT_ON = "Failed checking if argv[0] is an import path entry"
 #: line: Python prints "Exception ignored" and goes on (nothing can catch it; about 1 in 300
 #: early signals under load): the command then runs to its end
 IMPORTLIB_SWALLOWED = "Exception ignored in: <function _get_module_lock.<locals>.cb"
+#: the same in ``site``, which runs each .pth line under ``except Exception`` (a wrapped
+#: KeyboardInterrupt: "Error processing line 1 of ...pth", the rest of the file skipped)
+SITE_SWALLOWED = "Error processing line "
 
 
 def early_outcome(sig, rc: int, err: str) -> str:
@@ -110,8 +116,8 @@ def early_outcome(sig, rc: int, err: str) -> str:
         return "before"
     if sig == signal.SIGINT and err.startswith(STARTUP_FAILURES):
         return "before"
-    if sig == signal.SIGINT and err.startswith(IMPORTLIB_SWALLOWED):
-        return "lost"  # Python's import machinery reported it "ignored" and went on
+    if sig == signal.SIGINT and err.startswith((IMPORTLIB_SWALLOWED, SITE_SWALLOWED)):
+        return "lost"  # Python's import machinery or site reported it and went on
     if sig == signal.SIGINT and err.startswith(CPYTHON_WENT_ON):
         # CPython printed the Ctrl-C of its start-up and went on: the handler must end it
         if rc == 130 and err.endswith("KeyboardInterrupt\ninterrupted\n"):
@@ -120,8 +126,9 @@ def early_outcome(sig, rc: int, err: str) -> str:
     if sig == signal.SIGINT and err.startswith("Traceback") and err.rstrip().endswith(
             "KeyboardInterrupt"):
         files = [ln.split('"')[1] for ln in err.splitlines() if ln.startswith('  File "')]
-        ours = [f for f in files if not (f.startswith("<frozen") or f == str(VISLIGHT)
-                                         or f.endswith(BOOTSTRAP_FILES))]
+        # a late Ctrl-C has a frame in one of our modules (the import that was running);
+        # the standard library's and the import machinery's frames alone are Python's
+        ours = [f for f in files if f.startswith(OUR_FOLDERS) and not f.endswith(BOOTSTRAP_FILES)]
         if not ours:
             return "before"
         return f"late: a traceback through {ours[0]}"
