@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import argparse
 import collections
+import importlib.util
 import os
 import signal
 import subprocess
@@ -90,8 +91,10 @@ def one_run(cmd: list[str], delay_s: float, cwd: str) -> tuple[str, str, str]:
 BOOTSTRAP_FILES = ("ui/__init__.py", "vislight/__init__.py", "vislight/core/__init__.py",
                    "vislight/core/interrupt.py", "runpy.py", "_finder.py")  # (the last:
 # setuptools' editable finder, part of the import machinery of a ``pip install -e``)
-#: where vislight's own modules are
-OUR_FOLDERS = (str(ROOT / "vislight") + os.sep, str(ROOT / "ui") + os.sep)
+#: where the measured vislight's own modules are (this interpreter's: run the script with
+#: another checkout's python to measure that one)
+_CODE = Path(importlib.util.find_spec("vislight").origin).parents[1]
+OUR_FOLDERS = (str(_CODE / "vislight") + os.sep, str(_CODE / "ui") + os.sep)
 #: Python's own start-up failing on the KeyboardInterrupt
 STARTUP_FAILURES = ("Fatal Python error: init_", "python: failed to set __main__.__loader__",
                     "Could not import runpy module")
@@ -119,7 +122,8 @@ def main() -> int:
             "script": [str(venv_bin / "vislight"), "render", scene, "-o", out],
             "module": [sys.executable, "-m", "vislight", "render", scene, "-o", out],
         }
-        print(f"load: {os.getloadavg()[0]:.2f} {os.getloadavg()[1]:.2f} {os.getloadavg()[2]:.2f}; "
+        load = " ".join(f"{x:.2f}" for x in os.getloadavg())
+        print(f"code: {_CODE}; load: {load}; "
               f"delays 0..{a.max_ms} ms step {a.step_ms}, {a.runs} runs each")
         for name, cmd in commands.items():
             if a.only and name != a.only:
