@@ -69,8 +69,11 @@ RENDER_TESTS = {
                         "test_render_writes_jpeg"],
     "test_paraview.py": [""],
     "test_lod.py": ["test_preview_of_an_analytic_shape"],
+    # the first-milliseconds test: a Ctrl-C that Python's own start-up loses (about 1 in
+    # 300) lets the render run to its end; under VISLIGHT_BLOCK_OPENGL the blocking
+    # sitecustomize imports VTK's rendering modules during start-up, widening that window
     "test_signals.py": ["test_ctrl_c_inside_a_vtk", "test_render_interrupted",
-                        "test_sigterm_while_bench"],
+                        "test_sigterm_while_bench", "test_ctrl_c_in_the_first_milliseconds"],
     "test_reference.py": ["test_flattened_objects",
                           "test_reference_agrees_with_vtk", "test_our_phong_shader",
                           "test_fragment_error_converges", "test_fragment_beats_vertex",
