@@ -83,6 +83,7 @@ def old_actor(view: SceneView, rev: str) -> vtk.vtkActor:
                                      for t in ("ambient", "diffuse", "specular")])):
             stage.SetUniform3f(name, [float(x) for x in v])
         stage.SetUniformf("vlTwoSided", 0.0)
+        stage.SetUniformf("vlRenormalize", 1.0)
     return actor
 
 

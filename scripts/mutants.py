@@ -71,20 +71,20 @@ def M(name, where, *patches):  # noqa: N802
     return Mutant(name, where, tuple(patches))
 
 
-BLINN4_GLSL = (GLSL, "lecture ? 8.0 : vlShininess",
-               "lecture ? 8.0 : (vlModel == 2 ? 4.0 : 1.0) * vlShininess")
+BLINN4_GLSL = (GLSL, "pow(max(c, 0.0), vlShininess)",
+               "pow(max(c, 0.0), (blinn ? 4.0 : 1.0) * vlShininess)")
 BLINN4_NP = (NUMPY, "np.maximum(cos, 0.0) ** p.shininess",
              "np.maximum(cos, 0.0) ** (p.shininess * (4.0 if p.model == 'blinn-phong' else 1.0))")
-UNGATED_GLSL = (GLSL, "ndl > 0.0", "ndl > -2.0")
+UNGATED_GLSL = (GLSL, "ndl > ndlFloor", "ndl > ndlFloor - 2.0")
 UNGATED_NP = (NUMPY, "np.maximum(cos, 0.0) ** p.shininess, 0.0)",
               "np.maximum(cos, 0.0) ** p.shininess, np.maximum(cos, 0.0) ** p.shininess)")
-DIFF97_GLSL = (GLSL, "max(ndl, 0.0)", "0.97 * max(ndl, 0.0)")
+DIFF97_GLSL = (GLSL, "max(ndl, ndlFloor)", "0.97 * max(ndl, ndlFloor)")
 DIFF97_NP = (NUMPY, "np.maximum(ndl, 0.0)", "0.97 * np.maximum(ndl, 0.0)")
 HALF_GLSL = (GLSL, "vlSafeNormalize(l + v)", "vlSafeNormalize(l - v)")
 HALF_NP = (NUMPY, "unit(l_vec + v)", "unit(l_vec - v)")
 REFL_GLSL = (GLSL, "dot(reflect(-l, n), v)", "dot(reflect(l, n), v)")
 REFL_NP = (NUMPY, "cos = _dot(reflect(-l_vec, n), v)", "cos = _dot(reflect(l_vec, n), v)")
-LECT16_GLSL = (GLSL, "lecture ? 8.0", "lecture ? 16.0")
+LECT16_GLSL = (SHADER_PY, "LECTURE_EXPONENT = 8.0", "LECTURE_EXPONENT = 16.0")
 LECT16_NP = (NUMPY, "LECTURE_SHININESS = 8.0", "LECTURE_SHININESS = 16.0")
 AMBKD_GLSL = (SHADER_PY, "* np.asarray(li.ambient, float) * ka", "* np.asarray(li.ambient, float) * kd")
 AMBKD_NP = (NUMPY, "* p.ka", "* p.kd")
@@ -92,23 +92,23 @@ AMBKD_NP = (NUMPY, "* p.ka", "* p.kd")
 MUTANTS = [
     # the lighting models, in the GLSL only
     M("glsl: specular not gated by n.l > 0", "glsl", UNGATED_GLSL),
-    M("glsl: diffuse not clamped (max(n.l, 0) -> n.l)", "glsl", (GLSL, "max(ndl, 0.0)", "ndl")),
+    M("glsl: diffuse not clamped (max(n.l, 0) -> n.l)", "glsl", (GLSL, "max(ndl, ndlFloor)", "ndl")),
     M("glsl: diffuse x 0.97", "glsl", DIFF97_GLSL),
     M("glsl: Blinn-Phong exponent x 4", "glsl", BLINN4_GLSL),
     M("glsl: half vector l - v", "glsl", HALF_GLSL),
     M("glsl: Phong reflect(l, n) for reflect(-l, n)", "glsl", REFL_GLSL),
     M("glsl: v = normalize(p) (towards the scene)", "glsl",
-      (GLSL, "vlSafeNormalize(-p)", "vlSafeNormalize(p)")),
-    M("glsl: normal not re-normalised", "glsl", (GLSL, "? n : vlSafeNormalize(n)", "? n : n")),
+      (GLSL, "vlSafeNormalize(vlViewer.xyz - p)", "vlSafeNormalize(p - vlViewer.xyz)")),
+    M("glsl: normal not re-normalised", "glsl", (GLSL, "? vlSafeNormalize(n) : n", "? n : n")),
     M("shader.py: ambient uses kd", "glsl", AMBKD_GLSL),
     M("shader.py: specular uses kd", "glsl",
       (SHADER_PY, "* np.asarray(li.specular, float) * ks", "* np.asarray(li.specular, float) * kd")),
     M("glsl: directional light sign (l = direction of travel)", "glsl",
-      ((GLSL, ": -vlLight.xyz", ": vlLight.xyz"),  # one light (main today)
-       (SHADER_PY, "geom[i, 0] = [*(-d), 0.0]", "geom[i, 0] = [*d, 0.0]"))),
+      (SHADER_PY, "geom[i, 0] = [*(-d * FAR), 0.0]", "geom[i, 0] = [*(d * FAR), 0.0]")),
     # the lecture model
     M("glsl: lecture normal re-normalised", "glsl",
-      (GLSL, "(lecture || vlRenormalize < 0.5)", "(vlRenormalize < 0.5)")),
+      (SHADER_PY, 'mode = -1.0 if self.model == "lecture" else',
+       'mode = 1.0 if self.model == "lecture" else')),
     M("glsl: lecture exponent 16", "glsl", LECT16_GLSL),
     M("shader.py: lecture diffuse 0.25 b", "glsl",
       (SHADER_PY, 'colors[i, 1, :3] = on["diffuse"] * 0.5 * kd',

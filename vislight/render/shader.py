@@ -43,6 +43,13 @@ from vislight.core.transforms import analyze, normal_matrix, orientation
 LIGHT_IMPL = "//VTK::Light::Impl"
 #: the lights' uniform arrays hold this many (OpenGL's GL_MAX_LIGHTS)
 MAX_LIGHTS = 8
+#: a directional light, and an infinite viewer, are a point this far along their direction
+#: (camera-relative): ``FAR * d - p`` rounds to ``FAR * d`` in float32 for ``|p| < 3e7``,
+#: so the shader's ``normalize(xyz - p)`` is the exact direction without reading a w flag,
+#: and ``|FAR * d|^2 = 1e30`` is still a float32
+FAR = 1e15
+#: the lecture's exponent (its shader's ``pow(..., 8.0)``)
+LECTURE_EXPONENT = 8.0
 
 
 def _program(prefix: str) -> tuple:
@@ -234,6 +241,7 @@ class LightingUniforms:
         self.terms: tuple = ("ambient", "diffuse", "specular")
         self.material = None
         self.global_ambient = (0.0, 0.0, 0.0)  # the schema's default
+        self.renormalize = True  # set_transform: false for "inverse-transpose-unnormalized"
         self.local_viewer = True
         self.view_direction = np.array([0.0, 0.0, 1.0])
         self.two_sided_setting: bool | str = "auto"
@@ -280,13 +288,13 @@ class LightingUniforms:
         use_program(self.actor, shading.interpolation)
         self.model, self.terms = shading.model, tuple(shading.terms)
         self._int("vlModel", MODEL_CODES[shading.model])
+        self._update_normal_mode()
         self._int("vlInterp", INTERPOLATION_CODES[shading.interpolation])
         self._upload_colors()
 
     def set_material(self, material) -> None:
         """ka, kd, ks, shininess and emission."""
         self.material = material
-        self._float("vlShininess", material.shininess)
         self._upload_colors()
 
     def set_lights(self, lights, lighting=None, camera=None) -> None:
@@ -319,6 +327,8 @@ class LightingUniforms:
         """Upload vlBaseColor and vlLightColor (:func:`light_products`) once a material is known."""
         if self.material is None:
             return
+        self._float("vlShininess", LECTURE_EXPONENT if self.model == "lecture"
+                    else self.material.shininess)
         base, colors = light_products(self.model, self.terms, self.material, self.lights,
                                       self.global_ambient)
         self._vec3("vlBaseColor", base)
@@ -333,7 +343,7 @@ class LightingUniforms:
             d = np.asarray(li.direction, float)
             d = d / np.linalg.norm(d)
             if li.type == "directional":
-                geom[i, 0] = [*(-d), 0.0]
+                geom[i, 0] = [*(-d * FAR), 0.0]
                 continue
             geom[i, 0] = [*(np.asarray(li.position, float) - eye), 1.0]
             geom[i, 2, :3] = li.attenuation
@@ -359,7 +369,8 @@ class LightingUniforms:
         self._float("vlFrontSign", orientation(self.world_matrix))
         # "inverse-transpose-unnormalized" (the transform lab's third mode) lights with n as
         # the matrix leaves it; the scene's modes re-normalise
-        self._float("vlRenormalize", 0.0 if mode == "inverse-transpose-unnormalized" else 1.0)
+        self.renormalize = mode != "inverse-transpose-unnormalized"
+        self._update_normal_mode()
         self._update_two_sided()
 
     def set_eye(self, eye: np.ndarray, towards_viewer: np.ndarray | None = None) -> None:
@@ -380,9 +391,15 @@ class LightingUniforms:
         rel[:3, 3] = -eye
         self._mat4("vlModelRel", rel @ self.world_matrix)
         self._mat4v("vlLightGeom", self._light_geometry(eye))
-        viewer = [0.0, 0.0, 0.0, 1.0] if self.local_viewer else [*self.view_direction, 0.0]
+        viewer = ([0.0, 0.0, 0.0, 1.0] if self.local_viewer
+                  else [*(self.view_direction * FAR), 0.0])
         for u in self._stages:
             u.SetUniform4f("vlViewer", [float(x) for x in viewer])
+
+    def _update_normal_mode(self) -> None:
+        """vlNormalMode: 1 re-normalise; 0 n as the matrix leaves it; -1 the lecture."""
+        mode = -1.0 if self.model == "lecture" else (1.0 if self.renormalize else 0.0)
+        self._float("vlNormalMode", mode)
 
     def set_two_sided(self, shape: str, closed: bool | None = None) -> None:
         """Tell the programs whether the surface is closed (for ``two_sided = "auto"``).

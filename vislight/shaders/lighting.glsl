@@ -29,16 +29,24 @@
 //   int  vlModel        0 lambert, 1 phong, 2 blinn-phong, 3 lecture
 //   int  vlInterp       0 flat, 1 vertex (Gouraud), 2 fragment (Phong shading)
 //   int  vlLightCount   the enabled lights (0..8), packed at the front of the arrays:
-//   mat4 vlLightGeom[8] columns: [0] xyz camera-relative position (w = 1), or the unit
-//                       direction to the light (w = 0); [1] xyz spot axis (unit), w cos(cutoff)
+//   mat4 vlLightGeom[8] columns: [0] xyz camera-relative position (w = 1), or, for a
+//                       directional light, a point FAR along the direction to it (w = 0;
+//                       the shader does not read w); [1] xyz spot axis (unit), w cos(cutoff)
 //                       (-2: no cone); [2] kc, kl, kq, spot exponent
 //   mat4 vlLightColor[8] columns: [0] A_i, [1] D_i, [2] S_i (xyz), as above (0 for lambert's
 //                       S_i, which has no specular term)
 //   vec3 vlBaseColor    E, as above
-//   vec4 vlViewer       w = 1: a local viewer (v = normalize(eye - p)); w = 0: xyz is v
-//   float vlShininess   the material's exponent (the lecture's 8 is fixed here)
-//   float vlRenormalize  1: re-normalise n (always, but for the transform lab's
-//                        "inverse-transpose-unnormalized" experiment, 0)
+//   vec4 vlViewer       v = normalize(xyz - p): a local viewer has xyz = 0 (the eye, w = 1),
+//                       an infinite one a point FAR along v (w = 0, not read here)
+//   float vlShininess   the exponent: the material's, or the lecture's 8
+//   float vlNormalMode   1: re-normalise n (the scene's normal matrices); 0: n as the
+//                        matrix leaves it (the transform lab's "inverse-transpose-
+//                        unnormalized"); -1: the lecture (n as the matrix leaves it, n.l
+//                        not clamped, the highlight not gated by n.l > 0)
+//
+// FAR = 1e15 (render/shader.py): far enough that xyz - p rounds to xyz in float32 for any
+// |p| below 3e7 (so l and v are the exact directions), near enough that |xyz|^2 stays a
+// float32 (no overflow); reading no w saves two uniform reads and a select per fragment.
 //
 // The lights are lit in a loop to the uniform count; the body has no branch (llvmpipe runs
 // both sides of every branch): the models share one reflect and one pow.
@@ -50,11 +58,10 @@ vec3 vlSafeNormalize(vec3 v)
 }
 
 // Light i's share at p (n, v as vlShade has them), added to col.
-vec3 vlAddLight(int i, vec3 n, vec3 p, vec3 v, bool lecture, bool blinn, float shininess,
-                vec3 col)
+vec3 vlAddLight(int i, vec3 n, vec3 p, vec3 v, float ndlFloor, bool blinn, vec3 col)
 {
   mat4 g = vlLightGeom[i];
-  vec3 toL = g[0].xyz - g[0].w * p;
+  vec3 toL = g[0].xyz - p;
   float d2 = dot(toL, toL);
   float inv = inversesqrt(max(d2, 1e-30));
   vec3 l = toL * inv;
@@ -64,9 +71,9 @@ vec3 vlAddLight(int i, vec3 n, vec3 p, vec3 v, bool lecture, bool blinn, float s
   float f = spot / (g[2].x + d * (g[2].y + d * g[2].z));
   float ndl = dot(n, l);
   float c = blinn ? dot(n, vlSafeNormalize(l + v)) : dot(reflect(-l, n), v);
-  float s = (lecture || ndl > 0.0) ? pow(max(c, 0.0), shininess) : 0.0;
-  // the lecture does not clamp n.l
-  float dn = lecture ? ndl : max(ndl, 0.0);
+  // ndlFloor: 0, or -1e30 for the lecture (n.l neither clamped nor gating the highlight)
+  float s = ndl > ndlFloor ? pow(max(c, 0.0), vlShininess) : 0.0;
+  float dn = max(ndl, ndlFloor);
   mat4 k = vlLightColor[i];
   return col + f * (k[0].xyz + dn * k[1].xyz + s * k[2].xyz);
 }
@@ -74,13 +81,12 @@ vec3 vlAddLight(int i, vec3 n, vec3 p, vec3 v, bool lecture, bool blinn, float s
 // n: the normal (as given), p: the camera-relative position. Returns the unclamped colour.
 vec3 vlShade(vec3 n, vec3 p)
 {
-  bool lecture = vlModel == 3;
   bool blinn = vlModel == 2;
   // the lecture uses n with the length the matrix gave it, and so does the transform
-  // lab's "inverse transpose without re-normalisation" (vlRenormalize = 0)
-  n = (lecture || vlRenormalize < 0.5) ? n : vlSafeNormalize(n);
-  vec3 v = vlViewer.w > 0.5 ? vlSafeNormalize(-p) : vlViewer.xyz;
-  float shininess = lecture ? 8.0 : vlShininess;
+  // lab's "inverse transpose without re-normalisation" (vlNormalMode <= 0)
+  n = vlNormalMode > 0.5 ? vlSafeNormalize(n) : n;
+  float ndlFloor = vlNormalMode < -0.5 ? -1e30 : 0.0;
+  vec3 v = vlSafeNormalize(vlViewer.xyz - p);
   vec3 col = vlBaseColor;
   // a do-while: llvmpipe tests a loop's condition at its end, so a for loop would run
   // its body once more with every lane masked off (measured: one light cost as two).
@@ -88,7 +94,7 @@ vec3 vlShade(vec3 n, vec3 p)
   int i = 0;
   do
   {
-    col = vlAddLight(i, n, p, v, lecture, blinn, shininess, col);
+    col = vlAddLight(i, n, p, v, ndlFloor, blinn, col);
     ++i;
   } while (i < vlLightCount);
   return col;
