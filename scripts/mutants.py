@@ -157,6 +157,10 @@ MUTANTS = [
       (TRANSFORMS, "return cof / det", "return cof.T / det")),
     M("both: normal matrix loses det's sign (mirrors)", "both",
       (TRANSFORMS, "return cof / det", "return cof / abs(det)")),
+    M("glsl: spot cone test inverted", "glsl",
+      (GLSL, "cs >= g[1].w ? pow(", "cs < g[1].w ? pow(")),
+    M("shader.py: spot programs never chosen", "glsl",
+      (SHADER_PY, 'return f"{base}_spot" if spots else base', "return base")),
     # the products light_products multiplies on the CPU for the shader
     M("shader.py: global ambient not times ka", "glsl",
       (SHADER_PY, "+ np.asarray(global_ambient, float) * ka)", "+ np.asarray(global_ambient, float))")),

@@ -4,7 +4,7 @@ ParaView (5.11) takes shader replacements on a representation as JSON (its
 ``ShaderReplacements`` property, read only with ``UseShaderReplacements = 1``) but has no
 way to set custom uniforms. So the replacements are assembled exactly as
 :mod:`vislight.render.shader` assembles them for VTK (:data:`PROGRAMS`,
-:func:`replacement_code`: the same ``vislight/shaders/*.glsl`` files, no second copy of the
+:func:`stage_code`: the same ``vislight/shaders/*.glsl`` files, no second copy of the
 equations), with a generated prelude that turns each uniform into a constant:
 
 * the values are the ones :class:`LightingUniforms` would set, recorded by giving it a
@@ -34,10 +34,11 @@ from vislight.render.shader import (
     LIGHT_IMPL,
     PROGRAMS,
     LightingUniforms,
+    has_spots,
     install_replacements,
     installed,
     program_for,
-    replacement_code,
+    stage_code,
 )
 
 #: mat3 uniforms that take a vector into world space: composed with world -> view
@@ -230,13 +231,13 @@ def paraview_replacements(scene, index: int, world: np.ndarray) -> list[dict]:
     leaves it out at the fragment stage's ``Light::Impl``, which ours replaces.
     """
     vs_dec, vs_set, fs_dec, program = preludes(scene, index, world)
-    if program != program_for(scene.shading_for(index).interpolation):
+    if program != program_for(scene.shading_for(index).interpolation, has_spots(scene.lights)):
         raise ValueError("program mismatch")  # pragma: no cover - a LightingUniforms change
     out = []
     for stage, tag, _first, files in PROGRAMS[program]:
         if stage == "geometry":  # pass-throughs for a geometry shader; pvbatch draws none
             continue
-        code = replacement_code(files)
+        code = stage_code(program, tag, files)
         if tag == LIGHT_IMPL and stage == "fragment":
             text = code
         elif tag == LIGHT_IMPL:

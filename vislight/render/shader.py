@@ -66,13 +66,30 @@ def _program(prefix: str) -> tuple:
     )
 
 
-#: program name -> (stage, VTK tag, replace_first, GLSL files) in the order they are applied
-PROGRAMS = {"phong": _program("phong"), "gouraud_flat": _program("gouraud_flat")}
+#: program name -> (stage, VTK tag, replace_first, GLSL files) in the order they are applied;
+#: each program also comes with spot lights (``*_spot``: the cone test compiled in)
+PROGRAMS = {name: _program(base) for base in ("phong", "gouraud_flat")
+            for name in (base, f"{base}_spot")}
+#: what a program defines before ``lighting.glsl`` (at ``//VTK::Normal::Dec``)
+DEFINES = {f"{base}_spot": "#define VL_SPOT_LIGHTS\n" for base in ("phong", "gouraud_flat")}
+NORMAL_DEC = "//VTK::Normal::Dec"
 
 
-def program_for(interpolation: str) -> str:
-    """The program that draws an interpolation mode."""
-    return "phong" if interpolation == "fragment" else "gouraud_flat"
+def program_for(interpolation: str, spots: bool = False) -> str:
+    """The program that draws an interpolation mode (``spots``: some light has a cone)."""
+    base = "phong" if interpolation == "fragment" else "gouraud_flat"
+    return f"{base}_spot" if spots else base
+
+
+def has_spots(lights) -> bool:
+    """Whether any of the (enabled) ``lights`` has a cone: the ``*_spot`` programs draw them."""
+    return any(li.enabled and li.type == "spot" and li.spot_cutoff != NO_CONE for li in lights)
+
+
+def stage_code(program: str, tag: str, files: tuple[str, ...]) -> str:
+    """The GLSL of one replacement of ``program`` (its defines before the lighting)."""
+    code = replacement_code(files)
+    return DEFINES.get(program, "") + code if tag == NORMAL_DEC else code
 
 
 @functools.cache
@@ -133,14 +150,14 @@ def install_replacements(
         An actor whose mapper is a ``vtkPolyDataMapper`` with point normals.
     extra_fragment : str
         GLSL appended after our fragment code (the GUI's snippet editor).
-    program : {"phong", "gouraud_flat"}, optional
-        Which program; by default the one the actor has (``"phong"`` at first).
+    program : str, optional
+        Which of :data:`PROGRAMS`; by default the one the actor has (``"phong"`` at first).
     """
     program = program or (installed(actor) or ("phong", ""))[0]
     remove_replacements(actor)
     sp = actor.GetShaderProperty()
     for stage, tag, first, files in PROGRAMS[program]:
-        code = replacement_code(files)
+        code = stage_code(program, tag, files)
         if stage == "fragment" and tag == LIGHT_IMPL and extra_fragment:
             code += "\n  // user snippet\n" + extra_fragment + "\n"
         if hasattr(actor, "add_shader_replacement"):
@@ -158,12 +175,12 @@ def install_replacements(
     actor.GetProperty().LightingOn()
 
 
-def use_program(actor: vtk.vtkActor, interpolation: str) -> bool:
-    """Switch the actor to the program of ``interpolation``, keeping its snippet.
+def use_program(actor: vtk.vtkActor, interpolation: str, spots: bool = False) -> bool:
+    """Switch the actor to the program of ``interpolation`` (and spots), keeping its snippet.
 
     Returns True when the program changed.
     """
-    program = program_for(interpolation)
+    program = program_for(interpolation, spots)
     now, snippet = installed(actor) or ("phong", "")
     if now == program:
         return False
@@ -242,6 +259,8 @@ class LightingUniforms:
         self.material = None
         self.global_ambient = (0.0, 0.0, 0.0)  # the schema's default
         self.renormalize = True  # set_transform: false for "inverse-transpose-unnormalized"
+        self.interpolation = "fragment"  # set_shading
+        self.spots = False  # set_lights: a light has a cone (the *_spot programs)
         self.local_viewer = True
         self.view_direction = np.array([0.0, 0.0, 1.0])
         self.two_sided_setting: bool | str = "auto"
@@ -285,7 +304,8 @@ class LightingUniforms:
 
     def set_shading(self, shading) -> None:
         """Model, interpolation and terms (and the program that draws the interpolation)."""
-        use_program(self.actor, shading.interpolation)
+        self.interpolation = shading.interpolation
+        use_program(self.actor, self.interpolation, self.spots)
         self.model, self.terms = shading.model, tuple(shading.terms)
         self._int("vlModel", MODEL_CODES[shading.model])
         self._update_normal_mode()
@@ -311,6 +331,9 @@ class LightingUniforms:
             For the infinite viewer's direction.
         """
         self.lights = [li for li in lights if li.enabled][:MAX_LIGHTS]
+        if has_spots(self.lights) != self.spots:
+            self.spots = not self.spots
+            use_program(self.actor, self.interpolation, self.spots)
         self._int("vlLightCount", len(self.lights))
         if lighting is not None:
             self.global_ambient = tuple(lighting.global_ambient)
