@@ -3,8 +3,8 @@
 The handle, :class:`LitActor`, keeps everything it needs (the lighting as a one-object
 :class:`~vislight.scene.Scene`, the uniforms, the observer that follows the camera) and
 writes no attribute onto VTK objects. Changing one of its attributes sets uniforms only;
-VTK compiles each of our two programs (per-fragment; per-vertex and flat) once, the first
-time it draws with it.
+VTK compiles each of our programs (per-fragment; per-vertex and flat; each with and without
+spot lights) once, the first time it draws with it.
 """
 
 from __future__ import annotations

@@ -359,7 +359,7 @@ class SceneView:
         return np.asarray(self.renderer.GetActiveCamera().GetPosition(), float)
 
     def _warm_programs(self) -> list:
-        """Have VTK build both lighting programs in the first frame.
+        """Have VTK build every lighting program (:data:`PROGRAMS`) in the first frame.
 
         One zero-area triangle per program draws no pixel but makes VTK compile and cache
         the program, so the first switch of interpolation (fragment <-> vertex or flat) finds

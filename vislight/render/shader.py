@@ -9,7 +9,11 @@ every Phong-shaded frame pay for it (measured: 1.44x VTK's own Phong on 1M trian
 against 1.13x without it). So:
 
 * ``"phong"`` (interpolation = "fragment"): the normal interpolated and lit per fragment;
-* ``"gouraud_flat"`` (interpolation = "vertex" or "flat"): lit per vertex, or per face.
+* ``"gouraud_flat"`` (interpolation = "vertex" or "flat"): lit per vertex, or per face;
+
+and each again with the spot-light test compiled in (``"phong_spot"``,
+``"gouraud_flat_spot"``), used while some enabled light has a cone: the same branch rule
+made every light pay for a cone test otherwise (7% of a frame at 10k triangles).
 
 Everything else (model, terms, normal matrix, material, the lights, flat vs vertex) is a
 uniform; what does not vary over the surface is multiplied here, once, not per fragment
@@ -18,7 +22,7 @@ arithmetic done with it, measured). The lights are uniform arrays of :data:`MAX_
 with a count, so adding, removing, enabling or editing a light never compiles a shader.
 Going from one program to the other swaps the replacements; the scene view has VTK build
 both in its first frame, and VTK's program cache (keyed by source) makes every swap free:
-:class:`ShaderBuildCounter` counts the distinct programs used, two per snippet.
+:class:`ShaderBuildCounter` counts the distinct programs used, four per snippet.
 """
 
 from __future__ import annotations
@@ -127,7 +131,7 @@ def remove_replacements(actor: vtk.vtkActor) -> None:
         actor.clear_shader_replacements(_feature_name=FEATURE)
     else:
         sp = actor.GetShaderProperty()
-        for stage, tag, first, _files in PROGRAMS["phong"]:  # both programs use these tags
+        for stage, tag, first, _files in PROGRAMS["phong"]:  # every program uses these tags
             clear = {"vertex": sp.ClearVertexShaderReplacement,
                      "geometry": sp.ClearGeometryShaderReplacement}.get(
                          stage, sp.ClearFragmentShaderReplacement)
