@@ -61,7 +61,8 @@ def one_run(cmd: list[str], delay_s: float, cwd: str) -> tuple[str, str, str]:
         return "clean", "", text
     lines = text.strip().splitlines()
     why = f"rc={proc.returncode} {lines[:1]} ... {lines[-3:]}"
-    if text.startswith(STARTUP_FAILURES):
+    if text.startswith(STARTUP_FAILURES) or (proc.returncode == 1 and text == "KeyboardInterrupt\n"):
+        # (the second: no frame at all, CPython reading or compiling the console script)
         return "BAD start-up", why, text
     if text.startswith(SITE_SWALLOWED):
         # site.py runs each .pth line under "except Exception": a KeyboardInterrupt that

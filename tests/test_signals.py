@@ -95,6 +95,11 @@ OUR_FOLDERS = tuple(str(Path(__file__).resolve().parents[1] / d) + os.sep for d 
 #: (while ``site`` imports the .pth files: setuptools' editable finder is one)
 STARTUP_FAILURES = ("Fatal Python error: init_", "python: failed to set __main__.__loader__",
                     "Could not import runpy module")
+#: a KeyboardInterrupt with no frame at all, exit 1: raised while CPython read or compiled
+#: the console script, before its first line ran (any line of ours, the script's own
+#: import line included, would show as a frame; and once the handler is in it says
+#: "interrupted"); seen once at 40 ms under load
+FRAMELESS = "KeyboardInterrupt\n"
 #: CPython's start-up printing a KeyboardInterrupt and going on (Modules/main.c, checking the
 #: console script's path as an import path entry); a render would then finish, the Ctrl-C lost
 CPYTHON_WENT_ON = "Failed checking if argv[0] is an import path entry"
@@ -115,6 +120,8 @@ def early_outcome(sig, rc: int, err: str) -> str:
     if rc == -sig and err == "":  # killed by the signal before Python installed its handler
         return "before"
     if sig == signal.SIGINT and err.startswith(STARTUP_FAILURES):
+        return "before"
+    if sig == signal.SIGINT and rc == 1 and err == FRAMELESS:
         return "before"
     if sig == signal.SIGINT and err.startswith((IMPORTLIB_SWALLOWED, SITE_SWALLOWED)):
         return "lost"  # Python's import machinery or site reported it and went on

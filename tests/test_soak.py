@@ -276,4 +276,9 @@ def test_long_session(gui_window, program_log, tmp_path, capsys):
     assert growth <= limit, (f"resident memory grew by {growth:.1f} MB over "
                              f"{ACTIONS - WARMUP} actions (allowed {limit:.0f} MB)")
     assert programs == sources > 0, f"{programs} programs for {sources} distinct sources"
-    assert sources <= 8 * views, f"{sources} shader sources in {views} views: rebuilds?"
+    # at most every program (with and without spots; Phong; Gouraud and flat) with each
+    # snippet the session applies, per view
+    from vislight.render.shader import PROGRAMS
+
+    bound = len(PROGRAMS) * len(Session.GOOD_SNIPPETS) * views
+    assert sources <= bound, f"{sources} shader sources in {views} views: rebuilds?"
