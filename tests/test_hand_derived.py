@@ -62,14 +62,20 @@ def plane_scene(a, b=0.0, *, model="phong", terms=ALL, light="point", shininess=
                 interpolation="fragment", transform=None, normal_matrix="inverse-transpose",
                 size=0.02, resolution=3, light_pos=None, light_colours=(IA, ID, IS),
                 kd=KD, window=31, camera_distance=3.0, view_angle=1.0, emission=None,
-                global_ambient=None):
+                global_ambient=None, spot=None):
     """The scene of the module docstring (light at angle ``a``, camera at angle ``b``)."""
     la, lb = math.radians(a), math.radians(b)
     lvec = [math.sin(la), 0.0, math.cos(la)]
     cam = [camera_distance * math.sin(lb), 0.0, camera_distance * math.cos(lb)]
     ia, id_, is_ = light_colours
     light_d = {"type": light, "ambient": ia, "diffuse": id_, "specular": is_}
-    if light == "point":
+    if light == "spot":
+        # at 2 l, its axis turned 20 deg from the way to the origin: -l.axis = cos 20
+        tilt, cutoff, exponent = spot
+        t = la + math.radians(tilt)
+        light_d |= {"position": [2 * x for x in lvec], "spot_cutoff": cutoff,
+                    "spot_exponent": exponent, "direction": [-math.sin(t), 0.0, -math.cos(t)]}
+    elif light == "point":
         # the direction field is set to nonsense: a point light must ignore it
         light_d |= {"position": light_pos or [2 * x for x in lvec], "direction": [0, 1, 0]}
     else:
@@ -152,6 +158,12 @@ CASES = [
     ("emission-and-global-ambient-off", dict(a=30, emission=EM, global_ambient=GA,
                                              terms=("diffuse", "specular")),
      corrected(cosd(30), cosd(30) ** 10, ("diffuse", "specular")), N),
+    # a spot light at 2 l, its axis 20 deg off the way to the origin: inside a 30 deg cone
+    # every term of the light (its ambient too) is scaled by cos(20)^4 = 0.780; outside a
+    # 15 deg cone the light adds nothing, and nothing else is on
+    ("spot-inside-the-cone", dict(a=30, light="spot", spot=(20.0, 30.0, 4.0)),
+     corrected(cosd(30), cosd(30) ** 10) * cosd(20) ** 4, N),
+    ("spot-outside-the-cone", dict(a=30, light="spot", spot=(20.0, 15.0, 4.0)), np.zeros(3), N),
     # l = v with a tilted normal: the plane turned 25 deg about y, light and camera on z
     # (light at 2 z, camera at 3 z). n = (sin 25, 0, cos 25), n.l = cos 25,
     # r.v = 2 (n.l)^2 - 1 = cos 50 (Phong) and h = v, so n.h = cos 25 (Blinn-Phong)
