@@ -53,7 +53,7 @@ def read_coverage(ren_win: vtk.vtkRenderWindow) -> np.ndarray:
     ndarray
         ``(height, width)`` bool.
     """
-    return np.ascontiguousarray(_read_buffer(ren_win, zbuffer=True)[:, :, 0] < 1.0)
+    return read_depth(ren_win) < 1.0
 
 
 def read_depth(ren_win: vtk.vtkRenderWindow) -> np.ndarray:
