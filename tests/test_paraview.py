@@ -88,21 +88,15 @@ def _pv_env() -> dict:
 
 def _pvbatch(cmd: list[str], tmp_path, timeout: int = 240) -> dict:
     """Run a pvbatch command line (under Xvfb); return the JSON line the script prints."""
-    own = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", *cmd]
-    for attempt in range(X_RETRIES + 1):
-        # a retry runs under an X server of its own (xvfb-run -a): the shared one failed
-        # three times in a row once, in a fresh clone's make test
-        run, env = cmd, _pv_env()
-        if attempt or (not _DISPLAY and not os.environ.get("DISPLAY")):
-            run = own
-            env.pop("DISPLAY", None)
+    if not _DISPLAY and not os.environ.get("DISPLAY"):
+        cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", *cmd]
+    for _attempt in range(X_RETRIES + 1):
         t0 = time.perf_counter()
-        proc = subprocess.run(run, capture_output=True, text=True, timeout=timeout,
-                              env=env, cwd=tmp_path)
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
+                              env=_pv_env(), cwd=tmp_path)
         wall = time.perf_counter() - t0
         if proc.returncode == 0 or "bad X server connection" not in proc.stderr:
             break  # retried only when XOpenDisplay failed
-        time.sleep(1.0)
     # a GLSL error makes pvbatch crash with no picture: the exit code says so
     errors = [ln for ln in proc.stderr.splitlines() if "ERR|" in ln or "rror" in ln]
     assert proc.returncode == 0, (cmd, proc.returncode, errors[:20] or proc.stderr[-3000:])
