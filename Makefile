@@ -43,7 +43,7 @@ bench-quick: $(STAMP)
 	$(VENV)/bin/vislight bench --quick -o out/bench-quick
 
 screenshots: $(STAMP)
-	xvfb-run -a -s "-screen 0 1600x1000x24" $(PY) -m vislight_ui.screenshots docs/images
+	xvfb-run -a -s "-noreset -screen 0 1600x1000x24" $(PY) -m vislight_ui.screenshots docs/images
 
 # the pictures of docs/python-api.md: every example of examples/, saved into docs/images
 api-images: $(STAMP)
@@ -51,7 +51,7 @@ api-images: $(STAMP)
 
 # docs/lessons: a page per lesson with its screenshots in English and Croatian
 lessons: $(STAMP)
-	xvfb-run -a -s "-screen 0 1600x1000x24" $(PY) -m vislight_ui.lesson_docs docs/lessons
+	xvfb-run -a -s "-noreset -screen 0 1600x1000x24" $(PY) -m vislight_ui.lesson_docs docs/lessons
 
 # the GUI's tr() strings into ui/i18n/vislight_hr.ts, and its compiled .qm
 translations: $(STAMP)

@@ -15,7 +15,7 @@
    against a fresh process that only imports pyvista, PySide6 (QtWidgets) and pyvistaqt;
    alternating runs, medians. Target: ratio <= 2.
 
-    xvfb-run -a -s "-screen 0 1600x1000x24" .venv/bin/python benchmarks/bench_gui.py \
+    xvfb-run -a -s "-noreset -screen 0 1600x1000x24" .venv/bin/python benchmarks/bench_gui.py \
         [--events 120] [--resolution 318] [--starts 3] [--only drag|lod|start]
         [--lod-triangles 1000000,5000000] [--moves 40] [--screenshot PNG]
 """

@@ -47,70 +47,30 @@ def pytest_addoption(parser):
     )
 
 
-#: fixtures that open an OpenGL window (marker "render") or a Qt window ("gui")
+#: fixtures that open an OpenGL window (marker "render") or a Qt window ("gui"): a test
+#: using one is marked for it here. Every other test that opens a window marks itself
+#: (``@pytest.mark.render`` / ``gui``, or ``pytestmark``): ``make test-no-opengl`` runs
+#: ``-m "not render and not gui"`` with every render window made to fail, so a test that
+#: renders without its marker fails there.
 RENDER_FIXTURES = {"render", "image_baseline"}
 GUI_FIXTURES = {"qtbot", "qapp"}
-#: tests that open a VTK window themselves (SceneView, measure, autores, the CLI's
-#: render/compare), by module and test-function name prefix ("" = every test there).
-#: Checked by running ``VISLIGHT_BLOCK_OPENGL=1 pytest -p no:xvfb -m "not render and not
-#: gui"``, which fails any render window: an unlisted test that renders fails that run.
-RENDER_TESTS = {
-    "test_autores.py": [""],
-    "test_bench.py": ["test_rows_cover", "test_failure_sweep", "test_files_and_charts",
-                      "test_charts_plot"],
-    "test_compare.py": ["test_render_terms", "test_measure_", "test_cli_compare_"],
-    "test_failure_regimes.py": ["test_gouraud_misses", "test_flat_never_converges",
-                                "test_naive_normal_matrix_fails",
-                                "test_lecture_diffuse_goes_negative"],
-    "test_wheel.py": ["test_the_installed_wheel_renders"],
-    "test_display.py": ["test_render_on_a_dead_display", "test_run_on_a_dead_display"],
-    "test_limits.py": ["test_the_limits_themselves_are_accepted"],
-    "test_outputs.py": ["test_a_full_disk_keeps", "test_proc_is_one_line",
-                        "test_render_writes_jpeg"],
-    "test_paraview.py": [""],
-    "test_lod.py": ["test_preview_of_an_analytic_shape"],
-    # the first-milliseconds test: a Ctrl-C that Python's own start-up loses (about 1 in
-    # 300) lets the render run to its end; under VISLIGHT_BLOCK_OPENGL the blocking
-    # sitecustomize imports VTK's rendering modules during start-up, widening that window
-    "test_signals.py": ["test_ctrl_c_inside_a_vtk", "test_render_interrupted",
-                        "test_sigterm_while_bench", "test_ctrl_c_in_the_first_milliseconds"],
-    "test_reference.py": ["test_flattened_objects",
-                          "test_reference_agrees_with_vtk", "test_our_phong_shader",
-                          "test_fragment_error_converges", "test_fragment_beats_vertex",
-                          "test_fine_tessellations_converge", "test_mirrored_objects"],
-}
-
-
-#: tests that start the GUI in a subprocess (they need the X server): module -> the
-#: parameter ids (in brackets) or name prefixes
-GUI_TESTS = {"test_input_limits.py": ["[gui]"]}
 #: docstring examples (--doctest-modules) in these vislight folders may draw
 RENDER_DOCTEST_DIRS = ("render", "api", "lab", "cli")
 
 
-def _listed(item, table) -> bool:
-    """Whether ``table`` (module -> name prefixes or "[param]" ids) names this test."""
-    func = getattr(item, "originalname", item.name)
-    for p in table.get(item.path.name, ()):
-        if (p in item.name) if p.startswith("[") else func.startswith(p):
-            return True
-    return False
-
-
 def pytest_collection_modifyitems(config, items):
-    """Mark every test that opens an OpenGL window ``render`` (or ``gui``), so that
+    """Mark every test that uses a window fixture ``render`` (or ``gui``), so that
     ``-m "not render and not gui"`` runs with no OpenGL at all."""
     for item in items:
         names = set(getattr(item, "fixturenames", ()))
         own = item.get_closest_marker
-        if (names & GUI_FIXTURES or _listed(item, GUI_TESTS)) and not own("gui"):
+        if names & GUI_FIXTURES and not own("gui"):
             item.add_marker(pytest.mark.gui)
         if isinstance(item, pytest.DoctestItem) and item.path.parent.name in RENDER_DOCTEST_DIRS \
                 and not own("render"):
             item.add_marker(pytest.mark.render)
             continue
-        if (names & RENDER_FIXTURES or _listed(item, RENDER_TESTS)) and not own("render") \
-                and not own("gui"):
+        if names & RENDER_FIXTURES and not own("render") and not own("gui"):
             item.add_marker(pytest.mark.render)
 
 

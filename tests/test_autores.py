@@ -15,6 +15,8 @@ from vislight.core.resources import SCENES_DIR
 from vislight.lab.autores import LADDER, ObjectProbe, choose_resolution, probe_size
 from vislight.scene import apply_override, load_scene, parse_scene
 
+pytestmark = pytest.mark.render  # every test here measures renders
+
 SCENES = sorted(SCENES_DIR.glob("*.toml"))
 
 

@@ -23,6 +23,7 @@ def tiny():
     return cfg, result, ticks
 
 
+@pytest.mark.render
 def test_rows_cover_the_sweep_and_errors_fall(tiny):
     cfg, result, ticks = tiny
     main_rows = [r for r in result.rows if r["sweep"] == "main"]
@@ -43,6 +44,7 @@ def test_rows_cover_the_sweep_and_errors_fall(tiny):
     assert result.versions["vtk"].count(".") >= 1
 
 
+@pytest.mark.render
 def test_failure_sweep_stops_at_the_first_resolution_that_meets(tiny):
     cfg, result, _ = tiny
     table = coarsest_meeting(result.rows, cfg.tolerance, cfg.metric)
@@ -55,6 +57,7 @@ def test_failure_sweep_stops_at_the_first_resolution_that_meets(tiny):
     assert table["flat"][200.0] is None  # flat never meets max <= 8/255 on a highlight
 
 
+@pytest.mark.render
 def test_files_and_charts(tiny, tmp_path):
     _, result, _ = tiny
     files = write_results(result, tmp_path)
@@ -88,6 +91,7 @@ def test_cli_bad_arguments_exit_2(argv, tmp_path, capsys):
     assert capsys.readouterr().err.startswith("error: ")
 
 
+@pytest.mark.render
 def test_charts_plot_the_sweep_data(tiny, tmp_path, monkeypatch):
     """The charts' artists hold the sweep's numbers (not only a PNG file)."""
     import numpy as np

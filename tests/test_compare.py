@@ -74,6 +74,7 @@ def test_highlight_shift_is_found():
     assert same[0].distance_px == 0.0 and same[0].ratio == pytest.approx(1.0, abs=0.01)
 
 
+@pytest.mark.render
 def test_render_terms_sum_to_the_render_where_nothing_clamps(render):
     from vislight.render.measure import render_terms
 
@@ -88,6 +89,7 @@ def test_render_terms_sum_to_the_render_where_nothing_clamps(render):
     assert all(terms[t].max() > 20 for t in terms)
 
 
+@pytest.mark.render
 def test_render_terms_follow_object_overrides_and_restore_them(render):
     from vislight.render.measure import render_terms
 
@@ -101,6 +103,7 @@ def test_render_terms_follow_object_overrides_and_restore_them(render):
     assert np.array_equal(view.image(), img)
 
 
+@pytest.mark.render
 def test_measure_per_term_figures_and_vertex_highlight_failure():
     from vislight.render.measure import measure
 
@@ -116,6 +119,7 @@ def test_measure_per_term_figures_and_vertex_highlight_failure():
     assert c.highlights and c.highlights[0].ratio < 0.5  # Gouraud misses the highlight
 
 
+@pytest.mark.render
 def test_cli_compare_json_and_heatmap(tmp_path, capsys):
     scene = tmp_path / "s.toml"
     scene.write_text(SCENE_TOML)
@@ -134,6 +138,7 @@ def test_cli_compare_json_and_heatmap(tmp_path, capsys):
     assert im.format == "PNG" and im.size[0] > 3 * 200
 
 
+@pytest.mark.render
 def test_cli_compare_text_and_overrides(tmp_path, capsys):
     scene = tmp_path / "s.toml"
     scene.write_text(SCENE_TOML)
@@ -146,6 +151,7 @@ def test_cli_compare_text_and_overrides(tmp_path, capsys):
     assert mean < 1.0
 
 
+@pytest.mark.render
 def test_cli_compare_bad_scene_exits_2(tmp_path, capsys):
     bad = tmp_path / "bad.toml"
     bad.write_text('[light]\nposition = [1, 2]\n')
@@ -154,6 +160,7 @@ def test_cli_compare_bad_scene_exits_2(tmp_path, capsys):
     assert err.count("\n") == 0 and "bad.toml" in err and "[light].position" in err
 
 
+@pytest.mark.render
 def test_cli_compare_mesh_exits_2(tmp_path, capsys):
     (tmp_path / "tri.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
     s = tmp_path / "m.toml"
@@ -163,6 +170,7 @@ def test_cli_compare_mesh_exits_2(tmp_path, capsys):
     assert "no analytic reference for meshes" in err and "[[objects]][0].shape" in err
 
 
+@pytest.mark.render
 def test_cli_compare_negative_band_exits_2(tmp_path, capsys):
     scene = tmp_path / "s.toml"
     scene.write_text(SCENE_TOML)
@@ -171,6 +179,7 @@ def test_cli_compare_negative_band_exits_2(tmp_path, capsys):
     assert err == "error: --band: expected a band of 0 or more pixels, got -1\n"
 
 
+@pytest.mark.render
 def test_cli_compare_warns_when_no_pixel_is_compared(tmp_path, capsys):
     scene = tmp_path / "s.toml"
     scene.write_text(SCENE_TOML)

@@ -70,6 +70,7 @@ def test_gui_and_screenshot_on_a_dead_display_are_one_line(tmp_path, dead_displa
     assert sorted(p.name for p in tmp_path.iterdir()) == ["s.toml"]
 
 
+@pytest.mark.render
 def test_run_on_a_dead_display_renders_headless(tmp_path, dead_display):
     (tmp_path / "s.toml").write_text(SCENE)
     r = vislight("run", "s.toml", cwd=tmp_path, display=dead_display)
@@ -78,6 +79,7 @@ def test_run_on_a_dead_display_renders_headless(tmp_path, dead_display):
     assert (tmp_path / "out" / "s.png").read_bytes()[:4] == b"\x89PNG"
 
 
+@pytest.mark.render
 def test_render_on_a_dead_display_prints_nothing_on_stderr(tmp_path, dead_display):
     (tmp_path / "s.toml").write_text(SCENE)
     r = vislight("render", "s.toml", "-o", "x.png", cwd=tmp_path, display=dead_display)
@@ -132,7 +134,8 @@ def test_a_server_that_refuses_us_is_one_line(tmp_path, monkeypatch):
     auth = tmp_path / "Xauthority"
     subprocess.run(["xauth", "-f", str(auth), "add", f":{n}", ".", "0" * 32], check=True,
                    capture_output=True)
-    server = subprocess.Popen(["Xvfb", f":{n}", "-nolisten", "tcp", "-auth", str(auth)],
+    server = subprocess.Popen(["Xvfb", f":{n}", "-nolisten", "tcp", "-noreset", "-auth",
+                               str(auth)],
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         deadline = time.monotonic() + 20

@@ -40,6 +40,7 @@ def _highlight_scene(interpolation: str, resolution: int = 12, shininess: float 
     })
 
 
+@pytest.mark.render
 def test_gouraud_misses_a_highlight_inside_a_triangle():
     """Expected failure: with 12 segments (30 deg) and shininess 200 (a highlight ~7 deg
     wide), per-vertex lighting finds no highlight at any vertex and the highlight in the
@@ -58,6 +59,7 @@ def test_gouraud_misses_a_highlight_inside_a_triangle():
     assert not any("narrower" in w for w in regime_warnings(_highlight_scene("fragment")))
 
 
+@pytest.mark.render
 def test_flat_never_converges_for_a_specular_highlight():
     """Expected failure: flat shading's max error on a shininess-100 sphere only halves as
     the segments double (one normal per face: first order) and stays visible (> 10/255) at
@@ -80,6 +82,7 @@ def test_flat_never_converges_for_a_specular_highlight():
                for w in regime_warnings(apply_override(s, "shading.interpolation", "flat")))
 
 
+@pytest.mark.render
 @pytest.mark.parametrize("transform", [{"scale": [1.0, 1.0, 3.0]},
                                        {"shear": [0.9, 0.0, 0.0]}])
 def test_naive_normal_matrix_fails_under_anisotropic_transforms(render, transform):
@@ -110,6 +113,7 @@ def test_naive_normal_matrix_fails_under_anisotropic_transforms(render, transfor
     assert not any("normals lean" in w for w in regime_warnings(scene("model", uniform)))
 
 
+@pytest.mark.render
 def test_lecture_diffuse_goes_negative_on_the_dark_side(render):
     """Expected failure: the lecture's b = dot(l, n) is not clamped: on the side facing
     away from the light the diffuse term is negative (-0.5*kd at worst), which the

@@ -82,7 +82,8 @@ def test_a_sample_of_every_class_as_a_real_subprocess(name, tmp_path):
     check_error(path, proc.returncode, proc.stderr, out, path.read_bytes())
 
 
-@pytest.mark.parametrize("command", ["compare", "normals", "transforms", "run", "gui", "paraview"])
+@pytest.mark.parametrize("command", ["compare", "normals", "transforms", "run",
+                                     pytest.param("gui", marks=pytest.mark.gui), "paraview"])
 def test_the_scenes_run_and_gui_used_to_draw_are_refused_by_real_subprocesses(command, tmp_path):
     """A light on the surface, a sphere of radius 0, a plane of negative size: every command."""
     for name in ("light_on_surface", "sphere_radius_zero", "plane_negative_size",
@@ -104,7 +105,7 @@ def _one_line(rc: int, err: str, *parts: str) -> str:
     return lines[0]
 
 
-@pytest.mark.parametrize("command", ["render", "gui"])
+@pytest.mark.parametrize("command", ["render", pytest.param("gui", marks=pytest.mark.gui)])
 def test_a_fifo_as_the_scene_is_refused_at_once(command, tmp_path):
     fifo = tmp_path / "scene.toml"
     os.mkfifo(fifo)

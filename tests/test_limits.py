@@ -92,6 +92,7 @@ def test_counts_past_their_limit_are_refused_before_any_work(run, tmp_path, argv
     assert sorted(p.name for p in tmp_path.iterdir()) == ["s.toml"]
 
 
+@pytest.mark.render
 def test_the_limits_themselves_are_accepted(run, tmp_path):
     # the largest band is fine (and quick: erosion stops once nothing is left)
     t0 = time.perf_counter()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from vislight.core.geometry import sphere
 from vislight.lab.lod import MIN_PREVIEW_RESOLUTION, PreviewLOD, decimate, preview_resolution
@@ -21,6 +22,7 @@ def test_decimation_keeps_the_shape_and_hits_the_target():
     assert (np.einsum("ij,ij->i", d.normals, d.points / r[:, None]) > 0.9).mean() > 0.99
 
 
+@pytest.mark.render
 def test_preview_of_an_analytic_shape_is_coarser_but_not_below_the_floor():
     s = parse_scene({"window": {"size": [200, 150]},
                      "objects": [{"shape": "sphere", "resolution": 700}]})

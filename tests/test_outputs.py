@@ -234,6 +234,7 @@ def test_the_heatmap_is_written_in_the_format_asked(tmp_path):
         save_heatmap(tmp_path / "h.webp", IMAGE, IMAGE, err)
 
 
+@pytest.mark.render
 def test_render_writes_jpeg_and_refuses_bmp_before_rendering(tmp_path, monkeypatch, capfd):
     (tmp_path / "s.toml").write_text(SCENE)
     rc, err = in_process("render", "s.toml", "-o", "out.jpg", cwd=tmp_path,
@@ -264,6 +265,7 @@ def test_a_failure_inside_the_writer_keeps_the_old_file(tmp_path):
     assert live_temporaries() == []
 
 
+@pytest.mark.render
 def test_proc_is_one_line_naming_the_file(tmp_path, monkeypatch, capfd):
     (tmp_path / "s.toml").write_text(SCENE)
     rc, err = in_process("render", "s.toml", "-o", "/proc/x.png", cwd=tmp_path,
@@ -294,6 +296,7 @@ def _fill(folder: Path) -> None:
             f.flush()
 
 
+@pytest.mark.render
 def test_a_full_disk_keeps_the_old_file(small_fs, tmp_path):
     old = small_fs / "old.png"
     old_bytes = os.urandom(20_000)

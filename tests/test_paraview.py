@@ -29,15 +29,14 @@ from vislight.render.paraview_shaders import paraview_replacements, record_unifo
 from vislight.render.shader import PROGRAMS, glsl
 from vislight.scene import load_scene
 
+pytestmark = pytest.mark.render  # the generator tessellates through VTK, pvbatch renders
+
 ANALYTIC = [p for p in sorted(SCENES_DIR.glob("*.toml"))
             if all(o.shape != "mesh" for o in load_scene(p).objects)]
 PVBATCH = shutil.which("pvbatch")
 needs_paraview = pytest.mark.skipif(
     PVBATCH is None, reason="ParaView is not installed (Debian: apt-get install paraview)")
 TIMES: dict[str, float] = {}
-#: a pvbatch whose GLX window could not open the display ("bad X server connection",
-#: before any of our code runs) is started again, at most this many times
-X_RETRIES = 2
 
 
 _DISPLAY: list[str] = []  # the private X server of this module, once started
@@ -47,9 +46,10 @@ _DISPLAY: list[str] = []  # the private X server of this module, once started
 def _private_xvfb():
     """One Xvfb for ParaView's GLX windows, on a display number no one else uses.
 
-    This machine's displays are shared with other jobs that start and stop their own
-    servers (pytest-xvfb's included), and a pvbatch on one of them now and then lost its
-    connection; a server of our own, on a free number, does not go away under us.
+    ``-noreset``: by default Xvfb resets when its last client disconnects, and a client
+    that connects during the reset is dropped. pvbatch opens the display, closes it and
+    reopens it 0.4 ms later, so without it one pvbatch in a few failed with "bad X server
+    connection" (``benchmarks/xvfb_reset.py`` shows the race; docs/testing.md).
     """
     xvfb = shutil.which("Xvfb")
     if PVBATCH is None or xvfb is None:
@@ -60,7 +60,8 @@ def _private_xvfb():
         if os.path.exists(f"/tmp/.X{n}-lock") or os.path.exists(f"/tmp/.X11-unix/X{n}"):
             continue
         proc = subprocess.Popen([xvfb, f":{n}", "-screen", "0", "1280x1024x24", "-nolisten",
-                                 "tcp"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                                 "tcp", "-noreset"],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         for _ in range(100):
             if os.path.exists(f"/tmp/.X11-unix/X{n}") or proc.poll() is not None:
                 break
@@ -80,6 +81,9 @@ def _private_xvfb():
 def _pv_env() -> dict:
     env = dict(os.environ)
     env.pop("VTK_DEFAULT_OPENGL_WINDOW", None)  # ours asks for EGL; ParaView's is GLX
+    # Open MPI's hwloc GL plugin connects to displays :0-:9 (other processes' X servers) in
+    # every pvbatch; without it pvbatch touches only the display it is given
+    env["HWLOC_COMPONENTS"] = "-gl"
     if _DISPLAY:
         env["DISPLAY"] = _DISPLAY[0]
         env.pop("XAUTHORITY", None)
@@ -89,14 +93,11 @@ def _pv_env() -> dict:
 def _pvbatch(cmd: list[str], tmp_path, timeout: int = 240) -> dict:
     """Run a pvbatch command line (under Xvfb); return the JSON line the script prints."""
     if not _DISPLAY and not os.environ.get("DISPLAY"):
-        cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", *cmd]
-    for _attempt in range(X_RETRIES + 1):
-        t0 = time.perf_counter()
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
-                              env=_pv_env(), cwd=tmp_path)
-        wall = time.perf_counter() - t0
-        if proc.returncode == 0 or "bad X server connection" not in proc.stderr:
-            break  # retried only when XOpenDisplay failed
+        cmd = ["xvfb-run", "-a", "-s", "-noreset -screen 0 1280x1024x24", *cmd]
+    t0 = time.perf_counter()
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
+                          env=_pv_env(), cwd=tmp_path)
+    wall = time.perf_counter() - t0
     # a GLSL error makes pvbatch crash with no picture: the exit code says so
     errors = [ln for ln in proc.stderr.splitlines() if "ERR|" in ln or "rror" in ln]
     assert proc.returncode == 0, (cmd, proc.returncode, errors[:20] or proc.stderr[-3000:])

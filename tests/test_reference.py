@@ -231,6 +231,7 @@ def test_mesh_has_no_reference():
     assert e.value.one_line().startswith("x.toml: [[objects]][0].shape:")
 
 
+@pytest.mark.render
 @pytest.mark.parametrize("scale", [[1.0, 1.0, 0.0], [1.0, 0.0, 1.0]])
 @pytest.mark.parametrize("shape", ["sphere", "torus", "cylinder"])
 def test_flattened_objects_are_the_flat_shape_they_become(render, shape, scale):
@@ -262,6 +263,7 @@ def _interior(mask_a, mask_b):
     return metrics.compared_pixels(mask_a, mask_b, 2)
 
 
+@pytest.mark.render
 def test_reference_agrees_with_vtk_builtin_phong_on_a_fine_sphere():
     """Two independent implementations: within 1/255 on interior pixels."""
     from vislight.render.builtin import BuiltinView
@@ -288,6 +290,7 @@ def test_reference_agrees_with_vtk_builtin_phong_on_a_fine_sphere():
     {"objects": [{"shape": "cylinder", "radius": 0.4, "resolution": 48,
                   "transform": {"rotate": [60.0, 0.0, 20.0]}}]},
 ])
+@pytest.mark.render
 def test_our_phong_shader_matches_vtk_builtin(render, extra):
     """External check: 2/255 max, 0.5/255 mean on interior pixels."""
     from vislight.render.builtin import BuiltinView
@@ -309,6 +312,7 @@ def test_our_phong_shader_matches_vtk_builtin(render, extra):
     assert st.mean <= 0.5
 
 
+@pytest.mark.render
 def test_fragment_error_converges_with_resolution():
     from vislight.render.measure import measure
     from vislight.render.scene_view import SceneView
@@ -329,6 +333,7 @@ def test_fragment_error_converges_with_resolution():
     assert errs[0] > 5 * errs[-1]
 
 
+@pytest.mark.render
 def test_fragment_beats_vertex_beats_flat_on_a_specular_scene():
     from vislight.render.measure import measure
     from vislight.render.scene_view import SceneView
@@ -348,6 +353,7 @@ def test_fragment_beats_vertex_beats_flat_on_a_specular_scene():
     assert e["fragment"] < e["vertex"] < e["flat"], e
 
 
+@pytest.mark.render
 @pytest.mark.parametrize("shape", ["cylinder", "cone", "torus", "plane"])
 def test_fine_tessellations_converge_to_each_exact_shape(render, shape):
     """The mesh builders and the ray-caster are independent: a fine fragment-shaded mesh
@@ -370,6 +376,7 @@ def test_fine_tessellations_converge_to_each_exact_shape(render, shape):
     assert st.mean < 1.0, st
 
 
+@pytest.mark.render
 def test_mirrored_objects_keep_outward_normals(render):
     from vislight.render.measure import read_coverage
 

@@ -62,6 +62,7 @@ def assert_clean(folder: Path) -> None:
     assert names == [], f"left behind: {names}"
 
 
+@pytest.mark.render
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["INT", "TERM"])
 @pytest.mark.parametrize("moment", ["imports", 0.6, 2.5])
 def test_render_interrupted_at_any_moment(tmp_path, sig, moment):
@@ -82,104 +83,110 @@ def test_render_interrupted_at_any_moment(tmp_path, sig, moment):
 # --- the first moments: before, while and after the handler goes in ------------------------
 
 #: the files a KeyboardInterrupt's traceback may pass through when Ctrl-C lands before the
-#: handler is in: the console script's own import line, the import machinery, and the
-#: modules on the way to the handler (vislight_ui/__init__.py's first statement imports
-#: vislight.core.interrupt and installs it; for ``python -m vislight``, vislight/__init__.py
-#: does). A frame anywhere else (ui/main.py, vislight/cli/...) means it went in too late.
+#: handler is in: the console script's own import line and the modules on the way to the
+#: handler (vislight_ui/__init__.py's first statement imports vislight.core.interrupt and
+#: installs it; for ``python -m vislight``, vislight/__init__.py does). A frame anywhere
+#: else in our code (ui/main.py, vislight/cli/...) means the handler went in too late.
 BOOTSTRAP_FILES = ("ui/__init__.py", "vislight/__init__.py", "vislight/core/__init__.py",
-                   "vislight/core/interrupt.py", "runpy.py", "_finder.py")  # (the last:
-# setuptools' editable finder, part of the import machinery of a ``pip install -e``)
+                   "vislight/core/interrupt.py")
 #: where our modules are
 OUR_FOLDERS = tuple(str(Path(__file__).resolve().parents[1] / d) + os.sep for d in ("vislight", "ui"))
-#: Python's own start-up failing on the KeyboardInterrupt, before any vislight line runs
-#: (while ``site`` imports the .pth files: setuptools' editable finder is one)
-STARTUP_FAILURES = ("Fatal Python error: init_", "python: failed to set __main__.__loader__",
-                    "Could not import runpy module")
-#: a KeyboardInterrupt with no frame at all, exit 1: raised while CPython read or compiled
-#: the console script, before its first line ran (any line of ours, the script's own
-#: import line included, would show as a frame; and once the handler is in it says
-#: "interrupted"); seen once at 40 ms under load
-FRAMELESS = "KeyboardInterrupt\n"
-#: CPython's start-up printing a KeyboardInterrupt and going on (Modules/main.c, checking the
-#: console script's path as an import path entry); a render would then finish, the Ctrl-C lost
-CPYTHON_WENT_ON = "Failed checking if argv[0] is an import path entry"
-#: a KeyboardInterrupt in a weakref callback of importlib's module locks, before any vislight
-#: line: Python prints "Exception ignored" and goes on (nothing can catch it; about 1 in 300
-#: early signals under load): the command then runs to its end
-IMPORTLIB_SWALLOWED = "Exception ignored in: <function _get_module_lock.<locals>.cb"
-#: the same in ``site``, which runs each .pth line under ``except Exception`` (a wrapped
-#: KeyboardInterrupt: "Error processing line 1 of ...pth", the rest of the file skipped)
-SITE_SWALLOWED = "Error processing line "
+#: a sitecustomize whose audit hook writes MARK_FILE at the first import that happens while
+#: our SIGINT handler is installed: from then on every signal is ours to handle. It tells
+#: "the handler was in" from "Python's start-up" without reading any of CPython's messages
+#: (which differ between Python versions)
+HANDLER_MARK = """
+import _signal, os, sys
+
+_done = []
+
+def _hook(event, args):
+    if _done or event != "import":
+        return
+    handler = _signal.getsignal(_signal.SIGINT)
+    if (getattr(handler, "__module__", None) or "").startswith("vislight"):
+        _done.append(1)
+        os.close(os.open(os.environ["MARK_FILE"], os.O_WRONLY | os.O_CREAT, 0o600))
+
+sys.addaudithook(_hook)
+"""
 
 
-def early_outcome(sig, rc: int, err: str) -> str:
-    """What a signal early in the start-up gave: "clean", "before" (Python not yet ours) or
-    "late: ..." (a traceback from code run after the first vislight module began)."""
+def our_frames(err: str) -> list[str]:
+    """The files of our code, outside the bootstrap, that a traceback in ``err`` went through."""
+    files = [ln.split('"')[1] for ln in err.splitlines() if ln.startswith('  File "')]
+    return [f for f in files if f.startswith(OUR_FOLDERS) and not f.endswith(BOOTSTRAP_FILES)]
+
+
+def early_outcome(sig, rc: int, err: str, handler_was_in: bool, out: Path) -> str:
+    """What a signal early in the start-up gave, judged by properties, not by messages.
+
+    "clean": the one line and exit 130 / 143. "lost": the render ran to its end and wrote
+    a whole file (a Ctrl-C that Python's start-up or import machinery swallowed). "before":
+    anything else, provided the handler had not yet been installed and no frame of our code
+    past the bootstrap shows. Otherwise "late: ..." (a failure of ours).
+    """
     if (rc, err) == CODES[sig]:
         return "clean"
-    if rc == -sig and err == "":  # killed by the signal before Python installed its handler
-        return "before"
-    if sig == signal.SIGINT and err.startswith(STARTUP_FAILURES):
-        return "before"
-    if sig == signal.SIGINT and rc == 1 and err == FRAMELESS:
-        return "before"
-    if sig == signal.SIGINT and err.startswith((IMPORTLIB_SWALLOWED, SITE_SWALLOWED)):
-        return "lost"  # Python's import machinery or site reported it and went on
-    if sig == signal.SIGINT and err.startswith(CPYTHON_WENT_ON):
-        # CPython printed the Ctrl-C of its start-up and went on: the handler must end it
-        if rc == 130 and err.endswith("KeyboardInterrupt\ninterrupted\n"):
-            return "before"
-        return f"late: Python went on from a Ctrl-C, exit {rc}"
-    if sig == signal.SIGINT and err.startswith("Traceback") and err.rstrip().endswith(
-            "KeyboardInterrupt"):
-        files = [ln.split('"')[1] for ln in err.splitlines() if ln.startswith('  File "')]
-        # a late Ctrl-C has a frame in one of our modules (the import that was running);
-        # the standard library's and the import machinery's frames alone are Python's
-        ours = [f for f in files if f.startswith(OUR_FOLDERS) and not f.endswith(BOOTSTRAP_FILES)]
-        if not ours:
-            return "before"
-        return f"late: a traceback through {ours[0]}"
-    return f"late: exit {rc}, stderr {err[-300:]!r}"
+    if our_frames(err):
+        return f"late: a traceback through {our_frames(err)[0]}"
+    if "internal error" in err or err.endswith("interrupted\n") and rc not in (130, 143):
+        return f"late: exit {rc}, stderr {err[-300:]!r}"
+    if rc == 0:
+        written = sorted(out.rglob("*")) if out.exists() else []
+        whole = [p for p in written if p.suffix == ".png" and p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"]
+        return "lost" if whole and len(whole) == len(written) else f"late: exit 0 left {written}"
+    if handler_was_in:  # our handler was in charge: it must have said the one line
+        return f"late: exit {rc} with the handler in, stderr {err[-300:]!r}"
+    return "before"
 
 
 COMMANDS = {"script": [VISLIGHT], "module": [sys.executable, "-m", "vislight"]}
 
 
+@pytest.mark.render
 @pytest.mark.parametrize("command", ["script", "module"])
 def test_ctrl_c_in_the_first_milliseconds(tmp_path, command):
     """Ctrl-C / SIGTERM 0, 5, 10, 20, 40 (and up to 100) ms after the start.
 
-    Whatever the moment and the machine's load, each outcome must be one of: the one line
-    and exit 130 / 143, or a death before any vislight line ran (the interpreter's own
-    start-up). The moments that land after the handler prove it says one line; the ones
-    before it (here a few tens of ms) cannot be judged by timing alone, and the next test
-    checks deterministically that nothing runs between our first module and the handler.
+    Whatever the moment and the machine's load, each outcome must be the one line and exit
+    130 / 143, or (before our handler was installed, as an audit hook in a sitecustomize
+    records) whatever Python's own start-up does, as long as no frame of our code past the
+    bootstrap shows and nothing half-written is left. The next test checks
+    deterministically that nothing runs between our first module and the handler.
     """
     (tmp_path / "s.toml").write_text(SCENE)
-    cmd = [*COMMANDS[command], "render", "s.toml", "-o", tmp_path / "out" / "x.png"]
+    (tmp_path / "site").mkdir()
+    (tmp_path / "site" / "sitecustomize.py").write_text(HANDLER_MARK)
+    mark = tmp_path / "handler-was-in"
+    env = {**os.environ, "PYTHONPATH": str(tmp_path / "site"), "MARK_FILE": str(mark)}
+    out = tmp_path / "out"
+    cmd = [*COMMANDS[command], "render", "s.toml", "-o", out / "x.png"]
     outcomes: dict[str, list] = {}
+
+    def once(sig, seconds: float) -> str:
+        mark.unlink(missing_ok=True)
+        proc = start(cmd, tmp_path, env=env)
+        t0 = time.perf_counter()
+        while time.perf_counter() - t0 < seconds:  # sleep() is too coarse here
+            pass
+        rc, err = finish(proc, sig)
+        outcome = early_outcome(sig, rc, err, mark.exists(), out)
+        outcomes.setdefault(outcome.split(":")[0], []).append((seconds, sig.name, rc, err))
+        if outcome == "lost":  # Python's, not ours: the render finished and wrote its file
+            shutil.rmtree(out, ignore_errors=True)
+        assert_clean(out)
+        return outcome
+
     for ms in (0, 5, 10, 20, 40, 0, 5, 10, 20, 40, 15, 30, 60, 100):
         for sig in (signal.SIGINT, signal.SIGTERM):
-            proc = start(cmd, tmp_path)
-            t0 = time.perf_counter()
-            while time.perf_counter() - t0 < ms / 1000:  # sleep() is too coarse here
-                pass
-            rc, err = finish(proc, sig)
-            outcome = early_outcome(sig, rc, err)
-            outcomes.setdefault(outcome, []).append((ms, sig.name, err))
-            if outcome == "lost":  # Python's, not ours: the render finished and wrote its file
-                shutil.rmtree(tmp_path / "out", ignore_errors=True)
-            assert_clean(tmp_path / "out")
-    late = {k: v for k, v in outcomes.items() if k.startswith("late")}
-    assert not late, late
+            once(sig, ms / 1000)
+    assert "late" not in outcomes, outcomes["late"]
     # under a heavy load every moment above may fall in the interpreter's start-up: then go
     # later until one lands after the handler (proves the test saw our handler at all)
     delay = 0.15
-    while "clean" not in outcomes and delay < 5:
-        proc = start(cmd, tmp_path)
-        time.sleep(delay)
-        rc, err = finish(proc, signal.SIGINT)
-        outcomes.setdefault(early_outcome(signal.SIGINT, rc, err), []).append((delay, err))
+    while "clean" not in outcomes and delay < 10:
+        once(signal.SIGINT, delay)
         delay *= 2
     assert set(outcomes) <= {"clean", "before", "lost"}, outcomes
     assert "clean" in outcomes, outcomes
@@ -261,6 +268,7 @@ print("survived")
 """
 
 
+@pytest.mark.render
 def test_ctrl_c_inside_a_vtk_observer_callback(tmp_path):
     r = subprocess.run([sys.executable, "-c", VTK_CALLBACK, "ours"], capture_output=True,
                        text=True, timeout=120)
@@ -300,6 +308,7 @@ def test_a_signal_while_writing_leaves_the_old_file_and_no_temporary(tmp_path, s
     assert sorted(p.name for p in tmp_path.iterdir()) == ["results.csv"]  # no new/ folder
 
 
+@pytest.mark.render
 def test_sigterm_while_bench_writes(tmp_path):
     out = tmp_path / "bench"
     proc = start([VISLIGHT, "bench", "--quick", "--size", "32x24", "--frames", "2", "-o", out],
@@ -316,13 +325,36 @@ def test_sigterm_while_bench_writes(tmp_path):
         json.loads((out / "results.json").read_text())
 
 
+#: the GUI command, printing "ready" once Qt's event loop runs with the window shown (no
+#: guess of how long the start-up takes: a loaded machine can need many seconds)
+GUI_READY = """
+import sys
+from PySide6 import QtCore, QtWidgets
+from vislight_ui.app import application
+from vislight_ui.main import main
+
+def check():
+    app = QtWidgets.QApplication.instance()
+    shown = [w for w in app.topLevelWidgets() if hasattr(w, "doc") and w.isVisible()]
+    if shown and QtCore.QThread.currentThread().loopLevel() >= 1:
+        poll.stop()
+        print("ready", flush=True)
+
+application()
+poll = QtCore.QTimer(interval=50)
+poll.timeout.connect(check)
+poll.start()
+sys.exit(main(["gui", sys.argv[1], "--size", "400x300"]))
+"""
+
+
 @pytest.mark.skipif(not os.environ.get("DISPLAY"), reason="needs the X server of pytest-xvfb")
 def test_ctrl_c_in_the_gui_event_loop(tmp_path):
     (tmp_path / "s.toml").write_text(SCENE)
-    proc = start([VISLIGHT, "gui", "s.toml", "--size", "400x300"], tmp_path,
+    proc = start([sys.executable, "-c", GUI_READY, "s.toml"], tmp_path,
                  env={**os.environ, "VISLIGHT_RECOVERY_DIR": str(tmp_path / "rec")})
-    wait_for(lambda: handler_installed(proc.pid) or proc.poll() is not None)
-    time.sleep(6.0)  # the window is up and Qt's loop (C++) is running
+    assert proc.stdout.readline() == "ready\n", proc.stderr.read()
+    time.sleep(0.3)  # idle in Qt's loop (C++), no Python running
     assert proc.poll() is None, proc.stderr.read()
     t0 = time.monotonic()
     rc, err = finish(proc, signal.SIGINT, timeout=30)

@@ -126,6 +126,7 @@ def test_the_wheel_holds_only_vislight_names_and_all_the_package(wheel):
     assert 'Provides-Extra: gui' in meta and "superqt" not in meta.lower()
 
 
+@pytest.mark.render
 @pytest.mark.slow
 def test_the_installed_wheel_renders_every_shipped_scene_outside_the_repo(wheel, tmp_path):
     whl, _log = wheel

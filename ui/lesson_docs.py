@@ -1,6 +1,6 @@
 """``docs/lessons/``: one page per lesson, with its screenshots in English and Croatian.
 
-    xvfb-run -a -s "-screen 0 1600x1000x24" .venv/bin/python -m vislight_ui.lesson_docs docs/lessons
+    xvfb-run -a -s "-noreset -screen 0 1600x1000x24" .venv/bin/python -m vislight_ui.lesson_docs docs/lessons
 
 (``make lessons``). Each language is one process (Qt's translations are chosen at start):
 ``--lang en`` or ``--lang hr`` writes that language's screenshots ``NN-name.LANG.png``

@@ -1,6 +1,6 @@
 """The GUI pictures of the docs, made the way ``vislight gui --screenshot`` makes one.
 
-    xvfb-run -a -s "-screen 0 1600x1000x24" .venv/bin/python -m vislight_ui.screenshots docs/images
+    xvfb-run -a -s "-noreset -screen 0 1600x1000x24" .venv/bin/python -m vislight_ui.screenshots docs/images
 
 Writes ``gui_main.png`` and ``gui_main_1024.png`` (the window at 1400x900 and 1024x700 on
 flat | Gouraud | Phong, labels on), ``gui_split.png`` (flat | Gouraud | Phong, linked

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from vislight import _vtk as vtk
-from vislight.core.atomic_write import atomic_output, write_text_atomic
+from vislight.core.atomic_write import write_bytes_atomic, write_text_atomic
 from vislight.core.geometry import TriMesh
 
 
@@ -70,10 +70,13 @@ def write_pieces(path: Path, mesh: TriMesh, world: np.ndarray, pieces: int = 2) 
         writer = vtk.vtkXMLPolyDataWriter()
         writer.SetInputData(_piece_polydata(points, normals, faces[run]))
         writer.SetDataModeToBinary()
-        with atomic_output(path.parent / name) as tmp:
-            writer.SetFileName(str(tmp))
-            if not writer.Write():
-                raise OSError(f"{path.parent / name}: VTK could not write it")
+        # VTK builds the file in memory and Python writes it: VTK's own file output aborts
+        # the process (free(): invalid pointer) when the disk fills up under it
+        writer.WriteToOutputStringOn()
+        if not writer.Write():
+            raise OSError(f"{path.parent / name}: VTK could not write it")
+        # (binary mode writes base64 inside the XML: the string is ASCII)
+        write_bytes_atomic(path.parent / name, writer.GetOutputString().encode("ascii"))
         sources.append(name)
     normals_xml = ('    <PPointData Normals="Normals">\n'
                    '      <PDataArray type="Float32" Name="Normals" NumberOfComponents="3"/>\n'
