@@ -4,10 +4,12 @@
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.vislight-installed
+# pytest-xdist workers (each its own Xvfb from pytest-xvfb and its own EGL context)
+WORKERS ?= 2
 
-.PHONY: run test test-no-opengl mutants lint bench bench-quick screenshots api-images lessons translations clean setup
+.PHONY: run test test-gl test-no-opengl upgrade mutants lint bench bench-quick screenshots api-images lessons translations clean setup
 
-$(STAMP): pyproject.toml scripts/setup.sh
+$(STAMP): pyproject.toml constraints.txt scripts/setup.sh
 	bash scripts/setup.sh
 	touch $(STAMP)
 
@@ -16,16 +18,32 @@ setup: $(STAMP)
 run: $(STAMP)
 	$(VENV)/bin/vislight run
 
+# every test runs once: those marked render/gui with OpenGL and Xvfb, the rest with OpenGL
+# taken away (which proves they need none); each half over $(WORKERS) xdist workers
 test: $(STAMP)
 	$(PY) -m ruff check vislight ui tests benchmarks examples
 	$(VENV)/bin/lint-imports
-	$(PY) -m pytest
+	$(MAKE) --no-print-directory test-gl
 	$(MAKE) --no-print-directory test-no-opengl
 
+# the tests that render (EGL) or open a Qt window (each worker's own Xvfb, -noreset)
+test-gl: $(STAMP)
+	$(PY) -m pytest -n $(WORKERS) -m "render or gui"
+
 # the tests not marked render/gui, with every VTK render window made to fail (and no EGL,
-# no X): proves they need no OpenGL, and that tests/conftest.py marks every one that does
+# no X): proves they need no OpenGL, and that the tests mark every one that does
 test-no-opengl: $(STAMP)
-	env -u DISPLAY VISLIGHT_BLOCK_OPENGL=1 $(PY) -m pytest -q -p no:xvfb -m "not render and not gui"
+	env -u DISPLAY VISLIGHT_BLOCK_OPENGL=1 $(PY) -m pytest -n $(WORKERS) -q -p no:xvfb -m "not render and not gui"
+
+# a deliberate upgrade of the stack: the newest packages, the baselines made again, the
+# new versions pinned (look at tests/_failed_images and the new baselines before committing)
+upgrade:
+	VISLIGHT_UNPINNED=1 bash scripts/setup.sh
+	$(PY) -m pytest -n $(WORKERS) -m render --regen-baselines -q
+	(head -3 constraints.txt; $(VENV)/bin/pip freeze --exclude-editable | grep -v "^vislight") > constraints.txt.new
+	mv constraints.txt.new constraints.txt
+	touch $(STAMP)
+	@echo "upgrade: now run make test, look at git diff tests/baselines, and commit"
 
 # mutation testing (not part of make test): plants 39 lighting mistakes in copies of the
 # tree and runs the oracle, render and reference tests against each; prints the table

@@ -38,5 +38,11 @@ if [ ! -x .venv/bin/python ]; then
   "$PYTHON" -m venv .venv
 fi
 .venv/bin/python -m pip install -q --upgrade pip
-.venv/bin/python -m pip install -q -e ".[gui,test]"
+# constraints.txt pins what the image baselines were made with (VTK, pyvista, numpy, Qt,
+# pytest ...); VISLIGHT_UNPINNED=1 (make upgrade) installs the newest instead
+if [ "${VISLIGHT_UNPINNED:-0}" = "1" ]; then
+  .venv/bin/python -m pip install -q --upgrade -e ".[gui,test]"
+else
+  .venv/bin/python -m pip install -q -c constraints.txt -e ".[gui,test]"
+fi
 echo "setup: done (.venv ready)"

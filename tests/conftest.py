@@ -128,14 +128,62 @@ def _save(path: Path, img: np.ndarray) -> None:
     Image.fromarray(img).save(path)
 
 
+#: what the baselines were made with (written by ``--regen-baselines``): a failed comparison
+#: names it beside this run's, so that a new VTK, pyvista or Mesa shows as the likely cause
+STACK_FILE = BASELINES / "STACK.json"
+_STACK: dict = {}
+
+
+def render_stack() -> dict:
+    """The versions a render depends on: VTK, pyvista, numpy, and the OpenGL driver."""
+    if not _STACK:
+        import numpy
+        import pyvista
+        import vtk
+
+        rw = vtk.vtkRenderWindow()
+        rw.SetOffScreenRendering(1)
+        rw.AddRenderer(vtk.vtkRenderer())
+        rw.SetSize(8, 8)
+        rw.Render()
+        info = {}
+        for line in rw.ReportCapabilities().splitlines():
+            key, _, value = line.partition(":")
+            if key.strip() in ("OpenGL renderer string", "OpenGL version string"):
+                info[key.strip().split()[1]] = value.strip()
+        rw.Finalize()
+        _STACK.update({"vtk": vtk.vtkVersion.GetVTKVersion(), "pyvista": pyvista.__version__,
+                       "numpy": numpy.__version__, "opengl_renderer": info.get("renderer", "?"),
+                       "opengl_version": info.get("version", "?")})
+    return dict(_STACK)
+
+
+def stack_note() -> str:
+    """'baselines made with ...; this run ...', naming what differs."""
+    import json
+
+    made = json.loads(STACK_FILE.read_text()) if STACK_FILE.exists() else {}
+    now = render_stack()
+    show = lambda d: ", ".join(f"{k} {d.get(k, '?')}" for k in now)  # noqa: E731
+    differs = [k for k in now if made.get(k) != now[k]]
+    note = f"baselines made with {show(made)}; this run: {show(now)}"
+    if differs:
+        note += (f" (differs: {', '.join(differs)}: pin it back with constraints.txt, or "
+                 "regenerate the baselines deliberately, docs/testing.md)")
+    return note
+
+
 @pytest.fixture
 def image_baseline(request):
     """Compare an image with ``tests/baselines/<name>.png`` (see :func:`compare_images`).
 
     A missing baseline fails; ``pytest --regen-baselines`` writes it (as pytest-pyvista
-    does). ``covered``: the pixels to compare (e.g. the render's depth-buffer coverage);
-    default, those not black in either image.
+    does) and records the versions it was made with in ``tests/baselines/STACK.json``.
+    ``covered``: the pixels to compare (e.g. the render's depth-buffer coverage); default,
+    those not black in either image. A failure names the versions the baselines expect.
     """
+    import json
+
     from PIL import Image
 
     regen = request.config.getoption("--regen-baselines")
@@ -144,6 +192,7 @@ def image_baseline(request):
         path = BASELINES / f"{name}.png"
         if regen:
             _save(path, img)
+            STACK_FILE.write_text(json.dumps(render_stack(), indent=1) + "\n")
             return
         if not path.exists():
             _save(FAILED / f"{name}.png", img)
@@ -159,7 +208,7 @@ def image_baseline(request):
             if ref.shape == img.shape:
                 diff = np.abs(img.astype(int) - ref.astype(int))
                 _save(FAILED / f"{name}-diff.png", np.clip(diff * 8, 0, 255).astype(np.uint8))
-            pytest.fail(f"{name}: {summary}; see {FAILED}")
+            pytest.fail(f"{name}: {summary}; see {FAILED}; {stack_note()}")
 
     return _check
 

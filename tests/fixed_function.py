@@ -34,8 +34,31 @@ os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
 os.environ.setdefault("EGL_PLATFORM", "surfaceless")
 
 
+def _in_own_process(func, *args):
+    """``func(*args)`` in a fresh interpreter (spawned): its EGL display and context never
+    meet VTK's or Qt's in the test process (an in-process context failed with
+    EGL_BAD_ACCESS in an xdist worker that had run GUI tests before)."""
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("spawn")) as pool:
+        return pool.submit(func, *args).result(timeout=300)
+
+
+_AVAILABLE: list = []
+
+
 def available() -> str | None:
     """None when a fixed-function context can be made here, else why not (one line)."""
+    if not _AVAILABLE:
+        try:
+            _AVAILABLE.append(_in_own_process(_available_here))
+        except Exception as exc:  # noqa: BLE001 - any failure means "not here"
+            _AVAILABLE.append(f"{type(exc).__name__}: {exc}".splitlines()[0])
+    return _AVAILABLE[0]
+
+
+def _available_here() -> str | None:
     try:
         with FixedFunctionContext(16, 16) as ctx:
             return None if "Compatibility" in ctx.version or ctx.version.startswith(
@@ -114,6 +137,15 @@ def projection_matrix(view_angle: float, aspect: float, near: float, far: float)
 def render_fixed_function(scene, meshes, size: tuple[int, int] | None = None) -> np.ndarray:
     """Draw objects with OpenGL's fixed-function lighting; return ``(H, W, 3)`` uint8.
 
+    Drawn in a process of its own (see :func:`_in_own_process`); the arguments are those of
+    :func:`render_here`.
+    """
+    return _in_own_process(render_here, scene, meshes, size)
+
+
+def render_here(scene, meshes, size: tuple[int, int] | None = None) -> np.ndarray:
+    """Draw objects with OpenGL's fixed-function lighting in this process; ``(H, W, 3)`` uint8.
+
     Parameters
     ----------
     scene : Scene
@@ -157,10 +189,14 @@ def render_fixed_function(scene, meshes, size: tuple[int, int] | None = None) ->
                 GL.glLightfv(gl_light, GL.GL_POSITION, (*(-d), 0.0))
             else:
                 GL.glLightfv(gl_light, GL.GL_POSITION, (*li.position, 1.0))
-                kc, kl, kq = li.attenuation
-                GL.glLightf(gl_light, GL.GL_CONSTANT_ATTENUATION, kc)
-                GL.glLightf(gl_light, GL.GL_LINEAR_ATTENUATION, kl)
-                GL.glLightf(gl_light, GL.GL_QUADRATIC_ATTENUATION, kq)
+            # every light's attenuation goes to GL, whatever its type: OpenGL's own rule
+            # (2.14.1: a light at infinity, w = 0, is not attenuated) decides, not ours
+            kc, kl, kq = li.attenuation
+            GL.glLightf(gl_light, GL.GL_CONSTANT_ATTENUATION, kc)
+            GL.glLightf(gl_light, GL.GL_LINEAR_ATTENUATION, kl)
+            GL.glLightf(gl_light, GL.GL_QUADRATIC_ATTENUATION, kq)
+            # a spot's cone only for type "spot": GL's point light is the default cutoff 180
+            # (a point light's leftover spot fields in our scene must not make it a spot)
             if li.type == "spot":
                 GL.glLightfv(gl_light, GL.GL_SPOT_DIRECTION, tuple(d))
                 GL.glLightf(gl_light, GL.GL_SPOT_CUTOFF, li.spot_cutoff)

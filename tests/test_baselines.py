@@ -54,3 +54,18 @@ def test_a_3_percent_change_of_any_term_fails(render, name, key):
     img, _ = render(apply_override(base, key, [1.03 * v for v in value]))
     ok, summary = compare_images(img, ref, read_coverage(view.plotter.ren_win))
     assert not ok, f"a 3% change of {name} passed the baseline comparison: {summary}"
+
+
+def test_a_failed_comparison_names_the_versions_the_baselines_expect(image_baseline):
+    import json
+
+    from conftest import BASELINES, STACK_FILE
+
+    stack = json.loads(STACK_FILE.read_text())
+    assert {"vtk", "pyvista", "numpy", "opengl_renderer", "opengl_version"} <= set(stack)
+    ref = np.asarray(__import__("PIL.Image").Image.open(BASELINES / "scene_default.png").convert("RGB"))
+    with pytest.raises(pytest.fail.Exception) as failed:
+        image_baseline("scene_default", 255 - ref)
+    message = str(failed.value)
+    assert f"baselines made with vtk {stack['vtk']}" in message
+    assert stack["opengl_version"] in message and "this run: vtk" in message

@@ -118,6 +118,7 @@ def test_a_platform_without_a_server_is_not_probed():
     assert display_problem({"QT_QPA_PLATFORM": "offscreen"}) is None
 
 
+@pytest.mark.gui
 @pytest.mark.skipif(not os.environ.get("DISPLAY"), reason="needs the X server of pytest-xvfb")
 def test_a_live_display_answers():
     assert display_problem() is None

@@ -35,7 +35,9 @@ def argv_for(command: str, scene: str, out: Path) -> list[str]:
     }[command]
 
 
-ENTRY_POINTS = ["render", "compare", "normals", "transforms", "run", "gui", "paraview"]
+#: (the GUI's needs the X server: marked gui, so the no-OpenGL run leaves it out)
+ENTRY_POINTS = ["render", "compare", "normals", "transforms", "run",
+                pytest.param("gui", marks=pytest.mark.gui), "paraview"]
 
 
 @pytest.mark.parametrize("command", ENTRY_POINTS)

@@ -370,6 +370,7 @@ def test_save_scene_and_autosave_honour_the_umask(tmp_path, monkeypatch):
     assert mode(tmp_path / "s.toml") == 0o600
 
 
+@pytest.mark.gui
 @pytest.mark.skipif(not os.environ.get("DISPLAY"), reason="needs the X server of pytest-xvfb")
 def test_gui_screenshot_goes_through_the_writer(tmp_path):
     (tmp_path / "s.toml").write_text(SCENE)

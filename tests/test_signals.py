@@ -348,6 +348,7 @@ sys.exit(main(["gui", sys.argv[1], "--size", "400x300"]))
 """
 
 
+@pytest.mark.gui
 @pytest.mark.skipif(not os.environ.get("DISPLAY"), reason="needs the X server of pytest-xvfb")
 def test_ctrl_c_in_the_gui_event_loop(tmp_path):
     (tmp_path / "s.toml").write_text(SCENE)
@@ -380,6 +381,7 @@ sys.exit(main(["gui", sys.argv[1], "--size", "400x300"]))
 """
 
 
+@pytest.mark.gui
 @pytest.mark.skipif(not os.environ.get("DISPLAY"), reason="needs the X server of pytest-xvfb")
 def test_sigterm_in_the_gui_keeps_the_unsaved_scene(tmp_path):
     scene = tmp_path / "s.toml"
