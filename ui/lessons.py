@@ -16,6 +16,7 @@ from __future__ import annotations
 from PySide6 import QtCore, QtWidgets
 from vislight_ui import translation
 from vislight_ui.translation import tr
+from vislight_ui.widgets import plain_label, plain_message_box
 
 from vislight.core.errors import VislightError
 from vislight.lessons import Lesson, fill, formula_values, light_at_view_point, load_lessons
@@ -94,7 +95,7 @@ class QtLessonsPanel(QtWidgets.QWidget):
         self.text.setOpenExternalLinks(False)
         self.text.setMinimumHeight(160)
         lay.addWidget(self.text, 3)
-        self.live_title = QtWidgets.QLabel()
+        self.live_title = plain_label()
         self.live_title.setWordWrap(True)
         lay.addWidget(self.live_title)
         self.live = QtWidgets.QLabel()
@@ -109,7 +110,7 @@ class QtLessonsPanel(QtWidgets.QWidget):
         self.task_boxes: list[QtWidgets.QCheckBox] = []
         self.task_labels: list[QtWidgets.QLabel] = []
         bottom = QtWidgets.QHBoxLayout()
-        self.progress = QtWidgets.QLabel()
+        self.progress = plain_label()
         self.reset_button = QtWidgets.QPushButton(tr("Reset the scene"))
         self.reset_button.setToolTip(tr("Bring back the lesson's own scene"))
         self.reset_button.clicked.connect(self.reset)
@@ -337,10 +338,13 @@ def attach(win) -> QtLessonsPanel:
         return panel
 
     def confirm() -> bool:
-        answer = QtWidgets.QMessageBox.question(
-            win, "vislight",
+        box = plain_message_box(
+            win, QtWidgets.QMessageBox.Icon.Question, "vislight",
             tr("Replace the unsaved scene with the lesson's? A copy is kept for recovery."))
-        if answer != QtWidgets.QMessageBox.StandardButton.Yes:
+        buttons = QtWidgets.QMessageBox.StandardButton
+        box.setStandardButtons(buttons.Yes | buttons.No)
+        box.setDefaultButton(buttons.No)
+        if box.exec() != buttons.Yes:
             return False
         win.keep_unsaved()
         return True

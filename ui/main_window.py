@@ -37,7 +37,7 @@ from vislight_ui.split_view import SPLIT_MODES, QtSplitView
 from vislight_ui.translation import tr
 from vislight_ui.view_marks import ViewMarks
 from vislight_ui.viewport import QtViewport
-from vislight_ui.widgets import QtInputManners
+from vislight_ui.widgets import QtInputManners, plain_label, plain_message_box
 
 from vislight.core.errors import VislightError
 from vislight.render.arrows import NormalArrows
@@ -159,7 +159,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         lay = QtWidgets.QVBoxLayout(body)
         lay.setContentsMargins(0, 0, 0, 0)
         lay.setSpacing(0)
-        header = QtWidgets.QLabel("")
+        header = plain_label("")
         header.setObjectName("panel-header")
         header.setStyleSheet("QLabel { font-weight: bold; padding: 2px 6px; }")
         header.hide()
@@ -353,7 +353,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         dock.hide()
 
     def _build_status(self) -> None:
-        self.frame_label = QtWidgets.QLabel("")
+        self.frame_label = plain_label("")
         self.statusBar().addPermanentWidget(self.frame_label)
         self.log_button = QtWidgets.QToolButton()
         self.log_button.setText(button_text(0))
@@ -474,11 +474,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
     # -- files --------------------------------------------------------------------------
     def _ask_unsaved_dialog(self, text: str) -> str:
-        box = QtWidgets.QMessageBox(self)
-        box.setIcon(QtWidgets.QMessageBox.Icon.Warning)
-        box.setWindowTitle(ASK["title"])
-        box.setText(text)
-        box.setInformativeText(ASK["detail"])
+        box = plain_message_box(self, QtWidgets.QMessageBox.Icon.Warning, ASK["title"], text,
+                                ASK["detail"])  # the text names the file: plain text
         b = QtWidgets.QMessageBox.StandardButton
         box.setStandardButtons(b.Save | b.Discard | b.Cancel)
         box.setDefaultButton(b.Save)  # Enter keeps the work
@@ -850,11 +847,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
     def _ask_restore_dialog(self, rec) -> bool:
         text, detail = self.restore_question(rec)
-        box = QtWidgets.QMessageBox(self)
-        box.setIcon(QtWidgets.QMessageBox.Icon.Question)
-        box.setWindowTitle(ASK["restore_title"])
-        box.setText(text)
-        box.setInformativeText(detail)
+        box = plain_message_box(self, QtWidgets.QMessageBox.Icon.Question, ASK["restore_title"],
+                                text, detail)
         yes = box.addButton(ASK["restore_yes"], QtWidgets.QMessageBox.ButtonRole.AcceptRole)
         no = box.addButton(ASK["restore_no"], QtWidgets.QMessageBox.ButtonRole.DestructiveRole)
         box.setDefaultButton(yes)  # Enter keeps the work

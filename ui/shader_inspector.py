@@ -15,6 +15,7 @@ import re
 from PySide6 import QtGui, QtWidgets
 from vislight_ui.panels.base import QtPanel
 from vislight_ui.translation import tr
+from vislight_ui.widgets import plain_label
 
 from vislight.core.errors import ShaderError
 from vislight.core.resources import SHADER_DIR
@@ -66,7 +67,7 @@ class QtShaderInspector(QtPanel):
         row.addWidget(self.apply_button)
         row.addWidget(self.clear_button)
         el.addLayout(row)
-        self.status = QtWidgets.QLabel("")
+        self.status = plain_label("")
         self.status.setWordWrap(True)
         el.addWidget(self.status)
         self.tabs.addTab(editor, tr("Snippet"))

@@ -253,9 +253,38 @@ def set_combo(c: QtWidgets.QComboBox, text: str) -> None:
     set_silently(c, c.setCurrentText, str(text))
 
 
-def mono_label(text: str = "") -> QtWidgets.QLabel:
-    """A selectable label in a fixed-width font (matrices, numbers)."""
+def plain_label(text: str = "") -> QtWidgets.QLabel:
+    """A label that shows its text as text: never rich text, whatever it looks like.
+
+    A QLabel guesses (Qt.AutoText) and renders anything that looks like HTML, so a file
+    name or an object label such as ``<b>x</b><img src=...>`` would become markup. Every
+    label that can show user text (file names, labels, messages, compiler output) is one
+    of these (docs/reliability.md, "user text is data").
+    """
     lab = QtWidgets.QLabel(text)
+    lab.setTextFormat(QtCore.Qt.TextFormat.PlainText)
+    return lab
+
+
+def plain_message_box(parent, icon, title: str, text: str,
+                      detail: str | None = None) -> QtWidgets.QMessageBox:
+    """A QMessageBox whose text and informative text are plain text (see :func:`plain_label`)."""
+    box = QtWidgets.QMessageBox(parent)
+    box.setIcon(icon)
+    box.setWindowTitle(title)
+    box.setTextFormat(QtCore.Qt.TextFormat.PlainText)
+    box.setText(text)
+    if detail is not None:
+        box.setInformativeText(detail)
+    for lab in box.findChildren(QtWidgets.QLabel):  # the informative label has its own format
+        if lab.objectName() in ("qt_msgbox_label", "qt_msgbox_informativelabel"):
+            lab.setTextFormat(QtCore.Qt.TextFormat.PlainText)
+    return box
+
+
+def mono_label(text: str = "") -> QtWidgets.QLabel:
+    """A selectable label in a fixed-width font (matrices, numbers), shown as plain text."""
+    lab = plain_label(text)
     lab.setFont(QtGui.QFontDatabase.systemFont(QtGui.QFontDatabase.SystemFont.FixedFont))
     lab.setTextInteractionFlags(QtCore.Qt.TextInteractionFlag.TextSelectableByMouse)
     return lab

@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-from PySide6 import QtWidgets
 from PySide6.QtCore import QT_TR_NOOP
 from vislight_ui.model_notes import TOOLTIPS, ignored
 from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.translation import tr
-from vislight_ui.widgets import QtColorEdit, QtSliderEdit, combo, set_combo
+from vislight_ui.widgets import QtColorEdit, QtSliderEdit, combo, plain_label, set_combo
 
 from vislight.scene.materials import load_presets
 
@@ -44,7 +43,7 @@ class QtMaterialPanel(QtPanel):
         self.bind_slider(self.shininess, lambda: f"{self.obj_key}.material.shininess")
         f.addRow(tr("shininess n"), self.shininess)
         self.preset.setToolTip(TOOLTIPS["preset"])
-        self.note = QtWidgets.QLabel("")
+        self.note = plain_label("")
         self.note.setWordWrap(True)
         f.addRow(self.note)
         self.refresh()

@@ -10,7 +10,7 @@ from collections import deque
 from PySide6 import QtCore, QtWidgets
 from vislight_ui.panels.base import QtPanel
 from vislight_ui.translation import tr
-from vislight_ui.widgets import mono_label
+from vislight_ui.widgets import mono_label, plain_label
 
 from vislight.core.errors import VislightError
 from vislight.core.regimes import regime_warnings
@@ -36,7 +36,7 @@ class QtMetricsPanel(QtPanel):
         self.numbers = mono_label()
         lay.addWidget(self.numbers)
         lay.addWidget(QtWidgets.QLabel(tr("<b>Known failure regimes</b>")))
-        self.warnings = QtWidgets.QLabel("")
+        self.warnings = plain_label("")
         self.warnings.setWordWrap(True)
         lay.addWidget(self.warnings)
         lay.addWidget(QtWidgets.QLabel(tr("<b>Error against the exact reference</b>")))

@@ -5,7 +5,7 @@ from __future__ import annotations
 from PySide6 import QtWidgets
 from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.translation import tr
-from vislight_ui.widgets import QtSliderEdit, combo, set_combo, set_silently
+from vislight_ui.widgets import QtSliderEdit, combo, plain_label, set_combo, set_silently
 
 WHICH = ("model", "inverse-transpose", "both")
 AT = ("vertices", "faces")
@@ -47,7 +47,7 @@ class QtNormalsPanel(QtPanel):
                                     "installed yet: these settings are saved with the scene)"))
         self.note.setWordWrap(True)
         f.addRow(self.note)
-        self.count = QtWidgets.QLabel("")
+        self.count = plain_label("")
         f.addRow(tr("drawn"), self.count)
         self.refresh()
 

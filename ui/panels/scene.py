@@ -6,7 +6,7 @@ from PySide6 import QtWidgets
 from vislight_ui.model_notes import TOOLTIPS, object_name
 from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.translation import tr
-from vislight_ui.widgets import QtVectorEdit, combo, set_combo, set_silently, spin_box
+from vislight_ui.widgets import QtVectorEdit, combo, plain_label, set_combo, set_silently, spin_box
 
 from vislight.scene.load import scene_to_dict
 from vislight.scene.schema import APEX_MODES, NORMAL_SOURCES, SHAPES
@@ -85,7 +85,7 @@ class QtScenePanel(QtPanel):
         self.resolution.valueChanged.connect(self._on_resolution_change)
         self.auto = QtWidgets.QCheckBox(tr("auto"))
         self.auto.toggled.connect(self._on_auto_change)
-        self.chosen = QtWidgets.QLabel("")
+        self.chosen = plain_label("")
         res_row.addWidget(self.resolution)
         res_row.addWidget(self.auto)
         res_row.addWidget(self.chosen, 1)
@@ -96,7 +96,7 @@ class QtScenePanel(QtPanel):
         self.apex = combo(APEX_MODES)
         self.apex.currentTextChanged.connect(self._on_apex_change)
         f.addRow(tr("cone apex"), self.apex)
-        self.path = QtWidgets.QLabel("")
+        self.path = plain_label("")
         self.path.setWordWrap(True)
         f.addRow(tr("mesh file"), self.path)
         lay.addWidget(box)

@@ -11,7 +11,7 @@ from PySide6.QtCore import QT_TR_NOOP
 from vislight_ui.model_notes import TOOLTIPS, ignored, object_name
 from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.translation import tr
-from vislight_ui.widgets import combo, set_combo, set_silently
+from vislight_ui.widgets import combo, plain_label, set_combo, set_silently
 
 from vislight.scene.schema import INTERPOLATIONS, MODELS, NORMAL_MATRICES, TERMS
 
@@ -48,7 +48,7 @@ class QtShadingPanel(QtPanel):
         self.normal_matrix = combo(NORMAL_MATRICES)
         self.normal_matrix.currentTextChanged.connect(self._on_normal_matrix_change)
         f.addRow(tr("normal matrix"), self.normal_matrix)
-        self.note = QtWidgets.QLabel("")
+        self.note = plain_label("")
         self.note.setWordWrap(True)
         f.addRow(self.note)
         self.clear_button = QtWidgets.QPushButton(tr("Apply to every object (clear overrides)"))

@@ -47,7 +47,7 @@ def save_heatmap(path, render, reference, error, title: str = "", *, inputs=()) 
         ax.set_xticks([])
         ax.set_yticks([])
     if title:
-        fig.suptitle(title, fontsize=9)
+        fig.suptitle(title, fontsize=9, parse_math=False)  # the title names the file: text
     fig.tight_layout()
     from vislight.cli.outputs import image_format
 

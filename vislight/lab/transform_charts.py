@@ -64,7 +64,7 @@ def angle_chart(steps, xlabel: str, title: str, path: Path) -> None:
         ax.set_xlabel(xlabel)
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=8, loc="lower right", bbox_to_anchor=(1.0, 0.08))
-    fig.suptitle(title, fontsize=11)
+    fig.suptitle(title, fontsize=11, parse_math=False)  # it names the file: text, not TeX
     fig.tight_layout()
     _save(fig, path)
     plt.close(fig)
@@ -90,7 +90,7 @@ def image_chart(sweeps: dict, labels: dict, title: str, path: Path) -> None:
         ax.set_title(f"{name}: mean (solid) and 99th percentile (dotted)")
         ax.grid(alpha=0.3, which="both")
     axes[0][0].legend(fontsize=8, loc="center right")
-    fig.suptitle(title, fontsize=11)
+    fig.suptitle(title, fontsize=11, parse_math=False)  # it names the file: text, not TeX
     fig.tight_layout()
     _save(fig, path)
     plt.close(fig)

@@ -1,0 +1,63 @@
+"""User text is data in the GUI: a file name or an object label that looks like HTML shows
+as the characters it is, in every label and dialog (Qt renders anything that looks like
+rich text as HTML in a QLabel or QMessageBox unless told otherwise)."""
+
+from __future__ import annotations
+
+import pytest
+
+pytestmark = pytest.mark.gui
+
+MARK = '<b>B<img src="nope.png">'  # (no slash: it is a file name)
+LABEL = "<i>L</i>&amp;<b>x</b>"
+SCENE = f'''[window]
+size = [320, 240]
+
+[[objects]]
+shape = "sphere"
+resolution = 16
+label = "{LABEL}"
+'''
+
+
+def _labels_showing(win, text):
+    from PySide6 import QtWidgets
+
+    return [lab for lab in win.findChildren(QtWidgets.QLabel) if text in lab.text()]
+
+
+def _rendered_as_text(label) -> bool:
+    from PySide6 import QtCore
+
+    return label.textFormat() == QtCore.Qt.TextFormat.PlainText
+
+
+def test_names_and_labels_that_look_like_html_show_as_text(gui_window, tmp_path, monkeypatch):
+    from PySide6 import QtWidgets
+
+    path = tmp_path / f"{MARK}.toml"
+    path.write_text(SCENE)
+    win = gui_window(path=path, size=(1200, 800), hide=())
+    win.doc.set("objects.0.material.shininess", 55.0)  # unsaved: the dialogs name the file
+    win.render_all()
+    QtWidgets.QApplication.processEvents()
+    shown = _labels_showing(win, "<i>L</i>") + _labels_showing(win, MARK)
+    assert shown, "no label shows the object's label or the file name: nothing was checked"
+    for lab in shown:
+        assert _rendered_as_text(lab), f"{lab.objectName() or lab}: {lab.text()!r} is rich text"
+
+    boxes = []
+
+    def fake_exec(box):
+        boxes.append(box)
+        return QtWidgets.QMessageBox.StandardButton.Cancel
+
+    monkeypatch.setattr(QtWidgets.QMessageBox, "exec", fake_exec)
+    assert win.maybe_save("open another scene") is False  # Cancel keeps the edit
+    win._ask_restore_dialog(type("Rec", (), {"describe": lambda self: f"{MARK} (5 min ago)"})())
+    assert len(boxes) == 2
+    for box in boxes:
+        texts = [lab for lab in box.findChildren(QtWidgets.QLabel) if MARK in lab.text()]
+        assert texts, [lab.text() for lab in box.findChildren(QtWidgets.QLabel)]
+        for lab in texts:
+            assert _rendered_as_text(lab), f"dialog label {lab.text()!r} is rich text"
