@@ -212,3 +212,40 @@ def test_language_is_chosen_by_option_then_locale(qapp):
     assert translation.tr("Try this") == "Pokušaj"
     assert translation.install(qapp, "en") == "en"
     assert translation.tr("Try this") == "Try this"
+
+
+def test_the_save_discard_and_restore_dialogs_speak_croatian(gui_window, monkeypatch):
+    """Every text of the two dialogs that guard the user's work, buttons included (Qt's own
+    Save / Discard / Cancel come from Qt's Croatian translation)."""
+    from PySide6 import QtWidgets
+    from vislight_ui import translation
+
+    app = QtWidgets.QApplication.instance()
+    translation.install(app, "hr")
+    boxes = []
+
+    def fake_exec(box):
+        boxes.append((box.windowTitle(), [lab.text() for lab in box.findChildren(QtWidgets.QLabel)
+                                          if lab.text()],
+                      [b.text() for b in box.buttons()]))
+        return QtWidgets.QMessageBox.StandardButton.Cancel
+
+    monkeypatch.setattr(QtWidgets.QMessageBox, "exec", fake_exec)
+    try:
+        win = gui_window()
+        win.doc.set("objects.0.material.shininess", 55.0)
+        assert win.maybe_save(translation.tr("A new scene")) is False
+        rec = type("Rec", (), {"source": None, "saved_at": 0.0})()
+        win._ask_restore_dialog(rec)
+    finally:
+        translation.install(app, "en")
+    assert len(boxes) == 2
+    (title1, texts1, buttons1), (title2, texts2, buttons2) = boxes
+    assert title1 == "Nespremljene promjene" and title2 == "Vraćanje nespremljenog rada"
+    assert any(t.startswith("Neimenovana scena ima nespremljene promjene.\nNova scena ih")
+               for t in texts1), texts1
+    assert any("Odbijanjem" in t for t in texts2) and any("neimenovana scena" in t for t in texts2)
+    assert set(buttons2) == {"Vrati", "Odbaci kopiju"}
+    english = re.compile(r"\b(the|unsaved|changes|save|discard|cancel|restore|scene|copy)\b", re.I)
+    for text in [title1, *texts1, *buttons1, title2, *texts2, *buttons2]:
+        assert not english.search(text.replace("&", "")), f"English in a Croatian dialog: {text!r}"

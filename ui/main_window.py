@@ -15,6 +15,7 @@ equal to the stored one is no change.
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 from PySide6 import QtCore, QtGui, QtWidgets
@@ -57,19 +58,25 @@ DOCK_NAMES = (QT_TR_NOOP("Scene"), QT_TR_NOOP("Shading"), QT_TR_NOOP("Material")
 LEFT_WIDTH = 360
 
 #: the questions and answers of the "unsaved changes" dialogs (one place, for tr())
+#: the dialogs' texts, marked for lupdate here and translated where they are shown
 ASK = {
-    "title": "Unsaved changes",
-    "unsaved": "{name} has unsaved changes.\n{action} replaces them.",
-    "detail": "Save them first, discard them, or cancel and keep working?",
-    "open": "Opening {path}",
-    "new": "A new scene",
-    "quit": "Quitting vislight",
-    "restore_title": "Restore unsaved work",
-    "restore": "Restore {what}?",
-    "restore_replaces": "It replaces {current} in this window (no file is changed until you "
-                        "save). Declining forgets the kept copy.",
-    "restore_yes": "Restore",
-    "restore_no": "Discard the copy",
+    "title": QT_TR_NOOP("Unsaved changes"),
+    "unsaved": QT_TR_NOOP("{name} has unsaved changes.\n{action} replaces them."),
+    "detail": QT_TR_NOOP("Save them first, discard them, or cancel and keep working?"),
+    "open": QT_TR_NOOP("Opening {path}"),
+    "open_another": QT_TR_NOOP("Opening another scene"),
+    "new": QT_TR_NOOP("A new scene"),
+    "quit": QT_TR_NOOP("Quitting vislight"),
+    "untitled": QT_TR_NOOP("The untitled scene"),
+    "untitled_object": QT_TR_NOOP("the untitled scene"),
+    "restore_title": QT_TR_NOOP("Restore unsaved work"),
+    "restore": QT_TR_NOOP("Restore {what}?"),
+    "restore_replaces": QT_TR_NOOP("It replaces {current} in this window (no file is changed "
+                                   "until you save). Declining forgets the kept copy."),
+    "restore_what": QT_TR_NOOP("unsaved changes to {what} from {when}"),
+    "an_untitled": QT_TR_NOOP("an untitled scene"),
+    "restore_yes": QT_TR_NOOP("Restore"),
+    "restore_no": QT_TR_NOOP("Discard the copy"),
 }
 
 
@@ -474,8 +481,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
     # -- files --------------------------------------------------------------------------
     def _ask_unsaved_dialog(self, text: str) -> str:
-        box = plain_message_box(self, QtWidgets.QMessageBox.Icon.Warning, ASK["title"], text,
-                                ASK["detail"])  # the text names the file: plain text
+        box = plain_message_box(self, QtWidgets.QMessageBox.Icon.Warning, tr(ASK["title"]), text,
+                                tr(ASK["detail"]))  # the text names the file: plain text
         b = QtWidgets.QMessageBox.StandardButton
         box.setStandardButtons(b.Save | b.Discard | b.Cancel)
         box.setDefaultButton(b.Save)  # Enter keeps the work
@@ -484,7 +491,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         return {b.Save: "save", b.Discard: "discard"}.get(b(answer), "cancel")
 
     def _scene_name(self) -> str:
-        return str(self.doc.path) if self.doc.path else "The untitled scene"
+        return str(self.doc.path) if self.doc.path else tr(ASK["untitled"])
 
     def maybe_save(self, action: str) -> bool:
         """Before ``action`` replaces unsaved edits: ask Save / Discard / Cancel.
@@ -493,7 +500,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         """
         if not self.doc.dirty:
             return True
-        answer = self.ask_unsaved(ASK["unsaved"].format(name=self._scene_name(), action=action))
+        answer = self.ask_unsaved(tr(ASK["unsaved"]).format(name=self._scene_name(), action=action))
         if answer == "save":
             return self.save_file()
         if answer == "discard":
@@ -512,7 +519,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         except (VislightError, OSError) as exc:  # a broken file: nothing to ask about
             self.show_error(exc.one_line() if isinstance(exc, VislightError) else str(exc))
             return False
-        if ask and not self.maybe_save(ASK["open"].format(path=path)):
+        if ask and not self.maybe_save(tr(ASK["open"]).format(path=path)):
             return False
         try:
             # the document asks the view first: a file it cannot draw (a missing mesh
@@ -533,7 +540,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         from vislight.core.resources import DEFAULT_SCENE
         from vislight.scene import load_scene
 
-        if ask and not self.maybe_save(ASK["new"]):
+        if ask and not self.maybe_save(tr(ASK["new"])):
             return False
         try:
             self.doc.replace(load_scene(DEFAULT_SCENE), untitled=True)
@@ -608,7 +615,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.new_scene()
 
     def _on_open_click(self) -> None:
-        if not self.maybe_save(ASK["open"].format(path="another scene")):
+        if not self.maybe_save(tr(ASK["open_another"])):
             return
         path, _ = QtWidgets.QFileDialog.getOpenFileName(self, tr("Open a scene"), self.dialog_dir(),
                                                         SCENE_FILTER)
@@ -835,22 +842,29 @@ class QtMainWindow(QtWidgets.QMainWindow):
                 return False  # kept: it may draw on another day (a mesh file back)
             self.doc.dirty = True
             self._update_title()
-            self.statusBar().showMessage(tr("restored {0}").format(rec.describe()), 8000)
+            self.statusBar().showMessage(tr("restored {0}").format(self.describe_recovery(rec)), 8000)
         autosave.discard(rec)
         return restore
 
+    @staticmethod
+    def describe_recovery(rec) -> str:
+        """A recovery copy in the GUI's language: ``unsaved changes to FILE from DATE``."""
+        when = time.strftime("%Y-%m-%d %H:%M", time.localtime(rec.saved_at))
+        what = str(rec.source) if rec.source else tr(ASK["an_untitled"])
+        return tr(ASK["restore_what"]).format(what=what, when=when)
+
     def restore_question(self, rec) -> tuple[str, str]:
         """The restore dialog's question and what it says the restore replaces."""
-        current = str(self.doc.path) if self.doc.path else "the untitled scene"
-        return (ASK["restore"].format(what=rec.describe()),
-                ASK["restore_replaces"].format(current=current))
+        current = str(self.doc.path) if self.doc.path else tr(ASK["untitled_object"])
+        return (tr(ASK["restore"]).format(what=self.describe_recovery(rec)),
+                tr(ASK["restore_replaces"]).format(current=current))
 
     def _ask_restore_dialog(self, rec) -> bool:
         text, detail = self.restore_question(rec)
-        box = plain_message_box(self, QtWidgets.QMessageBox.Icon.Question, ASK["restore_title"],
+        box = plain_message_box(self, QtWidgets.QMessageBox.Icon.Question, tr(ASK["restore_title"]),
                                 text, detail)
-        yes = box.addButton(ASK["restore_yes"], QtWidgets.QMessageBox.ButtonRole.AcceptRole)
-        no = box.addButton(ASK["restore_no"], QtWidgets.QMessageBox.ButtonRole.DestructiveRole)
+        yes = box.addButton(tr(ASK["restore_yes"]), QtWidgets.QMessageBox.ButtonRole.AcceptRole)
+        no = box.addButton(tr(ASK["restore_no"]), QtWidgets.QMessageBox.ButtonRole.DestructiveRole)
         box.setDefaultButton(yes)  # Enter keeps the work
         box.setEscapeButton(yes)
         box.exec()
@@ -861,7 +875,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         if getattr(self, "_shut", False):
             super().closeEvent(event)
             return
-        if self.ask_on_close and not self.maybe_save(ASK["quit"]):
+        if self.ask_on_close and not self.maybe_save(tr(ASK["quit"])):
             event.ignore()
             return
         self.keep_unsaved()  # not asked (the session ends): kept for the next start

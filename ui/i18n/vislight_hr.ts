@@ -2,7 +2,7 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="hr_HR">
 <context>
-    <name></name>
+    <name />
     <message>
         <source>◀ Previous</source>
         <translation>◀ Prethodna</translation>
@@ -32,7 +32,7 @@
         <translation>Vrati scenu</translation>
     </message>
     <message>
-        <source>Bring back the lesson&apos;s own scene</source>
+        <source>Bring back the lesson's own scene</source>
         <translation>Vrati izvornu scenu lekcije</translation>
     </message>
     <message>
@@ -56,7 +56,7 @@
         <translation>U sredini objekta {0} (odaberi točku sondom: Prikaz &gt; Sonda):</translation>
     </message>
     <message>
-        <source>Replace the unsaved scene with the lesson&apos;s? A copy is kept for recovery.</source>
+        <source>Replace the unsaved scene with the lesson's? A copy is kept for recovery.</source>
         <translation>Zamijeniti nespremljenu scenu scenom lekcije? Kopija se čuva za oporavak.</translation>
     </message>
     <message>
@@ -357,7 +357,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
         <translation>ovaj objekt</translation>
     </message>
     <message>
-        <source>edit the scene&apos;s [shading], or the current object&apos;s override</source>
+        <source>edit the scene's [shading], or the current object's override</source>
         <translation type="vanished">uređuj [shading] scene ili vlastitu postavku odabranog objekta</translation>
     </message>
     <message>
@@ -402,7 +402,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>scale</source>
-        <extracomment>rotation sliders: degrees per pixel of a drag (the slider&apos;s width would be ~2.4 deg/px)</extracomment>
+        <extracomment>rotation sliders: degrees per pixel of a drag (the slider's width would be ~2.4 deg/px)</extracomment>
         <translation>skaliranje</translation>
     </message>
     <message>
@@ -487,12 +487,12 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>pick a colour</source>
-        <extracomment>slider positions between the ends of a QtSliderEdit&apos;s range value change per pixel of a mouse drag (None: Qt&apos;s, the slider&apos;s width spans the range)</extracomment>
+        <extracomment>slider positions between the ends of a QtSliderEdit's range value change per pixel of a mouse drag (None: Qt's, the slider's width spans the range)</extracomment>
         <translation>odaberi boju</translation>
     </message>
     <message>
         <source>object {0} ({1})   [{2}]</source>
-        <extracomment>the width of the terms table&apos;s row names (``&quot; Is ks (r.v)^n&quot;``)</extracomment>
+        <extracomment>the width of the terms table's row names (``" Is ks (r.v)^n"``)</extracomment>
         <translation>objekt {0} ({1})   [{2}]</translation>
     </message>
     <message>
@@ -500,7 +500,7 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
         <translation>sjajnost n = {0}</translation>
     </message>
     <message>
-        <source>(Gouraud: lit at the triangle&apos;s vertices,
+        <source>(Gouraud: lit at the triangle's vertices,
 the colours interpolated)</source>
         <translation>(Gouraud: osvijetljeni vrhovi trokuta,
 boje interpolirane)</translation>
@@ -550,11 +550,11 @@ boje interpolirane)</translation>
         <translation>(nijedno svjetlo nije uključeno)</translation>
     </message>
     <message>
-        <source>(Gouraud: lit at the triangle&apos;s vertices, the colours interpolated)</source>
+        <source>(Gouraud: lit at the triangle's vertices, the colours interpolated)</source>
         <translation type="vanished">(Gouraud: osvijetljeni vrhovi trokuta, boje interpolirane)</translation>
     </message>
     <message>
-        <source>in the pane &quot;{0}&quot;</source>
+        <source>in the pane "{0}"</source>
         <translation>u oknu „{0}“</translation>
     </message>
     <message>
@@ -610,7 +610,7 @@ boje interpolirane)</translation>
         <translation>reflektor svijetli samo unutar ovog kuta oko svog smjera</translation>
     </message>
     <message>
-        <source>a spot light&apos;s fall-off towards its cutoff: (spot direction . -l)^e</source>
+        <source>a spot light's fall-off towards its cutoff: (spot direction . -l)^e</source>
         <translation>slabljenje reflektora prema rubu: (smjer reflektora . -l)^e</translation>
     </message>
     <message>
@@ -639,7 +639,7 @@ boje interpolirane)</translation>
         <translation>lijevi klik na objekt pokazuje n, l, r, v u toj točki i članove od I = Ia ka + Id kd (n.l) + Is ks (r.v)^n</translation>
     </message>
     <message>
-        <source>point: l points from the surface to the light&apos;s position; directional: l is the same everywhere</source>
+        <source>point: l points from the surface to the light's position; directional: l is the same everywhere</source>
         <translation>point: l pokazuje od plohe prema položaju izvora; directional: l je svugdje isti</translation>
     </message>
     <message>
@@ -675,7 +675,7 @@ boje interpolirane)</translation>
         <translation>difuzni član Id kd (n.l)</translation>
     </message>
     <message>
-        <source>Id: the light&apos;s diffuse intensity, in Id kd (n.l)</source>
+        <source>Id: the light's diffuse intensity, in Id kd (n.l)</source>
         <translation>Id: difuzni intenzitet izvora, u Id kd (n.l)</translation>
     </message>
     <message>
@@ -724,7 +724,7 @@ boje interpolirane)</translation>
         <translation>Spremi scenu</translation>
     </message>
     <message>
-        <source>the shape&apos;s radius</source>
+        <source>the shape's radius</source>
         <translation>polumjer oblika</translation>
     </message>
     <message>
@@ -776,7 +776,7 @@ boje interpolirane)</translation>
         <translation>Prečaci tipkovnice</translation>
     </message>
     <message>
-        <source>the lecture model uses 0.5 kd, not the light&apos;s colour</source>
+        <source>the lecture model uses 0.5 kd, not the light's colour</source>
         <translation>model iz predavanja koristi 0,5 kd, a ne boju svjetla</translation>
     </message>
     <message>
@@ -844,7 +844,7 @@ boje interpolirane)</translation>
         <translation>&amp;Uređivanje</translation>
     </message>
     <message>
-        <source>remove the objects&apos; own shading settings, so the scene&apos;s [shading] applies to all of them</source>
+        <source>remove the objects' own shading settings, so the scene's [shading] applies to all of them</source>
         <translation>ukloni vlastite postavke sjenčanja objekata, tako da [shading] scene vrijedi za sve</translation>
     </message>
     <message>
@@ -869,7 +869,7 @@ boje interpolirane)</translation>
         <translation>Phong (fragment)</translation>
     </message>
     <message>
-        <source>lecture&apos;s shaders</source>
+        <source>lecture's shaders</source>
         <translation>programi iz predavanja</translation>
     </message>
     <message>
@@ -893,7 +893,7 @@ boje interpolirane)</translation>
         <translation>dio matrice modela M koji skalira</translation>
     </message>
     <message>
-        <source>phong: (r.v)^n; blinn-phong: (n.h)^n; lambert: no specular term; lecture: the lecture&apos;s formula as written (n = 8, no ambient term)</source>
+        <source>phong: (r.v)^n; blinn-phong: (n.h)^n; lambert: no specular term; lecture: the lecture's formula as written (n = 8, no ambient term)</source>
         <translation>phong: (r.v)^n; blinn-phong: (n.h)^n; lambert: bez zrcalnog člana; lecture: formula iz predavanja kako je napisana (n = 8, bez okolnog člana)</translation>
     </message>
     <message>
@@ -905,7 +905,7 @@ boje interpolirane)</translation>
         <translation>strelice: n bijela, l žuta, r cijan, v magenta</translation>
     </message>
     <message>
-        <source>all objects: the scene&apos;s [shading]; this object: the selected object&apos;s override (objects that override a field keep their own value)</source>
+        <source>all objects: the scene's [shading]; this object: the selected object's override (objects that override a field keep their own value)</source>
         <translation>svi objekti: [shading] scene; ovaj objekt: vlastita postavka odabranog objekta (objekti koji zadaju neko polje zadržavaju svoju vrijednost)</translation>
     </message>
     <message>
@@ -941,7 +941,7 @@ boje interpolirane)</translation>
         <translation>Izvezi &amp;prikaz kao PNG...</translation>
     </message>
     <message>
-        <source>kd: the material&apos;s diffuse coefficient (per RGB channel), in Id kd (n.l)</source>
+        <source>kd: the material's diffuse coefficient (per RGB channel), in Id kd (n.l)</source>
         <translation>kd: koeficijent difuzne refleksije materijala (po RGB kanalu), u Id kd (n.l)</translation>
     </message>
     <message>
@@ -997,7 +997,7 @@ boje interpolirane)</translation>
         <translation type="vanished">Podijeljeni prikaz</translation>
     </message>
     <message>
-        <source>the point light&apos;s position (l = unit(light - p))</source>
+        <source>the point light's position (l = unit(light - p))</source>
         <translation>položaj točkastog izvora (l = unit(izvor - p))</translation>
     </message>
     <message>
@@ -1013,7 +1013,7 @@ boje interpolirane)</translation>
         <translation>Poruke</translation>
     </message>
     <message>
-        <source>editing {0}&apos;s own shading</source>
+        <source>editing {0}'s own shading</source>
         <translation>uređuju se vlastite postavke sjenčanja objekta {0}</translation>
     </message>
     <message>
@@ -1029,8 +1029,75 @@ boje interpolirane)</translation>
         <translation>Program za sjenčanje</translation>
     </message>
     <message>
+        <source>Unsaved changes</source>
+        <extracomment>the left column's width at a first start (the Light panel's rows need about 352 px) the questions and answers of the "unsaved changes" dialogs (one place, for tr()) the dialogs' texts, marked for lupdate here and translated where they are shown</extracomment>
+        <translation>Nespremljene promjene</translation>
+    </message>
+    <message>
+        <source>{name} has unsaved changes.
+{action} replaces them.</source>
+        <translation>{name} ima nespremljene promjene.
+{action} ih zamjenjuje.</translation>
+    </message>
+    <message>
+        <source>Save them first, discard them, or cancel and keep working?</source>
+        <translation>Spremiti ih najprije, odbaciti ih ili odustati i nastaviti s radom?</translation>
+    </message>
+    <message>
+        <source>Opening {path}</source>
+        <translation>Otvaranje datoteke {path}</translation>
+    </message>
+    <message>
+        <source>Opening another scene</source>
+        <translation>Otvaranje druge scene</translation>
+    </message>
+    <message>
+        <source>A new scene</source>
+        <translation>Nova scena</translation>
+    </message>
+    <message>
+        <source>Quitting vislight</source>
+        <translation>Izlazak iz programa vislight</translation>
+    </message>
+    <message>
+        <source>The untitled scene</source>
+        <translation>Neimenovana scena</translation>
+    </message>
+    <message>
+        <source>the untitled scene</source>
+        <translation>neimenovanu scenu</translation>
+    </message>
+    <message>
+        <source>Restore unsaved work</source>
+        <translation>Vraćanje nespremljenog rada</translation>
+    </message>
+    <message>
+        <source>Restore {what}?</source>
+        <translation>Vratiti {what}?</translation>
+    </message>
+    <message>
+        <source>It replaces {current} in this window (no file is changed until you save). Declining forgets the kept copy.</source>
+        <translation>Zamjenjuje {current} u ovom prozoru (nijedna se datoteka ne mijenja dok ne spremite). Odbijanjem se spremljena kopija zaboravlja.</translation>
+    </message>
+    <message>
+        <source>unsaved changes to {what} from {when}</source>
+        <translation>nespremljene promjene ({what}, {when})</translation>
+    </message>
+    <message>
+        <source>an untitled scene</source>
+        <translation>neimenovana scena</translation>
+    </message>
+    <message>
+        <source>Restore</source>
+        <translation>Vrati</translation>
+    </message>
+    <message>
+        <source>Discard the copy</source>
+        <translation>Odbaci kopiju</translation>
+    </message>
+    <message>
         <source>Lobe</source>
-        <extracomment>the left column&apos;s width at a first start (the Light panel&apos;s rows need about 352 px) the questions and answers of the &quot;unsaved changes&quot; dialogs (one place, for tr()) ``ask_unsaved(text) -&gt; &quot;save&quot; | &quot;discard&quot; | &quot;cancel&quot;`` (a dialog by default)</extracomment>
+        <extracomment>``ask_unsaved(text) -&gt; "save" | "discard" | "cancel"`` (a dialog by default)</extracomment>
         <translation>Lobe</translation>
     </message>
     <message>
@@ -1054,11 +1121,11 @@ boje interpolirane)</translation>
         <translation type="vanished">Vratiti {0}?</translation>
     </message>
     <message>
-        <source>ks: the material&apos;s specular coefficient (per RGB channel), in Is ks (r.v)^n</source>
+        <source>ks: the material's specular coefficient (per RGB channel), in Is ks (r.v)^n</source>
         <translation>ks: koeficijent zrcalne refleksije materijala (po RGB kanalu), u Is ks (r.v)^n</translation>
     </message>
     <message>
-        <source>Is: the light&apos;s specular intensity, in Is ks (r.v)^n</source>
+        <source>Is: the light's specular intensity, in Is ks (r.v)^n</source>
         <translation>Is: zrcalni intenzitet izvora, u Is ks (r.v)^n</translation>
     </message>
     <message>
@@ -1088,11 +1155,11 @@ boje interpolirane)</translation>
     </message>
     <message>
         <source>Scene</source>
-        <extracomment>the docks&apos; names (keys of ``QtMainWindow.docks``), shown through tr()</extracomment>
+        <extracomment>the docks' names (keys of ``QtMainWindow.docks``), shown through tr()</extracomment>
         <translation>Scena</translation>
     </message>
     <message>
-        <source>analytic: exact normals of the shape; computed: averaged from the faces; file: the mesh file&apos;s own</source>
+        <source>analytic: exact normals of the shape; computed: averaged from the faces; file: the mesh file's own</source>
         <translation>analytic: točne normale oblika; computed: usrednjene iz trokuta; file: normale iz datoteke mreže</translation>
     </message>
     <message>
@@ -1110,8 +1177,8 @@ Naše GLSL osvjetljavanje u VTK-u, točne referentne slike, normale i transforma
         <translation>ne mogu sačuvati kopiju za oporavak: {0}</translation>
     </message>
     <message>
-        <source>ka: the material&apos;s ambient coefficient (per RGB channel), in Ia ka</source>
-        <extracomment>control -&gt; tooltip naming its symbol in the lecture&apos;s equation</extracomment>
+        <source>ka: the material's ambient coefficient (per RGB channel), in Ia ka</source>
+        <extracomment>control -&gt; tooltip naming its symbol in the lecture's equation</extracomment>
         <translation>ka: koeficijent okolne svjetlosti materijala (po RGB kanalu), u Ia ka</translation>
     </message>
     <message>
