@@ -41,9 +41,25 @@ def wait_for(test, timeout: float = 60.0, step: float = 0.002) -> None:
         time.sleep(step)
 
 
+def as_from_a_terminal() -> None:
+    """In the child, before exec: Ctrl-C and SIGTERM at their defaults, as a terminal gives
+    them. A suite started from a script's background job (``cmd &``, nohup) inherits an
+    ignored SIGINT, which the command rightly keeps ignored (see
+    test_an_ignored_sigint_stays_ignored): without this every Ctrl-C test failed there."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
 def start(args, cwd, **kwargs) -> subprocess.Popen:
     return subprocess.Popen([str(a) for a in args], cwd=cwd, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, **kwargs)
+                            stderr=subprocess.PIPE, text=True, preexec_fn=as_from_a_terminal,
+                            **kwargs)
+
+
+def run(args, **kwargs) -> subprocess.CompletedProcess:
+    """``subprocess.run`` with the signals of a terminal (see :func:`as_from_a_terminal`)."""
+    return subprocess.run([str(a) for a in args], capture_output=True, text=True,
+                          preexec_fn=as_from_a_terminal, **kwargs)
 
 
 def finish(proc: subprocess.Popen, sig, timeout: float = 60.0) -> tuple[int, str]:
@@ -226,8 +242,7 @@ def test_nothing_is_imported_before_the_handler_but_its_own_module(tmp_path, com
     (tmp_path / "site" / "sitecustomize.py").write_text(IMPORTS_BEFORE_HANDLER)
     log = tmp_path / "imports.log"
     env = {**os.environ, "PYTHONPATH": str(tmp_path / "site"), "IMPORTS_LOG": str(log)}
-    r = subprocess.run([str(a) for a in COMMANDS[command]] + ["--version"], cwd=tmp_path,
-                       env=env, capture_output=True, text=True, timeout=120)
+    r = run([*COMMANDS[command], "--version"], cwd=tmp_path, env=env, timeout=120)
     assert r.returncode == 0 and "vislight" in r.stdout, r.stderr
     assert log.exists(), r.stderr + r.stdout
     handler, *imported = log.read_text().splitlines()
@@ -247,7 +262,7 @@ def test_import_vislight_installs_no_handler():
             "print(signal.getsignal(signal.SIGINT) is signal.default_int_handler,"
             " signal.getsignal(signal.SIGTERM) is signal.SIG_DFL)")
     for args in (["-c", code], ["-m", "vislight_ui.__init__"]):
-        r = subprocess.run([sys.executable, *args], capture_output=True, text=True, timeout=120)
+        r = run([sys.executable, *args], timeout=120)
         assert r.returncode == 0, r.stderr
         if args[0] == "-c":
             assert r.stdout.split() == ["True", "True"], r.stdout
@@ -270,13 +285,11 @@ print("survived")
 
 @pytest.mark.render
 def test_ctrl_c_inside_a_vtk_observer_callback(tmp_path):
-    r = subprocess.run([sys.executable, "-c", VTK_CALLBACK, "ours"], capture_output=True,
-                       text=True, timeout=120)
+    r = run([sys.executable, "-c", VTK_CALLBACK, "ours"], timeout=120)
     assert (r.returncode, r.stderr, r.stdout) == (130, "interrupted\n", "")
     # without the handler, the same Ctrl-C leaves through VTK's wrapper (the bug this fixes;
     # VTK 9.7: "Caught a Ctrl-C within python, exiting program.", exit 1, no cleanup)
-    r = subprocess.run([sys.executable, "-c", VTK_CALLBACK, "python"], capture_output=True,
-                       text=True, timeout=120)
+    r = run([sys.executable, "-c", VTK_CALLBACK, "python"], timeout=120)
     assert r.returncode != 130 and "survived" not in r.stdout, r.stderr
 
 
@@ -387,9 +400,8 @@ def test_sigterm_in_the_gui_keeps_the_unsaved_scene(tmp_path):
     scene = tmp_path / "s.toml"
     scene.write_text(SCENE)
     rec = tmp_path / "rec"
-    r = subprocess.run([sys.executable, "-c", GUI_EDIT_THEN_SIGNAL, scene], cwd=tmp_path,
-                       capture_output=True, text=True, timeout=120,
-                       env={**os.environ, "VISLIGHT_RECOVERY_DIR": str(rec)})
+    r = run([sys.executable, "-c", GUI_EDIT_THEN_SIGNAL, scene], cwd=tmp_path, timeout=120,
+            env={**os.environ, "VISLIGHT_RECOVERY_DIR": str(rec)})
     assert (r.returncode, r.stderr.splitlines()[-1:]) == (143, ["interrupted (SIGTERM)"]), r.stderr
     kept = list(rec.glob("*.toml"))
     assert len(kept) == 1 and "0.75" in kept[0].read_text(), kept
@@ -404,7 +416,7 @@ def test_a_ctrl_c_python_printed_at_start_up_and_went_on_from_still_ends_the_com
             "sys.last_value = KeyboardInterrupt()  # as PyErr_Print leaves it\n"
             "import vislight_ui\n"
             "print('went on')\n")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    r = run([sys.executable, "-c", code], timeout=60)
     assert (r.returncode, r.stderr, r.stdout) == (130, "interrupted\n", "")
 
 
@@ -417,9 +429,32 @@ def test_a_keyboardinterrupt_that_escapes_is_one_line_too():
             "signal.signal(signal.SIGINT, signal.default_int_handler)\n"
             "import os; os.kill(os.getpid(), signal.SIGINT)\n"
             "import time; time.sleep(5)\n")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    r = run([sys.executable, "-c", code], timeout=60)
     assert (r.returncode, r.stderr) == (130, "interrupted\n")
     # and a program that only imports vislight_ui keeps Python's traceback and exit
-    r = subprocess.run([sys.executable, "-c", code.replace("/usr/bin/vislight", "other")],
-                       capture_output=True, text=True, timeout=60)
+    r = run([sys.executable, "-c", code.replace("/usr/bin/vislight", "other")], timeout=60)
     assert r.returncode != 130 and "AssertionError" in r.stderr
+
+
+def test_an_ignored_sigint_stays_ignored(tmp_path):
+    """Started with Ctrl-C ignored (nohup, a background job of a script), the command keeps
+    it ignored, as Python does, and still ends cleanly on SIGTERM."""
+    (tmp_path / "s.toml").write_text(SCENE)
+
+    def ignored_sigint():
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+    code = ("import signal, sys; sys.argv[0] = '/usr/bin/vislight'\n"
+            "import vislight_ui\n"
+            "print(signal.getsignal(signal.SIGINT) is signal.SIG_IGN,"
+            " signal.getsignal(signal.SIGTERM).__module__, flush=True)\n"
+            "import time; time.sleep(60)\n")
+    proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, preexec_fn=ignored_sigint)
+    assert proc.stdout.readline().split() == ["True", "vislight.core.interrupt"]
+    proc.send_signal(signal.SIGINT)
+    time.sleep(0.3)
+    assert proc.poll() is None, "an ignored Ctrl-C ended it"
+    rc, err = finish(proc, signal.SIGTERM)
+    assert (rc, err) == CODES[signal.SIGTERM]
