@@ -195,3 +195,23 @@ def test_transform_edit_updates_arrows_and_errors(render):
     assert ov.selections == before + 3
     assert np.nanmax(ov.error_deg(0, "model")) < 1e-6 and ov.vmax == 1.0  # a sphere again
     assert sum(1 for k in ov._errors if k[0] == 0) == 1
+
+
+@pytest.mark.parametrize("key, value", [
+    ("lights.0.position", [1.0, 2.0, 3.0]), ("lights.0.diffuse", [0.5, 0.5, 0.5]),
+    ("lighting.global_ambient", [0.1, 0.1, 0.1]), ("shading.model", "blinn-phong"),
+    ("objects.0.material.shininess", 70.0), ("camera.view_angle", 35.0),
+])
+def test_edits_that_move_no_vertex_leave_the_arrows_alone(render, key, value):
+    """A light drag (``lights.N.*``, as the GUI writes it), a material, shading or camera
+    edit neither re-selects nor rebuilds the arrows (they were rebuilt on every light edit)."""
+    _img, view = render(ellipsoid(which="both", density=14))
+    ov = NormalArrows.of(view)
+    synced = []
+    ov._sync = lambda: synced.append(1)
+    view.set_scene(apply_override(view.scene, key, value), key)
+    assert synced == [], f"{key}: the arrows were rebuilt"
+    # control: a transform edit moves the vertices, and the arrows follow
+    key = "objects.0.transform.scale"
+    view.set_scene(apply_override(view.scene, key, [1.0, 2.0, 3.0]), key)
+    assert synced == [1]

@@ -54,7 +54,7 @@ def test_names_and_labels_that_look_like_html_show_as_text(gui_window, tmp_path,
 
     monkeypatch.setattr(QtWidgets.QMessageBox, "exec", fake_exec)
     assert win.maybe_save("open another scene") is False  # Cancel keeps the edit
-    win._ask_restore_dialog(type("Rec", (), {"describe": lambda self: f"{MARK} (5 min ago)"})())
+    win._ask_restore_dialog(type("Rec", (), {"source": path, "saved_at": 0.0})())
     assert len(boxes) == 2
     for box in boxes:
         texts = [lab for lab in box.findChildren(QtWidgets.QLabel) if MARK in lab.text()]

@@ -20,6 +20,7 @@ from vislight_ui.widgets import plain_label, plain_message_box
 
 from vislight.core.errors import VislightError
 from vislight.lessons import Lesson, fill, formula_values, light_at_view_point, load_lessons
+from vislight.scene.changes import Change
 
 DONE_KEY = "lessons/done"
 CURRENT_KEY = "lessons/current"
@@ -290,7 +291,7 @@ class QtLessonsPanel(QtWidgets.QWidget):
 
     # -- following the document -----------------------------------------------------------
     def _on_doc_change(self, key: str) -> None:
-        if not key and not self._replacing:
+        if Change(key).whole_scene and not self._replacing:
             self._ours = False  # another scene was opened
         self._timer.start()
 

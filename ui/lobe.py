@@ -17,6 +17,7 @@ from vislight_ui.translation import tr
 
 from vislight.core.lighting import LECTURE_SHININESS
 from vislight.core.regimes import highlight_width_deg
+from vislight.scene.changes import Kind
 
 #: exponents drawn in grey for comparison
 REFERENCE_EXPONENTS = (1, 2, 8, 32, 128)
@@ -44,13 +45,7 @@ class QtLobePlot(QtPanel):
     """cos^n for the current object's shininess beside a few others."""
 
     title = "Specular lobe"
-    watches = ("objects",)
-
-    def wants(self, key: str) -> bool:
-        """Material and shading edits, and whole objects."""
-        parts = key.split(".")
-        return not key or parts[0] == "shading" or (parts[0] == "objects" and (
-            len(parts) < 3 or parts[2] in ("material", "shading")))
+    kinds = frozenset({Kind.MATERIAL, Kind.SHADING, Kind.OBJECT_SHADING})
 
     def __init__(self, doc, selection, parent=None):
         super().__init__(doc, selection, parent)

@@ -44,7 +44,7 @@ from vislight.core.errors import VislightError
 from vislight.render.arrows import NormalArrows
 from vislight.render.preflight import load_checked
 from vislight.scene import SceneDocument, autosave
-from vislight.scene.document import Change
+from vislight.scene.changes import Change, Kind
 
 SCENE_FILTER = "Scenes (*.toml);;All files (*)"
 PNG_FILTER = "PNG images (*.png)"
@@ -379,7 +379,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
     # -- model -> views -----------------------------------------------------------------
     def _on_doc_change(self, key: str) -> None:
-        change = key if isinstance(key, Change) else Change(key)
+        change = Change(key)
         # the document checked that the view can draw it: this does not fail (and does
         # not draw twice)
         ok = self.viewport.set_scene(self.doc.scene, key, self.doc.base_dir)
@@ -387,12 +387,12 @@ class QtMainWindow(QtWidgets.QMainWindow):
             self.split.set_scene(self.doc.scene, key, self.doc.base_dir)
         if change.whole_scene:
             self._home_camera = self.doc.get("camera")
-        if change.whole_scene or change.section in ("light", "lights") or change.camera:
+        if change.kind in (Kind.SCENE, Kind.LIGHTS, Kind.CAMERA):
             # the spot cones reach to the document's focal point
             self.light_handles.place(self.doc.scene.lights)
-        if ok and not key:
+        if ok and change.whole_scene:
             self.selection.set(min(self.selection.index, len(self.doc.scene.objects) - 1))
-        if not key or key.startswith("objects"):
+        if change.whole_scene or change.kind is Kind.OBJECTS or change.index is not None:
             self._update_dock_titles()
             self.marks.select(self._selected())
         self._update_title()

@@ -33,7 +33,7 @@ from vtkmodules.vtkCommonCore import vtkCommand
 from vislight.core.lighting import LightingParams, light_vectors, reflect, shade, two_sided
 from vislight.core.transforms import normal_matrix, transform_points, unit
 from vislight.render.pick import pick_surface
-from vislight.scene.document import Change
+from vislight.scene.changes import Change
 
 ARROW_COLORS = {"n": (1.0, 1.0, 1.0), "l": (1.0, 0.85, 0.2), "r": (0.3, 0.9, 1.0),
                 "v": (1.0, 0.4, 1.0)}

@@ -22,6 +22,7 @@ from vislight.core.errors import VislightError
 from vislight.lab.autores import auto_resolutions
 from vislight.lab.lod import TRIANGLE_BUDGET, PreviewLOD
 from vislight.render.scene_view import SceneView, read_pixels
+from vislight.scene.changes import Change
 
 #: how long after the last edit "auto" resolutions are re-chosen (ms)
 AUTO_PAUSE_MS = 500
@@ -159,15 +160,16 @@ class QtViewport(QtWidgets.QWidget):
     def _show(self, scene, key: str, base_dir) -> None:
         if base_dir is not None:
             self.view.base_dir = base_dir
+        change = Change(key)
         cam = self.view.renderer.GetActiveCamera()
-        keep = bool(key) and not key.startswith("camera")  # an edit, not a new scene
+        keep = not change.whole_scene and not change.camera  # an edit, not a new scene
         pose = (cam.GetPosition(), cam.GetFocalPoint(), cam.GetViewUp())
         shown = self.variant(scene)
-        if not key:  # a new scene: the old choices are not its choices
+        if change.whole_scene:  # a new scene: the old choices are not its choices
             self.view.resolutions.clear()
         # objects drawn for the first time need their "auto" chosen now (the others
         # keep the resolution drawn until the edits pause: see _on_auto_pause)
-        drawn = {oa.index for oa in self.view.objects} if key else set()
+        drawn = set() if change.whole_scene else {oa.index for oa in self.view.objects}
         new = [i for i in range(len(shown.objects))
                if i not in drawn and i not in self.view.resolutions]
         self.view.resolutions.update(auto_resolutions(shown, new))

@@ -8,6 +8,7 @@ from PySide6 import QtCore, QtWidgets
 
 from vislight.core.errors import VislightError
 from vislight.scene import SceneDocument
+from vislight.scene.changes import Change, Kind
 
 
 class QtSelection(QtCore.QObject):
@@ -30,7 +31,8 @@ class QtPanel(QtWidgets.QWidget):
     """A panel: builds its widgets, edits ``doc`` and refreshes when the model changes.
 
     Subclasses implement :meth:`refresh` (model -> widgets, with signals blocked) and list the
-    key prefixes they show in ``watches``; ``""`` (a new scene) always refreshes.
+    :class:`~vislight.scene.Kind` s of change they show in ``kinds``; a new scene, objects
+    added or removed, and a change of no known kind always refresh.
 
     Signals
     -------
@@ -40,7 +42,9 @@ class QtPanel(QtWidgets.QWidget):
 
     error = QtCore.Signal(str)
     title = "Panel"
-    watches: tuple[str, ...] = ()
+    kinds: frozenset[Kind] = frozenset()
+    #: the changes every panel follows
+    ALWAYS = frozenset({Kind.SCENE, Kind.OBJECTS, Kind.OTHER})
 
     def __init__(self, doc: SceneDocument, selection: QtSelection, parent=None):
         super().__init__(parent)
@@ -56,8 +60,13 @@ class QtPanel(QtWidgets.QWidget):
             self.refresh()
 
     def wants(self, key: str) -> bool:
-        """Whether a change of ``key`` can change what the panel shows."""
-        return not key or any(key.startswith(w) for w in self.watches)
+        """Whether a change can change what the panel shows.
+
+        ``key``: a :class:`~vislight.scene.Change` (or a key); its kind decides, never the
+        key string.
+        """
+        kind = Change(key).kind
+        return kind in self.ALWAYS or kind in self.kinds
 
     def detach(self) -> None:
         """Stop following the document (before the panel is destroyed)."""

@@ -19,6 +19,7 @@ from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.translation import tr
 from vislight_ui.widgets import QtColorEdit, QtVectorEdit, combo, set_combo, set_silently
 
+from vislight.scene.changes import OF_AN_OBJECT, Kind
 from vislight.scene.schema import LIGHT_TYPES, MAX_LIGHTS, Light
 
 TWO_SIDED = ("auto", QT_TR_NOOP("on"), QT_TR_NOOP("off"))  # shown through tr()
@@ -40,7 +41,7 @@ class QtLightPanel(QtPanel):
     """The scene's lights and light model."""
 
     title = "Light"
-    watches = ("light", "lighting", "shading", "objects")
+    kinds = frozenset({Kind.LIGHTS, Kind.LIGHTING, Kind.SHADING}) | OF_AN_OBJECT
 
     def __init__(self, doc, selection, parent=None):
         super().__init__(doc, selection, parent)

@@ -8,6 +8,7 @@ from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.translation import tr
 from vislight_ui.widgets import QtColorEdit, QtSliderEdit, combo, plain_label, set_combo
 
+from vislight.scene.changes import Kind
 from vislight.scene.materials import load_presets
 
 CUSTOM = QT_TR_NOOP("(custom)")  # shown through tr()
@@ -17,13 +18,7 @@ class QtMaterialPanel(QtPanel):
     """The current object's material."""
 
     title = "Material"
-    watches = ("objects",)
-
-    def wants(self, key: str) -> bool:
-        """Material edits, and whole objects (add, remove, open)."""
-        parts = key.split(".")
-        return not key or parts[0] == "shading" or (parts[0] == "objects" and (
-            len(parts) < 3 or parts[2] in ("material", "shading")))
+    kinds = frozenset({Kind.MATERIAL, Kind.SHADING, Kind.OBJECT_SHADING})
 
     def __init__(self, doc, selection, parent=None):
         super().__init__(doc, selection, parent)

@@ -14,6 +14,7 @@ from vislight_ui.widgets import mono_label, plain_label
 
 from vislight.core.errors import VislightError
 from vislight.core.regimes import regime_warnings
+from vislight.scene.changes import Kind
 from vislight.scene.document import same_view
 
 #: the largest view (pixels) for which the error is recomputed after every change
@@ -24,7 +25,7 @@ class QtMetricsPanel(QtPanel):
     """Numbers about the current frame and scene."""
 
     title = "Metrics"
-    watches = ("",)  # every change
+    kinds = frozenset(Kind)  # every change
 
     def __init__(self, doc, selection, viewport, parent=None):
         super().__init__(doc, selection, parent)

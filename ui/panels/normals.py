@@ -7,6 +7,8 @@ from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.translation import tr
 from vislight_ui.widgets import QtSliderEdit, combo, plain_label, set_combo, set_silently
 
+from vislight.scene.changes import Kind
+
 WHICH = ("model", "inverse-transpose", "both")
 AT = ("vertices", "faces")
 
@@ -15,7 +17,7 @@ class QtNormalsPanel(QtPanel):
     """The scene's ``[arrows]`` table (drawn by the arrows overlay when it is available)."""
 
     title = "Normals"
-    watches = ("arrows",)
+    kinds = frozenset({Kind.ARROWS})
 
     def __init__(self, doc, selection, available: bool = True, parent=None):
         super().__init__(doc, selection, parent)

@@ -8,6 +8,7 @@ from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.translation import tr
 from vislight_ui.widgets import QtVectorEdit, combo, plain_label, set_combo, set_silently, spin_box
 
+from vislight.scene.changes import Kind
 from vislight.scene.load import scene_to_dict
 from vislight.scene.schema import APEX_MODES, NORMAL_SOURCES, SHAPES
 
@@ -22,13 +23,7 @@ class QtScenePanel(QtPanel):
     """
 
     title = "Scene"
-    watches = ("objects",)
-
-    def wants(self, key: str) -> bool:
-        """Object edits other than material, transform and shading."""
-        parts = key.split(".")
-        return not key or (parts[0] == "objects" and (
-            len(parts) < 3 or parts[2] not in ("material", "transform", "shading")))
+    kinds = frozenset({Kind.GEOMETRY, Kind.VISIBILITY, Kind.LABEL})
 
     def __init__(self, doc, selection, resolution_of=None, parent=None):
         super().__init__(doc, selection, parent)

@@ -13,6 +13,7 @@ from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.translation import tr
 from vislight_ui.widgets import combo, plain_label, set_combo, set_silently
 
+from vislight.scene.changes import OF_AN_OBJECT, Kind
 from vislight.scene.schema import INTERPOLATIONS, MODELS, NORMAL_MATRICES, TERMS
 
 SCOPES = (QT_TR_NOOP("all objects"), QT_TR_NOOP("this object"))  # shown through tr()
@@ -22,7 +23,7 @@ class QtShadingPanel(QtPanel):
     """Model, interpolation, terms on/off and normal matrix."""
 
     title = "Shading"
-    watches = ("shading", "objects")
+    kinds = frozenset({Kind.SHADING}) | OF_AN_OBJECT
 
     def __init__(self, doc, selection, parent=None):
         super().__init__(doc, selection, parent)

@@ -15,6 +15,7 @@ from vislight_ui.translation import tr
 from vislight_ui.widgets import QtSliderEdit, QtVectorEdit, mono_label
 
 from vislight.core.transforms import analyze, normal_matrix, object_matrix
+from vislight.scene.changes import Kind
 
 
 def max_angle_errors(mesh, world: np.ndarray, obj=None) -> dict[str, float]:
@@ -66,14 +67,8 @@ class QtTransformPanel(QtPanel):
     """
 
     title = "Transform"
-    watches = ("objects", "shading")
-
-    def wants(self, key: str) -> bool:
-        """Transform, centre, shading and geometry edits; not material or light."""
-        parts = key.split(".")
-        if not key or parts[0] == "shading" or (parts[0] == "objects" and len(parts) < 3):
-            return True
-        return parts[0] == "objects" and parts[2] not in ("material", "visible")
+    kinds = frozenset({Kind.TRANSFORM, Kind.GEOMETRY, Kind.SHADING, Kind.OBJECT_SHADING,
+                       Kind.LABEL})
 
     def __init__(self, doc, selection, mesh_of=None, parent=None):
         super().__init__(doc, selection, parent)

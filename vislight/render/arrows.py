@@ -41,6 +41,7 @@ from vislight.core.geometry import TriMesh
 from vislight.core.transforms import SCENE_NORMAL_MATRIX_MODES, angle_between_deg, normal_matrix, unit
 from vislight.normals.computed import Surface, cross
 from vislight.normals.diagnostics import normal_matrix_errors
+from vislight.scene.changes import Change, Kind
 
 TECHNIQUES = ("lines", "geometry", "instanced")
 #: measured fastest on this machine (benchmarks/bench_glyphs.py, docs/normals.md)
@@ -285,7 +286,9 @@ class ArrowSet:
             self.mapper = vtk.vtkPolyDataMapper()
             self.mapper.SetInputData(self.poly)
             prop = self.actor.GetProperty()
-            prop.SetLineWidth(1.5)
+            # one pixel: VTK draws wider lines by glLineWidth or its own geometry shader, and
+            # which one depended on what ran before in the process (2 px or 1 px arrows)
+            prop.SetLineWidth(1.0)
             prop.LightingOff()
         else:
             src = vtk.vtkArrowSource()
@@ -458,7 +461,7 @@ class NormalArrows:
 
     # -- following the scene ---------------------------------------------------------------
     def apply(self, view, key: str) -> None:
-        """Follow a change of ``key`` in the view's scene (SceneView calls this).
+        """Follow a change (a :class:`~vislight.scene.Change` or key) of the view's scene.
 
         One overlay draws per view: when several are in ``view.overlays`` (every SceneView
         brings one; a GUI may append its own), the last one draws and the others stand down.
@@ -475,12 +478,12 @@ class NormalArrows:
             self.detach()
             self.view = view
             self._observer = view.renderer.AddObserver(vtk.vtkCommand.StartEvent, self._on_start)
-        head = key.split(".")[0] if key else ""
-        if head in ("camera",):  # re-chosen at the next render, if the camera moved
-            return
-        if head in ("light", "shading", "quality") or key.endswith(".material") or ".material." in key:
-            return
-        self._sync()
+        change = Change(key)
+        # the arrows follow the vertices and their own settings; a camera move re-chooses
+        # them at the next render; light, material, shading ... edits leave them alone
+        if change.moves_vertices or change.kind in (Kind.ARROWS, Kind.VISIBILITY, Kind.WINDOW,
+                                                    Kind.OTHER):
+            self._sync()
 
     def _sync(self) -> None:
         view = self.view

@@ -30,11 +30,9 @@ from vislight.render.shader import (
     install_replacements,
 )
 from vislight.scene import Scene
+from vislight.scene.changes import Change, Kind
 
 #: keys of an object whose change needs new geometry (the rest are uniforms)
-GEOMETRY_KEYS = {"shape", "radius", "height", "tube_radius", "size", "path", "resolution",
-                 "normals", "apex", "feature_angle"}
-
 
 def object_mesh(obj, base_dir: Path | None = None, resolution: int | None = None) -> TriMesh:
     """Tessellate one scene object (object space) with the normals it asks for.
@@ -302,53 +300,46 @@ class SceneView:
         self.apply(key)
 
     def apply(self, key: str) -> None:
-        """Update VTK for a change of ``key`` (a dotted scene key) with the least work."""
-        parts = key.split(".") if key else []
-        head = parts[0] if parts else ""
-        if not parts or (head == "objects" and len(parts) < 3) or (
-            head == "objects" and len(self.scene.objects) != len(self.objects)
-        ):
+        """Update VTK for a change of ``key`` with the least work.
+
+        ``key``: a :class:`~vislight.scene.Change` (or a dotted key, classified here).
+        """
+        change = Change(key)
+        kind, i = change.kind, change.index
+        if kind in (Kind.SCENE, Kind.OBJECTS, Kind.OTHER) or len(self.scene.objects) != len(
+                self.objects):
             self._setup_window()
             self.rebuild()
-        elif head == "window":
+        elif kind is Kind.WINDOW:
             self._setup_window()
-        elif head == "camera":
+        elif kind is Kind.CAMERA:
             self.apply_camera()
-        elif head in ("light", "lights", "lighting"):
+        elif kind in (Kind.LIGHTS, Kind.LIGHTING):
             for oa in self.objects:
                 oa.uniforms.set_lights(self.scene.lights, self.scene.lighting, self.scene.camera)
-        elif head == "shading":
+        elif kind in (Kind.SHADING, Kind.OBJECT_SHADING):
             for oa in self.objects:
-                sh = self.scene.shading_for(oa.index)
-                oa.uniforms.set_shading(sh)
-                oa.uniforms.set_transform(oa.world, sh.normal_matrix)
-        elif head == "objects":
-            i, sub = int(parts[1]), parts[2]
-            oa, obj = self.objects[i], self.scene.objects[i]
-            if sub == "material":
-                oa.uniforms.set_material(obj.material)
-            elif sub == "shading":
-                sh = self.scene.shading_for(i)
-                oa.uniforms.set_shading(sh)
-                oa.uniforms.set_transform(oa.world, sh.normal_matrix)
-            elif sub in ("transform", "center"):
-                self._update_transform(i)
-            elif sub == "visible":
-                oa.actor.SetVisibility(bool(obj.visible))
-            elif sub in GEOMETRY_KEYS:
-                self._update_geometry(i)
-        if head in ("quality", "objects", "shading", "light", "lights", "lighting", "camera",
-                    "window"):
+                if change.is_of(oa.index):
+                    sh = self.scene.shading_for(oa.index)
+                    oa.uniforms.set_shading(sh)
+                    oa.uniforms.set_transform(oa.world, sh.normal_matrix)
+        elif kind is Kind.MATERIAL:
+            self.objects[i].uniforms.set_material(self.scene.objects[i].material)
+        elif kind is Kind.TRANSFORM:
+            self._update_transform(i)
+        elif kind is Kind.VISIBILITY:
+            self.objects[i].actor.SetVisibility(bool(self.scene.objects[i].visible))
+        elif kind is Kind.GEOMETRY:
+            self._update_geometry(i)
+        if kind not in (Kind.SCENE, Kind.ARROWS, Kind.LABEL):
             # an "auto" resolution depends on the object's shape, shading, material and view:
             # mark it stale; the owner re-chooses (the CLI resolves before building; the GUI
             # when the user pauses, as choosing takes a few tenths of a second)
             for oa in self.objects:
-                if self.scene.objects[oa.index].resolution == "auto" and (
-                    head != "objects" or int(parts[1]) == oa.index
-                ):
+                if self.scene.objects[oa.index].resolution == "auto" and change.is_of(oa.index):
                     self.auto_stale.add(oa.index)
         for ov in self.overlays:
-            ov.apply(self, key)
+            ov.apply(self, change)
 
     def apply_camera(self) -> None:
         """Set VTK's camera from the scene."""

@@ -1,5 +1,6 @@
 """The scene model: schema, loading and validation, editing, saving."""
 
+from vislight.scene.changes import Change, Kind
 from vislight.scene.document import SceneDocument, get_value
 from vislight.scene.load import (
     apply_override,
@@ -23,6 +24,8 @@ from vislight.scene.schema import (
 
 __all__ = [
     "Camera",
+    "Change",
+    "Kind",
     "Light",
     "Material",
     "Scene",

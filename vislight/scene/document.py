@@ -26,6 +26,7 @@ from typing import Any
 
 from psygnal import Signal
 
+from vislight.scene.changes import Change, Kind  # noqa: F401 (re-exported)
 from vislight.scene.load import apply_override, canonical_key, load_scene, scene_to_dict
 from vislight.scene.schema import Scene
 
@@ -75,52 +76,6 @@ def get_value(scene: Scene, key: str) -> Any:
     for part in canonical_key(key).split("."):
         node = node[int(part)] if part.isdigit() else node.get(part)
     return node
-
-
-class Change(str):
-    """A changed key, parsed once: ``objects.2.material.kd`` -> section, index, field.
-
-    It *is* the dotted key (a ``str``), so ``change.startswith("light")`` still works.
-
-    Attributes
-    ----------
-    section : str
-        The top-level table (``"objects"``, ``"light"``, ...); ``""`` for a new scene.
-    index : int or None
-        The object's index for ``objects.<i>...``.
-    field : str
-        The rest of the key after the section (and index): ``"material.kd"``.
-    """
-
-    section: str
-    index: int | None
-    field: str
-
-    def __new__(cls, key: str) -> Change:
-        """Parse ``key`` (``""``: a whole new scene)."""
-        self = super().__new__(cls, key)
-        parts = key.split(".") if key else []
-        self.section = parts[0] if parts else ""
-        rest = parts[1:]
-        self.index = int(rest[0]) if self.section == "objects" and rest and rest[0].isdigit() \
-            else None
-        self.field = ".".join(rest[1:] if self.index is not None else rest)
-        return self
-
-    @property
-    def whole_scene(self) -> bool:
-        """A new scene (open, new, restore): everything changed."""
-        return not self
-
-    @property
-    def camera(self) -> bool:
-        """A change of the camera only (the view moved; nothing lit changed)."""
-        return self.section == "camera"
-
-    @property
-    def object_field(self) -> str:
-        """The first part of an object's field (``"material"``), ``""`` otherwise."""
-        return self.field.split(".")[0] if self.index is not None else ""
 
 
 class SceneDocument:
