@@ -113,6 +113,11 @@ def _check_ply(data: bytes, file: str) -> HeaderInfo:
         lines = data[: m.start()].decode("ascii").splitlines()
     except UnicodeDecodeError:
         raise MeshError("the PLY header holds non-ASCII bytes", file) from None
+    bad = re.search(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f]", "\n".join(lines))
+    if bad:  # a NUL in a name cut it short inside VTK's reader, which then aborted
+        line_no = "\n".join(lines)[: bad.start()].count("\n") + 1
+        raise MeshError(f"PLY header line {line_no}: a control character "
+                        f"({ascii(bad.group())}): a corrupt header", file)
     fmt = None
     elements: list[list] = []  # [name, count, [(kind, sizes)]]
     for n, line in enumerate(lines[1:], start=2):
@@ -127,7 +132,8 @@ def _check_ply(data: bytes, file: str) -> HeaderInfo:
             if words[1] == "list" and len(words) == 5:
                 if words[2] not in PLY_SIZES or words[3] not in PLY_SIZES:
                     raise MeshError(f"PLY header line {n}: unknown type in {line.strip()!r}", file)
-                elements[-1][2].append(("list", PLY_SIZES[words[2]], PLY_SIZES[words[3]]))
+                elements[-1][2].append(("list", PLY_SIZES[words[2]], PLY_SIZES[words[3]],
+                                        words[4]))
             elif words[1] in PLY_SIZES and len(words) == 3:
                 elements[-1][2].append(("scalar", PLY_SIZES[words[1]], words[2]))
             else:
@@ -143,6 +149,10 @@ def _check_ply(data: bytes, file: str) -> HeaderInfo:
     names = {p[2] for p in vertex[2] if p[0] == "scalar"}
     if not {"x", "y", "z"} <= names:
         raise MeshError("the PLY vertex element lacks x, y or z", file)
+    face = next((e for e in elements if e[0] == "face"), None)
+    if face is not None and face[1] and not any(
+            p[0] == "list" and p[3] in ("vertex_indices", "vertex_index") for p in face[2]):
+        raise MeshError("the PLY face element has no vertex_indices list", file)
     body = data[m.end():]
     if fmt == "ascii":
         rows = sum(e[1] for e in elements)
@@ -258,6 +268,14 @@ def _check_legacy_vtk(data: bytes, file: str, max_triangles: int) -> HeaderInfo:
     head = data[:4096].split(b"\n", 4)
     if len(head) < 5:
         raise MeshError("truncated: the legacy VTK header is shorter than its 4 lines", file)
+    if not re.fullmatch(rb"# vtk DataFile Version \d{1,3}\.\d{1,3}\r?", head[0]):
+        # VTK reads the version from this line and the cell layout from the version: a
+        # damaged one made it read a 5.x file as 4.x, past its buffers
+        raise MeshError("legacy VTK line 1: expected '# vtk DataFile Version N.M', got "
+                        f"{show(head[0].decode('latin-1'), 40)!r}", file)
+    if re.search(rb"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f]", b"".join(head[1:4])):
+        raise MeshError("legacy VTK header: a control character in lines 2-4: a corrupt "
+                        "header", file)
     mode = head[2].strip().upper()
     if mode not in (b"ASCII", b"BINARY"):
         raise MeshError(f"legacy VTK line 3: expected ASCII or BINARY, got "
@@ -287,7 +305,7 @@ def _check_legacy_vtk(data: bytes, file: str, max_triangles: int) -> HeaderInfo:
         if key == "POINTS":
             (n,) = _ints(words, 1, line, file)
             points = n
-            size = VTK_SIZES.get(words[1].decode().lower(), 4) if len(words) > 1 else 4
+            size = VTK_SIZES.get(words[1].decode('latin-1').lower(), 4) if len(words) > 1 else 4
             values = 3 * n
         elif key in ("POLYGONS", "TRIANGLE_STRIPS", "LINES", "VERTICES", "CELLS"):
             n, total = _ints(words, 2, line, file)
@@ -298,7 +316,7 @@ def _check_legacy_vtk(data: bytes, file: str, max_triangles: int) -> HeaderInfo:
             values = total  # 4.x and older: the cell arrays follow, `total` ints
         elif key in ("OFFSETS", "CONNECTIVITY") and cells_pending is not None:
             values = cells_pending[0] if key == "OFFSETS" else cells_pending[1]
-            size = VTK_SIZES.get(words[0].decode().lower(), 8) if words else 8
+            size = VTK_SIZES.get(words[0].decode('latin-1').lower(), 8) if words else 8
             # in 5.x the header line above held these counts, not data: take it back
             if todo and todo[-1][3].split()[0] in ("POLYGONS", "TRIANGLE_STRIPS", "LINES",
                                                    "VERTICES", "CELLS"):
@@ -315,7 +333,7 @@ def _check_legacy_vtk(data: bytes, file: str, max_triangles: int) -> HeaderInfo:
                     f"more than the limit of {max_triangles:,} (VISLIGHT_MAX_TRIANGLES)", file)
         elif key in ("X_COORDINATES", "Y_COORDINATES", "Z_COORDINATES"):
             (values,) = _ints(words, 1, line, file)
-            size = VTK_SIZES.get(words[1].decode().lower(), 4) if len(words) > 1 else 4
+            size = VTK_SIZES.get(words[1].decode('latin-1').lower(), 4) if len(words) > 1 else 4
         elif key in ("POINT_DATA", "CELL_DATA"):
             (current,) = _ints(words, 1, line, file)
             if key == "POINT_DATA":
@@ -329,12 +347,12 @@ def _check_legacy_vtk(data: bytes, file: str, max_triangles: int) -> HeaderInfo:
         elif key in ("SCALARS", "VECTORS", "NORMALS", "TENSORS", "TEXTURE_COORDINATES",
                      "COLOR_SCALARS"):
             comps = {"VECTORS": 3, "NORMALS": 3, "TENSORS": 9}.get(key, 1)
-            tname = words[1].decode().lower() if len(words) > 1 else "float"
+            tname = words[1].decode('latin-1').lower() if len(words) > 1 else "float"
             if key == "SCALARS" and len(words) > 2:
                 (comps,) = _ints(words[2:], 1, line, file)
             elif key == "TEXTURE_COORDINATES" and len(words) > 1:
                 (comps,) = _ints(words[1:], 1, line, file)
-                tname = words[2].decode().lower() if len(words) > 2 else "float"
+                tname = words[2].decode('latin-1').lower() if len(words) > 2 else "float"
             elif key == "COLOR_SCALARS" and len(words) > 1:
                 (comps,) = _ints(words[1:], 1, line, file)
                 tname = "unsigned_char"

@@ -47,11 +47,35 @@ def triangle_limit() -> int:
 
 
 def resolve_path(path: str, base_dir: Path | None) -> Path:
-    """Resolve a mesh path relative to the scene file's folder."""
-    p = Path(path).expanduser()
+    """Resolve a mesh path relative to the scene file's folder (``~`` and ``~user`` expanded).
+
+    Raises
+    ------
+    MeshError
+        For ``~user`` of a user this machine does not know.
+    """
+    try:
+        p = Path(path).expanduser()
+    except RuntimeError:  # "Could not determine home directory"
+        user = str(path).split("/", 1)[0]
+        raise MeshError(f"{user}: no such user on this machine (the ~ of the path)",
+                        str(path)) from None
     if not p.is_absolute() and base_dir is not None:
         p = Path(base_dir) / p
     return p
+
+
+def file_normals_problem(mesh: TriMesh) -> str:
+    """Why a mesh read from a file has no usable normals: none in it, or ones dropped.
+
+    >>> file_normals_problem(TriMesh(np.zeros((3, 3)), np.array([[0, 1, 2]]), None,
+    ...                      {"warnings": ["the file's normals hold NaN or Inf; ignored"]}))
+    "the file's normals hold NaN or Inf"
+    """
+    for w in mesh.info.get("warnings", []):
+        if w.startswith("the file's normals") and w.endswith("; ignored"):
+            return w.removesuffix("; ignored")
+    return "the mesh file has no normals"
 
 
 def read_mesh(path: str | Path, max_triangles: int | None = None) -> TriMesh:
@@ -127,12 +151,20 @@ def _read(resolved: str, file: str, _mtime: int, _size: int, limit: int) -> TriM
     header = check_header(data, suffix, file, limit)
     _check_float32_range(data, suffix, header, file)
     fast = _binary_ply_triangles(data) if suffix == ".ply" else None
-    del data
     if fast is not None:  # the common big file: read with numpy, as VTK would read it
         points, faces = fast
         normals, warnings = None, []
-        del fast
+        del fast, data
     else:
+        if suffix == ".ply":  # VTK trusts the body's counts and indices: walk them first
+            from vislight.mesh.ply_body import check_ply_body
+
+            check_ply_body(data, file)
+        elif suffix == ".vtk":  # the same for a legacy file's cell arrays
+            from vislight.mesh.vtk_body import check_legacy_cells
+
+            check_legacy_cells(data, file)
+        del data
         poly = _vtk_read(resolved, suffix, file)
         points, faces, normals, warnings = _triangles(poly, file)
         del poly  # VTK's copy of the arrays: freed before the checks allocate theirs

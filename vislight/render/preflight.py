@@ -64,7 +64,7 @@ def check_scene(scene, file: str = "<scene>", base_dir: str | Path | None = None
     SceneError
         For the first problem found.
     """
-    from vislight.mesh.read import read_mesh, resolve_path, triangle_limit
+    from vislight.mesh.read import file_normals_problem, read_mesh, resolve_path, triangle_limit
 
     warnings: list[str] = []
     limit = triangle_limit()
@@ -86,11 +86,8 @@ def check_scene(scene, file: str = "<scene>", base_dir: str | Path | None = None
             total += mesh.n_faces
             _over_budget(total, limit, i, file, "path")
             if obj.normals == "file" and mesh.normals is None:
-                raise SceneError(
-                    f'{obj.path} has no normals; use normals = "computed"',
-                    file,
-                    field_name(("objects", i, "normals")),
-                )
+                raise SceneError(f'{show(obj.path, 120)}: {file_normals_problem(mesh)}; use '
+                                 'normals = "computed"', file, field_name(("objects", i, "normals")))
             warnings += [f"{field}: {show(obj.path, 120)}: {w}"
                          for w in mesh.info.get("warnings", [])]
         else:

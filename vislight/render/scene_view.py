@@ -20,7 +20,7 @@ from vislight.core.errors import VislightError
 from vislight.core.geometry import TriMesh, build
 from vislight.core.transforms import check_renderable, object_matrix
 from vislight.mesh.checks import is_closed
-from vislight.mesh.read import read_mesh, resolve_path
+from vislight.mesh.read import file_normals_problem, read_mesh, resolve_path
 from vislight.normals.computed import compute_normals, weld
 from vislight.render.readback import read_pixels
 from vislight.render.shader import (
@@ -44,9 +44,8 @@ def object_mesh(obj, base_dir: Path | None = None, resolution: int | None = None
     if obj.shape == "mesh":
         mesh = read_mesh(resolve_path(obj.path, base_dir))
         if obj.normals == "file" and mesh.normals is None:
-            raise VislightError(
-                'normals = "file" but the mesh file has no normals; use "computed"', obj.path
-            )
+            why = file_normals_problem(mesh)
+            raise VislightError(f'normals = "file" but {why}; use "computed"', obj.path)
         if obj.normals != "file":
             mesh = compute_normals(mesh, "angle", obj.feature_angle)
         return mesh
