@@ -60,7 +60,7 @@ def available_memory() -> int | None:
     ``VISLIGHT_MEMORY_AVAILABLE`` (bytes) overrides it. ``None`` when it cannot be told.
     """
     env = os.environ.get(MEMORY_ENV, "").strip()
-    if env.isdigit():
+    if env.isascii() and env.isdigit():  # ASCII digits only: "³".isdigit() is true
         return int(env)
     figures = []
     try:
@@ -73,7 +73,7 @@ def available_memory() -> int | None:
     try:
         with open("/sys/fs/cgroup/memory.max", encoding="ascii") as f:
             top = f.read().strip()
-        if top.isdigit():
+        if top.isascii() and top.isdigit():
             with open("/sys/fs/cgroup/memory.current", encoding="ascii") as f:
                 figures.append(int(top) - int(f.read().strip()))
     except (OSError, ValueError):

@@ -43,7 +43,8 @@ READERS = {
 def triangle_limit() -> int:
     """The configured triangle limit (``VISLIGHT_MAX_TRIANGLES`` or :data:`MAX_TRIANGLES`)."""
     text = os.environ.get("VISLIGHT_MAX_TRIANGLES", "")
-    return int(text) if text.strip().isdigit() else MAX_TRIANGLES
+    text = text.strip()
+    return int(text) if text.isascii() and text.isdigit() else MAX_TRIANGLES  # ASCII only: "²"
 
 
 def resolve_path(path: str, base_dir: Path | None) -> Path:

@@ -74,7 +74,7 @@ def get_value(scene: Scene, key: str) -> Any:
     """Return the value at a dotted key (``objects.0.material.kd``) as plain data."""
     node: Any = scene_to_dict(scene)
     for part in canonical_key(key).split("."):
-        node = node[int(part)] if part.isdigit() else node.get(part)
+        node = node[int(part)] if part.isascii() and part.isdigit() else node.get(part)
     return node
 
 

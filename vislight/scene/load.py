@@ -370,6 +370,9 @@ def parse_override(text: str) -> tuple[str, Any]:
     key = key.strip()
     if not sep or not key:
         raise SceneError(f"expected section.key=value, got {text!r}", "--set")
+    if "\n" in text or "\r" in text:  # TOML would read a second key or table and drop it
+        raise SceneError(f"one key=value per --set, got several lines: {show(text, 80)!r}",
+                         "--set " + show(key.splitlines()[0] if key else key, 80))
     try:
         parsed = tomllib.loads(f"v = {value.strip()}")["v"]
     except tomllib.TOMLDecodeError:
@@ -423,7 +426,8 @@ def apply_override(scene: Scene, key: str, value: Any, file: str = "--set") -> S
                 f = "[light]" + f[len("[[lights]][0]"):]
             raise SceneError(exc.message, exc.file, f) from None
     data = scene_to_dict(scene)
-    parts: list[str | int] = [int(p) if p.isdigit() else p for p in key.split(".")]
+    # ASCII digits only: "²".isdigit() is true and int("²") fails
+    parts: list[str | int] = [int(p) if p.isascii() and p.isdigit() else p for p in key.split(".")]
     node: Any = data
     for i, part in enumerate(parts[:-1]):
         try:

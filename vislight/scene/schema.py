@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, StrictBool, model_validator
 
 from vislight.core.errors import show
 
@@ -216,7 +216,7 @@ class Light(_Model):
     attenuation: Annotated[list[float], BeforeValidator(_attenuation)] = [1.0, 0.0, 0.0]
     spot_cutoff: Annotated[float, BeforeValidator(_cutoff)] = 180.0
     spot_exponent: Finite = Field(0.0, ge=0.0, le=128.0)
-    enabled: bool = True
+    enabled: StrictBool = True  # booleans are booleans: "off" or 1 is refused, as for two_sided
 
     @model_validator(mode="after")
     def _check_direction(self) -> Light:
@@ -237,7 +237,7 @@ class Lighting(_Model):
     """
 
     global_ambient: Color = [0.0, 0.0, 0.0]
-    local_viewer: bool = True
+    local_viewer: StrictBool = True
     two_sided: Annotated[bool | Literal["auto"], BeforeValidator(lambda v: _two_sided(v))] = "auto"
 
 
@@ -355,7 +355,7 @@ class SceneObject(_Model):
     normals: Literal["analytic", "computed", "file"] = "analytic"
     apex: Literal["shared", "split", "zero"] = "split"
     feature_angle: Finite = Field(30.0, ge=0.0, le=180.0)
-    visible: bool = True
+    visible: StrictBool = True
     material: Material = Field(default_factory=Material)
     transform: Transform = Field(default_factory=Transform)
     shading: ShadingOverride = Field(default_factory=ShadingOverride)
@@ -385,12 +385,12 @@ class Quality(_Model):
 class Arrows(_Model):
     """How normals are drawn as arrows."""
 
-    show: bool = False
+    show: StrictBool = False
     which: Literal["model", "inverse-transpose", "both"] = "inverse-transpose"
     at: Literal["vertices", "faces"] = "vertices"
     density: Annotated[float | Literal["all"], BeforeValidator(lambda v: _density(v))] = 12.0
     length: Finite = Field(0.15, gt=0.0, le=10.0)
-    color_by_error: bool = True
+    color_by_error: StrictBool = True
 
 
 class Scene(_Model):
