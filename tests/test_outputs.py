@@ -387,3 +387,14 @@ def test_gui_screenshot_goes_through_the_writer(tmp_path):
     shot = tmp_path / "shot.jpg"
     assert shot.read_bytes()[:3] == b"\xff\xd8\xff" and mode(shot) == 0o640
     assert leftovers(tmp_path) == []
+
+
+def test_transforms_on_a_full_disk_leaves_no_folder_behind(small_fs, tmp_path, monkeypatch,
+                                                           capfd):
+    (tmp_path / "s.toml").write_text(SCENE)
+    # (a 64 KiB tmpfs holds a chart or two, not all of them)
+    rc, err = in_process("transforms", "s.toml", "--quick", "--no-images", "-o",
+                         str(small_fs / "t" / "deeper"), cwd=tmp_path, monkeypatch=monkeypatch,
+                         capfd=capfd)
+    assert rc == 2 and err.count("\n") == 1 and "no space left" in err, err
+    assert list(small_fs.iterdir()) == []

@@ -27,6 +27,7 @@ Every file written is checked first against every input of the command.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 from pathlib import Path
 
@@ -201,16 +202,29 @@ def write_paraview(scene, base_dir: Path, out: Path, pieces: int = 2, *, inputs=
     check_output_dir(data_dir, "-o")
     for f in _planned_outputs(out, {i: m.n_faces for i, (_, m) in built.items()}, pieces):
         check_output_file(f, "-o", inputs=inputs, image=False)
+    planned = _planned_outputs(out, {i: m.n_faces for i, (_, m) in built.items()}, pieces)
+    existed = {f for f in planned if f.exists()}
+    made_dir = not data_dir.exists()
     out.parent.mkdir(parents=True, exist_ok=True)
     data_dir.mkdir(exist_ok=True)
     objects = []
-    for i, (world, mesh) in built.items():
-        pvtp = write_pieces(data_dir / f"object{i}.pvtp", mesh, world, pieces)
-        shaders = out.parent / f"{out.stem}_object{i}_shaders.json"
-        write_text_atomic(shaders, json.dumps(paraview_replacements(scene, i, world), indent=1))
-        objects.append({"index": i, "data": str(pvtp.relative_to(out.parent)),
-                        "shaders": shaders.name, "triangles": int(mesh.n_faces)})
-    write_text_atomic(out, script_text(scene, [o["index"] for o in objects]))
+    try:
+        for i, (world, mesh) in built.items():
+            pvtp = write_pieces(data_dir / f"object{i}.pvtp", mesh, world, pieces)
+            shaders = out.parent / f"{out.stem}_object{i}_shaders.json"
+            write_text_atomic(shaders, json.dumps(paraview_replacements(scene, i, world),
+                                                  indent=1))
+            objects.append({"index": i, "data": str(pvtp.relative_to(out.parent)),
+                            "shaders": shaders.name, "triangles": int(mesh.n_faces)})
+        write_text_atomic(out, script_text(scene, [o["index"] for o in objects]))
+    except BaseException:  # a full disk, a signal: nothing of this run is left behind
+        for f in planned:
+            if f not in existed:
+                f.unlink(missing_ok=True)
+        if made_dir:
+            with contextlib.suppress(OSError):
+                data_dir.rmdir()
+        raise
     return {"script": str(out), "screenshot": str(out.with_suffix(".png")), "objects": objects}
 
 

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import time
 from pathlib import Path
 
@@ -93,10 +94,8 @@ def _print_sweep(name: str, steps) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Report the scene's matrices, run both sweeps, write charts and numbers."""
-    from vislight.cli.common import atomic_output, scene_from_args
+    from vislight.cli.common import scene_from_args
     from vislight.cli.outputs import check_output_dir
-    from vislight.lab.transform_charts import angle_chart, gallery, image_chart
-    from vislight.lab.transform_lab import SWEEPS, run_sweep
 
     check_output_dir(args.output, "-o")
     args.size = getattr(args, "size", None)
@@ -113,7 +112,25 @@ def run(args: argparse.Namespace) -> int:
         raise VislightError("the sweeps need an analytic shape as the first object, not a mesh",
                             str(path), "[[objects]][0].shape")
     out_dir = Path(args.output)
+    made = out_dir.absolute()  # the topmost folder this run makes (None: it exists)
+    while not made.parent.exists():
+        made = made.parent
+    made = None if made.exists() else made
     out_dir.mkdir(parents=True, exist_ok=True)
+    try:
+        return _sweep_and_write(args, scene, path, out_dir)
+    except BaseException:  # a full disk, a signal: a folder this run made goes again
+        if made is not None:
+            shutil.rmtree(made, ignore_errors=True)
+        raise
+
+
+def _sweep_and_write(args, scene, path, out_dir: Path) -> int:
+    """Both sweeps, their charts and ``transforms.json`` into ``out_dir``."""
+    from vislight.cli.common import atomic_output
+    from vislight.lab.transform_charts import angle_chart, gallery, image_chart
+    from vislight.lab.transform_lab import SWEEPS, run_sweep
+
     t0 = time.perf_counter()
     reports = object_reports(scene, str(path))
     text = not args.json  # with --json, stdout holds the JSON object only
