@@ -28,6 +28,7 @@ if os.environ.get("VISLIGHT_BLOCK_OPENGL") == "1":
 
     no_opengl.block()
 
+import subprocess  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
@@ -211,6 +212,21 @@ def image_baseline(request):
             pytest.fail(f"{name}: {summary}; see {FAILED}; {stack_note()}")
 
     return _check
+
+
+@pytest.fixture
+def small_fs(tmp_path):
+    """A 64 KiB tmpfs (root and a mount namespace that allows it; skipped otherwise)."""
+    mnt = tmp_path / "small"
+    mnt.mkdir()
+    r = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(mnt)],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        pytest.skip(f"cannot mount a small tmpfs here: {r.stderr.strip() or r.returncode}")
+    try:
+        yield mnt
+    finally:
+        subprocess.run(["umount", "-l", str(mnt)], check=False)
 
 
 # -- the GUI tests' window factory (tests/test_gui_*.py) ----------------------------------

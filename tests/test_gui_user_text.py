@@ -8,7 +8,8 @@ import pytest
 
 pytestmark = pytest.mark.gui
 
-MARK = '<b>B<img src="nope.png">'  # (no slash: it is a file name)
+#: a file name with markup, quotes, a backslash and an emoji (no slash: it is a file name)
+MARK = '<b>B<img src="nope.png"> \'q\' """ a\\N 😀'
 LABEL = "<i>L</i>&amp;<b>x</b>"
 SCENE = f'''[window]
 size = [320, 240]

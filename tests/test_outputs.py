@@ -274,21 +274,6 @@ def test_proc_is_one_line_naming_the_file(tmp_path, monkeypatch, capfd):
     assert err.startswith("error: -o /proc/x.png: cannot write")
 
 
-@pytest.fixture
-def small_fs(tmp_path):
-    """A 64 KiB tmpfs (root and a mount namespace that allows it; skipped otherwise)."""
-    mnt = tmp_path / "small"
-    mnt.mkdir()
-    r = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(mnt)],
-                       capture_output=True, text=True)
-    if r.returncode != 0:
-        pytest.skip(f"cannot mount a small tmpfs here: {r.stderr.strip() or r.returncode}")
-    try:
-        yield mnt
-    finally:
-        subprocess.run(["umount", "-l", str(mnt)], check=False)
-
-
 def _fill(folder: Path) -> None:
     with contextlib.suppress(OSError), open(folder / "filler", "wb") as f:
         while True:

@@ -146,23 +146,12 @@ def test_every_file_it_writes_is_checked_against_every_input(tmp_path, capsys):
     assert (tmp_path / "q_data").read_text() == "mine" and not (tmp_path / "q.py").exists()
 
 
-def test_a_full_disk_is_one_line_and_leaves_nothing(tmp_path, capsys):
+def test_a_full_disk_is_one_line_and_leaves_nothing(small_fs, tmp_path, capsys):
     """A 64 KiB tmpfs: VTK's own file output aborted (free(): invalid pointer) or printed 20
     lines of errors; now one line, exit 2, and no folder or file of this run left."""
-    import subprocess
-
-    small = tmp_path / "small"
-    small.mkdir()
-    r = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(small)],
-                       capture_output=True, text=True)
-    if r.returncode != 0:
-        pytest.skip(f"cannot mount a small tmpfs here: {r.stderr.strip() or r.returncode}")
-    try:
-        (tmp_path / "big.toml").write_text("[[objects]]\nresolution = 256\n")
-        for _ in range(3):
-            assert cli_main(["paraview", str(tmp_path / "big.toml"), "-o", str(small / "p.py")]) == 2
-            err = capsys.readouterr().err
-            assert err.count("\n") == 1 and "no space left" in err, err
-            assert list(small.iterdir()) == []
-    finally:
-        subprocess.run(["umount", "-l", str(small)], check=False)
+    (tmp_path / "big.toml").write_text("[[objects]]\nresolution = 256\n")
+    for _ in range(3):
+        assert cli_main(["paraview", str(tmp_path / "big.toml"), "-o", str(small_fs / "p.py")]) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and "no space left" in err, err
+        assert list(small_fs.iterdir()) == []
