@@ -17,7 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from fixed_function import available, render_fixed_function
+from fixed_function import available
+from test_fixed_function import both  # ours and Mesa GL, compared off the silhouette
 
 from vislight.core.metrics import erode
 from vislight.scene import parse_scene
@@ -74,15 +75,6 @@ def test_a_point_light_with_a_spots_leftover_fields_is_a_point_light(render, mod
     assert spot.astype(int).sum() < 0.5 * plain.astype(int).sum()
 
 
-def _against_opengl(render, scene):
-    ours, view = render(scene)
-    meshes = [(oa.index, oa.mesh, oa.uniforms.closed and not oa.uniforms.flattens)
-              for oa in view.objects]
-    theirs = render_fixed_function(view.scene, meshes)
-    where = erode((ours.max(-1) > 0) & (theirs.max(-1) > 0), 2)
-    return np.abs(ours.astype(int) - theirs.astype(int)).max(-1), where
-
-
 @pytest.mark.skipif(NO_GL is not None, reason=f"no fixed-function OpenGL: {NO_GL}")
 @pytest.mark.parametrize("light", [
     {"type": "directional", "direction": [-0.4, -0.5, -1.0], "attenuation": [0.2, 1.5, 3.0]},
@@ -91,7 +83,7 @@ def _against_opengl(render, scene):
 def test_the_same_lights_in_fixed_function_opengl(render, light):
     # OpenGL is given every field (tests/fixed_function.py): its own rules drop the
     # attenuation of a light at infinity; a point light there has the default cut-off 180
-    diff, where = _against_opengl(render, scene_with(light, "blinn-phong", "vertex",
+    diff, where = both(render, scene_with(light, "blinn-phong", "vertex",
                                                     size=(240, 180)))
     assert where.sum() > 8000
     assert diff[where].max() <= 2, (diff[where].max(), diff[where].mean())

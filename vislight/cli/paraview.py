@@ -200,9 +200,9 @@ def write_paraview(scene, base_dir: Path, out: Path, pieces: int = 2, *, inputs=
         built[i] = (world, mesh)
     # every output, before the first byte: none may be an input, a folder, a device ...
     check_output_dir(data_dir, "-o")
-    for f in _planned_outputs(out, {i: m.n_faces for i, (_, m) in built.items()}, pieces):
-        check_output_file(f, "-o", inputs=inputs, image=False)
     planned = _planned_outputs(out, {i: m.n_faces for i, (_, m) in built.items()}, pieces)
+    for f in planned:
+        check_output_file(f, "-o", inputs=inputs, image=False)
     existed = {f for f in planned if f.exists()}
     made_dir = not data_dir.exists()
     out.parent.mkdir(parents=True, exist_ok=True)
