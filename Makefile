@@ -9,7 +9,7 @@ WORKERS ?= 2
 
 .PHONY: run test test-gl test-no-opengl upgrade mutants lint bench bench-quick screenshots api-images lessons translations clean setup
 
-$(STAMP): pyproject.toml constraints.txt scripts/setup.sh
+$(STAMP): pyproject.toml constraints.txt scripts/setup.sh scripts/vislight-early-sigint.pth
 	bash scripts/setup.sh
 	touch $(STAMP)
 

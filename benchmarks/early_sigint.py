@@ -42,8 +42,17 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 
+def _as_from_a_terminal() -> None:
+    """In the child: SIGINT and SIGTERM at their defaults. Started from a script's
+    background job (``cmd &``) this script inherits an ignored SIGINT, which the command
+    rightly keeps: every run then 'lost' its Ctrl-C and the figures measured nothing."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
 def one_run(cmd: list[str], delay_s: float, cwd: str) -> tuple[str, str, str]:
-    proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            preexec_fn=_as_from_a_terminal)
     t0 = time.perf_counter()
     while time.perf_counter() - t0 < delay_s:  # busy wait: sleep() is too coarse at 1 ms
         pass

@@ -45,4 +45,11 @@ if [ "${VISLIGHT_UNPINNED:-0}" = "1" ]; then
 else
   .venv/bin/python -m pip install -q -c constraints.txt -e ".[gui,test]"
 fi
+# Ctrl-C during the interpreter's start-up: the editable install's finder (a .pth that
+# site runs, ~15 ms, 100+ under load) is where a Ctrl-C printed Python's traceback. This
+# .pth, named to sort before it, gives the vislight command (and only it) the one line
+# `interrupted` and 130 from then on; vislight's own handler replaces it at the first line
+# of the command (docs/reliability.md, Signals)
+PURELIB=$(.venv/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
+cp scripts/vislight-early-sigint.pth "$PURELIB/00-vislight-early-sigint.pth"
 echo "setup: done (.venv ready)"

@@ -1,4 +1,5 @@
-"""A display that does not answer: one line for the GUI, headless renders for ``run``.
+"""A display that does not answer: one line for the GUI, headless renders for ``run``
+(with one warning line saying why).
 
 ``DISPLAY`` is pointed at an X display number nobody serves (none of the sockets exists),
 at a stale socket file nobody listens on, and at a real Xvfb that wants an authorisation
@@ -75,7 +76,10 @@ def test_run_on_a_dead_display_renders_headless(tmp_path, dead_display):
     (tmp_path / "s.toml").write_text(SCENE)
     r = vislight("run", "s.toml", cwd=tmp_path, display=dead_display)
     assert r.returncode == 0, r.stderr
-    assert r.stderr == "", "no Qt abort and no 'bad X server connection' from VTK"
+    # no Qt abort and no 'bad X server connection' from VTK: our one line, saying why
+    assert r.stderr == (f"warning: run: DISPLAY={dead_display}: no X server answers on "
+                        f"/tmp/.X11-unix/X{dead_display[1:]} (No such file or directory): no "
+                        "window can be opened there; rendering headless instead\n"), r.stderr
     assert (tmp_path / "out" / "s.png").read_bytes()[:4] == b"\x89PNG"
 
 

@@ -3,7 +3,7 @@
 * A directional light is never attenuated (OpenGL 2.1, 2.14.1: a light at infinity has
   no distance), in every shading mode and model.
 * A point light that carries a spot's leftover fields (``spot_cutoff``, ``spot_exponent``,
-  ``direction``: the GUI keeps them when a spot becomes a point light) lights exactly like
+  ``direction``: written by hand; the commands warn about them) lights exactly like
   a point light; in OpenGL a cutoff on a positional light would make it a spot.
 * ``[quality] metric = "p99"``: the mesh auto resolution chooses meets the 99th percentile,
   measured here with numpy on a render of our own, and the mean's choice does not.

@@ -458,3 +458,66 @@ def test_an_ignored_sigint_stays_ignored(tmp_path):
     assert proc.poll() is None, "an ignored Ctrl-C ended it"
     rc, err = finish(proc, signal.SIGTERM)
     assert (rc, err) == CODES[signal.SIGTERM]
+
+
+#: the .pth ``scripts/setup.sh`` installs to sort before the editable install's finder
+EARLY_PTH = Path(__file__).resolve().parents[1] / "scripts" / "vislight-early-sigint.pth"
+#: a .pth that sends the process a SIGINT while ``site`` runs the .pth files: the moment
+#: (the editable finder's imports, 15 ms, 100+ under load) where a Ctrl-C printed Python's
+#: "Fatal Python error: init_import_site" or a KeyboardInterrupt traceback
+SIGINT_IN_SITE = "import os; os.kill(os.getpid(), 2); import time; time.sleep(1)\n"
+
+
+def _venv_with(tmp_path: Path, early: bool, sigint_ignored: bool = False):
+    """A bare venv whose site runs [the early .pth, then] the one that sends SIGINT."""
+    venv = tmp_path / "venv"
+    subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True,
+                   timeout=120)
+    # named, not asked (nothing may be written outside tmp_path: with -S, sysconfig names
+    # the base interpreter's site-packages)
+    purelib = venv / "lib" / f"python{sys.version_info[0]}.{sys.version_info[1]}" / "site-packages"
+    assert purelib.is_dir(), sorted(venv.rglob("site-packages"))
+    if early:
+        shutil.copy(EARLY_PTH, purelib / "00-vislight-early-sigint.pth")
+    (purelib / "zz-sigint.pth").write_text(SIGINT_IN_SITE)
+    script = venv / "bin" / "vislight"  # never reached: the signal comes first
+    script.write_text(f"#!{venv / 'bin' / 'python'}\nprint('ran')\n")
+    script.chmod(0o755)
+
+    def go(*args):
+        def at_start():
+            as_from_a_terminal()
+            if sigint_ignored:
+                signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+        return subprocess.run([str(a) for a in args], capture_output=True, text=True,
+                              timeout=60, preexec_fn=at_start)
+
+    return venv / "bin" / "python", script, go
+
+
+def test_a_ctrl_c_while_site_runs_the_pth_files_is_one_line(tmp_path):
+    """Deterministic: SIGINT while ``site`` runs the .pth files, before any vislight line.
+
+    With the early .pth: the command's one line and 130, for the console script and for
+    ``python -m vislight``; any other program keeps Python's own KeyboardInterrupt, and an
+    ignored SIGINT stays ignored. Without it (the control): Python's traceback.
+    """
+    python, script, go = _venv_with(tmp_path, early=True)
+    for args in ([script, "render", "s.toml"], [python, "-m", "vislight", "render", "s.toml"]):
+        r = go(*args)
+        assert (r.returncode, r.stderr) == (130, "interrupted\n"), (args, r.returncode, r.stderr)
+    other = go(python, "-c", "print('ran')")
+    assert other.returncode != 130 and "KeyboardInterrupt" in other.stderr, other
+    other = go(python, "-m", "vislight_not", "x")
+    assert other.returncode != 130 and "KeyboardInterrupt" in other.stderr, other
+    shutil.rmtree(tmp_path / "venv")
+    python, script, go = _venv_with(tmp_path, early=False)
+    r = go(script, "render", "s.toml")
+    assert r.returncode != 130 and "KeyboardInterrupt" in r.stderr, r  # what it was
+
+
+def test_the_early_pth_keeps_an_ignored_sigint_ignored(tmp_path):
+    python, script, go = _venv_with(tmp_path, early=True, sigint_ignored=True)
+    r = go(script)
+    assert (r.returncode, r.stdout) == (0, "ran\n"), r

@@ -54,6 +54,8 @@ def make_window(scene_path: str | None = None, size=DEFAULT_SIZE, settings=None)
     if scene_path is None:
         doc.path = None  # edits of the default scene are saved somewhere else
     win = QtMainWindow(doc, settings=settings)
+    for warning in warnings:  # kept in the message log, as File > Open keeps its warnings
+        win.message_log.add("warning", f"{path}: {warning}")
     win.resize(*size)
     return win
 
@@ -73,21 +75,50 @@ def screenshot(win, out: str | Path, inputs=()) -> None:
     save_widget(win, out, inputs=inputs, option="--screenshot")
 
 
+def startup_inputs(args: argparse.Namespace) -> list[Path]:
+    """The files ``vislight gui``/``lesson`` reads at start: no ``--screenshot`` may be one.
+
+    The scene file (the default scene without one) and its mesh files, and with a lesson
+    (``--lesson N``, ``vislight lesson N``) the lesson's own file and the files it reads.
+    """
+    from vislight.cli.common import scene_inputs
+    from vislight.core.resources import DEFAULT_SCENE
+    from vislight.scene import load_scene
+
+    files: list[Path] = []
+    scene_path = Path(getattr(args, "scene", None) or DEFAULT_SCENE)
+    try:
+        files += scene_inputs(load_scene(scene_path), scene_path)
+    except VislightError:  # the window's load says what is wrong, in its words
+        files.append(scene_path)
+    lesson = getattr(args, "lesson", None)
+    if lesson is not None:
+        from vislight.lessons import lesson_by_number
+
+        found = lesson_by_number(lesson)
+        files.append(found.path)
+        try:
+            files += scene_inputs(found.scene(), found.path)[1:]
+        except VislightError:
+            pass
+    return files
+
+
 def run_app(args: argparse.Namespace) -> int:
     """Open the main window; with ``--screenshot`` render, save and exit."""
     t0 = time.perf_counter()
     size = parse_size(getattr(args, "size", None))
     shot = getattr(args, "screenshot", None)
-    inputs: list = [Path(args.scene)] if getattr(args, "scene", None) else []
-    if shot:  # refused before any window is made: a device, a FIFO, the scene itself...
-        from vislight.cli.outputs import check_output_file
-
-        check_output_file(shot, "--screenshot", inputs=inputs)
     lesson = getattr(args, "lesson", None)
     if lesson is not None:
         from vislight.lessons import lesson_by_number
 
         lesson_by_number(lesson)  # a lesson that does not exist: one line, before any window
+    inputs = startup_inputs(args) if shot else []
+    if shot:  # refused before any window is made: a device, a FIFO, the scene, the lesson...
+        from vislight.cli.outputs import check_output_file
+
+        check_output_file(shot, "--screenshot", inputs=inputs)
     app = application()
     from PySide6 import QtCore
     from vislight_ui import translation
@@ -123,10 +154,8 @@ def run_app(args: argparse.Namespace) -> int:
                                     8000)
         if not shot:
             return int(app.exec())
-        from vislight.cli.common import scene_inputs
-
         try:
-            screenshot(win, shot, scene_inputs(win.doc.scene, inputs[0]) if inputs else [])
+            screenshot(win, shot, [*inputs, *win.input_files()])
         finally:
             win.close()
         print(f"wrote {shot}")

@@ -193,6 +193,11 @@ class QtLessonsPanel(QtWidgets.QWidget):
         self._ours = True
         return True
 
+    @property
+    def lesson_file(self):
+        """The file of the lesson whose scene the document holds (edited or not), else None."""
+        return self.lesson.path if self.lesson is not None and self._ours else None
+
     def reset(self) -> None:
         """Bring back the lesson's scene (the edits are dropped)."""
         if self.lesson is not None:

@@ -129,15 +129,15 @@ class QtLobePlot(QtPanel):
         # the window each immediate repaint composites the whole window again
         self.canvas.update()
 
-    def export(self, path) -> None:
-        """Save the chart (PNG, SVG or PDF by the file name)."""
+    def export(self, path, *, inputs=()) -> None:
+        """Save the chart (PNG, SVG or PDF by the file name); ``inputs`` may not be replaced."""
         self.build()
         for a in (self.line, self.label):
             a.set_animated(False)
         try:
             from vislight.core.atomic_write import atomic_output
 
-            with atomic_output(path) as tmp:
+            with atomic_output(path, inputs=inputs) as tmp:
                 self.figure.savefig(tmp, dpi=150)
         finally:
             for a in (self.line, self.label):

@@ -52,7 +52,17 @@ def check_gui_extra() -> None:
 
 
 def run_gui(args: argparse.Namespace) -> int:
-    """Open the main window (imports Qt only now)."""
+    """Open the main window (imports Qt only now).
+
+    The scene file is looked at first (a FIFO, a device, a folder, a missing file: one
+    line at once), before Qt, VTK and the display are asked about anything.
+    """
+    if getattr(args, "scene", None):
+        from vislight.core.errors import SceneError
+        from vislight.core.input_files import check_input_file
+        from vislight.scene.load import MAX_SCENE_BYTES
+
+        check_input_file(args.scene, "a scene file (.toml)", MAX_SCENE_BYTES, SceneError)
     check_gui_extra()
     from vislight.cli.display import display_problem
 

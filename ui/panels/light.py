@@ -2,7 +2,9 @@
 
 A list shows every light with a check box (``enabled``); Add and Remove change the list.
 The form below edits the selected light: type (point, directional, spot), position,
-direction, the Ia, Id, Is colours, attenuation ``[kc, kl, kq]``, spot cutoff and exponent.
+direction, the Ia, Id, Is colours, attenuation ``[kc, kl, kq]``, spot cutoff and exponent;
+a field the light's type ignores is disabled, and switching the type puts the fields the
+new type ignores back to their defaults (one undo step).
 The ``[lighting]`` group holds the global ambient light, the local or infinite viewer and
 two-sided lighting. Every edit is a uniform: adding or removing a light compiles nothing.
 
@@ -20,7 +22,7 @@ from vislight_ui.translation import tr
 from vislight_ui.widgets import QtColorEdit, QtVectorEdit, combo, set_combo, set_silently
 
 from vislight.scene.changes import OF_AN_OBJECT, Kind
-from vislight.scene.schema import LIGHT_TYPES, MAX_LIGHTS, Light
+from vislight.scene.schema import IGNORED_BY_TYPE, LIGHT_TYPES, MAX_LIGHTS, Light
 
 TWO_SIDED = ("auto", QT_TR_NOOP("on"), QT_TR_NOOP("off"))  # shown through tr()
 _TWO_SIDED_VALUES = ("auto", True, False)  # [lighting].two_sided, by the combo's index
@@ -181,16 +183,30 @@ class QtLightPanel(QtPanel):
             self.edit(self._key(name), value)
 
     def _on_type_change(self, v: str) -> None:
+        """A new type: the fields it ignores go back to their defaults, in the same edit.
+
+        A spot that became a point light kept its cone and direction, which the file then
+        carried with nothing on screen to show for them (and a load warning). As one edit
+        of the light list, the switch is one undo step, which brings them back. A spot
+        made from a light without a cone gets a 30 degree one.
+        """
         if not self.doc.scene.lights:
             return
         li = self.doc.scene.lights[self.current]
+        new = {"type": v}
+        defaults = Light.model_fields
+        for name in IGNORED_BY_TYPE.get(v, ()):
+            default = defaults[name].get_default(call_default_factory=True)
+            if getattr(li, name) != default:
+                new[name] = default
         if v == "spot" and li.spot_cutoff == 180.0:
-            # a spot needs a cone: give it a 30 degree one with its type, as one edit
-            data = [x.model_dump() for x in self.doc.scene.lights]
-            data[self.current] |= {"type": "spot", "spot_cutoff": 30.0}
-            self.edit("lights", data)
-        else:
+            new["spot_cutoff"] = 30.0  # a spot needs a cone
+        if len(new) == 1:
             self._edit_light("type", v)
+            return
+        data = [x.model_dump() for x in self.doc.scene.lights]
+        data[self.current] |= new
+        self.edit("lights", data)
 
     def _on_row_change(self, row: int) -> None:
         if row >= 0 and row != self.current:

@@ -2,7 +2,9 @@
 
 Each module in :data:`COMMANDS` has ``add_arguments(parser)`` and ``run(args) -> int``;
 heavy imports (VTK, matplotlib) happen inside ``run`` so ``--help`` stays fast. Errors in
-user input print one line (``error: FILE: FIELD: what was expected``) and exit with 2.
+user input print one line (``error: FILE: FIELD: what was expected``) and exit with 2; a
+removed working folder too. A closed stdout pipe ends the command quietly with 141, a
+stdout that cannot be written is one line and 1 (:mod:`vislight.cli.streams`).
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import sys
 import warnings
 
 from vislight import __version__
+from vislight.cli.streams import StdoutError
 from vislight.core.errors import VislightError
 
 #: subcommand -> (module, one-line help)
@@ -71,7 +74,7 @@ def build_parser(extra: dict[str, tuple[str, str]] | None = None) -> argparse.Ar
 
 def main(argv: list[str] | None = None, extra: dict[str, tuple[str, str]] | None = None) -> int:
     """Run the command line; return the exit code."""
-    from vislight.cli import signals
+    from vislight.cli import signals, streams
     from vislight.cli.display import display_problem
 
     if sys.platform.startswith("linux") and display_problem() is not None:
@@ -81,7 +84,10 @@ def main(argv: list[str] | None = None, extra: dict[str, tuple[str, str]] | None
 
     previous = signals.install()  # Ctrl-C / SIGTERM: one line, 130 / 143, no temp files
     try:
-        return _main(argv, extra)
+        with streams.guarded():  # a closed or full stdout: quiet 141, or one line and 1
+            return _main(argv, extra)
+    except streams.StdoutError as exc:
+        return streams.exit_code(exc)
     finally:
         signals.restore(previous)
 
@@ -97,12 +103,19 @@ def _main(argv: list[str] | None, extra: dict[str, tuple[str, str]] | None) -> i
             # numpy's overflow/invalid warnings: the results are checked for NaN/Inf anyway
             warnings.filterwarnings("ignore", category=RuntimeWarning, module=r"vislight\.")
             return int(args._run(args) or 0)
+    except StdoutError:
+        raise  # not a bug: main says it (a closed pipe: nothing; a full stdout: one line)
     except VislightError as exc:
         print(f"error: {' '.join(exc.one_line().splitlines())}", file=sys.stderr)
         return 2
     except Exception as exc:  # a bug, not bad input: still one line, unless asked for more
         if os.environ.get("VISLIGHT_TRACEBACK"):
             raise
+        from vislight.core.input_files import WORKING_FOLDER_GONE, working_folder_gone
+
+        if isinstance(exc, OSError) and working_folder_gone():  # the user's doing, not a bug
+            print(f"error: {WORKING_FOLDER_GONE}", file=sys.stderr)
+            return 2
         what = " ".join(str(exc).splitlines()) or type(exc).__name__
         print(f"error: internal error ({type(exc).__name__}: {what}); "
               "rerun with VISLIGHT_TRACEBACK=1 for the traceback", file=sys.stderr)

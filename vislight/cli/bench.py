@@ -29,9 +29,9 @@ def run(args: argparse.Namespace) -> int:
 
     from vislight.cli.common import parse_size
     from vislight.cli.limits import BENCH_FRAMES, TOLERANCE, check_at_most, check_memory
-    from vislight.cli.outputs import check_output_dir
+    from vislight.cli.outputs import OutputPlan, check_output_dir
     from vislight.core.errors import VislightError
-    from vislight.lab.bench import BenchConfig, run_bench, write_results
+    from vislight.lab.bench import BenchConfig, output_files, run_bench, write_results
     from vislight.lab.bench_charts import write_charts
 
     check_output_dir(args.out, "-o")
@@ -51,14 +51,18 @@ def run(args: argparse.Namespace) -> int:
     check_at_most(args.tolerance, "--tolerance", TOLERANCE)
     check_memory(cfg.size, "--size", reference=True)
     cfg.tolerance, cfg.metric = args.tolerance, args.metric
+    # every table and chart checked now, not found broken after a sweep of minutes
+    plan = OutputPlan(output_files(args.out), option="-o")
     console = Console(stderr=True)
     with Progress("[progress.description]{task.description}", BarColumn(),
                   MofNCompleteColumn(), TimeElapsedColumn(), console=console,
                   transient=False) as prog:
         task = prog.add_task("bench", total=cfg.points())
         result = run_bench(cfg, progress=lambda: prog.advance(task))
-    files = write_results(result, args.out)
-    files.update(write_charts(result, args.out))
+    plan.check()  # again: the folder may have changed during the sweep
+    with plan.writing():  # a full disk, a signal: none of this run's files is left
+        files = write_results(result, args.out)
+        files.update(write_charts(result, args.out))
     summary = {"points": len(result.rows), "seconds": round(result.seconds, 1),
                "renderer": result.versions.get("renderer", ""), "files": files}
     if args.json:

@@ -110,6 +110,25 @@ def _quietly(fn):
         return result, buf.read(2000).decode("utf-8", "replace")
 
 
+def headless_note(env: dict | None = None) -> tuple[str, str | None]:
+    """What ``vislight run`` says when it renders to files: (the stdout prefix, a warning).
+
+    No display at all (``DISPLAY`` and ``WAYLAND_DISPLAY`` unset): ``"no display: "`` and no
+    warning, the usual headless machine. A display that is named but does not answer (a
+    stale ``DISPLAY=:99``, a garbage value, a compositor gone): the warning, one line, why
+    no window can be opened there and that the scenes are rendered headless instead; the
+    command still does its job and exits 0. A display that answers (``--headless``, ``-o``,
+    ``python -m vislight run``, which has no GUI): neither.
+    """
+    env = os.environ if env is None else env
+    problem = display_problem(env)
+    if problem is None:
+        return "", None
+    if not env.get("DISPLAY") and not env.get("WAYLAND_DISPLAY"):
+        return "no display: ", None
+    return "", f"{problem}: no window can be opened there; rendering headless instead"
+
+
 def display_problem(env: dict | None = None) -> str | None:
     """Why no window can be opened here, in a few words; ``None`` when one can.
 

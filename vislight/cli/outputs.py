@@ -4,14 +4,19 @@ A folder where a file is asked for, a file where a folder is asked for, a place 
 cannot be written, a device or FIFO, an input of the same command, or an image extension
 we cannot write is a one-line error (exit 2), not an internal error after the render. The
 same checks run again when the file is written (:mod:`vislight.core.atomic_write`).
+
+A command that writes several files plans them all with :class:`OutputPlan`: each checked
+against every input and against the others before the work, and removed again (with the
+folders made for them) when writing fails or a signal arrives.
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
 from pathlib import Path
 
-from vislight.core.atomic_write import resolve_output, shown
+from vislight.core.atomic_write import discard_all, resolve_output, shown
 from vislight.core.errors import OutputError, VislightError
 
 #: image formats by extension (Pillow's names)
@@ -84,3 +89,118 @@ def check_output_dir(path: str | os.PathLike, option: str) -> None:
             raise VislightError(f"no permission to write in {p}", option)
         return
     _writable_parent(p, option)
+
+
+class OutputPlan:
+    """Every file one command writes, checked together before its work, removed on failure.
+
+    A command that writes several files lists them all first. Each one is checked as
+    :func:`check_output_file` checks one (not an input of the command, through a symlink, a
+    ``../`` path or a hard link; not a folder, device or FIFO; in a folder that can be
+    written), its folder as :func:`check_output_dir` checks one, and no two of them may be
+    the same file (a symlink from one to another). Then the command does its work (a sweep,
+    renders) and writes them inside :meth:`writing`: an exception or a signal there removes
+    the files this run created and the folders it made; files that were there before keep
+    their old content or their new, each whole (the atomic writer).
+
+    Parameters
+    ----------
+    files : iterable of paths
+        The files the command will write.
+    inputs : iterable of paths
+        The files the command reads (scene files, mesh files): no output may be one of them.
+    option : str
+        The option that named the outputs (``-o``), for messages.
+    image : bool
+        The files are images whose format comes from the extension.
+
+    Raises
+    ------
+    VislightError
+        (an :class:`~vislight.core.errors.OutputError` for most) naming the first file
+        refused, before anything is written.
+
+    Examples
+    --------
+    >>> plan = OutputPlan([out / "a.png", out / "b.json"], inputs=scene_files)  # doctest: +SKIP
+    >>> result = long_work()  # doctest: +SKIP
+    >>> with plan.writing():  # doctest: +SKIP
+    ...     write_a(out / "a.png"); write_b(out / "b.json")
+    """
+
+    def __init__(self, files, *, inputs=(), option: str = "-o", image: bool = False):
+        self.files = [Path(f) for f in files]
+        self.inputs = [Path(f) for f in inputs]
+        self.option = option
+        self.image = image
+        self.check()
+
+    def check(self) -> None:
+        """Check every planned file (again: call it just before writing after long work)."""
+        for folder in dict.fromkeys(f.parent for f in self.files):
+            check_output_dir(folder, self.option)
+        seen: dict[str, Path] = {}
+        for f in self.files:
+            check_output_file(f, self.option, inputs=self.inputs, image=self.image)
+            target = os.path.realpath(f)
+            other = seen.get(target) or next(
+                (p for p in seen.values() if _same_file(p, f)), None)
+            if other is not None:
+                raise OutputError(f"is the same file as {shown(other)}, another output of "
+                                  "this command: it would be written twice; remove the "
+                                  "link or choose another output", f"{self.option} {shown(f)}")
+            seen[target] = f
+
+    def _missing_folders(self) -> list[Path]:
+        missing: list[Path] = []
+        for f in self.files:
+            p = f.absolute().parent
+            while not p.exists() and p != p.parent:
+                missing.append(p)
+                p = p.parent
+        return list(dict.fromkeys(missing))
+
+    @contextlib.contextmanager
+    def writing(self):
+        """Make the folders, run the block, and on failure or a signal undo what it made.
+
+        Yields
+        ------
+        OutputPlan
+            This plan (its ``files`` and ``inputs`` for the writers).
+        """
+        from vislight.cli.signals import on_signal
+
+        new = [t for t in (Path(os.path.realpath(f)) for f in self.files) if not t.exists()]
+        folders = self._missing_folders()
+
+        def undo() -> None:
+            discard_all()  # a signal mid-write: its temporary file, before the folders go
+            for t in new:
+                with contextlib.suppress(OSError):
+                    t.unlink()
+            for d in sorted(folders, key=lambda p: len(p.parts), reverse=True):
+                with contextlib.suppress(OSError):
+                    d.rmdir()  # only when empty: what others put there stays
+
+        forget = on_signal(undo)
+        try:
+            for d in sorted(folders, key=lambda p: len(p.parts)):
+                try:
+                    d.mkdir(exist_ok=True)
+                except OSError as exc:
+                    raise OutputError(f"cannot create the folder {shown(d)}: {exc.strerror}",
+                                      self.option) from None
+            yield self
+        except BaseException:  # a full disk, Ctrl-C where Python unwinds: nothing of this run
+            undo()
+            raise
+        finally:
+            forget()
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    try:
+        return os.path.samefile(a, b)
+    except OSError:
+        return False

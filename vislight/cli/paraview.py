@@ -27,7 +27,6 @@ Every file written is checked first against every input of the command.
 from __future__ import annotations
 
 import argparse
-import contextlib
 import json
 from pathlib import Path
 
@@ -179,7 +178,7 @@ def write_paraview(scene, base_dir: Path, out: Path, pieces: int = 2, *, inputs=
     dict
         ``script``, ``screenshot``, ``objects`` (each: index, data, shaders, triangles).
     """
-    from vislight.cli.outputs import check_output_dir, check_output_file
+    from vislight.cli.outputs import OutputPlan
     from vislight.core.atomic_write import write_text_atomic
     from vislight.core.transforms import check_renderable, object_matrix
     from vislight.lab.autores import resolve_scene
@@ -199,16 +198,10 @@ def write_paraview(scene, base_dir: Path, out: Path, pieces: int = 2, *, inputs=
         mesh = object_mesh(obj, base_dir, None if obj.shape == "mesh" else int(obj.resolution))
         built[i] = (world, mesh)
     # every output, before the first byte: none may be an input, a folder, a device ...
-    check_output_dir(data_dir, "-o")
     planned = _planned_outputs(out, {i: m.n_faces for i, (_, m) in built.items()}, pieces)
-    for f in planned:
-        check_output_file(f, "-o", inputs=inputs, image=False)
-    existed = {f for f in planned if f.exists()}
-    made_dir = not data_dir.exists()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    data_dir.mkdir(exist_ok=True)
+    plan = OutputPlan(planned, inputs=inputs, option="-o")
     objects = []
-    try:
+    with plan.writing():  # a full disk, a signal: nothing of this run is left behind
         for i, (world, mesh) in built.items():
             pvtp = write_pieces(data_dir / f"object{i}.pvtp", mesh, world, pieces)
             shaders = out.parent / f"{out.stem}_object{i}_shaders.json"
@@ -217,14 +210,6 @@ def write_paraview(scene, base_dir: Path, out: Path, pieces: int = 2, *, inputs=
             objects.append({"index": i, "data": str(pvtp.relative_to(out.parent)),
                             "shaders": shaders.name, "triangles": int(mesh.n_faces)})
         write_text_atomic(out, script_text(scene, [o["index"] for o in objects]))
-    except BaseException:  # a full disk, a signal: nothing of this run is left behind
-        for f in planned:
-            if f not in existed:
-                f.unlink(missing_ok=True)
-        if made_dir:
-            with contextlib.suppress(OSError):
-                data_dir.rmdir()
-        raise
     return {"script": str(out), "screenshot": str(out.with_suffix(".png")), "objects": objects}
 
 

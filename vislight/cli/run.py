@@ -22,10 +22,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     """Render the default scene (and the other shipped scenes) headless into ``out/``."""
     from vislight.cli.limits import check_memory
-    from vislight.cli.outputs import check_output_dir
-    from vislight.lab.autores import resolve_scene
+    from vislight.cli.outputs import OutputPlan, check_output_dir
     from vislight.render.preflight import load_checked
-    from vislight.render.scene_view import SceneView
 
     check_output_dir(args.out, "-o")
     if args.scene:
@@ -34,15 +32,36 @@ def run(args: argparse.Namespace) -> int:
         scenes = [DEFAULT_SCENE] + sorted(p for p in SCENES_DIR.glob("*.toml") if p != DEFAULT_SCENE)
     out = Path(args.out)
     loaded = []
-    for path in scenes:  # every scene loaded and checked, as render does, before any is drawn
+    for path in scenes:  # every scene loaded and checked (memory too) before any is drawn
         scene, warnings = load_checked(path)
         for warning in warnings:
             print(f"warning: {path}: {warning}", file=sys.stderr)
-        loaded.append((path, scene))
-    print(f"no display: rendering {len(scenes)} scene(s) headless into {out.resolve()}/")
-    for path, scene in loaded:
         check_memory(scene.window.size, f"{path}: [window].size",
                      multisamples=scene.window.multisamples)
+        loaded.append((path, scene))
+    # every picture checked against every scene's files (and each other) before the first
+    # render: out/a.png may not be a link to b.toml or to a mesh b.toml reads
+    inputs = [f for path, scene in loaded for f in scene_inputs(scene, path)]
+    plan = OutputPlan([out / f"{path.stem}.png" for path, _ in loaded], inputs=inputs,
+                      option="-o", image=True)
+    from vislight.cli.display import headless_note
+
+    prefix, warning = headless_note()  # a DISPLAY that does not answer: said, not silent
+    if warning:
+        print(f"warning: run: {warning}", file=sys.stderr)
+    print(f"{prefix}rendering {len(scenes)} scene(s) headless into {out.resolve()}/")
+    with plan.writing():
+        _render_all(loaded, out, inputs)
+    print(f"done: open {out / (scenes[0].stem + '.png')} to see the default scene")
+    return 0
+
+
+def _render_all(loaded, out: Path, inputs) -> None:
+    """Render each loaded ``(path, scene)`` into ``out/<stem>.png``."""
+    from vislight.lab.autores import resolve_scene
+    from vislight.render.scene_view import SceneView
+
+    for path, scene in loaded:
         view = SceneView(resolve_scene(scene), base_dir=path.parent)
         try:
             image = view.image()
@@ -50,7 +69,5 @@ def run(args: argparse.Namespace) -> int:
         finally:
             view.close()
         target = out / f"{path.stem}.png"
-        save_image(target, image, inputs=scene_inputs(scene, path), option="-o")
+        save_image(target, image, inputs=inputs, option="-o")
         print(f"  {path.name:28s} {tris:>9,} triangles -> {target}")
-    print(f"done: open {out / (scenes[0].stem + '.png')} to see the default scene")
-    return 0

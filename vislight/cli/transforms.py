@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import shutil
 import time
 from pathlib import Path
 
@@ -111,18 +110,27 @@ def run(args: argparse.Namespace) -> int:
     if scene.objects[0].shape == "mesh":
         raise VislightError("the sweeps need an analytic shape as the first object, not a mesh",
                             str(path), "[[objects]][0].shape")
+    from vislight.cli.common import scene_inputs
+    from vislight.cli.outputs import OutputPlan
+
     out_dir = Path(args.output)
-    made = out_dir.absolute()  # the topmost folder this run makes (None: it exists)
-    while not made.parent.exists():
-        made = made.parent
-    made = None if made.exists() else made
-    out_dir.mkdir(parents=True, exist_ok=True)
-    try:
+    # every chart and transforms.json checked before the sweeps: none may be the scene or
+    # a mesh it reads (also through a symlink), a folder, a FIFO, or another of them
+    plan = OutputPlan(output_files(out_dir, images=not args.no_images),
+                      inputs=scene_inputs(scene, path), option="-o")
+    with plan.writing():  # a full disk, a signal: the files and folders this run made go
         return _sweep_and_write(args, scene, path, out_dir)
-    except BaseException:  # a full disk, a signal: a folder this run made goes again
-        if made is not None:
-            shutil.rmtree(made, ignore_errors=True)
-        raise
+
+
+def output_files(out_dir, images: bool = True) -> list[Path]:
+    """Every file :func:`run` writes into ``out_dir`` (``images``: the render charts too)."""
+    from vislight.lab.transform_lab import SWEEPS
+
+    out_dir = Path(out_dir)
+    files = [out_dir / f"angle_error_{name}.png" for name in SWEEPS]
+    if images:
+        files += [out_dir / "image_error.png", out_dir / "renders.png"]
+    return [*files, out_dir / "transforms.json"]
 
 
 def _sweep_and_write(args, scene, path, out_dir: Path) -> int:

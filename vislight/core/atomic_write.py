@@ -102,7 +102,12 @@ def resolve_output(path: str | os.PathLike, *, inputs: Iterable[str | os.PathLik
         When the output is a symlink loop, an existing non-regular file, or an input.
     """
     where = _where(path, option)
-    target = Path(os.path.realpath(os.fspath(path)))
+    try:
+        target = Path(os.path.realpath(os.fspath(path)))
+    except FileNotFoundError:  # a relative path, and the working folder was removed
+        from vislight.core.input_files import WORKING_FOLDER_GONE
+
+        raise OutputError(WORKING_FOLDER_GONE, where) from None
     try:
         st = os.lstat(target)
     except (FileNotFoundError, NotADirectoryError):

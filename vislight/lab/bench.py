@@ -31,6 +31,8 @@ SHININESS = (10.0, 200.0)
 FAILURE_SHININESS = (5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0)
 LIGHT_COUNTS = (1, 2, 4, 8)
 LIGHTS_RESOLUTION = 128
+#: the tables :func:`write_results` writes into the output folder
+RESULT_FILES = {"csv": "results.csv", "json": "results.json"}
 
 #: the columns of results.csv, in order
 COLUMNS = (
@@ -309,8 +311,27 @@ def coarsest_meeting(rows: list[dict], tolerance: float, metric: str = "mean"
     return out
 
 
+def output_files(out_dir) -> list:
+    """Every file ``vislight bench`` writes into ``out_dir``: the tables, then the charts.
+
+    Known before the sweep, so the command checks them all first
+    (:class:`vislight.cli.outputs.OutputPlan`) instead of finding one broken after minutes.
+    """
+    from pathlib import Path
+
+    from vislight.lab.bench_charts import CHART_FILES
+
+    return [Path(out_dir) / name for name in (*RESULT_FILES.values(), *CHART_FILES.values())]
+
+
 def write_results(result: BenchResult, out_dir) -> dict[str, str]:
-    """Write results.csv and results.json into ``out_dir``; return their paths."""
+    """Write results.csv and results.json (:data:`RESULT_FILES`) into ``out_dir``.
+
+    Returns
+    -------
+    dict
+        Their paths by kind (``csv``, ``json``).
+    """
     import csv
     import dataclasses
     import json
@@ -321,7 +342,7 @@ def write_results(result: BenchResult, out_dir) -> dict[str, str]:
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     vkeys = ("vislight", "vtk", "pyvista", "numpy", "python", "renderer")
-    csv_path, json_path = out / "results.csv", out / "results.json"
+    csv_path, json_path = out / RESULT_FILES["csv"], out / RESULT_FILES["json"]
     with atomic_output(csv_path) as tmp:
         with open(tmp, "w", newline="", encoding="utf-8") as f:
             w = csv.writer(f)

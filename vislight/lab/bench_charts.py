@@ -7,6 +7,10 @@ from pathlib import Path
 COLORS = {"flat": "#d62728", "vertex": "#ff7f0e", "fragment": "#1f77b4"}
 MARKERS = {"sphere": "o", "cylinder": "s", "cone": "^", "ellipsoid": "D"}
 FLOOR = 0.01  # errors below this (1/255) are drawn at it on the log axes
+#: the charts :func:`write_charts` draws into the output folder, by kind
+CHART_FILES = {"error_vs_time": "error_vs_time.png",
+               "error_vs_triangles": "error_vs_triangles.png",
+               "failure_map": "failure_map.png"}
 
 
 def _plt():
@@ -147,7 +151,10 @@ def failure_map(table: dict[str, dict[float, int | None]], ladder_max: int, path
 
 
 def write_charts(result, out_dir) -> dict[str, str]:
-    """Draw all three charts of a :class:`~vislight.lab.bench.BenchResult` into ``out_dir``."""
+    """Draw all three charts of a :class:`~vislight.lab.bench.BenchResult` into ``out_dir``.
+
+    Their names are :data:`CHART_FILES`.
+    """
     from vislight.lab.bench import coarsest_meeting
 
     out = Path(out_dir)
@@ -156,9 +163,10 @@ def write_charts(result, out_dir) -> dict[str, str]:
     meta = {"versions": result.versions, "size": f"{cfg.size[0]}x{cfg.size[1]}"}
     table = coarsest_meeting(result.rows, cfg.tolerance, cfg.metric)
     return {
-        "error_vs_time": error_vs_time(result.rows, out / "error_vs_time.png", meta),
-        "error_vs_triangles": error_vs_triangles(result.rows, out / "error_vs_triangles.png",
-                                                 meta),
+        "error_vs_time": error_vs_time(result.rows, out / CHART_FILES["error_vs_time"], meta),
+        "error_vs_triangles": error_vs_triangles(
+            result.rows, out / CHART_FILES["error_vs_triangles"], meta),
         "failure_map": failure_map(table, max(cfg.failure_resolutions),
-                                   out / "failure_map.png", meta, cfg.tolerance, cfg.metric),
+                                   out / CHART_FILES["failure_map"], meta, cfg.tolerance,
+                                   cfg.metric),
     }

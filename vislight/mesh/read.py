@@ -20,7 +20,7 @@ import numpy as np
 
 from vislight.core.errors import MeshError, show
 from vislight.core.geometry import TriMesh
-from vislight.core.input_files import check_input_file, os_reason
+from vislight.core.input_files import check_input_file, read_input_bytes
 from vislight.mesh.checks import check_mesh
 from vislight.mesh.headers import check_header
 
@@ -144,10 +144,8 @@ def _remember(key: tuple, mesh: TriMesh) -> None:
 
 
 def _read(resolved: str, file: str, _mtime: int, _size: int, limit: int) -> TriMesh:
-    try:
-        data = Path(resolved).read_bytes()
-    except OSError as exc:
-        raise MeshError(f"cannot read ({os_reason(exc)})", file) from None
+    # opened without blocking and checked again: a name that became a FIFO since the stat
+    data = read_input_bytes(resolved, "a mesh file", MAX_MESH_BYTES, MeshError, file)
     suffix = Path(resolved).suffix.lower()
     header = check_header(data, suffix, file, limit)
     _check_float32_range(data, suffix, header, file)

@@ -57,7 +57,8 @@ def check_scene(scene, file: str = "<scene>", base_dir: str | Path | None = None
     Returns
     -------
     list of str
-        Warnings (``"FIELD: message"``) about repairs made to mesh files.
+        Warnings (``"FIELD: message"``) about repairs made to mesh files, and light
+        fields the light's type ignores (:func:`light_warnings`).
 
     Raises
     ------
@@ -92,7 +93,43 @@ def check_scene(scene, file: str = "<scene>", base_dir: str | Path | None = None
                          for w in mesh.info.get("warnings", [])]
         else:
             _check_light_on_surface(scene, obj, i, world, file)
-    return warnings
+    return warnings + light_warnings(scene)
+
+
+#: light type -> why it ignores those fields and what to do instead
+_IGNORED_WHY = {
+    "point": 'which shines every way; set type = "spot" to make it a spot (in OpenGL a '
+             "cut-off would)",
+    "directional": "which is at infinity (no distance to fade with, no cone); set "
+                   'type = "point" or "spot"',
+}
+
+
+def light_warnings(scene) -> list[str]:
+    """A warning for each light field that the light's type ignores, set to a non-default.
+
+    ``type = "point"`` with ``spot_cutoff``, ``spot_exponent`` or ``direction``, a
+    directional light with ``attenuation`` (or a cone): the picture does not show them
+    (``tests/test_ignored_values.py``), so the file says something it does not do.
+
+    Returns
+    -------
+    list of str
+        One line a light: ``"[[lights]][1].spot_cutoff, .direction: ignored by a point
+        light, which ...; set type = "spot" ..., or remove them"`` (``[light]...`` for a
+        scene of one light).
+    """
+    from vislight.scene.schema import ignored_light_fields
+
+    out = []
+    for j, light in enumerate(scene.lights):
+        names = ignored_light_fields(light)
+        if names:
+            where = "[light]" if len(scene.lights) == 1 else f"[[lights]][{j}]"
+            fields = ", ".join([f"{where}.{names[0]}", *(f".{n}" for n in names[1:])])
+            out.append(f"{fields}: ignored by a {light.type} light, {_IGNORED_WHY[light.type]}, "
+                       f"or remove {'them' if len(names) > 1 else 'it'}")
+    return out
 
 
 def _check_size(obj, i: int, file: str) -> None:
@@ -196,7 +233,8 @@ def load_checked(path, overrides=(), size: str | tuple[int, int] | None = None,
     Returns
     -------
     (Scene, list of str)
-        The scene and the warnings (an empty file, repaired mesh files), each
+        The scene and the warnings (an empty file, repaired mesh files, light fields
+        the light's type ignores), each
         ``"FIELD: message"`` or a sentence, without the file name.
 
     Raises

@@ -20,7 +20,7 @@ from pydantic import BaseModel, ValidationError
 
 from vislight.core.atomic_write import write_text_atomic
 from vislight.core.errors import SceneError, show
-from vislight.core.input_files import check_input_file
+from vislight.core.input_files import check_input_file, read_input_bytes
 from vislight.scene.materials import load_presets
 from vislight.scene.schema import Scene, normalise_light_shorthand
 
@@ -285,12 +285,8 @@ def read_scene(path: str | os.PathLike) -> tuple[Scene, list[str]]:
     """
     file = str(path)
     check_input_file(path, "a scene file (.toml)", MAX_SCENE_BYTES, SceneError)
-    try:
-        raw = Path(path).read_bytes()
-    except OSError as exc:
-        from vislight.core.input_files import os_reason
-
-        raise SceneError(f"cannot read ({os_reason(exc)})", file) from None
+    # opened without blocking and checked again: a name that became a FIFO since the stat
+    raw = read_input_bytes(path, "a scene file (.toml)", MAX_SCENE_BYTES, SceneError, file)
     if raw.startswith(b"\xef\xbb\xbf"):  # a UTF-8 byte order mark, as some editors write
         raw = raw[3:]
     try:

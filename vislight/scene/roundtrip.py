@@ -20,7 +20,7 @@ from typing import Any
 import tomlkit
 from tomlkit.items import AoT, Table
 
-from vislight.core.atomic_write import write_text_atomic
+from vislight.core.atomic_write import resolve_output, write_text_atomic
 from vislight.core.errors import SceneError
 from vislight.scene.load import load_scene, scene_to_dict
 from vislight.scene.schema import Scene
@@ -115,18 +115,32 @@ def update_toml(text: str, old: Scene, new: Scene) -> str:
     return tomlkit.dumps(doc)
 
 
-def save_round_trip(scene: Scene, path: str | os.PathLike) -> None:
+def save_round_trip(scene: Scene, path: str | os.PathLike, *, inputs=()) -> None:
     """Save ``scene`` to ``path`` atomically, editing the file there in place.
 
     A file that loads as a scene keeps its comments, order, layout and mode; a new file
     gets the full scene. A file there that does not load is never overwritten.
 
+    Parameters
+    ----------
+    scene : Scene
+        What to save.
+    path : path
+        The scene file to write.
+    inputs : iterable of paths
+        Files the scene reads (its mesh files, a lesson's file): ``path`` may not be one.
+
     Raises
     ------
     SceneError
         When ``path`` exists and does not load as a scene.
+    OutputError
+        When ``path`` is one of ``inputs`` (also through a symlink or a hard link), a
+        folder, a device or a FIFO.
     """
     path = Path(path)
+    inputs = list(inputs)
+    resolve_output(path, inputs=inputs)  # one of the scene's own files: said before reading it
     mode = None
     if path.exists():
         try:
@@ -139,7 +153,7 @@ def save_round_trip(scene: Scene, path: str | os.PathLike) -> None:
         mode = stat.S_IMODE(path.stat().st_mode)
     else:
         text = HEADER + tomlkit.dumps(scene_to_dict(scene))
-    write_text_atomic(path, text)
+    write_text_atomic(path, text, inputs=inputs)
     if mode is not None:
         os.chmod(path, mode)
     else:
