@@ -89,7 +89,7 @@ def test_attributes_change_uniforms_only_the_program_count_stays():
     lit.lights = [{"type": "point", "position": [1.0, 2.0, 3.0]},
                   {"type": "directional", "direction": [1.0, 0.0, -1.0], "diffuse": [0, 0, 1]}]
     frames.append(_shot(pl))
-    assert len(lit.lights) == 2 and lit.light.position == [1.0, 2.0, 3.0]
+    assert len(lit.lights) == 2 and lit.light.position == (1.0, 2.0, 3.0)
     assert counter.programs == 2
     # and they did change the picture: every (model, interpolation) pair looks different
     assert len({f.tobytes() for f in frames}) == len(frames)
