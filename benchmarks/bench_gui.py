@@ -72,14 +72,15 @@ def bare_render(size: tuple[int, int], resolution: int, frames: int = 10) -> flo
     """Median ms of a bare offscreen SceneView frame (no Qt) after a uniform change."""
     from vislight.render.scene_view import SceneView
     from vislight.scene import parse_scene
+    from vislight.scene.load import apply_override
 
     view = SceneView(parse_scene({"window": {"size": list(size)},
                                   "objects": [{"shape": "sphere", "resolution": resolution}]}))
     view.render()
     times = []
     for i in range(frames):
-        view.scene.objects[0].material.shininess = 10.0 + i
-        view.apply("objects.0.material")
+        view.set_scene(apply_override(view.scene, "objects.0.material.shininess", 10.0 + i),
+                       "objects.0.material")
         times.append(view.render())
     view.close()
     return statistics.median(times)
@@ -206,7 +207,7 @@ def camera_drag(scene_dict: dict, moves: int, preview: bool, size=(1400, 900),
            "fps": frames / wall, "label": " ".join(label.split()), "back_s": back_s,
            "shown_s": shown_s, "full_ms": full_ms, "prep_s": prep_s,
            "back_full": vp.drawn_triangles == full}
-    win.doc.dirty = False
+    win.doc.mark_clean()
     win.close()
     ini.unlink(missing_ok=True)
     return out

@@ -114,7 +114,7 @@ def test_every_panel_fits_its_dock(qtbot, tmp_path, size):
         assert mp.error_text.text().startswith("STALE")
         assert _cut(win) == []
     finally:
-        win.doc.dirty = False
+        win.doc.mark_clean()
         win.close()
 
 
@@ -157,7 +157,7 @@ def test_the_view_labels_do_not_overlap(qtbot, tmp_path, size):
             patch = img[h - int(y + bh):h - int(y), int(x):int(x + bw)]
             assert (patch.min(axis=2) > 200).sum() > 20
     finally:
-        win.doc.dirty = False
+        win.doc.mark_clean()
         win.close()
 
 

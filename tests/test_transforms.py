@@ -452,7 +452,7 @@ def _against_reference(view, scene, mode):
     ref = render_reference(exact)
     view.set_scene(scene, "")
     for oa in view.objects:
-        oa.uniforms.set_transform(oa.world, mode)
+        view.set_normal_mode(oa.index, mode)
     view.render()
     img = read_pixels(view.plotter.ren_win)
     return compare(img, read_coverage(view.plotter.ren_win), ref, band=2).error, img

@@ -21,8 +21,7 @@ def view_camera_scene(view):
     w, h = view.plotter.ren_win.GetSize()
     data = {"position": list(cam.GetPosition()), "focal_point": list(cam.GetFocalPoint()),
             "view_up": list(cam.GetViewUp()), "view_angle": cam.GetViewAngle()}
-    scene = view.scene.model_copy(deep=True)
-    scene.camera = type(scene.camera)(**data)
+    scene = view.scene.model_copy(update={"camera": type(view.scene.camera)(**data)})
     return scene, (int(w), int(h))
 
 

@@ -42,6 +42,7 @@ from vislight_ui.widgets import QtInputManners, plain_label, plain_message_box
 
 from vislight.core.errors import VislightError
 from vislight.render.arrows import NormalArrows
+from vislight.render.preflight import check_scene as preflight_check
 from vislight.render.preflight import load_checked
 from vislight.scene import SceneDocument, autosave
 from vislight.scene.changes import Change, Kind
@@ -119,10 +120,12 @@ class QtMainWindow(QtWidgets.QMainWindow):
         #: ``ask_unsaved(text) -> "save" | "discard" | "cancel"`` (a dialog by default)
         self.ask_unsaved = self._ask_unsaved_dialog
         self._kept_sources: set = set()  # recovery slots this window wrote
-        # one writer: the document asks the view whether it can draw an edit before it
-        # commits it (no edit is committed and then taken back)
+        # validate, commit, then draw: an edit is checked as a pure function of the new
+        # scene (the transforms, the sizes, the mesh files, the budget: what the command
+        # line checks before it draws), so no edit is committed and then taken back, and no
+        # uncommitted scene is drawn
         self.doc.checks.append(
-            lambda scene, key: self.viewport.check_scene(scene, key, self.doc.base_dir))
+            lambda scene, _change: preflight_check(scene, "edit", self.doc.base_dir))
         self.doc.saved.connect(self._on_doc_saved)
         self.doc.history_changed.connect(self._update_title)
         self.light_handles = LightHandles(self.viewport, doc, self.show_error)
@@ -380,8 +383,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
     # -- model -> views -----------------------------------------------------------------
     def _on_doc_change(self, key: str) -> None:
         change = Change(key)
-        # the document checked that the view can draw it: this does not fail (and does
-        # not draw twice)
+        # the document checked the scene before committing it; a view that still cannot
+        # draw it (a mesh file deleted since) says so and keeps what it showed
         ok = self.viewport.set_scene(self.doc.scene, key, self.doc.base_dir)
         if self.split is not None:
             self.split.set_scene(self.doc.scene, key, self.doc.base_dir)
@@ -505,7 +508,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
             return self.save_file()
         if answer == "discard":
             self._forget_recoveries()
-            self.doc.dirty = False  # nothing is kept of it on the way out
+            self.doc.mark_clean()  # nothing is kept of it on the way out
             return True
         return False
 
@@ -559,7 +562,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         if target is None:
             return self._on_save_as_click()
         try:
-            saved = self.doc.save(target)
+            saved = self.doc.save(target, inputs=self.input_files(own_file=False))
         except (OSError, VislightError) as exc:
             self.show_error(tr("cannot save {0}: {1}").format(target, exc))
             return False
@@ -642,19 +645,40 @@ class QtMainWindow(QtWidgets.QMainWindow):
             autosave.discard(source)
         self._kept_sources.clear()
 
+    def input_files(self, *, own_file: bool = True) -> list[Path]:
+        """The files the current document reads: nothing the window writes may be one.
+
+        Its scene file (with ``own_file``; Save writes it, of course), each mesh file of the
+        scene, and the file of the lesson whose scene it holds.
+        """
+        from vislight.mesh.read import resolve_path
+
+        files = [self.doc.path] if own_file and self.doc.path is not None else []
+        files += [resolve_path(o.path, self.doc.base_dir) for o in self.doc.scene.objects
+                  if getattr(o, "shape", None) == "mesh" and getattr(o, "path", None)]
+        lesson = getattr(getattr(self, "lessons", None), "lesson_file", None)
+        return files + ([lesson] if lesson is not None else [])
+
     def export_view(self, path: str | Path) -> None:
         """Save the 3D view (the split panes side by side in split mode) as a PNG."""
         from vislight.cli.common import save_png
+        from vislight.core.atomic_write import resolve_output
 
+        inputs = self.input_files()
+        resolve_output(path, inputs=inputs)  # the scene's own files: refused before the grab
         img = self.split.image() if self.split is not None else self.viewport.image()
-        save_png(Path(path), img)
+        save_png(Path(path), img, inputs=inputs)
 
     def export_window(self, path: str | Path) -> bool:
         """Save a picture of the whole window (PNG, JPEG or TIFF by the name), atomically."""
         from vislight_ui.grab import save_widget
 
+        from vislight.core.atomic_write import resolve_output
+
+        inputs = self.input_files()
+        resolve_output(path, inputs=inputs)
         self.render_all()
-        save_widget(self, path)
+        save_widget(self, path, inputs=inputs)
         return True
 
     def _on_export_view_click(self) -> None:
@@ -681,7 +705,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
             self, tr("Export the chart"), self.dialog_dir(),
             tr("PNG images (*.png);;SVG (*.svg);;PDF (*.pdf)"))
         if path:
-            self._export(self.lobe.export, path)
+            self._export(lambda p: self.lobe.export(p, inputs=self.input_files()), path)
 
     # -- edit / view ----------------------------------------------------------------------
     def _on_undo_click(self) -> None:
@@ -836,11 +860,11 @@ class QtMainWindow(QtWidgets.QMainWindow):
         if restore:
             try:
                 # the restored scene keeps its own origin: an untitled one stays untitled
-                self.doc.replace(rec.scene, rec.source, untitled=rec.source is None)
+                self.doc.replace(rec.scene, rec.source, untitled=rec.source is None,
+                                 unsaved=True)
             except VislightError as exc:
                 self.show_error(f"cannot restore {rec.describe()}: {exc.one_line()}")
                 return False  # kept: it may draw on another day (a mesh file back)
-            self.doc.dirty = True
             self._update_title()
             self.statusBar().showMessage(tr("restored {0}").format(self.describe_recovery(rec)), 8000)
         autosave.discard(rec)

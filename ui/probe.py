@@ -30,10 +30,11 @@ from vislight_ui.translation import tr
 from vislight_ui.widgets import mono_label
 from vtkmodules.vtkCommonCore import vtkCommand
 
-from vislight.core.lighting import LightingParams, light_vectors, reflect, shade, two_sided
+from vislight.core.lighting import LightingParams, light_vectors, reflect, shade
 from vislight.core.transforms import normal_matrix, transform_points, unit
 from vislight.render.pick import pick_surface
 from vislight.scene.changes import Change
+from vislight.scene.uniforms import value
 
 ARROW_COLORS = {"n": (1.0, 1.0, 1.0), "l": (1.0, 0.85, 0.2), "r": (0.3, 0.9, 1.0),
                 "v": (1.0, 0.4, 1.0)}
@@ -120,8 +121,7 @@ def probe_point(scene, view, index: int, cell: int, weights: np.ndarray,
     true_n = unit(normal_matrix(oa.world, "inverse-transpose") @ (weights @ oa.mesh.normals[tri]))
     back = np.dot(true_n, params.camera_position - point) < 0
     # a back face of a two-sided surface is lit with the negated normal (one-sided: as is)
-    flip = back and two_sided(scene.lighting.two_sided, oa.uniforms.closed and not
-                              oa.uniforms.flattens)
+    flip = back and value(view.uniforms_of(index), "vlTwoSided") > 0.5
     if flip:
         n_w = -n_w
     if sh.interpolation == "vertex":

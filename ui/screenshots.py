@@ -34,7 +34,7 @@ def _window(scene: Path, size=(1400, 900)):
 
 def _close(win) -> None:
     """Close a picture's window: its edits were for the picture, nothing to keep or ask."""
-    win.doc.dirty = False
+    win.doc.mark_clean()
     win.close()
 
 

@@ -40,15 +40,15 @@ def shading_variant(fields: dict):
     """A function ``scene -> scene`` forcing ``fields`` of the shading on every object."""
 
     def variant(scene):
-        out = scene.model_copy(deep=True)
-        for obj in out.objects:
-            for k, v in fields.items():
-                setattr(obj.shading, k, v)
+        objects = [obj.model_copy(update={"shading": obj.shading.model_copy(update=fields)})
+                   for obj in scene.objects]
+        update: dict = {"objects": objects}
         # each pane's normals arrows show its own normal matrix (one matrix asked for: the
         # pane's; "both" stays both)
-        if "normal_matrix" in fields and out.arrows.which != "both":
-            out.arrows.which = fields["normal_matrix"]
-        return out
+        if "normal_matrix" in fields and scene.arrows.which != "both":
+            update["arrows"] = scene.arrows.model_copy(
+                update={"which": fields["normal_matrix"]})
+        return scene.model_copy(update=update)
 
     return variant
 

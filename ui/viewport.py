@@ -81,7 +81,6 @@ class QtViewport(QtWidgets.QWidget):
         lay.addWidget(self.interactor)
         self.variant = variant or (lambda s: s)
         self._scene = scene  # the last scene shown, before the variant
-        self._checked = None  # (scene, key) check_scene drew and set_scene need not redraw
         shown = self.variant(scene)
         self.view = SceneView(shown, plotter=self.interactor, base_dir=base_dir,
                               resolutions=auto_resolutions(shown))
@@ -120,42 +119,26 @@ class QtViewport(QtWidgets.QWidget):
     def set_scene(self, scene, key: str = "", base_dir=None) -> bool:
         """Show a new version of the scene; ``False`` (and ``error``) if it cannot be drawn.
 
-        A scene :meth:`check_scene` has just drawn is not drawn again.
-        """
-        if self._checked is not None and scene is self._checked[0] and key == self._checked[1]:
-            self._checked = None
-            return True
-        self._checked = None
-        try:
-            self._show(scene, key, base_dir)
-        except VislightError as exc:
-            self.error.emit(exc.one_line())
-            self.request_render()
-            return False
-        return True
-
-    def check_scene(self, scene, key: str = "", base_dir=None) -> None:
-        """Draw ``scene`` now or raise :class:`VislightError` (the view keeps what it showed).
-
-        The document runs this before it commits an edit, so an edit the view cannot draw
-        (a mesh file that does not read, a matrix that flattens the object to a line) is
-        refused, not committed and then reverted.
+        The document checked the scene before it committed it
+        (:func:`vislight.render.preflight.check_scene`), so this fails only where the world
+        changed since (a mesh file deleted); the view then keeps what it showed.
         """
         old_dir, old_res = self.view.base_dir, dict(self.view.resolutions)
         try:
             self._show(scene, key, base_dir)
-        except VislightError:
+        except VislightError as exc:
             self.view.base_dir = old_dir
-            if self._scene is not None:
+            if self._scene is not None and self._scene is not scene:
                 try:
                     self._show(self._scene, key, old_dir)
                 except VislightError:
                     pass
             self.view.resolutions.clear()
             self.view.resolutions.update(old_res)
+            self.error.emit(exc.one_line())
             self.request_render()
-            raise
-        self._checked = (scene, key)
+            return False
+        return True
 
     def _show(self, scene, key: str, base_dir) -> None:
         if base_dir is not None:

@@ -141,7 +141,7 @@ def image_step(step: Step, base: Scene, sweep: str, size: tuple[int, int], view=
         view.set_scene(scene, "")
     for mode in NORMAL_MATRIX_MODES:
         for oa in view.objects:
-            oa.uniforms.set_transform(oa.world, mode)
+            view.set_normal_mode(oa.index, mode)
         view.render()
         img, mask = read_frame(view.plotter.ren_win)
         c = compare(img, mask, reference, band).error

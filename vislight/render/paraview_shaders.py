@@ -7,9 +7,8 @@ way to set custom uniforms. So the replacements are assembled exactly as
 :func:`stage_code`: the same ``vislight/shaders/*.glsl`` files, no second copy of the
 equations), with a generated prelude that turns each uniform into a constant:
 
-* the values are the ones :class:`LightingUniforms` would set, recorded by giving it a
-  recorder in place of VTK's uniform tables (so every uniform the GLSL reads is covered,
-  whatever its name);
+* the values are the dict :func:`~vislight.scene.uniforms.uniforms_for` gives, the one
+  the VTK views upload (so every uniform the GLSL reads is covered, whatever its name);
 * of the uniforms it sets per frame, relative to the eye (:data:`PER_EYE`), the
   camera-relative model matrix becomes VTK's ``MCVCMatrix`` (the data are written in world
   coordinates, so ``MCVCMatrix * vertexMC`` is the view-space position: the eye at the
@@ -30,16 +29,9 @@ from __future__ import annotations
 import numpy as np
 
 from vislight import _vtk as vtk
-from vislight.render.shader import (
-    LIGHT_IMPL,
-    PROGRAMS,
-    LightingUniforms,
-    has_spots,
-    install_replacements,
-    installed,
-    program_for,
-    stage_code,
-)
+from vislight.render.shader import LIGHT_IMPL, PROGRAMS, has_spots, program_for, stage_code
+from vislight.scene.uniforms import PER_EYE as EYE_RELATIVE
+from vislight.scene.uniforms import program_name, uniforms_for
 
 #: mat3 uniforms that take a vector into world space: composed with world -> view
 TO_WORLD = ("vlNormalMatrix", "vlFaceNormalMatrix")
@@ -52,23 +44,6 @@ _GLSL_TYPES = {"i": "int", "f": "float", "2f": "vec2", "3f": "vec3", "4f": "vec4
                "Matrix3x3": "mat3", "Matrix4x4": "mat4"}
 _ARRAY_TYPES = {"1iv": "int", "1fv": "float", "2fv": "vec2", "3fv": "vec3", "4fv": "vec4"}
 _WIDTH = {"int": 1, "float": 1, "vec2": 2, "vec3": 3, "vec4": 4, "mat3": 9, "mat4": 16}
-
-
-class UniformRecorder:
-    """Stands in for VTK's ``vtkUniforms``: keeps the last value of each ``SetUniform*``."""
-
-    def __init__(self):
-        self.values: dict[str, tuple[str, tuple]] = {}
-
-    def __getattr__(self, method: str):
-        if not method.startswith("SetUniform"):
-            raise AttributeError(method)
-        kind = method[len("SetUniform"):]
-
-        def setter(name, *args):
-            self.values[name] = (kind, args)
-
-        return setter
 
 
 def _float(x: float) -> str:
@@ -108,7 +83,7 @@ def _declaration(name: str, kind: str, args: tuple) -> tuple[str, str]:
 
 
 def record_uniforms(scene, index: int, world: np.ndarray):
-    """What :class:`LightingUniforms` sets for object ``index``, and which of it is per eye.
+    """What object ``index`` is drawn with (:func:`uniforms_for`), and which of it is per eye.
 
     Returns
     -------
@@ -116,21 +91,12 @@ def record_uniforms(scene, index: int, world: np.ndarray):
         Uniform name -> (setter kind, args), with the eye at the world origin (so the
         eye-relative uniforms hold their world-space values).
     per_eye : set of str
-        The uniforms :meth:`LightingUniforms.set_eye` sets (they change with the camera).
+        The uniforms that change with the camera (:data:`~vislight.scene.uniforms.PER_EYE`).
     program : str
         The program (``PROGRAMS`` key) that draws the object.
     """
-    actor = vtk.vtkActor()
-    install_replacements(actor)
-    lu = LightingUniforms(actor)
-    rec = UniformRecorder()
-    lu._stages = (rec,)  # the two stages get the same values; record them once
-    lu.set_all(scene, index, np.zeros(3), world)
-    at_origin = dict(rec.values)
-    moved = UniformRecorder()
-    lu._stages = (moved,)
-    lu.set_eye(np.array([1.0, 2.0, 3.0]))
-    return at_origin, set(moved.values), installed(actor)[0]
+    values = uniforms_for(scene, index, np.zeros(3), world=world)
+    return values, set(EYE_RELATIVE), program_name(scene, index)
 
 
 def _check_model_rel(name: str, kind: str, args: tuple, world: np.ndarray) -> None:
@@ -162,7 +128,7 @@ def _viewer_in_view(name: str, kind: str, args: tuple, view: np.ndarray) -> str:
     return _declaration(name, "4f", (v,))[1]
 
 
-#: the uniforms ``LightingUniforms.set_eye`` sets, and how each goes into view space (the
+#: the eye-relative uniforms, and how each goes into view space (the
 #: camera-relative model matrix becomes VTK's MCVCMatrix, separately); a new one fails
 #: loudly in the generator (and its test) until it is added here
 PER_EYE = {"vlLightGeom": _light_geometry_in_view, "vlViewer": _viewer_in_view}
@@ -232,7 +198,7 @@ def paraview_replacements(scene, index: int, world: np.ndarray) -> list[dict]:
     """
     vs_dec, vs_set, fs_dec, program = preludes(scene, index, world)
     if program != program_for(scene.shading_for(index).interpolation, has_spots(scene.lights)):
-        raise ValueError("program mismatch")  # pragma: no cover - a LightingUniforms change
+        raise ValueError("program mismatch")  # pragma: no cover - a uniforms_for change
     out = []
     for stage, tag, _first, files in PROGRAMS[program]:
         if stage == "geometry":  # pass-throughs for a geometry shader; pvbatch draws none

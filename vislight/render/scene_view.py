@@ -1,9 +1,11 @@
 """A scene drawn by VTK with our lighting: offscreen, or in any pyvista plotter.
 
 :class:`SceneView` turns a :class:`~vislight.scene.Scene` into VTK actors and keeps them in
-step with edits: :meth:`SceneView.apply` takes the dotted key that changed and does the
-least work that key needs (a uniform for shading, material, light and transform; new
-geometry only for shape, size, resolution and normals).
+step with edits: :meth:`SceneView.apply` takes the :class:`~vislight.scene.changes.Change`
+and does the least work its kind needs (new geometry only for shape, size, resolution and
+normals; a new model matrix for a transform). The uniforms are a pure function of the
+scene (:func:`~vislight.scene.uniforms.uniforms_for`); after an edit, and per frame when
+the camera moved, each object's dict is computed and only what differs is uploaded.
 """
 
 from __future__ import annotations
@@ -25,12 +27,17 @@ from vislight.normals.computed import compute_normals, weld
 from vislight.render.readback import read_pixels
 from vislight.render.shader import (
     PROGRAMS,
-    LightingUniforms,
     ShaderBuildCounter,
+    UniformUploader,
     install_replacements,
 )
 from vislight.scene import Scene
 from vislight.scene.changes import Change, Kind
+from vislight.scene.uniforms import program_name, uniforms_for
+
+#: the kinds of change that leave every uniform as it is
+NO_UNIFORMS = frozenset({Kind.CAMERA, Kind.WINDOW, Kind.ARROWS, Kind.LABEL, Kind.QUALITY,
+                         Kind.VISIBILITY})
 
 #: keys of an object whose change needs new geometry (the rest are uniforms)
 
@@ -150,9 +157,13 @@ class ObjectActor:
     mesh: TriMesh
     mapper: vtk.vtkPolyDataMapper
     actor: vtk.vtkActor
-    uniforms: LightingUniforms
+    uniforms: UniformUploader
     resolution: int | None = None
     world: np.ndarray = field(default_factory=lambda: np.eye(4))
+    closed: bool | None = None
+    """For a mesh: whether every edge has two faces (two-sided lighting's "auto")."""
+    normal_mode: str | None = None
+    """A normal-matrix mode in place of the scene's (the transform lab's third mode)."""
     pick_cache: tuple | None = field(default=None, repr=False)
     """(mesh, matrix, world triangles) of the last pick (:mod:`vislight.render.pick`)."""
 
@@ -190,6 +201,7 @@ class SceneView:
 
         self.overlays.append(NormalArrows())
         self.frame_ms: list[float] = []
+        self._eye_key = b""  # the camera the uniforms were last sent for
         #: objects with resolution = "auto" whose choice may be out of date: the owner
         #: re-chooses (``auto_resolutions``) and calls :meth:`set_resolution`
         self.auto_stale: set[int] = set()
@@ -245,12 +257,32 @@ class SceneView:
         mapper, actor = mesh_actor(mesh, world)
         actor.SetVisibility(bool(obj.visible))
         install_replacements(actor)
-        uniforms = LightingUniforms(actor)
         closed = mesh_is_closed(mesh) if obj.shape == "mesh" else None
-        uniforms.set_all(self.scene, i, self.eye(), world, closed)
+        oa = ObjectActor(i, mesh, mapper, actor, UniformUploader(actor), res, world, closed)
+        self._upload(oa)
         self.builds.watch(mapper)
         self.renderer.AddActor(actor)
-        return ObjectActor(i, mesh, mapper, actor, uniforms, res, world)
+        return oa
+
+    def uniforms_of(self, i: int) -> dict:
+        """Object ``i``'s uniforms for the eye VTK draws from now (what :meth:`_upload` sends)."""
+        return self._uniforms(self.objects[i])
+
+    def _uniforms(self, oa: ObjectActor) -> dict:
+        return uniforms_for(self.scene, oa.index, self.eye(), world=oa.world, closed=oa.closed,
+                            towards_viewer=self._towards_viewer(), normal_mode=oa.normal_mode)
+
+    def _upload(self, oa: ObjectActor) -> int:
+        return oa.uniforms.upload(self._uniforms(oa), program_name(self.scene, oa.index))
+
+    def set_normal_mode(self, i: int, mode: str | None) -> None:
+        """Draw object ``i``'s normals with ``mode`` in place of the scene's (None: the scene's).
+
+        ``mode``: one of :data:`~vislight.core.transforms.NORMAL_MATRIX_MODES` (the transform
+        lab draws ``"inverse-transpose-unnormalized"``, which no scene holds).
+        """
+        self.objects[i].normal_mode = mode
+        self._upload(self.objects[i])
 
     def _resolution(self, i: int) -> int:
         """Object ``i``'s resolution: its own, the chosen one, or (stale) the one drawn."""
@@ -280,8 +312,7 @@ class SceneView:
         oa.mesh = object_mesh(obj, self.base_dir, res)
         oa.resolution = res
         oa.mapper.SetInputData(to_polydata(oa.mesh))
-        oa.uniforms.set_two_sided(
-            obj.shape, mesh_is_closed(oa.mesh) if obj.shape == "mesh" else None)
+        oa.closed = mesh_is_closed(oa.mesh) if obj.shape == "mesh" else None
 
     def _update_transform(self, i: int) -> None:
         oa = self.objects[i]
@@ -290,7 +321,6 @@ class SceneView:
         check_renderable(world)
         oa.world = world
         oa.actor.SetUserMatrix(vtk_matrix(world))
-        oa.uniforms.set_transform(world, self.scene.shading_for(i).normal_matrix)
 
     # -- following edits ---------------------------------------------------------------
     def set_scene(self, scene, key: str = "") -> None:
@@ -313,23 +343,16 @@ class SceneView:
             self._setup_window()
         elif kind is Kind.CAMERA:
             self.apply_camera()
-        elif kind in (Kind.LIGHTS, Kind.LIGHTING):
-            for oa in self.objects:
-                oa.uniforms.set_lights(self.scene.lights, self.scene.lighting, self.scene.camera)
-        elif kind in (Kind.SHADING, Kind.OBJECT_SHADING):
-            for oa in self.objects:
-                if change.is_of(oa.index):
-                    sh = self.scene.shading_for(oa.index)
-                    oa.uniforms.set_shading(sh)
-                    oa.uniforms.set_transform(oa.world, sh.normal_matrix)
-        elif kind is Kind.MATERIAL:
-            self.objects[i].uniforms.set_material(self.scene.objects[i].material)
         elif kind is Kind.TRANSFORM:
             self._update_transform(i)
         elif kind is Kind.VISIBILITY:
             self.objects[i].actor.SetVisibility(bool(self.scene.objects[i].visible))
         elif kind is Kind.GEOMETRY:
             self._update_geometry(i)
+        if kind not in NO_UNIFORMS:  # the uniforms are a function of the scene: send the diff
+            for oa in self.objects:
+                if change.is_of(oa.index):
+                    self._upload(oa)
         if kind not in (Kind.SCENE, Kind.ARROWS, Kind.LABEL):
             # an "auto" resolution depends on the object's shape, shading, material and view:
             # mark it stale; the owner re-chooses (the CLI resolves before building; the GUI
@@ -362,8 +385,8 @@ class SceneView:
         for program in PROGRAMS:
             mapper, actor = mesh_actor(tri)
             actor.PickableOff()
-            LightingUniforms(actor).set_all(scene, 0, self.eye(), np.eye(4))
-            install_replacements(actor, program=program)  # after set_all, which picks one
+            UniformUploader(actor).upload(uniforms_for(scene, 0, self.eye(), world=np.eye(4)))
+            install_replacements(actor, program=program)
             self.builds.watch(mapper)
             self.renderer.AddActor(actor)
             warmers.append(actor)
@@ -375,11 +398,18 @@ class SceneView:
                 self.renderer.RemoveActor(actor)
             self._warmers = []
 
+    def _towards_viewer(self) -> np.ndarray:
+        """The unit vector from the focal point to the eye VTK uses now (infinite viewer)."""
+        return -np.asarray(self.renderer.GetActiveCamera().GetDirectionOfProjection(), float)
+
     def _on_render_start(self, *_args) -> None:
-        eye = self.eye()
-        towards_viewer = -np.asarray(self.renderer.GetActiveCamera().GetDirectionOfProjection())
+        # per frame, only when the camera moved: the eye-relative uniforms (PER_EYE) change
+        key = self.eye().tobytes() + self._towards_viewer().tobytes()
+        if key == self._eye_key:
+            return
+        self._eye_key = key
         for oa in self.objects:
-            oa.uniforms.set_eye(eye, towards_viewer)
+            self._upload(oa)
 
     # -- output ---------------------------------------------------------------------------
     @property

@@ -112,7 +112,8 @@ class SceneDocument:
     def __init__(self, scene: Scene | None = None, path: str | Path | None = None):
         self.scene = scene if scene is not None else Scene()
         self.path = Path(path) if path else None
-        self.dirty = False
+        #: the scene as its file holds it (None: nothing saved holds it, e.g. a recovery)
+        self._saved: Scene | None = self.scene
         self.checks: list[Callable[[Scene, Change], None]] = []
         self._undo: list[Step] = []
         self._redo: list[Step] = []
@@ -127,6 +128,26 @@ class SceneDocument:
     def base_dir(self) -> Path:
         """The folder relative mesh paths are resolved against."""
         return self.path.parent if self.path else Path.cwd()
+
+    @property
+    def dirty(self) -> bool:
+        """Whether the scene differs from its file (or the scene it was opened as).
+
+        Derived, not set by hand: undoing back to the saved scene makes it clean again, and
+        a camera moved away and back is no change. Only :meth:`save`, :meth:`replace` and
+        :meth:`mark_clean` change what it is compared with.
+
+        >>> doc = SceneDocument()
+        >>> doc.set("objects.0.material.shininess", 50.0); doc.dirty
+        True
+        >>> doc.undo(), doc.dirty
+        (True, False)
+        """
+        return self._saved is None or self.scene != self._saved
+
+    def mark_clean(self) -> None:
+        """Treat the scene as kept (the user chose Discard: nothing of it is to be kept)."""
+        self._saved = self.scene
 
     @property
     def can_undo(self) -> bool:
@@ -212,7 +233,6 @@ class SceneDocument:
         for check in self.checks:
             check(scene, change)
         self.scene = scene
-        self.dirty = True
         self.changed.emit(change)
 
     @contextlib.contextmanager
@@ -260,10 +280,12 @@ class SceneDocument:
         return self._recording is not None
 
     def replace(self, scene: Scene, path: str | Path | None = None, *,
-                untitled: bool = False) -> None:
+                untitled: bool = False, unsaved: bool = False) -> None:
         """Swap in a whole new scene (open a file); clears the undo history.
 
-        ``untitled=True`` forgets the path (a new or restored untitled scene).
+        ``untitled=True`` forgets the path (a new or restored untitled scene);
+        ``unsaved=True``: no file holds this scene (a recovery copy restored), so it stays
+        :attr:`dirty` until saved.
         """
         change = Change("")
         old_path = self.path
@@ -281,7 +303,7 @@ class SceneDocument:
         self._recording = None
         self._undo.clear()
         self._redo.clear()
-        self.dirty = False
+        self._saved = None if unsaved else scene
         self.changed.emit(change)
         self.history_changed.emit()
 
@@ -314,19 +336,20 @@ class SceneDocument:
         self.history_changed.emit()
         return True
 
-    def save(self, path: str | Path | None = None) -> Path:
+    def save(self, path: str | Path | None = None, *, inputs=()) -> Path:
         """Save atomically to ``path`` (or where the scene came from).
 
         An existing scene file is edited in place (comments, order, layout and mode kept:
-        see :mod:`vislight.scene.roundtrip`); emits ``saved(path)``.
+        see :mod:`vislight.scene.roundtrip`); emits ``saved(path)``. ``inputs``: files the
+        scene reads (its mesh files), which the save may not replace (an ``OutputError``).
         """
         from vislight.scene.roundtrip import save_round_trip
 
         target = Path(path) if path else self.path
         if target is None:
             raise ValueError("no path to save to")
-        save_round_trip(self.scene, target)
+        save_round_trip(self.scene, target, inputs=inputs)
         self.path = target
-        self.dirty = False
+        self._saved = self.scene
         self.saved.emit(target)
         return target

@@ -133,7 +133,13 @@ def _density(value: object) -> float | str:
 
 
 class _Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", validate_assignment=True)
+    """A validated, frozen part of a scene.
+
+    An edit makes a new scene (``model_copy`` or :func:`vislight.scene.load.apply_override`);
+    it never changes one that a view or the undo history may hold.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
 
 
 class Window(_Model):
@@ -225,6 +231,27 @@ class Light(_Model):
         if self.type != "point" and sum(x * x for x in self.direction) < 1e-24:
             raise ValueError(f"direction: expected a non-zero vector for a {self.type} light")
         return self
+
+
+#: the fields each type of light ignores: a point light shines every way (no direction, no
+#: cone: in OpenGL a cut-off below 180 would make a positional light a spot), a directional
+#: light is at infinity (no distance to attenuate by, no cone)
+IGNORED_BY_TYPE: dict[str, tuple[str, ...]] = {
+    "point": ("spot_cutoff", "spot_exponent", "direction"),
+    "directional": ("attenuation", "spot_cutoff", "spot_exponent"),
+    "spot": (),
+}
+
+
+def ignored_light_fields(light: Light) -> list[str]:
+    """The fields of ``light`` that its type ignores and that differ from their defaults.
+
+    A default value says nothing (a saved file holds it for every light); any other value
+    there is something the user set that the picture does not show.
+    """
+    fields = Light.model_fields
+    return [name for name in IGNORED_BY_TYPE[light.type]
+            if getattr(light, name) != fields[name].get_default(call_default_factory=True)]
 
 
 class Lighting(_Model):

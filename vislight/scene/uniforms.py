@@ -1,0 +1,279 @@
+"""The uniforms an object is drawn with: one pure function of the scene (numpy only).
+
+:func:`uniforms_for` is the one place that turns a scene object into the values our GLSL
+reads (``vislight/shaders/*.glsl``). The VTK views upload its dict through a diffing
+uploader (:class:`vislight.render.shader.UniformUploader`: only the entries that changed go
+to VTK); the ParaView export bakes the same dict into constants
+(:mod:`vislight.render.paraview_shaders`); the probe and the tests read it. Nothing else
+keeps a copy of the model, the material or the lights for the shader.
+
+Each value is ``(setter, args)``: the ``vtkUniforms.SetUniform<setter>(name, *args)`` call
+that sets it, with plain Python numbers in tuples (so two dicts compare exactly, and a diff
+is a dict comparison). Matrices are column-major, as GLSL stores them.
+
+>>> from vislight.scene.schema import Scene
+>>> u = uniforms_for(Scene(), 0, eye=(0.0, 0.0, 5.0))
+>>> u["vlModel"], u["vlLightCount"], u["vlShininess"]
+(('i', (1,)), ('i', (1,)), ('f', (20.0,)))
+>>> program_name(Scene(), 0), sorted(PER_EYE)
+('phong', ['vlLightGeom', 'vlModelRel', 'vlViewer'])
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from vislight.core.lighting import (
+    CLOSED_SHAPES,
+    INTERPOLATION_CODES,
+    MODEL_CODES,
+    NO_CONE,
+    two_sided,
+)
+from vislight.core.transforms import (
+    NORMAL_MATRIX_MODES,
+    analyze,
+    normal_matrix,
+    object_matrix,
+    orientation,
+)
+from vislight.scene.schema import MAX_LIGHTS
+
+#: ``(setter, args)``: how one uniform is set (``SetUniform<setter>(name, *args)``)
+Uniform = tuple[str, tuple]
+#: a directional light, and an infinite viewer, are a point this far along their direction
+#: (camera-relative): ``FAR * d - p`` rounds to ``FAR * d`` in float32 for ``|p| < 3e7``,
+#: so the shader's ``normalize(xyz - p)`` is the exact direction without reading a w flag,
+#: and ``|FAR * d|^2 = 1e30`` is still a float32
+FAR = 1e15
+#: the lecture's exponent (its shader's ``pow(..., 8.0)``)
+LECTURE_EXPONENT = 8.0
+#: the uniforms that depend on the eye (the camera position): set again when it moves
+PER_EYE = frozenset({"vlModelRel", "vlLightGeom", "vlViewer"})
+
+
+def enabled_lights(lights) -> list:
+    """The lights the shader's arrays hold: the enabled ones, at most :data:`MAX_LIGHTS`."""
+    return [li for li in lights if li.enabled][:MAX_LIGHTS]
+
+
+def has_spots(lights) -> bool:
+    """Whether any of the (enabled) ``lights`` has a cone: the ``*_spot`` programs draw them."""
+    return any(li.enabled and li.type == "spot" and li.spot_cutoff != NO_CONE for li in lights)
+
+
+def program_for(interpolation: str, spots: bool = False) -> str:
+    """The program that draws an interpolation mode (``spots``: some light has a cone)."""
+    base = "phong" if interpolation == "fragment" else "gouraud_flat"
+    return f"{base}_spot" if spots else base
+
+
+def program_name(scene, index: int) -> str:
+    """The program that draws object ``index`` of ``scene`` (see :func:`program_for`)."""
+    return program_for(scene.shading_for(index).interpolation, has_spots(scene.lights))
+
+
+def light_products(model: str, terms, material, lights, global_ambient) -> tuple:
+    """The colours the shader sums: the material times the lights, per term.
+
+    ``I = E + sum_i f_i (A_i + D_i dn_i + S_i S'_i)`` (``vislight/shaders/lighting.glsl``),
+    where only ``f_i`` (spot and attenuation), ``dn_i`` (n.l) and ``S'_i`` (the highlight)
+    vary over the surface.
+
+    Parameters
+    ----------
+    model : str
+        The lighting model (``"lambert"``, ``"phong"``, ``"blinn-phong"``, ``"lecture"``).
+    terms : collection of str
+        The terms drawn, of ``"ambient"``, ``"diffuse"``, ``"specular"``.
+    material : Material
+        ``emission``, ``ka``, ``kd``, ``ks``.
+    lights : list of Light
+        The enabled lights, as the shader's arrays hold them (``ambient``, ``diffuse``,
+        ``specular``).
+    global_ambient : sequence of float
+        ``[lighting] global_ambient``, ``Ga``.
+
+    Returns
+    -------
+    base : ndarray, shape (3,)
+        ``E = e + Ga*ka`` (0 with the ambient term off, and for the lecture model).
+    colors : ndarray, shape (MAX_LIGHTS, 4, 4)
+        ``vlLightColor``: columns ``A_i = Ia_i*ka``, ``D_i = Id_i*kd``, ``S_i = Is_i*ks``
+        (each 0 with its term off; lambert has no specular). The lecture model ignores
+        the lights' colours: ``A_i = 0``, ``D_i = S_i = 0.5*kd``.
+
+    Examples
+    --------
+    >>> from vislight.scene.schema import Light, Material
+    >>> m = Material(ka=[0.1, 0.1, 0.1], kd=[0.8, 0.4, 0.2], ks=[1, 1, 1])
+    >>> base, colors = light_products("phong", ["diffuse"], m, [Light()], [0.2, 0.2, 0.2])
+    >>> base.tolist(), colors[0, 1, :3].tolist(), colors[0, 2, :3].tolist()
+    ([0.0, 0.0, 0.0], [0.8, 0.4, 0.2], [0.0, 0.0, 0.0])
+    """
+    on = {t: float(t in terms) for t in ("ambient", "diffuse", "specular")}
+    ka, kd, ks = (np.asarray(x, float) for x in (material.ka, material.kd, material.ks))
+    colors = np.zeros((MAX_LIGHTS, 4, 4))
+    if model == "lecture":
+        for i in range(len(lights)):
+            colors[i, 1, :3] = on["diffuse"] * 0.5 * kd
+            colors[i, 2, :3] = on["specular"] * 0.5 * kd
+        return np.zeros(3), colors
+    spec = on["specular"] * (model != "lambert")
+    for i, li in enumerate(lights):
+        colors[i, 0, :3] = on["ambient"] * np.asarray(li.ambient, float) * ka
+        colors[i, 1, :3] = on["diffuse"] * np.asarray(li.diffuse, float) * kd
+        colors[i, 2, :3] = spec * np.asarray(li.specular, float) * ks
+    base = on["ambient"] * (np.asarray(material.emission, float)
+                            + np.asarray(global_ambient, float) * ka)
+    return base, colors
+
+
+def light_geometry(lights, eye: np.ndarray) -> np.ndarray:
+    """``vlLightGeom``: per light, its columns for an eye position (camera-relative).
+
+    Column 0: the position relative to the eye (w = 1), or ``FAR`` times the direction the
+    light comes from (w = 0); column 1: the spot axis and the cosine of the cut-off (-2: no
+    cone); column 2: the attenuation ``kc, kl, kq`` and the spot exponent.
+    """
+    geom = np.zeros((MAX_LIGHTS, 4, 4))
+    geom[:, 1, 3] = -2.0  # no cone
+    geom[:, 2, 0] = 1.0  # kc = 1: an unused slot is harmless
+    for i, li in enumerate(lights):
+        d = np.asarray(li.direction, float)
+        d = d / np.linalg.norm(d)
+        if li.type == "directional":
+            geom[i, 0] = [*(-d * FAR), 0.0]
+            continue
+        geom[i, 0] = [*(np.asarray(li.position, float) - eye), 1.0]
+        geom[i, 2, :3] = li.attenuation
+        if li.type == "spot" and li.spot_cutoff != NO_CONE:
+            geom[i, 1] = [*d, np.cos(np.radians(li.spot_cutoff))]
+            geom[i, 2, 3] = li.spot_exponent
+    return geom
+
+
+def _flat(values) -> tuple:
+    return tuple(float(x) for x in np.ravel(values))
+
+
+def _mat(m: np.ndarray) -> tuple:
+    # GLSL is column-major: the transpose of the row-major numpy matrix, flattened
+    return (_flat(np.asarray(m, float).T),)
+
+
+def _mat_array(columns: np.ndarray) -> tuple:
+    # (count, 4 columns, 4): each matrix given column by column, as GLSL stores it
+    return (len(columns), _flat(columns))
+
+
+def is_closed(obj, closed: bool | None = None) -> bool:
+    """Whether an object's surface is closed (for ``two_sided = "auto"``).
+
+    An analytic shape is closed when it is one of :data:`CLOSED_SHAPES`; a mesh when the
+    caller measured it so (``closed``: every edge has two faces; default open).
+    """
+    return bool(closed) if obj.shape == "mesh" else obj.shape in CLOSED_SHAPES
+
+
+def uniforms_for(scene, index: int, eye: Sequence[float], *, world: np.ndarray | None = None,
+                 closed: bool | None = None, towards_viewer: Sequence[float] | None = None,
+                 normal_mode: str | None = None) -> dict[str, Uniform]:
+    """Every uniform our GLSL reads for object ``index`` of ``scene``, seen from ``eye``.
+
+    Parameters
+    ----------
+    scene : Scene
+        The scene (its shading for the object, the object's material, the lights,
+        ``[lighting]`` and, for the infinite viewer, ``[camera]``).
+    index : int
+        The object.
+    eye : sequence of 3 float
+        The camera position the frame is drawn from (positions are sent relative to it).
+    world : ndarray (4, 4), optional
+        The model matrix drawn (default: the object's, :func:`object_matrix`).
+    closed : bool, optional
+        For a mesh: whether it is closed (see :func:`is_closed`).
+    towards_viewer : sequence of 3 float, optional
+        The unit vector from the focal point to the eye: the infinite viewer's ``v``
+        (``local_viewer = false``; default: the scene camera's).
+    normal_mode : str, optional
+        One of :data:`~vislight.core.transforms.NORMAL_MATRIX_MODES` in place of the
+        shading's ``normal_matrix`` (the transform lab draws the third).
+
+    Returns
+    -------
+    dict
+        Uniform name -> ``(setter, args)``; the names of :data:`PER_EYE` change with ``eye``.
+    """
+    obj = scene.objects[index]
+    sh = scene.shading_for(index)
+    world = object_matrix(obj) if world is None else np.asarray(world, float)
+    eye = np.asarray(eye, float)
+    mode = normal_mode or sh.normal_matrix
+    lights = enabled_lights(scene.lights)
+    lighting = scene.lighting
+    if towards_viewer is None:
+        d = np.asarray(scene.camera.position, float) - np.asarray(scene.camera.focal_point, float)
+        towards_viewer = d / np.linalg.norm(d)
+    base, colors = light_products(sh.model, sh.terms, obj.material, lights,
+                                  lighting.global_ambient)
+    if mode not in NORMAL_MATRIX_MODES:
+        raise ValueError(f"unknown normal matrix mode {mode!r}; expected {NORMAL_MATRIX_MODES}")
+    nm = normal_matrix(world, mode)
+    # flat shading starts from the true face normal f of the transformed face: M^T f is the
+    # object-space face normal, and the scene's normal matrix takes it back, as it does the
+    # vertex normals (so the lecture model sees the same normal length). A flattened M has
+    # M^T f = 0: there f itself is the answer.
+    flattens = analyze(world).flattens
+    # vlNormalMode: 1 re-normalise; 0 n as the matrix leaves it; -1 the lecture's
+    normal_code = (-1.0 if sh.model == "lecture"
+                   else 0.0 if mode == "inverse-transpose-unnormalized" else 1.0)
+    # a flattened object (rank 2: scale 0 on an axis) is an open, flat surface: both of its
+    # sides can face the eye
+    lit_two_sided = two_sided(lighting.two_sided, is_closed(obj, closed) and not flattens)
+    rel = np.eye(4)
+    rel[:3, 3] = -eye
+    viewer = ([0.0, 0.0, 0.0, 1.0] if lighting.local_viewer
+              else [*(np.asarray(towards_viewer, float) * FAR), 0.0])
+    return {
+        "vlModel": ("i", (MODEL_CODES[sh.model],)),
+        "vlInterp": ("i", (INTERPOLATION_CODES[sh.interpolation],)),
+        "vlNormalMode": ("f", (normal_code,)),
+        "vlShininess": ("f", (LECTURE_EXPONENT if sh.model == "lecture"
+                              else float(obj.material.shininess),)),
+        "vlBaseColor": ("3f", (_flat(base),)),
+        "vlLightColor": ("Matrix4x4v", _mat_array(colors)),
+        "vlLightCount": ("i", (len(lights),)),
+        "vlNormalMatrix": ("Matrix3x3", _mat(nm)),
+        "vlFaceToObject": ("Matrix3x3", _mat(np.eye(3) if flattens else world[:3, :3].T)),
+        "vlFaceNormalMatrix": ("Matrix3x3", _mat(np.eye(3) if flattens else nm)),
+        "vlFrontSign": ("f", (orientation(world),)),
+        "vlTwoSided": ("f", (1.0 if lit_two_sided else 0.0,)),
+        "vlModelRel": ("Matrix4x4", _mat(rel @ world)),
+        "vlLightGeom": ("Matrix4x4v", _mat_array(light_geometry(lights, eye))),
+        "vlViewer": ("4f", (_flat(viewer),)),
+    }
+
+
+def value(uniforms: dict[str, Uniform], name: str) -> Any:
+    """One uniform as a number or a numpy array (matrices row-major, as numpy writes them).
+
+    >>> from vislight.scene.schema import Scene
+    >>> u = uniforms_for(Scene(), 0, eye=(0.0, 0.0, 5.0))
+    >>> value(u, "vlTwoSided"), value(u, "vlNormalMatrix").shape
+    (0.0, (3, 3))
+    """
+    setter, args = uniforms[name]
+    if setter in ("i", "f"):
+        return args[0]
+    if setter == "Matrix3x3":
+        return np.asarray(args[0]).reshape(3, 3).T
+    if setter == "Matrix4x4":
+        return np.asarray(args[0]).reshape(4, 4).T
+    if setter == "Matrix4x4v":
+        return np.asarray(args[1]).reshape(args[0], 4, 4)
+    return np.asarray(args[0])
