@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pytest
 
-from vislight.cli.display import display_problem
+from vislight.core.display import display_problem
 
 VISLIGHT = Path(sys.executable).parent / "vislight"
 SCENE = '[window]\nsize = [64, 48]\n[[objects]]\nresolution = 12\n'

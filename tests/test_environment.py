@@ -126,7 +126,7 @@ def test_run_on_a_broken_display_says_so_in_one_line_and_renders(tmp_path):
 
 
 def test_the_headless_note_tells_no_display_from_a_broken_one():
-    from vislight.cli.display import headless_note
+    from vislight.core.display import headless_note
 
     assert headless_note({}) == ("no display: ", None)
     prefix, warning = headless_note({"DISPLAY": "garbage"})

@@ -305,13 +305,6 @@ def test_the_triangle_estimate_is_what_is_built(shape):
             assert build(obj).n_faces <= estimate_triangles(obj, res) <= build(obj).n_faces + 8
 
 
-def test_auto_is_counted_at_its_finest_step():
-    from vislight.lab.autores import LADDER
-    from vislight.render.preflight import AUTO_MAX_RESOLUTION
-
-    assert AUTO_MAX_RESOLUTION == LADDER[-1]
-
-
 @pytest.mark.parametrize("angle,ok", [(0.5, True), (179.0, True), (0.49, False), (179.01, False)])
 def test_view_angle_bounds_are_inclusive_as_documented(angle, ok):
     from vislight.core.errors import SceneError

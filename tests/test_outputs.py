@@ -16,7 +16,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from vislight.cli.common import save_image
 from vislight.core.atomic_write import (
     atomic_output,
     live_temporaries,
@@ -25,6 +24,7 @@ from vislight.core.atomic_write import (
     write_text_atomic,
 )
 from vislight.core.errors import OutputError, VislightError
+from vislight.core.outputs import save_image
 
 VISLIGHT = Path(sys.executable).parent / "vislight"
 SCENE = '[window]\nsize = [64, 48]\n[[objects]]\nresolution = 12\n'

@@ -2,7 +2,7 @@
 
 Issue 22 §2. ``vislight run``, ``bench``, ``transforms``, ``paraview``, ``lesson``/``gui
 --screenshot`` and the GUI's exports list every file they will write
-(:class:`vislight.cli.outputs.OutputPlan`) and check all of them before the work: none may
+(:class:`vislight.core.outputs.OutputPlan`) and check all of them before the work: none may
 be a file the command reads (any scene it loads, their mesh files, a lesson's own file),
 also through a symlink; none may be a FIFO or a folder; no two may be one file. A failure
 while writing (a full disk, a signal) leaves none of the files this run made.

@@ -271,7 +271,7 @@ def test_import_vislight_installs_no_handler():
 VTK_CALLBACK = """
 import os, signal, sys
 if sys.argv[1] == "ours":
-    from vislight.cli import signals
+    from vislight.core import interrupt as signals
     signals.install()
 from vislight.render.scene_view import SceneView
 from vislight.scene import parse_scene
@@ -295,7 +295,7 @@ def test_ctrl_c_inside_a_vtk_observer_callback(tmp_path):
 
 WRITING = """
 import sys, time
-from vislight.cli import signals
+from vislight.core import interrupt as signals
 signals.install()
 from vislight.core.atomic_write import atomic_output
 

@@ -81,8 +81,8 @@ def startup_inputs(args: argparse.Namespace) -> list[Path]:
     The scene file (the default scene without one) and its mesh files, and with a lesson
     (``--lesson N``, ``vislight lesson N``) the lesson's own file and the files it reads.
     """
-    from vislight.cli.common import scene_inputs
     from vislight.core.resources import DEFAULT_SCENE
+    from vislight.render.preflight import scene_inputs
     from vislight.scene import load_scene
 
     files: list[Path] = []
@@ -116,7 +116,7 @@ def run_app(args: argparse.Namespace) -> int:
         lesson_by_number(lesson)  # a lesson that does not exist: one line, before any window
     inputs = startup_inputs(args) if shot else []
     if shot:  # refused before any window is made: a device, a FIFO, the scene, the lesson...
-        from vislight.cli.outputs import check_output_file
+        from vislight.core.outputs import check_output_file
 
         check_output_file(shot, "--screenshot", inputs=inputs)
     app = application()
@@ -132,7 +132,7 @@ def run_app(args: argparse.Namespace) -> int:
                                     QtCore.QSettings.Scope.UserScope, "vislight", "screenshot")
         settings.clear()
     win = make_window(getattr(args, "scene", None), size, settings)
-    from vislight.cli import signals
+    from vislight.core import interrupt as signals
     from vislight.scene import autosave
 
     # Ctrl-C / SIGTERM: keep the unsaved scene first, then leave with one line

@@ -2,7 +2,7 @@
 
 ``QPixmap.save`` writes in place: on a full disk it destroys the old file and leaves a
 truncated one, and it replaces a symlink, a FIFO or ``/dev/null``. Here the grab becomes an
-RGB array and goes through :func:`vislight.cli.common.save_image` (a temporary file, then
+RGB array and goes through :func:`vislight.core.outputs.save_image` (a temporary file, then
 a rename; the format by the extension).
 """
 
@@ -23,6 +23,6 @@ def widget_image(widget) -> np.ndarray:
 
 def save_widget(widget, path, *, inputs=(), option: str | None = None) -> None:
     """Save a grab of ``widget`` to ``path`` (PNG, JPEG or TIFF by the extension), atomically."""
-    from vislight.cli.common import save_image
+    from vislight.core.outputs import save_image
 
     save_image(path, widget_image(widget), inputs=inputs, option=option)

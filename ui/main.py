@@ -14,7 +14,7 @@ from vislight import cli  # the Ctrl-C handler is in already: vislight_ui/__init
 
 def has_display() -> bool:
     """True when an X or Wayland display answers (a window can be opened)."""
-    from vislight.cli.display import display_problem
+    from vislight.core.display import display_problem
 
     return display_problem() is None
 
@@ -64,7 +64,7 @@ def run_gui(args: argparse.Namespace) -> int:
 
         check_input_file(args.scene, "a scene file (.toml)", MAX_SCENE_BYTES, SceneError)
     check_gui_extra()
-    from vislight.cli.display import display_problem
+    from vislight.core.display import display_problem
 
     problem = display_problem()  # before Qt, which aborts the process on a dead display
     if problem is not None:

@@ -78,6 +78,7 @@ ASK = {
     "an_untitled": QT_TR_NOOP("an untitled scene"),
     "restore_yes": QT_TR_NOOP("Restore"),
     "restore_no": QT_TR_NOOP("Discard the copy"),
+    "kept": QT_TR_NOOP("Discarded, they stay one Undo away, and a copy is kept for recovery."),
 }
 
 
@@ -496,17 +497,23 @@ class QtMainWindow(QtWidgets.QMainWindow):
     def _scene_name(self) -> str:
         return str(self.doc.path) if self.doc.path else tr(ASK["untitled"])
 
-    def maybe_save(self, action: str) -> bool:
+    def maybe_save(self, action: str, *, keep: bool = False) -> bool:
         """Before ``action`` replaces unsaved edits: ask Save / Discard / Cancel.
 
+        ``keep=True``: the action is one undo step (a lesson's scene), and Discard keeps a
+        recovery copy of the edits (:meth:`keep_replaced`); the question says so.
         Returns True when the action may go on (saved, discarded, or nothing unsaved).
         """
         if not self.doc.dirty:
             return True
-        answer = self.ask_unsaved(tr(ASK["unsaved"]).format(name=self._scene_name(), action=action))
+        text = tr(ASK["unsaved"]).format(name=self._scene_name(), action=action)
+        answer = self.ask_unsaved(text + ("\n" + tr(ASK["kept"]) if keep else ""))
         if answer == "save":
             return self.save_file()
         if answer == "discard":
+            if keep:
+                self.keep_replaced()
+                return True
             self._forget_recoveries()
             self.doc.mark_clean()  # nothing is kept of it on the way out
             return True
@@ -661,8 +668,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
     def export_view(self, path: str | Path) -> None:
         """Save the 3D view (the split panes side by side in split mode) as a PNG."""
-        from vislight.cli.common import save_png
         from vislight.core.atomic_write import resolve_output
+        from vislight.core.outputs import save_png
 
         inputs = self.input_files()
         resolve_output(path, inputs=inputs)  # the scene's own files: refused before the grab
@@ -842,6 +849,18 @@ class QtMainWindow(QtWidgets.QMainWindow):
             if self.doc.dirty:
                 self._kept_sources.add(self.doc.path)
             return autosave.keep_document(self.doc)
+        except (OSError, VislightError) as exc:
+            self.show_error(tr("cannot keep a recovery copy: {0}").format(exc))
+            return None
+
+    def keep_replaced(self) -> Path | None:
+        """Keep the unsaved scene in a recovery slot of its own before a lesson replaces it.
+
+        The window's later copies (of the lesson's scene) do not overwrite it, nor does a
+        save of another scene forget it; it is offered on the next start like any other.
+        """
+        try:
+            return autosave.keep(self.doc.scene, self.doc.path, tag="replaced")
         except (OSError, VislightError) as exc:
             self.show_error(tr("cannot keep a recovery copy: {0}").format(exc))
             return None

@@ -245,11 +245,6 @@ def side_by_side(left: list[str], right: list[str], gap: int = 3) -> list[str]:
     return [(a.ljust(width) + b).rstrip() for a, b in zip(left, right)]
 
 
-def format_result(res: ProbeResult, scene) -> str:
-    """The probe's numbers as the lecture writes the equation: the point, then the terms."""
-    return "\n".join([*format_point(res, scene), "", *format_terms(res, scene)])
-
-
 def _row(a) -> str:
     return "".join(f"{x:9.4f}" for x in np.asarray(a, float))
 
@@ -277,7 +272,6 @@ class QtProbePanel(QtPanel):
     """
 
     title = "Probe"
-    watches = ("",)
 
     def __init__(self, doc, selection, viewport, parent=None):
         super().__init__(doc, selection, parent)

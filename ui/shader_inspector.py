@@ -39,7 +39,6 @@ class QtShaderInspector(QtPanel):
     """Tabs: our GLSL, VTK's vertex and fragment source, and the snippet editor."""
 
     title = "Shader"
-    watches = ("",)
 
     def __init__(self, doc, selection, viewport, parent=None):
         super().__init__(doc, selection, parent)

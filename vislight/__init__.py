@@ -40,7 +40,7 @@ if _sys.argv[:1] == ["-m"]:
 
 import types  # noqa: E402
 
-__version__ = "0.1.0"
+from vislight._version import __version__
 
 #: the names ``vislight`` lends from :mod:`vislight.api`, imported on first use (PEP 562)
 API_NAMES = (

@@ -16,7 +16,7 @@ import re
 import sys
 import warnings
 
-from vislight import __version__
+from vislight._version import __version__
 from vislight.cli.streams import StdoutError
 from vislight.core.errors import VislightError
 
@@ -74,8 +74,9 @@ def build_parser(extra: dict[str, tuple[str, str]] | None = None) -> argparse.Ar
 
 def main(argv: list[str] | None = None, extra: dict[str, tuple[str, str]] | None = None) -> int:
     """Run the command line; return the exit code."""
-    from vislight.cli import signals, streams
-    from vislight.cli.display import display_problem
+    from vislight.cli import streams
+    from vislight.core import interrupt as signals
+    from vislight.core.display import display_problem
 
     if sys.platform.startswith("linux") and display_problem() is not None:
         # no display, or one that does not answer: go straight to EGL, rather than have

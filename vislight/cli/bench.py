@@ -29,8 +29,8 @@ def run(args: argparse.Namespace) -> int:
 
     from vislight.cli.common import parse_size
     from vislight.cli.limits import BENCH_FRAMES, TOLERANCE, check_at_most, check_memory
-    from vislight.cli.outputs import OutputPlan, check_output_dir
     from vislight.core.errors import VislightError
+    from vislight.core.outputs import OutputPlan, check_output_dir
     from vislight.lab.bench import BenchConfig, output_files, run_bench, write_results
     from vislight.lab.bench_charts import write_charts
 

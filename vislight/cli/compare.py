@@ -6,7 +6,8 @@ import argparse
 import json
 import sys
 
-from vislight.cli.common import add_scene_arguments, atomic_output, scene_from_args, scene_inputs
+from vislight.cli.common import add_scene_arguments, atomic_output, scene_from_args
+from vislight.render.preflight import scene_inputs
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -17,6 +18,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="write render | reference | error heatmap (1/255 colour bar)")
     p.add_argument("--band", type=int, default=2,
                    help="silhouette band left out, in pixels (default 2)")
+    p.add_argument("--silhouettes", choices=("counted", "banded"), default="counted",
+                   help="counted (default): every pixel either image covers, the band only "
+                        "either side of the exact outline, so a faceted outline counts; "
+                        "banded: the pixels both cover, a band along both outlines left out "
+                        "(the lighting alone)")
     p.add_argument("--no-terms", action="store_true",
                    help="skip the per-term renders (faster; no per-term figures)")
 
@@ -49,7 +55,7 @@ def save_heatmap(path, render, reference, error, title: str = "", *, inputs=()) 
     if title:
         fig.suptitle(title, fontsize=9, parse_math=False)  # the title names the file: text
     fig.tight_layout()
-    from vislight.cli.outputs import image_format
+    from vislight.core.outputs import image_format
 
     fmt = image_format(path, "--heatmap").lower()
     try:
@@ -68,7 +74,7 @@ def run(args: argparse.Namespace) -> int:
     from vislight.cli.limits import BAND_PIXELS, check_at_most, check_memory
 
     check_at_most(args.band, "--band", BAND_PIXELS, "pixels")
-    from vislight.cli.outputs import check_output_file
+    from vislight.core.outputs import check_output_file
 
     check_output_file(args.heatmap, "--heatmap", inputs=[args.scene])
     scene, path = scene_from_args(args)
@@ -78,7 +84,7 @@ def run(args: argparse.Namespace) -> int:
                  reference=True, multisamples=scene.window.multisamples)
     import numpy as np
 
-    from vislight.core.metrics import compared_pixels, error_map
+    from vislight.core.metrics import error_map, pixels_for
     from vislight.core.reference import check_reference_object
     from vislight.core.regimes import regime_warnings
     from vislight.lab.autores import auto_choices, resolve_scene
@@ -89,15 +95,16 @@ def run(args: argparse.Namespace) -> int:
     for w in regime_warnings(scene):
         print(f"warning: {path}: {w}", file=sys.stderr)
     m = measure(resolve_scene(scene), base_dir=path.parent, terms=not args.no_terms, band=args.band,
-                file=str(path))
+                file=str(path), silhouettes=args.silhouettes)
     c = m.comparison
     if c.error.pixels == 0:
-        print(f"warning: {path}: no pixel is covered by both render and reference outside the "
+        which = "render or reference" if c.silhouettes == "counted" else "both render and reference"
+        print(f"warning: {path}: no pixel is covered by {which} outside the "
               f"{c.band} px silhouette band: the figures below say nothing", file=sys.stderr)
     out = {"scene": str(path), "size": list(scene.window.size), **c.to_dict(),
            "reference_ms": round(m.reference.ms, 1), "auto": auto_choices(scene)}
     if args.heatmap:
-        where = compared_pixels(m.mask, m.reference.mask, args.band)
+        where = pixels_for(m.mask, m.reference.mask, args.band, args.silhouettes)
         err = np.where(where, error_map(m.render, m.reference.image), np.nan)
         save_heatmap(args.heatmap, m.render, m.reference.as_uint8(), err,
                      f"{path.name}: mean {c.error.mean:.2f}, p99 {c.error.p99:.2f}, "
@@ -107,8 +114,14 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(out))
         return 0
     e = c.error
+    if c.silhouettes == "counted":
+        how = (f"outline counted: {c.missed:,} pixels the exact surface covers and the render "
+               f"does not, {c.extra:,} the reverse; {c.band} px either side of the exact "
+               "outline left out")
+    else:
+        how = f"pixels both cover; silhouette band {c.band} px left out"
     print(f"{path}: error against the exact reference, in 1/255, on {e.pixels:,} pixels "
-          f"(silhouette band {c.band} px left out)")
+          f"({how})")
     print(f"  total     mean {e.mean:6.2f}  rmse {e.rmse:6.2f}  p99 {e.p99:6.2f}  max {e.max:6.1f}")
     for name, t in c.terms.items():
         print(f"  {name:9s} mean {t.mean:6.2f}  rmse {t.rmse:6.2f}  p99 {t.p99:6.2f}  "

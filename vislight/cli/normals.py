@@ -13,7 +13,9 @@ from __future__ import annotations
 import argparse
 import json
 
-from vislight.cli.common import add_scene_arguments, save_image, scene_from_args, scene_inputs
+from vislight.cli.common import add_scene_arguments, scene_from_args
+from vislight.core.outputs import save_image
+from vislight.render.preflight import scene_inputs
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -73,7 +75,7 @@ def _fmt(stats: dict) -> str:
 
 def run(args: argparse.Namespace) -> int:
     """Diagnose every object; print text or JSON; render with the arrows if asked."""
-    from vislight.cli.outputs import check_output_file
+    from vislight.core.outputs import check_output_file
 
     check_output_file(args.output, "-o", inputs=[args.scene])
     scene, path = scene_from_args(args)

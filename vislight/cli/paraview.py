@@ -178,8 +178,8 @@ def write_paraview(scene, base_dir: Path, out: Path, pieces: int = 2, *, inputs=
     dict
         ``script``, ``screenshot``, ``objects`` (each: index, data, shaders, triangles).
     """
-    from vislight.cli.outputs import OutputPlan
     from vislight.core.atomic_write import write_text_atomic
+    from vislight.core.outputs import OutputPlan
     from vislight.core.transforms import check_renderable, object_matrix
     from vislight.lab.autores import resolve_scene
     from vislight.render.paraview_data import write_pieces
@@ -215,13 +215,13 @@ def write_paraview(scene, base_dir: Path, out: Path, pieces: int = 2, *, inputs=
 
 def run(args: argparse.Namespace) -> int:
     """Write the ParaView script for a scene."""
-    from vislight.cli.common import scene_inputs
     from vislight.core.errors import VislightError
+    from vislight.render.preflight import scene_inputs
 
     if args.pieces < 1:
         raise VislightError(f"expected at least 1 piece, got {args.pieces}", "--pieces")
     from vislight.cli.limits import PARAVIEW_PIECES, check_at_most
-    from vislight.cli.outputs import check_output_file
+    from vislight.core.outputs import check_output_file
 
     check_at_most(args.pieces, "--pieces", PARAVIEW_PIECES, "pieces")
     scene, path = scene_from_args(args)

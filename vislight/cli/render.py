@@ -7,7 +7,9 @@ import json
 import statistics
 import sys
 
-from vislight.cli.common import add_scene_arguments, save_image, scene_from_args, scene_inputs
+from vislight.cli.common import add_scene_arguments, scene_from_args
+from vislight.core.outputs import save_image
+from vislight.render.preflight import scene_inputs
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -42,7 +44,7 @@ def run(args: argparse.Namespace) -> int:
     from vislight.cli.limits import RENDER_FRAMES, check_at_most, check_memory
 
     check_at_most(args.frames, "--frames", RENDER_FRAMES, "frames")
-    from vislight.cli.outputs import check_output_file
+    from vislight.core.outputs import check_output_file
 
     check_output_file(args.output, "-o", inputs=[args.scene])
     scene, path = scene_from_args(args)

@@ -6,8 +6,9 @@ import argparse
 import sys
 from pathlib import Path
 
-from vislight.cli.common import save_image, scene_inputs
+from vislight.core.outputs import save_image
 from vislight.core.resources import DEFAULT_SCENE, SCENES_DIR
+from vislight.render.preflight import scene_inputs
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -22,7 +23,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     """Render the default scene (and the other shipped scenes) headless into ``out/``."""
     from vislight.cli.limits import check_memory
-    from vislight.cli.outputs import OutputPlan, check_output_dir
+    from vislight.core.outputs import OutputPlan, check_output_dir
     from vislight.render.preflight import load_checked
 
     check_output_dir(args.out, "-o")
@@ -44,7 +45,7 @@ def run(args: argparse.Namespace) -> int:
     inputs = [f for path, scene in loaded for f in scene_inputs(scene, path)]
     plan = OutputPlan([out / f"{path.stem}.png" for path, _ in loaded], inputs=inputs,
                       option="-o", image=True)
-    from vislight.cli.display import headless_note
+    from vislight.core.display import headless_note
 
     prefix, warning = headless_note()  # a DISPLAY that does not answer: said, not silent
     if warning:

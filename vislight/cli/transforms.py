@@ -94,7 +94,7 @@ def _print_sweep(name: str, steps) -> None:
 def run(args: argparse.Namespace) -> int:
     """Report the scene's matrices, run both sweeps, write charts and numbers."""
     from vislight.cli.common import scene_from_args
-    from vislight.cli.outputs import check_output_dir
+    from vislight.core.outputs import check_output_dir
 
     check_output_dir(args.output, "-o")
     args.size = getattr(args, "size", None)
@@ -110,8 +110,8 @@ def run(args: argparse.Namespace) -> int:
     if scene.objects[0].shape == "mesh":
         raise VislightError("the sweeps need an analytic shape as the first object, not a mesh",
                             str(path), "[[objects]][0].shape")
-    from vislight.cli.common import scene_inputs
-    from vislight.cli.outputs import OutputPlan
+    from vislight.core.outputs import OutputPlan
+    from vislight.render.preflight import scene_inputs
 
     out_dir = Path(args.output)
     # every chart and transforms.json checked before the sweeps: none may be the scene or

@@ -273,6 +273,11 @@ def build(obj, resolution: int | None = None) -> TriMesh:
     raise ValueError(f"shape {obj.shape!r} has no analytic tessellation")
 
 
+#: the resolutions ``resolution = "auto"`` chooses from (segments around), 3 to 512; the
+#: triangle budget counts an auto object at the last (:mod:`vislight.render.preflight`)
+RESOLUTION_LADDER = (3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512)
+
+
 def estimate_triangles(obj, resolution: int) -> int:
     """How many triangles :func:`build` makes for an analytic shape, without building it.
 

@@ -12,8 +12,8 @@ written (:func:`vislight.core.atomic_write.discard_all`), prints one line and le
 This module imports nothing but ``os``, ``sys`` and ``_signal`` (the C module behind
 ``signal``, which the interpreter has loaded already), so the ``vislight`` command's first
 module can install the handler before anything else is imported
-(:func:`install_for_console`); :mod:`vislight.cli.signals` is the command line's face of
-it. ``import vislight`` installs nothing: a program using the API keeps its own handlers.
+(:func:`install_for_console`); :func:`vislight.cli.main` and the GUI install it for the time
+of a command. ``import vislight`` installs nothing: a program using the API keeps its own handlers.
 """
 
 from __future__ import annotations

@@ -5,8 +5,10 @@ reference is *measured*, not modelled: the object is drawn alone through our sha
 reduced window size (the longer side at most :data:`PROBE_SIZE` pixels, the silhouette
 band scaled with it; the mean and p99 of a per-pixel error are area statistics, so they
 barely depend on the pixel count) and compared with the reference ray-cast once at that
-size. The resolution ladder
-(:data:`LADDER`) is scanned from the coarsest step up until one meets
+size. The error counts the object's outline (``[quality] silhouettes = "counted"``, the
+default: pixels the exact surface covers and the mesh does not, and the reverse, with the
+band only either side of the exact outline); ``"banded"`` measures the lighting alone, on
+the pixels both cover. The resolution ladder (:data:`LADDER`) is scanned from the coarsest step up until one meets
 ``tolerance * margin``; then the segments between that step and the one below are
 bisected down to neighbours, and the :data:`LOOK_BELOW` resolutions below the answer are
 probed too (the error is not monotone in the resolution). Last, the choice is checked at
@@ -26,9 +28,8 @@ from collections import OrderedDict
 from dataclasses import dataclass, field
 
 from vislight.core.errors import VislightError
+from vislight.core.geometry import RESOLUTION_LADDER as LADDER
 
-#: the resolution ladder (segments around), about 4 to 512
-LADDER = (3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512)
 #: the longer side of the probe window, pixels
 PROBE_SIZE = 400
 #: the silhouette band of the metrics at the window's size, pixels
@@ -58,12 +59,15 @@ class Choice:
     tried: tuple[tuple[int, float], ...] = field(default_factory=tuple)
     """Every (resolution, error) measured, in order."""
     ms: float = 0.0
+    silhouettes: str = "counted"
+    """How the outline entered the error (``[quality] silhouettes``)."""
 
     def summary(self) -> str:
         """One line: what was chosen and the error reached."""
         verdict = "meets" if self.met else "MISSES"
-        return (f"resolution {self.resolution} ({self.triangles:,} triangles): {self.metric} "
-                f"error {self.error:.2f}/255 {verdict} the tolerance {self.tolerance:g} "
+        how = "" if self.silhouettes == "counted" else f" ({self.silhouettes})"
+        return (f"resolution {self.resolution} ({self.triangles:,} triangles): {self.metric}"
+                f"{how} error {self.error:.2f}/255 {verdict} the tolerance {self.tolerance:g} "
                 f"({len(self.tried)} probes at {self.probe_size[0]}x{self.probe_size[1]}, "
                 f"{self.ms:.0f} ms)")
 
@@ -112,6 +116,7 @@ class ObjectProbe:
         scale = self.size[0] / scene.window.size[0]
         self.band = band if band is not None else max(1, int(round(BAND * scale)))
         self.metric = scene.quality.metric
+        self.silhouettes = scene.quality.silhouettes
         first = LADDER[0]
         self.scene = single_object_scene(scene, index, first, self.size)
         self.reference = render_reference(self.scene)
@@ -126,7 +131,7 @@ class ObjectProbe:
 
     def error(self, resolution: int):
         """The :class:`~vislight.core.metrics.ErrorStats` and triangles at ``resolution``."""
-        from vislight.core.metrics import compared_pixels, error_stats
+        from vislight.core.metrics import error_stats, pixels_for
         from vislight.render.readback import read_frame
         from vislight.scene import apply_override
 
@@ -135,7 +140,7 @@ class ObjectProbe:
                        "objects.0.resolution")
         view.render()
         img, mask = read_frame(view.plotter.ren_win)
-        where = compared_pixels(mask, self.reference.mask, self.band)
+        where = pixels_for(mask, self.reference.mask, self.band, self.silhouettes)
         return error_stats(img, self.reference.image, where), view.triangles
 
     def close(self) -> None:
@@ -260,7 +265,7 @@ def choose_resolution(scene, index: int, size=None, margin: float = MARGIN,
     choice = Choice(
         resolution=int(chosen), error=float(chosen_err), metric=probe.metric, tolerance=tol,
         met=met, triangles=int(tris.get(chosen, 0)), probe_size=size, tried=tuple(tried),
-        ms=(time.perf_counter() - t0) * 1e3,
+        ms=(time.perf_counter() - t0) * 1e3, silhouettes=probe.silhouettes,
     )
     _CACHE[key] = choice
     while len(_CACHE) > _CACHE_SIZE:
@@ -275,7 +280,8 @@ def auto_choices(scene) -> list[dict]:
         if obj.resolution == "auto" and obj.shape != "mesh":
             ch = choose_resolution(scene, i)
             out.append({"object": i, "resolution": ch.resolution, "error": round(ch.error, 3),
-                        "metric": ch.metric, "tolerance": ch.tolerance, "met": ch.met,
+                        "metric": ch.metric, "silhouettes": ch.silhouettes,
+                        "tolerance": ch.tolerance, "met": ch.met,
                         "triangles": ch.triangles, "summary": ch.summary()})
     return out
 

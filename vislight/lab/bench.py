@@ -127,8 +127,8 @@ def versions(ren_win=None) -> dict[str, str]:
     import numpy
     import pyvista
 
-    from vislight import __version__
     from vislight import _vtk as vtk
+    from vislight._version import __version__
 
     out = {
         "vislight": __version__,
@@ -315,7 +315,7 @@ def output_files(out_dir) -> list:
     """Every file ``vislight bench`` writes into ``out_dir``: the tables, then the charts.
 
     Known before the sweep, so the command checks them all first
-    (:class:`vislight.cli.outputs.OutputPlan`) instead of finding one broken after minutes.
+    (:class:`vislight.core.outputs.OutputPlan`) instead of finding one broken after minutes.
     """
     from pathlib import Path
 

@@ -18,20 +18,18 @@ command and the GUI load a scene file: read, overrides, these checks.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
 
 from vislight.core.errors import SceneError, VislightError, show
-from vislight.core.geometry import estimate_triangles
+from vislight.core.geometry import RESOLUTION_LADDER, estimate_triangles
 from vislight.core.transforms import check_renderable, object_matrix
 from vislight.scene.load import field_name
 
 #: relative distance below which a point light counts as lying on a surface
 ON_SURFACE = 1e-6
-#: the finest resolution ``"auto"`` may choose (``vislight.lab.autores.LADDER[-1]``; a test
-#: keeps them equal): the budget counts an auto object at it
-AUTO_MAX_RESOLUTION = 512
 
 
 def _over_budget(total: int, limit: int, i: int, file: str, key: str) -> None:
@@ -73,7 +71,7 @@ def check_scene(scene, file: str = "<scene>", base_dir: str | Path | None = None
     for i, obj in enumerate(scene.objects):  # shapes first: nothing is read or built yet
         _check_size(obj, i, file)
         if obj.shape != "mesh":
-            res = AUTO_MAX_RESOLUTION if obj.resolution == "auto" else obj.resolution
+            res = RESOLUTION_LADDER[-1] if obj.resolution == "auto" else obj.resolution
             total += estimate_triangles(obj, res)
             _over_budget(total, limit, i, file, "resolution")
     for i, obj in enumerate(scene.objects):
@@ -263,3 +261,17 @@ def load_checked(path, overrides=(), size: str | tuple[int, int] | None = None,
         for i, obj in enumerate(scene.objects):
             check_reference_object(obj, i, str(path))
     return scene, warnings
+
+
+def scene_inputs(scene, path: str | os.PathLike) -> list[Path]:
+    """The files a command on ``scene`` (read from ``path``) reads: the scene and its meshes.
+
+    An output may be none of them (:func:`vislight.core.atomic_write.resolve_output`).
+    """
+    from vislight.mesh.read import resolve_path
+
+    base = Path(path).parent
+    files = [Path(path)]
+    files += [resolve_path(o.path, base) for o in scene.objects
+              if getattr(o, "shape", None) == "mesh" and getattr(o, "path", None)]
+    return files

@@ -21,6 +21,7 @@ from __future__ import annotations
 import contextlib
 import math
 from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -32,6 +33,28 @@ from vislight.scene.schema import Scene
 
 #: a step of the undo history: the edits it made, in order
 Step = list[tuple[str, Any, Any]]
+
+
+@dataclass(frozen=True)
+class Origin:
+    """What a whole-scene undo step brings back: the scene and where it came from.
+
+    Attributes
+    ----------
+    scene : Scene
+        The scene.
+    path : Path or None
+        Its file (None: untitled).
+    saved : Scene or None
+        The scene its file holds (what :attr:`SceneDocument.dirty` compares with).
+    tag : object
+        The caller's mark of where the scene came from (e.g. which lesson), or None.
+    """
+
+    scene: Scene
+    path: Path | None
+    saved: Scene | None
+    tag: Any = None
 
 
 def same_view(a: Any, b: Any, tol: float = 1e-9) -> bool:
@@ -94,6 +117,9 @@ class SceneDocument:
         ``check(scene, change)`` raising :class:`~vislight.core.errors.VislightError`
         when the new scene cannot be used (e.g. a view cannot draw it); run by :meth:`set`
         before an edit is committed.
+    tag : object
+        The caller's mark of where the scene came from (:meth:`replace`'s ``tag``; e.g.
+        which lesson), brought back with the scene by undoing or redoing a replace.
 
     Signals
     -------
@@ -115,6 +141,8 @@ class SceneDocument:
         #: the scene as its file holds it (None: nothing saved holds it, e.g. a recovery)
         self._saved: Scene | None = self.scene
         self.checks: list[Callable[[Scene, Change], None]] = []
+        #: the caller's mark of where the scene came from (:meth:`replace`'s ``tag``)
+        self.tag: Any = None
         self._undo: list[Step] = []
         self._redo: list[Step] = []
         self._recording: Step | None = None
@@ -134,8 +162,8 @@ class SceneDocument:
         """Whether the scene differs from its file (or the scene it was opened as).
 
         Derived, not set by hand: undoing back to the saved scene makes it clean again, and
-        a camera moved away and back is no change. Only :meth:`save`, :meth:`replace` and
-        :meth:`mark_clean` change what it is compared with.
+        a camera moved away and back is no change. Only :meth:`save`, :meth:`replace` (and
+        undoing or redoing one), and :meth:`mark_clean` change what it is compared with.
 
         >>> doc = SceneDocument()
         >>> doc.set("objects.0.material.shininess", 50.0); doc.dirty
@@ -274,49 +302,74 @@ class SceneDocument:
             self._redo.clear()
             self.history_changed.emit()
 
-    @property
-    def recording(self) -> bool:
-        """Whether an undo step is being recorded (a drag is under way)."""
-        return self._recording is not None
-
     def replace(self, scene: Scene, path: str | Path | None = None, *,
-                untitled: bool = False, unsaved: bool = False) -> None:
-        """Swap in a whole new scene (open a file); clears the undo history.
+                untitled: bool = False, unsaved: bool = False, undoable: bool = False,
+                tag: Any = None) -> None:
+        """Swap in a whole new scene (open a file).
 
         ``untitled=True`` forgets the path (a new or restored untitled scene);
         ``unsaved=True``: no file holds this scene (a recovery copy restored), so it stays
-        :attr:`dirty` until saved.
+        :attr:`dirty` until saved. The undo history is cleared, unless ``undoable``: then
+        the swap is one undo step, and undoing it brings back the scene before, its path
+        and whether it was saved. ``tag`` is kept as :attr:`tag` (and brought back by undo).
+
+        >>> doc = SceneDocument()
+        >>> doc.set("objects.0.radius", 0.3)
+        >>> doc.replace(Scene(), untitled=True, undoable=True, tag="lesson")
+        >>> doc.dirty, doc.undo(), doc.get("objects.0.radius"), doc.dirty, doc.tag
+        (False, True, 0.3, True, None)
         """
+        before = self._origin()
+        if untitled:
+            new_path = None
+        elif path is not None:
+            new_path = Path(path)
+        else:
+            new_path = self.path
+        self._restore(Origin(scene, new_path, None if unsaved else scene, tag))
+        self._recording = None
+        if undoable:
+            self._undo.append([("", before, self._origin())])
+        else:
+            self._undo.clear()
+        self._redo.clear()
+        self.history_changed.emit()
+
+    def _origin(self) -> Origin:
+        return Origin(self.scene, self.path, self._saved, self.tag)
+
+    def _restore(self, origin: Origin) -> None:
+        """Check and put in a whole scene with its origin; emit ``changed("")``."""
         change = Change("")
         old_path = self.path
-        if untitled:
-            self.path = None
-        elif path is not None:
-            self.path = Path(path)
+        self.path = origin.path
         try:  # the checks see the new base folder (relative mesh paths)
             for check in self.checks:
-                check(scene, change)
+                check(origin.scene, change)
         except Exception:
             self.path = old_path
             raise
-        self.scene = scene
-        self._recording = None
-        self._undo.clear()
-        self._redo.clear()
-        self._saved = None if unsaved else scene
+        self.scene = origin.scene
+        self._saved = origin.saved
+        self.tag = origin.tag
         self.changed.emit(change)
-        self.history_changed.emit()
 
     def _apply_step(self, step: Step, forward: bool) -> None:
         done: Step = []
         try:
             for key, old, new in (step if forward else reversed(step)):
-                self._commit(key, new if forward else old)
+                self._put(key, new if forward else old)
                 done.append((key, old, new))
         except Exception:
             for key, old, new in reversed(done):  # all of the step or none of it
-                self._commit(key, old if forward else new)
+                self._put(key, old if forward else new)
             raise
+
+    def _put(self, key: str, value: Any) -> None:
+        if isinstance(value, Origin):  # a whole-scene step (:meth:`replace`)
+            self._restore(value)
+        else:
+            self._commit(key, value)
 
     def undo(self) -> bool:
         """Undo the last step; return False when there is nothing to undo."""

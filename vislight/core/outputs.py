@@ -16,7 +16,7 @@ import contextlib
 import os
 from pathlib import Path
 
-from vislight.core.atomic_write import discard_all, resolve_output, shown
+from vislight.core.atomic_write import atomic_output, discard_all, resolve_output, shown
 from vislight.core.errors import OutputError, VislightError
 
 #: image formats by extension (Pillow's names)
@@ -169,7 +169,7 @@ class OutputPlan:
         OutputPlan
             This plan (its ``files`` and ``inputs`` for the writers).
         """
-        from vislight.cli.signals import on_signal
+        from vislight.core.interrupt import on_signal
 
         new = [t for t in (Path(os.path.realpath(f)) for f in self.files) if not t.exists()]
         folders = self._missing_folders()
@@ -204,3 +204,23 @@ def _same_file(a: Path, b: Path) -> bool:
         return os.path.samefile(a, b)
     except OSError:
         return False
+
+
+def save_image(path: str | os.PathLike, image, *, inputs=(), option: str | None = None) -> None:
+    """Write an RGB uint8 array atomically, in the format the name's extension says.
+
+    ``.png``, ``.jpg``/``.jpeg`` and ``.tif``/``.tiff``; another extension is refused with
+    one line listing these (:func:`image_format`).
+    """
+    from PIL import Image
+
+    resolve_output(path, inputs=inputs, option=option)  # a device or an input: say so first
+    fmt = image_format(path, option)
+    extra = {"quality": 95} if fmt == "JPEG" else {}
+    with atomic_output(path, inputs=inputs, option=option) as tmp:
+        Image.fromarray(image).save(tmp, format=fmt, **extra)
+
+
+def save_png(path: str | os.PathLike, image, **kwargs) -> None:
+    """Write an RGB uint8 array (PNG, or what the extension names), atomically."""
+    save_image(path, image, **kwargs)
