@@ -26,15 +26,16 @@ import numpy as np
 import pyvista as pv
 from PySide6 import QtCore, QtGui, QtWidgets
 from vislight_ui.panels.base import QtPanel
+from vislight_ui.panels.light import TYPE_NAMES
 from vislight_ui.translation import tr
 from vislight_ui.widgets import mono_label
 from vtkmodules.vtkCommonCore import vtkCommand
 
-from vislight.core.lighting import LightingParams, light_vectors, reflect, shade
+from vislight.core.lighting import LightingParams, light_vectors, reflect
+from vislight.core.shading_point import shade_point, shade_triangle
 from vislight.core.transforms import normal_matrix, transform_points, unit
 from vislight.render.pick import pick_surface
 from vislight.scene.changes import Change
-from vislight.scene.uniforms import value
 
 ARROW_COLORS = {"n": (1.0, 1.0, 1.0), "l": (1.0, 0.85, 0.2), "r": (0.3, 0.9, 1.0),
                 "v": (1.0, 0.4, 1.0)}
@@ -58,10 +59,14 @@ class ProbeResult:
     """Emission plus global ambient times ka (what no light brings)."""
     lights: list[LightProbe] = field(default_factory=list)
     """Each enabled light's share, in the scene's order."""
+    shown: np.ndarray | None = None
+    """Gouraud: the colour drawn, from the clamped vertex colours (None: the clamped sum)."""
 
     @property
     def total(self) -> np.ndarray:
-        """The colour on screen: the sum clamped to [0, 1]."""
+        """The colour on screen: the sum clamped to [0, 1] (Gouraud: :attr:`shown`)."""
+        if self.shown is not None:
+            return np.asarray(self.shown, float)
         return np.clip(self.emission + self.ambient + self.diffuse + self.specular, 0.0, 1.0)
 
 
@@ -99,47 +104,30 @@ def probe_point(scene, view, index: int, cell: int, weights: np.ndarray,
     """
     oa = view.objects[index]
     sh = scene.shading_for(index)
-    params = LightingParams.from_scene(scene, index)
     # the eye is the document's camera (the one the view draws once an interaction ends)
     eye = np.asarray(scene.camera.position, float)
-    params = _with_camera(params, eye, unit(eye - np.asarray(scene.camera.focal_point, float)))
+    towards_viewer = unit(eye - np.asarray(scene.camera.focal_point, float))
+    params = _with_camera(LightingParams.from_scene(scene, index), eye, towards_viewer)
     tri = oa.mesh.faces[cell]
-    nm = normal_matrix(oa.world, sh.normal_matrix)
-    if sh.interpolation == "flat":
+    # the normal, its length and its side as the shader takes them (shading_point)
+    seen = {"eye": eye, "towards_viewer": towards_viewer, "world": oa.world, "closed": oa.closed}
+    if sh.interpolation == "flat":  # the face's own normal, turned to its winding's front
         p = oa.mesh.points[tri]
-        n_obj = np.cross(p[1] - p[0], p[2] - p[0])
-        n_obj = n_obj / np.linalg.norm(n_obj)
-        n_w = nm @ n_obj
+        n_obj = unit(np.cross(p[1] - p[0], p[2] - p[0]))
         world_face = np.cross(*(transform_points(oa.world, p)[1:] - transform_points(oa.world, p)[0]))
-        if np.dot(n_w, world_face) < 0:
-            n_w = -n_w
+        if np.dot(normal_matrix(oa.world, sh.normal_matrix) @ n_obj, world_face) < 0:
+            n_obj = -n_obj
     else:
         n_obj = weights @ oa.mesh.normals[tri]
-        n_w = nm @ n_obj
-    if sh.model != "lecture":
-        n_w = unit(n_w)
-    true_n = unit(normal_matrix(oa.world, "inverse-transpose") @ (weights @ oa.mesh.normals[tri]))
-    back = np.dot(true_n, params.camera_position - point) < 0
-    # a back face of a two-sided surface is lit with the negated normal (one-sided: as is)
-    flip = back and value(view.uniforms_of(index), "vlTwoSided") > 0.5
-    if flip:
-        n_w = -n_w
-    if sh.interpolation == "vertex":
-        pts = transform_points(oa.world, oa.mesh.points[tri])
-        normals = oa.mesh.normals[tri] @ nm.T
-        if sh.model != "lecture":
-            normals = unit(normals)
-        if flip:
-            normals = -normals
-        t = shade(normals, pts, params)
+    n_w, t = shade_point(scene, index, point, n_obj, **seen)
+    shown = None
+    if sh.interpolation == "vertex":  # Gouraud: the vertices lit, the colours interpolated
+        t, shown = shade_triangle(scene, index, transform_points(oa.world, oa.mesh.points[tri]),
+                                  oa.mesh.normals[tri], weights, **seen)
 
-        def at(a):
-            return weights @ a
-    else:
-        t = shade(n_w[None], point[None], params)
+    def at(a):
+        return a[0]
 
-        def at(a):
-            return a[0]
     terms = [at(getattr(t, k)) for k in ("ambient", "diffuse", "specular")]
     _, v = light_vectors(point[None], params)
     enabled = [j for j, li in enumerate(scene.lights) if li.enabled]
@@ -156,7 +144,7 @@ def probe_point(scene, view, index: int, cell: int, weights: np.ndarray,
     light_ambient = sum((lp.ambient for lp in per_light), np.zeros(3))
     constant = at(t.emission + t.ambient) - light_ambient
     return ProbeResult(index, point, n_w, l0, r[0], v[0], light_ambient, terms[1], terms[2],
-                       sh.interpolation, constant, per_light)
+                       sh.interpolation, constant, per_light, shown)
 
 
 def _with_camera(params: LightingParams, eye: np.ndarray,
@@ -204,8 +192,11 @@ def format_terms(res: ProbeResult, scene) -> list[str]:
              f"{'e + Ga ka':{_LABEL}}{_row(res.emission)}"]
     for lp in res.lights:
         lines += [
-            tr("light {0} ({1}): n.l = {2}").format(lp.index, lp.type, f"{lp.ndl:.4f}"),
+            tr("light {0} ({1}): n.l = {2}").format(lp.index, tr(TYPE_NAMES[lp.type]),
+                                                   f"{lp.ndl:.4f}"),
             "  " + tr("att = {0}  spot = {1}").format(f"{lp.attenuation:.4f}", f"{lp.spot:.4f}"),
+            *(["  " + tr("l = unit(-direction) = {0}").format(_vec(lp.l))]
+              if lp.type == "directional" else []),
             f"{'  Ia ka':{_LABEL}}{_row(lp.ambient)}",
             f"{'  Id kd (n.l)':{_LABEL}}{_row(lp.diffuse)}",
             f"{'  Is ks (r.v)^n':{_LABEL}}{_row(lp.specular)}",

@@ -37,8 +37,9 @@ import numpy as np
 from vislight.core.camera import PinholeCamera
 from vislight.core.errors import VislightError
 from vislight.core.geometry import bounding_radius
-from vislight.core.lighting import CLOSED_SHAPES, LightingParams, shade, two_sided
-from vislight.core.transforms import analyze, normal_matrix, object_matrix, unit
+from vislight.core.lighting import LightingParams, shade
+from vislight.core.shading_point import lit_two_sided, shader_normals
+from vislight.core.transforms import analyze, object_matrix, unit
 
 #: rays start this far (world units) in front of the eye; hits closer are ignored
 T_MIN = 1e-9
@@ -456,16 +457,12 @@ def render_reference(scene, size: tuple[int, int] | None = None,
     enabled = [j for j, li in enumerate(scene.lights) if li.enabled]
     for i in np.unique(oid[oid >= 0]):
         sel = np.nonzero(oid == i)[0]
-        m = object_matrix(scene.objects[i])
-        mode = scene.shading_for(int(i)).normal_matrix
-        n_o = obj_normal[sel]
-        n_w = n_o @ normal_matrix(m, mode).T
-        n_true = n_o @ normal_matrix(m, "inverse-transpose").T
         obj = scene.objects[i]
-        closed = obj.shape in CLOSED_SHAPES and not analyze(m).flattens
-        if two_sided(scene.lighting.two_sided, closed):
-            back = np.einsum("ij,ij->i", n_true, rays[sel]) > 0.0
-            n_w = np.where(back[:, None], -n_w, n_w)
+        m = object_matrix(obj)
+        sh = scene.shading_for(int(i))
+        # the normal the shader lights with (matrix, length, side): shading_point decides
+        n_w = shader_normals(obj_normal[sel], m, sh.normal_matrix, sh.model, -rays[sel],
+                             lit_two_sided(scene.lighting.two_sided, obj.shape, m))
         points = cam.position + best[sel, None] * rays[sel]
         lit = shade(n_w, points, LightingParams.from_scene(scene, int(i)))
         for k in terms:

@@ -23,6 +23,7 @@ import numpy as np
 from vislight.core.geometry import build
 from vislight.core.lighting import LECTURE_SHININESS, LightingParams, light_vectors, reflect, shade
 from vislight.core.reference import hit_object
+from vislight.core.shading_point import shade_point
 from vislight.core.transforms import normal_matrix, object_matrix, transform_points, unit
 from vislight.normals.computed import Surface, compute_normals
 from vislight.normals.diagnostics import diagnose
@@ -93,23 +94,15 @@ def view_point(scene, index: int) -> tuple[np.ndarray, np.ndarray] | None:
 def light_at(scene, index: int, point: np.ndarray, object_normal: np.ndarray) -> PointLight:
     """Evaluate the scene's lighting of object ``index`` at a point with its normal.
 
-    The object-space normal goes through the scene's normal matrix as in the shader
-    (re-normalised by the corrected models, as given by the lecture's); a back face gets
-    the flipped normal (two-sided lighting).
+    As the shader lights it (:func:`vislight.core.shading_point.shade_point`): the
+    object-space normal through the scene's normal matrix, re-normalised by the corrected
+    models (as given by the lecture's), and negated on a back face only where the surface
+    is lit two-sided: a one-sided surface seen from behind keeps its front normal, so a
+    light on the camera's side does not light it, as on screen.
     """
-    obj = scene.objects[index]
-    sh = scene.shading_for(index)
-    m = object_matrix(obj)
-    n = normal_matrix(m, sh.normal_matrix) @ np.asarray(object_normal, float)
-    if sh.model != "lecture":
-        n = unit(n)
-    eye = np.asarray(scene.camera.position, float)
-    true_n = unit(normal_matrix(m, "inverse-transpose") @ np.asarray(object_normal, float))
-    if np.dot(true_n, eye - point) < 0:
-        n = -n
+    n, t = shade_point(scene, index, point, object_normal)
     params = LightingParams.from_scene(scene, index)
-    t = shade(n[None], point[None], params)
-    l_vec, v = light_vectors(point[None], params)
+    l_vec, v = light_vectors(np.asarray(point, float)[None], params)
     r = reflect(-l_vec, unit(n[None]))
     return PointLight(index, np.asarray(point, float), n, l_vec[0], r[0], v[0],
                       t.ambient[0], t.diffuse[0], t.specular[0])
