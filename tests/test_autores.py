@@ -79,6 +79,34 @@ def test_p99_metric_asks_for_more():
     assert p99.error <= s.quality.tolerance
 
 
+def test_auto_counts_the_outline_a_viewer_sees():
+    """The default sphere at 400x300: the choice meets the tolerance with its faceted
+    outline counted (the banded figure, which hides it, picked a mesh 1.05/255 off)."""
+    from vislight.core.metrics import counted_pixels, error_stats
+    from vislight.render.readback import read_frame
+
+    s = load_scene(SCENES_DIR / "default.toml")
+    s = apply_override(s, "window.size", [400, 300])
+    s = apply_override(s, "objects.0.resolution", "auto")
+    counted = choose_resolution(s, 0)
+    banded = choose_resolution(apply_override(s, "quality.silhouettes", "banded"), 0)
+    assert counted.met and counted.silhouettes == "counted"
+    assert banded.silhouettes == "banded" and "(banded)" in banded.summary()
+    assert banded.resolution < counted.resolution
+    probe = ObjectProbe(s, 0, (400, 300))
+    try:
+        for choice, meets in ((counted, True), (banded, False)):
+            probe.error(choice.resolution)
+            img, mask = read_frame(probe._view.plotter.ren_win)
+            # counted independently: every pixel the exact sphere or the mesh covers, the
+            # band only either side of the exact outline
+            e = error_stats(img, probe.reference.image,
+                            counted_pixels(mask, probe.reference.mask, 2)).mean
+            assert (e <= s.quality.tolerance) == meets, (choice.summary(), e)
+    finally:
+        probe.close()
+
+
 def test_unreachable_tolerance_reports_a_miss():
     s = parse_scene({"window": {"size": [160, 120]}, "quality": {"tolerance": 0.05},
                      "shading": {"interpolation": "flat"},

@@ -74,7 +74,8 @@ def test_files_and_charts(tiny, tmp_path):
     assert "failure_map" in doc
     from PIL import Image
 
-    for key in ("error_vs_time", "error_vs_triangles", "failure_map"):
+    for key in ("error_vs_time", "error_vs_time_narrow", "error_vs_triangles",
+                "failure_map"):
         im = Image.open(files[key])
         assert im.format == "PNG" and im.size[0] > 400
 
@@ -110,17 +111,34 @@ def test_charts_plot_the_sweep_data(tiny, tmp_path, monkeypatch):
     _, result, _ = tiny
     write_charts(result, tmp_path)
     main_rows = [r for r in result.rows if r["sweep"] == "main"]
-    # error against time: one scatter per interpolation, the rows' (frame time, error)
-    ax = figs["error_vs_time"].axes[0]
-    labels = [t.get_text() for t in ax.get_legend().get_texts()]
-    assert {"flat", "fragment"} <= set(labels) and "Pareto front" in labels
-    for coll in ax.collections:
-        label = coll.get_label()
-        sel = [r for r in main_rows if r["interpolation"] == label]
-        want = sorted((r["median_frame_ms"], max(bench_charts.FLOOR, r["error_mean"]))
-                      for r in sel)
-        got = sorted(map(tuple, np.asarray(coll.get_offsets(), float)))
-        assert len(sel) > 0 and np.allclose(got, want), label
+    # error against time: a panel per shape, a line per interpolation through the
+    # resolutions (the rows' frame time and error), the tolerance, auto's choice marked
+    for key, shin, metric, tol in (("error_vs_time", 10.0, "mean", 1.0),
+                                   ("error_vs_time_narrow", 200.0, "max", 8.0)):
+        fig = figs[key]
+        panels = {ax.get_title(): ax for ax in fig.axes if ax.get_visible()}
+        assert set(panels) == {"sphere", "ellipsoid"}
+        legend = [t.get_text() for t in fig.legends[0].get_texts()]
+        assert f"tolerance {tol:g}/255" in legend and any("Pareto" in t for t in legend)
+        for shape, ax in panels.items():
+            lines = {ln.get_label(): ln for ln in ax.get_lines()
+                     if not ln.get_label().startswith("_")}
+            assert set(lines) == {"flat", "fragment"}
+            for interp, ln in lines.items():
+                sel = sorted((r for r in main_rows if r["shape"] == shape
+                              and r["interpolation"] == interp and r["shininess"] == shin),
+                             key=lambda r: r["resolution"])
+                want = [(r["median_frame_ms"], max(bench_charts.FLOOR, r[f"error_{metric}"]))
+                        for r in sel]
+                assert np.allclose(np.column_stack(ln.get_data()), want), (key, shape, interp)
+            assert any(np.allclose(ln.get_ydata(), tol) for ln in ax.get_lines())
+            texts = [t.get_text() for t in ax.texts]
+            autos = [r for r in result.rows if r["sweep"] == "auto" and r["shape"] == shape
+                     and r["shininess"] == shin]
+            assert len(autos) == 2 and all(r["auto_met"] in (True, False) for r in autos)
+            assert any(t == f"auto {autos[0]['resolution']}" for t in texts), texts
+            # the Pareto points are labelled with their settings
+            assert any(t.startswith(("flat ", "fragment ")) and "tris" in t for t in texts)
     # error against triangles: the triangle counts of the rows
     ax = figs["error_vs_triangles"].axes[0]
     xs = sorted(float(x) for c in ax.collections for x in np.asarray(c.get_offsets())[:, 0])

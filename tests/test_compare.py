@@ -61,6 +61,67 @@ def test_compare_leaves_the_silhouette_band_out():
     assert c0.error.max > 100
 
 
+def _square_as_polygon():
+    """A grey square (the exact image) and a coarser polygon drawn for it (the render).
+
+    The polygon cuts a right triangle with 6-pixel legs off each corner (21 pixels each,
+    3 of them more than 2 pixels inside both edges) and sticks a 4 x 4 tab out 3 to 6
+    pixels above the top edge (every pixel of it more than 2 pixels outside).
+    """
+    from types import SimpleNamespace
+
+    n, lo, hi, grey = 40, 8, 32, 100
+    mask = np.zeros((n, n), bool)
+    mask[lo:hi, lo:hi] = True
+    ref = SimpleNamespace(image=np.where(mask[..., None], grey / 255.0, 0.0) * np.ones(3),
+                          mask=mask, object_id=np.where(mask, 0, -1))
+    poly = mask.copy()
+    i, j = np.indices((6, 6))
+    cut = i + j < 6
+    poly[lo:lo + 6, lo:lo + 6] &= ~cut
+    poly[lo:lo + 6, hi - 6:hi] &= ~cut[:, ::-1]
+    poly[hi - 6:hi, lo:lo + 6] &= ~cut[::-1, :]
+    poly[hi - 6:hi, hi - 6:hi] &= ~cut[::-1, ::-1]
+    poly[lo - 6:lo - 2, 18:22] = True
+    render = np.where(poly[..., None], grey, 0).astype(np.uint8) * np.ones(3, np.uint8)
+    return render, poly, ref, grey
+
+
+def test_counted_metric_counts_a_coarser_polygon_drawn_for_a_square():
+    render, poly, ref, grey = _square_as_polygon()
+    c = metrics.compare(render, poly, ref, band=2)  # counted is the default
+    assert c.silhouettes == "counted"
+    # the square less 2 px inside its outline (20 x 20), plus the tab outside the band
+    assert c.error.pixels == 20 * 20 + 16
+    assert (c.missed, c.extra) == (4 * 3, 16)
+    assert c.error.mean == pytest.approx(grey * (12 + 16) / 416)
+    assert c.error.max == grey
+    assert c.to_dict()["missed"] == 12 and c.to_dict()["extra"] == 16
+    # band 0: every pixel of either shape; every cut-off pixel counts
+    c0 = metrics.compare(render, poly, ref, band=0)
+    assert (c0.error.pixels, c0.missed, c0.extra) == (24 * 24 + 16, 4 * 21, 16)
+    assert c0.error.mean == pytest.approx(grey * (84 + 16) / 592)
+    # the banded figure (the lighting alone) sees nothing wrong: it is kept as an option
+    b = metrics.compare(render, poly, ref, band=2, silhouettes="banded")
+    assert b.silhouettes == "banded" and b.error.max == 0 and b.missed == b.extra == 0
+    assert b.error.pixels == int((metrics.erode(poly, 2) & metrics.erode(ref.mask, 2)).sum())
+    with pytest.raises(ValueError, match="silhouettes"):
+        metrics.compare(render, poly, ref, silhouettes="both")
+
+
+def test_counted_band_lies_either_side_of_the_exact_outline_only():
+    m = np.zeros((12, 12), bool)
+    m[4:8, 4:8] = True
+    band = metrics.silhouette_band(m, 1)
+    assert band.sum() == 6 * 6 - 2 * 2  # one ring outside, one inside
+    assert not band[5:7, 5:7].any() and band[3, 3] and band[4, 4] and not band[2, 2]
+    # a render offset by 1 px (inside the band) costs nothing; by 3 px it does
+    render = np.roll(m, 1, axis=1)
+    assert metrics.counted_pixels(render, m, 1).sum() == 2 * 2
+    far = np.roll(m, 3, axis=1)
+    assert metrics.counted_pixels(far, m, 1).sum() > 2 * 2
+
+
 def test_highlight_shift_is_found():
     s = parse_scene({"window": {"size": [160, 120]}, "objects": [{"shape": "sphere"}],
                      "shading": {"terms": ["specular"]}})

@@ -130,7 +130,7 @@ def test_replacements_are_our_glsl_files_with_the_uniforms_baked_in():
     world = object_matrix(scene.objects[0])
     reps = paraview_replacements(scene, 0, world)
     values, per_eye, program = record_uniforms(scene, 0, world)
-    assert per_eye == {"vlModelRel", "vlLightGeom", "vlViewer"}
+    assert per_eye == {"vlViewToRel", "vlLightGeom", "vlViewer"}
     # pvbatch draws surfaces without a geometry shader: that stage's pass-throughs stay out
     drawn = [p for p in PROGRAMS[program] if p[0] != "geometry"]
     assert len(reps) == len(drawn)
@@ -176,6 +176,34 @@ def test_the_data_are_split_into_pieces_holding_every_triangle(tmp_path):
     assert (data / "object0.pvtp").read_text().count("<Piece ") == 3
 
 
+def test_the_script_turns_fxaa_off_and_knows_its_pieces(tmp_path, capsys):
+    """pvbatch's default FXAA blurs silhouettes, a spot's cutoff ring and flat facets (on
+    default.toml up to 71/255, 1,351 pixels over 2/255): the script turns it off; the
+    message counts the pieces written, not the ones asked for."""
+    script = _generate(SCENES_DIR / "default.toml", tmp_path, "--pieces", "5")
+    text = open(script).read()
+    assert "view.UseFXAA = 0" in text
+    assert "PIECES = [5]" in text and "TRIANGLES = [3968]" in text
+    out = capsys.readouterr().out
+    assert "in 5 pieces each;" in out
+    tiny = tmp_path / "tiny.toml"
+    tiny.write_text('[[objects]]\nshape = "sphere"\nresolution = 13\n')
+    _generate(tiny, tmp_path, "--pieces", "1024")
+    out = capsys.readouterr().out
+    assert "130 triangles in 130 pieces each (not 1024:" in out and "in 1024" not in out
+
+
+def test_what_paraview_does_not_carry_is_a_warning(tmp_path, capsys):
+    scene = tmp_path / "s.toml"
+    scene.write_text('[window]\nmultisamples = 4\n[arrows]\nshow = true\n'
+                     '[[objects]]\nshape = "sphere"\nresolution = 8\n')
+    _generate(scene, tmp_path)
+    err = capsys.readouterr().err
+    assert "[arrows]" in err and "window.multisamples = 4 is not exported" in err
+    _generate(SCENES_DIR / "default.toml", tmp_path)
+    assert "warning" not in capsys.readouterr().err
+
+
 def test_bad_pieces_is_one_line(capsys):
     assert cli_main(["paraview", str(SCENES_DIR / "default.toml"), "--pieces", "0"]) == 2
     assert "--pieces" in capsys.readouterr().err
@@ -195,6 +223,10 @@ def test_pvbatch_agrees_with_vislight_render(scene_path, tmp_path):
     err, pixels = _interior_error(tmp_path / "pv.png", ours)
     assert pixels > 20000
     assert err <= 0.5, f"{scene_path.stem}: mean {err:.3f}/255 over {pixels} interior pixels"
+    # with FXAA off the whole picture agrees, silhouettes and spot rings included
+    a = np.asarray(Image.open(tmp_path / "pv.png").convert("RGB"), int)
+    b = np.asarray(Image.open(ours).convert("RGB"), int)
+    assert np.abs(a - b).max() <= 1, f"{scene_path.stem}: max {np.abs(a - b).max()}/255"
 
 
 @needs_paraview

@@ -101,6 +101,22 @@ def test_a_renamed_script_says_what_it_misses(tmp_path):
     assert "q_object0_shaders.json" in r.stderr and "is missing" in r.stderr
 
 
+def test_a_missing_piece_is_an_error_not_a_black_picture(tmp_path):
+    """Locally the script finds the piece missing; through a pvserver (which reads the data
+    on its side) it counts the triangles read against the object's."""
+    script = _generate(tmp_path / "s", "plain", "p")
+    (script.parent / "p_data" / "object1_1.vtp").unlink()
+    env = {**os.environ, "PYTHONPATH": str(FAKE_PARAVIEW)}
+    for extra, says in (([], "object1_1.vtp' is missing"),
+                        (["--server", "localhost:11111"], "holds 24 of the object's 48 "
+                                                          "triangles")):
+        r = subprocess.run([sys.executable, str(script), *extra], capture_output=True,
+                           text=True, timeout=120, env=env, cwd=script.parent)
+        assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
+        assert says in r.stderr and not (script.parent / "p.png").exists(), r.stderr
+        assert "screenshot" not in r.stdout
+
+
 @pytest.mark.skipif(shutil.which("pvbatch") is None, reason="ParaView is not installed")
 @pytest.mark.slow
 def test_pvbatch_runs_a_script_with_a_hostile_name(tmp_path):

@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 from vislight.cli.common import add_scene_arguments, scene_from_args
@@ -53,6 +54,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 STEM = os.path.splitext(os.path.basename(__file__))[0]
 SIZE = @SIZE@
 OBJECTS = @OBJECTS@
+PIECES = @PIECES@
+TRIANGLES = @TRIANGLES@
 CAMERA = @CAMERA@
 BACKGROUND = @BACKGROUND@
 
@@ -61,8 +64,15 @@ def option(name, default=None):
     return sys.argv[sys.argv.index(name) + 1] if name in sys.argv else default
 
 
-def data_file(index):
-    return os.path.join(STEM + "_data", "object%d.pvtp" % index)
+def data_file(index, piece=None):
+    if piece is None:
+        return os.path.join(STEM + "_data", "object%d.pvtp" % index)
+    return os.path.join(STEM + "_data", "object%d_%d.vtp" % (index, piece))
+
+
+def fail(message):
+    sys.stderr.write("error: " + message + "\\n")
+    sys.exit(2)
 
 
 def shaders_file(index):
@@ -74,12 +84,13 @@ screenshot = os.path.abspath(option("--screenshot", os.path.join(HERE, STEM + ".
 wanted = [shaders_file(i) for i in OBJECTS]
 if not option("--server"):  # a pvserver reads the data on its side
     wanted += [os.path.join(data_root, data_file(i)) for i in OBJECTS]
+    wanted += [os.path.join(data_root, data_file(i, k))
+               for i, n in zip(OBJECTS, PIECES) for k in range(n)]
 missing = [p for p in wanted if not os.path.isfile(p)]
 if missing:
-    sys.stderr.write("error: %s is missing: the script finds its files by its own name, "
-                     "%s_data/ and %s_objectI_shaders.json beside it\\n"
-                     % (ascii(missing[0]), ascii(STEM), ascii(STEM)))
-    sys.exit(2)
+    fail("%s is missing: the script finds its files by its own name, "
+         "%s_data/ and %s_objectI_shaders.json beside it"
+         % (ascii(missing[0]), ascii(STEM), ascii(STEM)))
 
 import paraview.simple as pvs  # noqa: E402
 
@@ -94,9 +105,21 @@ if hasattr(view, "UseColorPaletteForBackground"):
     view.UseColorPaletteForBackground = 0
 view.Background = BACKGROUND
 view.EnableRenderOnInteraction = 0
+# ParaView's FXAA (on by default in pvbatch) blurs the silhouettes, a spot's cutoff ring and
+# flat facets by several 1/255: off, the picture is the lighting we computed
+if hasattr(view, "UseFXAA"):
+    view.UseFXAA = 0
 readers = []
-for index in OBJECTS:
+for index, triangles in zip(OBJECTS, TRIANGLES):
     reader = pvs.XMLPartitionedPolydataReader(FileName=[os.path.join(data_root, data_file(index))])
+    reader.UpdatePipeline()
+    # a piece missing or unreadable (here or on a pvserver) reads as fewer triangles and
+    # would draw a black picture: say so instead
+    got = reader.GetDataInformation().GetNumberOfCells()
+    if got != triangles:
+        fail("%s holds %d of the object's %d triangles (a piece missing or unreadable%s)"
+             % (ascii(os.path.join(data_root, data_file(index))), got, triangles,
+                " on the server" if option("--server") else ""))
     readers.append(reader)
     rep = pvs.Show(reader, view)
     rep.Representation = "Surface"
@@ -132,8 +155,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="split each object's triangles into this many pieces (one per rank)")
 
 
-def script_text(scene, indices: list[int]) -> str:
+def script_text(scene, indices: list[int], pieces: list[int] | None = None,
+                triangles: list[int] | None = None) -> str:
     """The script for ``scene``'s objects ``indices``: numbers only, no text of the user's.
+
+    ``pieces`` and ``triangles`` (per object) let the script check that it read them all.
 
     Every value is a number (or a list or dict of numbers, under keys of our own) made by
     ``int()`` / ``float()`` and written by :func:`json.dumps`: a Python literal as well.
@@ -142,6 +168,8 @@ def script_text(scene, indices: list[int]) -> str:
     numbers = {
         "SIZE": [int(v) for v in scene.window.size],
         "OBJECTS": [int(i) for i in indices],
+        "PIECES": [int(n) for n in (pieces or [1] * len(indices))],
+        "TRIANGLES": [int(n) for n in (triangles or [0] * len(indices))],
         "CAMERA": {"position": [float(v) for v in cam.position],
                    "focal_point": [float(v) for v in cam.focal_point],
                    "view_up": [float(v) for v in cam.view_up],
@@ -182,7 +210,7 @@ def write_paraview(scene, base_dir: Path, out: Path, pieces: int = 2, *, inputs=
     from vislight.core.outputs import OutputPlan
     from vislight.core.transforms import check_renderable, object_matrix
     from vislight.lab.autores import resolve_scene
-    from vislight.render.paraview_data import write_pieces
+    from vislight.render.paraview_data import split_faces, write_pieces
     from vislight.render.paraview_shaders import paraview_replacements
     from vislight.render.scene_view import object_mesh
 
@@ -208,9 +236,25 @@ def write_paraview(scene, base_dir: Path, out: Path, pieces: int = 2, *, inputs=
             write_text_atomic(shaders, json.dumps(paraview_replacements(scene, i, world),
                                                   indent=1))
             objects.append({"index": i, "data": str(pvtp.relative_to(out.parent)),
-                            "shaders": shaders.name, "triangles": int(mesh.n_faces)})
-        write_text_atomic(out, script_text(scene, [o["index"] for o in objects]))
+                            "shaders": shaders.name, "triangles": int(mesh.n_faces),
+                            "pieces": len(split_faces(int(mesh.n_faces), pieces))})
+        write_text_atomic(out, script_text(scene, [o["index"] for o in objects],
+                                           [o["pieces"] for o in objects],
+                                           [o["triangles"] for o in objects]))
     return {"script": str(out), "screenshot": str(out.with_suffix(".png")), "objects": objects}
+
+
+def paraview_warnings(scene) -> list[str]:
+    """What of the scene the ParaView export does not carry (each a sentence)."""
+    out = []
+    if scene.arrows.show:
+        out.append("[arrows] (the normals drawn as arrows) is not exported: the ParaView "
+                   "script draws the surfaces only")
+    if scene.window.multisamples:
+        out.append(f"window.multisamples = {scene.window.multisamples} is not exported: "
+                   "ParaView draws without multisampling (and without FXAA, which would blur "
+                   "the lighting), so its silhouettes are aliased")
+    return out
 
 
 def run(args: argparse.Namespace) -> int:
@@ -231,8 +275,15 @@ def run(args: argparse.Namespace) -> int:
     inputs = scene_inputs(scene, path)
     check_output_file(out, "-o", inputs=inputs, image=False)
     written = write_paraview(scene, path.parent, out, args.pieces, inputs=inputs)
+    for w in paraview_warnings(scene):
+        print(f"warning: {path}: {w}", file=sys.stderr)
     tris = sum(o["triangles"] for o in written["objects"])
+    counts = sorted({o["pieces"] for o in written["objects"]}) or [args.pieces]
+    each = (f"{counts[0]} piece{'s' if counts[0] != 1 else ''} each" if len(counts) == 1
+            else f"{counts[0]}-{counts[-1]} pieces each")
+    if counts[-1] < args.pieces:
+        each += f" (not {args.pieces}: a piece holds one triangle at least)"
     print(f"{out}: {len(written['objects'])} objects, {tris:,} triangles in "
-          f"{args.pieces} pieces each; run: pvbatch {out} (xvfb-run -a -s -noreset without a "
+          f"{each}; run: pvbatch {out} (xvfb-run -a -s -noreset without a "
           f"display) -> {written['screenshot']}")
     return 0

@@ -1,8 +1,14 @@
 """How far a render is from the exact reference, in units of 1/255 (numpy only).
 
-The error is taken per channel on the pixels that both images cover, minus a band of
-``band`` pixels along every silhouette (both coverage masks are eroded), where coverage
-rather than lighting differs: a tessellated sphere's outline is a polygon. Statistics:
+The error is taken per channel on the pixels that a viewer sees differ from the exact
+image: by default (``silhouettes="counted"``) every pixel that the render or the reference
+covers, minus a band of ``band`` pixels either side of the *exact* outline only (where a
+pixel centre may fall on either side of the true silhouette). Coverage errors count: a
+pixel the reference covers and the render leaves as background (a coarse sphere's polygonal
+outline inside the circle) is off by the exact colour against the background, and the
+reverse. ``silhouettes="banded"`` is the older figure: the pixels that both images cover,
+minus a band along both silhouettes (both coverage masks eroded), which measures the
+lighting alone and hides a faceted outline. Statistics:
 mean, RMSE, 99th percentile and max over those pixel channels, for the total and for each
 lighting term, and where the specular highlight of each object peaks and how bright it is
 in the render against the reference (Gouraud's classic failure is a missed or smeared
@@ -16,6 +22,9 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 TERMS = ("ambient", "diffuse", "specular")
+#: how silhouettes enter the error: ``counted`` (coverage errors in, the default) or
+#: ``banded`` (pixels both cover, a band along both outlines left out: lighting only)
+SILHOUETTES = ("counted", "banded")
 
 
 def erode(mask: np.ndarray, pixels: int) -> np.ndarray:
@@ -39,10 +48,72 @@ def erode(mask: np.ndarray, pixels: int) -> np.ndarray:
     return out
 
 
+def dilate(mask: np.ndarray, pixels: int) -> np.ndarray:
+    """Grow a boolean mask by ``pixels`` (8-neighbourhood; nothing grows in from the border).
+
+    Examples
+    --------
+    >>> m = np.zeros((7, 7), bool); m[3, 3] = True
+    >>> int(dilate(m, 1).sum()), int(dilate(m, 2).sum()), int(dilate(m, 9).sum())
+    (9, 25, 49)
+    """
+    out = np.asarray(mask, bool).copy()
+    for _ in range(min(max(0, int(pixels)), max(out.shape, default=0))):
+        p = np.pad(out, 1, constant_values=False)
+        acc = p[1:-1, 1:-1].copy()
+        for dr in (0, 1, 2):
+            for dc in (0, 1, 2):
+                acc |= p[dr : dr + out.shape[0], dc : dc + out.shape[1]]
+        out = acc
+    return out
+
+
 def compared_pixels(render_mask: np.ndarray, reference_mask: np.ndarray,
                     band: int = 2) -> np.ndarray:
-    """Pixels both images cover, away from either silhouette by more than ``band`` pixels."""
+    """Pixels both images cover, away from either silhouette by more than ``band`` pixels.
+
+    The ``silhouettes="banded"`` pixels: lighting alone, coverage errors left out.
+    """
     return erode(render_mask, band) & erode(reference_mask, band)
+
+
+def silhouette_band(reference_mask: np.ndarray, band: int = 2) -> np.ndarray:
+    """Pixels within ``band`` pixels of the exact outline, on either side of it."""
+    ref = np.asarray(reference_mask, bool)
+    return dilate(ref, band) & ~erode(ref, band)
+
+
+def counted_pixels(render_mask: np.ndarray, reference_mask: np.ndarray,
+                   band: int = 2) -> np.ndarray:
+    """Pixels either image covers, minus ``band`` pixels either side of the exact outline.
+
+    The ``silhouettes="counted"`` pixels: where the render leaves background that the
+    exact surface covers (or covers background), the error is the colour a viewer sees
+    wrong, as large as the surface's contrast with the background.
+
+    Examples
+    --------
+    A 12 x 12 square drawn as a coarser polygon that cuts two 4-pixel corners off (band 0):
+
+    >>> ref = np.zeros((16, 16), bool); ref[2:14, 2:14] = True
+    >>> ren = ref.copy(); ren[2:6, 2:6] = False; ren[10:14, 10:14] = False
+    >>> int(counted_pixels(ren, ref, 0).sum()), int(compared_pixels(ren, ref, 0).sum())
+    (144, 112)
+    """
+    render = np.asarray(render_mask, bool)
+    ref = np.asarray(reference_mask, bool)
+    return (render | ref) & ~silhouette_band(ref, band)
+
+
+def pixels_for(render_mask: np.ndarray, reference_mask: np.ndarray, band: int = 2,
+               silhouettes: str = "counted") -> np.ndarray:
+    """The pixels the error is taken over: :func:`counted_pixels` or :func:`compared_pixels`."""
+    if silhouettes == "counted":
+        return counted_pixels(render_mask, reference_mask, band)
+    if silhouettes == "banded":
+        return compared_pixels(render_mask, reference_mask, band)
+    raise ValueError(f"silhouettes: expected one of {', '.join(SILHOUETTES)}, "
+                     f"got {silhouettes!r}")
 
 
 @dataclass(frozen=True)
@@ -170,6 +241,12 @@ class Comparison:
     band: int = 2
     covered_render: int = 0
     covered_reference: int = 0
+    silhouettes: str = "counted"
+    """``counted`` (coverage errors in the figures) or ``banded`` (:data:`SILHOUETTES`)."""
+    missed: int = 0
+    """Pixels the reference covers and the render does not, outside the band."""
+    extra: int = 0
+    """Pixels the render covers and the reference does not, outside the band."""
 
     def to_dict(self) -> dict:
         """Plain numbers, for JSON."""
@@ -180,16 +257,27 @@ class Comparison:
             "error_max": self.error.max,
             "pixels": self.error.pixels,
             "band": self.band,
+            "silhouettes": self.silhouettes,
             "covered_render": self.covered_render,
             "covered_reference": self.covered_reference,
+            "missed": self.missed,
+            "extra": self.extra,
             "terms": {k: asdict(v) for k, v in self.terms.items()},
             "lights": {str(k): asdict(v) for k, v in self.lights.items()},
             "highlights": [asdict(h) for h in self.highlights],
         }
 
 
+def _surface_only(image: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """A term (or one light's) render with 0 where it covers nothing, as the reference's."""
+    out = np.asarray(image).copy()
+    out[~np.asarray(mask, bool)] = 0
+    return out
+
+
 def compare(render: np.ndarray, render_mask: np.ndarray, reference, band: int = 2,
-            term_renders: dict[str, np.ndarray] | None = None) -> Comparison:
+            term_renders: dict[str, np.ndarray] | None = None,
+            silhouettes: str = "counted") -> Comparison:
     """Measure a render (uint8) against a :class:`~vislight.core.reference.ReferenceImage`.
 
     Parameters
@@ -201,36 +289,50 @@ def compare(render: np.ndarray, render_mask: np.ndarray, reference, band: int = 
     reference : ReferenceImage
         The exact image at the same size.
     band : int
-        Silhouette band left out, in pixels.
+        Silhouette band left out, in pixels (either side of the exact outline when
+        ``counted``, inside both outlines when ``banded``).
     term_renders : dict, optional
         ``{"ambient": img, ...}``: renders with one term on each; gives per-term figures and
-        the highlight peaks (without it the peaks come from the total images).
+        the highlight peaks (without it the peaks come from the total images). Off the
+        render's surface a term counts as 0, as the reference's does.
+    silhouettes : {"counted", "banded"}
+        ``counted``: every pixel either image covers, so a coarse mesh's faceted outline
+        is counted (what a viewer sees); ``banded``: the lighting on the pixels both cover.
     """
     if render.shape[:2] != reference.mask.shape:
         raise ValueError(f"render {render.shape[:2]} and reference {reference.mask.shape} "
                          "differ in size")
-    where = compared_pixels(render_mask, reference.mask, band)
+    where = pixels_for(render_mask, reference.mask, band, silhouettes)
+    rmask = np.asarray(render_mask, bool)
     out = Comparison(
         error=error_stats(render, reference.image, where),
         band=band,
-        covered_render=int(np.sum(render_mask)),
+        covered_render=int(np.sum(rmask)),
         covered_reference=int(np.sum(reference.mask)),
+        silhouettes=silhouettes,
+        missed=int(np.sum(where & reference.mask & ~rmask)),
+        extra=int(np.sum(where & rmask & ~reference.mask)),
     )
     term_renders = term_renders or {}
     for name, img in term_renders.items():
-        out.terms[name] = error_stats(img, np.clip(reference.term(name), 0.0, 1.0), where)
+        out.terms[name] = error_stats(_surface_only(img, rmask),
+                                      np.clip(reference.term(name), 0.0, 1.0), where)
     spec_render = term_renders.get("specular", render)
     spec_ref = reference.specular if "specular" in term_renders else reference.image
-    out.highlights = highlights(spec_render, spec_ref, reference.object_id, where)
+    # the peaks are looked for where both show the surface
+    out.highlights = highlights(spec_render, spec_ref, reference.object_id,
+                                where & rmask & reference.mask)
     return out
 
 
 def compare_lights(light_renders: dict[int, np.ndarray], render_mask: np.ndarray, reference,
-                   band: int = 2) -> dict[int, ErrorStats]:
+                   band: int = 2, silhouettes: str = "counted") -> dict[int, ErrorStats]:
     """Each light alone against its share of the reference (``reference.lights[j]``).
 
-    ``light_renders[j]``: a render with only light ``j`` on, no emission or global ambient.
+    ``light_renders[j]``: a render with only light ``j`` on, no emission or global ambient
+    (0 off the render's surface, as the reference's share is).
     """
-    where = compared_pixels(render_mask, reference.mask, band)
-    return {j: error_stats(img, np.clip(reference.lights[j], 0.0, 1.0), where)
+    where = pixels_for(render_mask, reference.mask, band, silhouettes)
+    return {j: error_stats(_surface_only(img, render_mask),
+                           np.clip(reference.lights[j], 0.0, 1.0), where)
             for j, img in light_renders.items()}

@@ -8,7 +8,8 @@ barely depend on the pixel count) and compared with the reference ray-cast once 
 size. The error counts the object's outline (``[quality] silhouettes = "counted"``, the
 default: pixels the exact surface covers and the mesh does not, and the reverse, with the
 band only either side of the exact outline); ``"banded"`` measures the lighting alone, on
-the pixels both cover. The resolution ladder (:data:`LADDER`) is scanned from the coarsest step up until one meets
+the pixels both cover. The resolution ladder (:data:`LADDER`) is scanned from the
+coarsest step up until one meets
 ``tolerance * margin``; then the segments between that step and the one below are
 bisected down to neighbours, and the :data:`LOOK_BELOW` resolutions below the answer are
 probed too (the error is not monotone in the resolution). Last, the choice is checked at
@@ -160,21 +161,38 @@ def _cache_key(scene, index: int, size, margin: float) -> str:
 def _confirm(scene, index: int, chosen: int, tol: float, tried: list, tris: dict):
     """Check ``chosen`` at the window's own size; step up until it meets ``tol`` there.
 
-    The probe predicts the full-size error closely but not exactly (within about 2 % here),
-    and the search stops at the last resolution that meets the goal, so a full-size miss is
-    a few resolutions away at most. Returns (resolution, full-size error, met).
+    The probe predicts the full-size error closely but not exactly (within about 2 % here;
+    more where the outline counts, as its pixels fall differently at another size), and
+    the search stops at the last resolution that meets the goal, so a full-size miss is a
+    few resolutions away at most. The :data:`LOOK_BELOW` resolutions below the one that
+    meets are checked at full size too (and again below any that meets): the probe may
+    have missed where the full size meets. Returns (resolution, full-size error, met).
     """
     full = ObjectProbe(scene, index, tuple(scene.window.size))
+
+    def err(r: int) -> float:
+        stats, n = full.error(r)
+        e = stats.metric(full.metric) if stats.pixels else 0.0
+        tried.append((r, e))
+        tris[r] = n
+        return e
+
     try:
         res = chosen
         while True:
-            stats, n = full.error(res)
-            e = stats.metric(full.metric) if stats.pixels else 0.0
-            tried.append((res, e))
-            tris[res] = n
+            e = err(res)
             if e <= tol or res >= LADDER[-1]:
-                return res, e, e <= tol
+                break
             res += max(1, res // 32)
+        if e > tol:
+            return res, e, False
+        r = res - 1
+        while r >= max(LADDER[0], res - LOOK_BELOW):
+            er = err(r)
+            if er <= tol:
+                res, e = r, er
+            r -= 1
+        return res, e, True
     finally:
         full.close()
 
@@ -265,7 +283,7 @@ def choose_resolution(scene, index: int, size=None, margin: float = MARGIN,
     choice = Choice(
         resolution=int(chosen), error=float(chosen_err), metric=probe.metric, tolerance=tol,
         met=met, triangles=int(tris.get(chosen, 0)), probe_size=size, tried=tuple(tried),
-        ms=(time.perf_counter() - t0) * 1e3, silhouettes=probe.silhouettes,
+        ms=(time.perf_counter() - t0) * 1e3, silhouettes=scene.quality.silhouettes,
     )
     _CACHE[key] = choice
     while len(_CACHE) > _CACHE_SIZE:

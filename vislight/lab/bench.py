@@ -7,7 +7,10 @@ depend on the tessellation or the interpolation). A second, smaller sweep (the s
 Phong model, several shininess values, the whole ladder) gives the failure map: for each
 interpolation, the coarsest resolution that meets a tolerance as the highlight narrows.
 A third sweep takes the number of lights as its axis (the sphere, each interpolation, 1 to
-8 point lights around it): what each light costs a frame, and the error it leaves.
+8 point lights around it): what each light costs a frame, and the error it leaves. Last,
+``resolution = "auto"`` chooses for every shape, interpolation and shininess of the main
+sweep (Phong model, ``[quality]`` defaults: mean error <= 1/255, the outline counted), and
+its choice is measured like any point (``sweep = "auto"``): the charts mark it.
 
 Results: ``results.csv`` and ``results.json`` (one row per point; columns named as in the
 scene file and the render JSON) and three charts (:mod:`vislight.lab.bench_charts`).
@@ -39,8 +42,10 @@ COLUMNS = (
     "sweep", "shape", "model", "interpolation", "resolution", "shininess", "triangles",
     "first_frame_ms", "median_frame_ms", "frames", "error_mean", "error_rmse", "error_p99",
     "error_max", "pixels", "highlight_ratio", "highlight_distance_px", "reference_ms",
-    "width", "height", "lights",
+    "width", "height", "lights", "auto_met",
 )
+#: the model of the auto sweep and of the charts' lines
+CHART_MODEL = "phong"
 
 
 @dataclass
@@ -81,7 +86,8 @@ class BenchConfig:
                 * len(self.resolutions) * len(self.shininess))
         fail = len(self.interpolations) * len(self.failure_shininess) * len(
             self.failure_resolutions)
-        return main + fail + len(self.interpolations) * len(self.light_counts)
+        auto = len(self.shapes) * len(self.interpolations) * len(self.shininess)
+        return main + fail + len(self.interpolations) * len(self.light_counts) + auto
 
 
 def bench_lights(n: int) -> list[dict]:
@@ -203,6 +209,7 @@ class _Runner:
             "reference_ms": round(ref.ms, 1),
             "width": scene.window.size[0], "height": scene.window.size[1],
             "lights": sum(li.enabled for li in scene.lights),
+            "auto_met": None,
         }
 
     def _tick(self):
@@ -274,8 +281,37 @@ class _Runner:
             view.close()
 
 
+    def auto_sweep(self, rows: list[dict]) -> None:
+        """What ``resolution = "auto"`` chooses per shape, interpolation and shininess.
+
+        The Phong model and the ``[quality]`` defaults; the choice is then measured as a
+        point (``sweep = "auto"``, ``auto_met`` says whether it met the tolerance).
+        """
+        from vislight.lab.autores import choose_resolution
+        from vislight.render.scene_view import SceneView
+
+        cfg = self.config
+        for shape in cfg.shapes:
+            view = SceneView(shape_scene(shape, cfg.size))
+            try:
+                view.render()
+                for shin in cfg.shininess:
+                    for interp in cfg.interpolations:
+                        auto = shape_scene(shape, cfg.size, shin, CHART_MODEL, interp, "auto")
+                        choice = choose_resolution(auto, 0)
+                        s = shape_scene(shape, cfg.size, shin, CHART_MODEL, interp,
+                                        choice.resolution)
+                        row = self.measure_point(view, s, ("shading", "objects.0.material"),
+                                                 "auto", shape)
+                        row["auto_met"] = bool(choice.met)
+                        rows.append(row)
+                        self._tick()
+            finally:
+                view.close()
+
+
 def run_bench(config: BenchConfig, progress=None) -> BenchResult:
-    """Run both sweeps; ``progress()`` is called once per point (skipped ones too)."""
+    """Run the sweeps; ``progress()`` is called once per point (skipped ones too)."""
     from vislight.render.scene_view import SceneView
 
     t0 = time.perf_counter()
@@ -290,6 +326,7 @@ def run_bench(config: BenchConfig, progress=None) -> BenchResult:
     runner.main_sweep(rows)
     runner.failure_sweep(rows)
     runner.lights_sweep(rows)
+    runner.auto_sweep(rows)
     return BenchResult(rows, vers, time.perf_counter() - t0, config)
 
 

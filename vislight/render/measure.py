@@ -93,7 +93,8 @@ def render_terms(view) -> dict[str, np.ndarray]:
 
 
 def measure(scene, base_dir: Path | None = None, view=None, terms: bool = True,
-            band: int = 2, file: str | None = None) -> Measurement:
+            band: int = 2, file: str | None = None,
+            silhouettes: str = "counted") -> Measurement:
     """Render a scene through VTK (our shaders) and the reference; compare them.
 
     Parameters
@@ -111,6 +112,8 @@ def measure(scene, base_dir: Path | None = None, view=None, terms: bool = True,
         Silhouette band left out, pixels.
     file : str, optional
         Named in errors.
+    silhouettes : {"counted", "banded"}
+        Whether coverage errors count (:func:`vislight.core.metrics.compare`).
     """
     from vislight.render.scene_view import SceneView
 
@@ -129,6 +132,6 @@ def measure(scene, base_dir: Path | None = None, view=None, terms: bool = True,
     finally:
         if own:
             view.close()
-    comp = compare(image, mask, reference, band, term_images)
-    comp.lights = compare_lights(light_images, mask, reference, band)
+    comp = compare(image, mask, reference, band, term_images, silhouettes)
+    comp.lights = compare_lights(light_images, mask, reference, band, silhouettes)
     return Measurement(image, mask, term_images, reference, comp)

@@ -407,6 +407,10 @@ class Quality(_Model):
 
     tolerance: Finite = Field(1.0, gt=0.0, le=255.0)
     metric: Literal["mean", "p99"] = "mean"
+    #: ``counted``: a coarse mesh's faceted outline counts (pixels the exact surface covers
+    #: and the render does not, and the reverse); ``banded``: the lighting alone, on the
+    #: pixels both cover, a 2-pixel band along both outlines left out
+    silhouettes: Literal["counted", "banded"] = "counted"
 
 
 class Arrows(_Model):

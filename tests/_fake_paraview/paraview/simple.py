@@ -19,9 +19,44 @@ class _Proxy:
         self.props[name] = value
 
 
+def Connect(host, port):
+    CALLS.append(("Connect", host, int(port)))
+
+
 def CreateView(kind):
     CALLS.append(("CreateView", kind))
     return _Proxy(kind)
+
+
+class _DataInformation:
+    def __init__(self, cells):
+        self.cells = cells
+
+    def GetNumberOfCells(self):
+        return self.cells
+
+
+class _Reader(_Proxy):
+    """A partitioned reader: counts the triangles of the pieces it finds (as ParaView,
+    which reads a missing piece as none)."""
+
+    def UpdatePipeline(self):
+        CALLS.append(("UpdatePipeline",))
+
+    def GetDataInformation(self):
+        import re
+
+        cells = 0
+        for name in self.props["FileName"]:
+            with open(name, encoding="utf-8") as f:
+                sources = re.findall(r'<Piece Source="([^"]+)"', f.read())
+            for src in sources:
+                piece = os.path.join(os.path.dirname(name), src)
+                if os.path.isfile(piece):
+                    with open(piece, "rb") as f:
+                        head = f.read(4096).decode("latin-1")
+                    cells += sum(int(n) for n in re.findall(r'NumberOfPolys="(\d+)"', head))
+        return _DataInformation(cells)
 
 
 def XMLPartitionedPolydataReader(FileName):
@@ -29,7 +64,7 @@ def XMLPartitionedPolydataReader(FileName):
         if not os.path.isfile(name):
             raise FileNotFoundError(name)
     CALLS.append(("reader", FileName))
-    return _Proxy("reader", FileName=FileName)
+    return _Reader("reader", FileName=FileName)
 
 
 def Show(source, view):
