@@ -479,3 +479,73 @@ def test_in_the_matrix_split_each_pane_draws_its_own_normals(gui_window):
     cb = win.normals_panel.color_by_error
     assert not cb.isEnabled() and "coloured by matrix" in cb.toolTip()
     assert [p.view.scene.arrows.which for p in win.split.panes] == ["both", "both"]
+
+
+def test_compare_measures_the_lit_surface_only(gui_window):
+    """Issue 25: the normals' arrows counted as rendering error (mean 5.51 vs 0.51)."""
+    scene = dict(GUI_SCENE, objects=[{"shape": "sphere", "resolution": 64}])
+    win = gui_window(scene)
+    mp = win.metrics_panel
+    assert mp.compare_now()
+    plain = mp.comparison.error.mean, mp.comparison.error.pixels
+    win.doc.set("arrows.show", True)
+    win.doc.set("arrows.density", 4.0)
+    win.viewport.render_now()
+    assert win.arrows.count > 50
+    shown = win.viewport.image()
+    assert mp.compare_now()
+    assert (mp.comparison.error.mean, mp.comparison.error.pixels) == pytest.approx(plain)
+    assert np.abs(win.viewport.image().astype(int) - shown).max() <= 1, "the arrows come back"
+
+
+def test_metrics_forget_another_scene_and_go_stale_with_the_picture(gui_window, qtbot, tmp_path):
+    """Issue 25: New / Open / Load mesh kept the old numbers; a snippet left them fresh."""
+    import pyvista as pv
+    from PySide6 import QtCore
+
+    scene = dict(GUI_SCENE, objects=[{"shape": "sphere", "resolution": 64}])
+    win = gui_window(scene)
+    win.ask_unsaved = lambda text: "discard"
+    mp = win.metrics_panel
+    win.docks["Metrics"].raise_()
+    left = QtCore.Qt.MouseButton.LeftButton
+
+    def measured():
+        qtbot.mouseClick(mp.compare_button, left)
+        assert mp.comparison is not None and not mp.stale
+        assert "mean" in mp.error_text.text()
+        qtbot.waitUntil(mp.error_map.isVisible, timeout=3000)
+
+    measured()
+    assert win.inspector.apply_snippet("fragOutput0.rgb = vec3(1.0) - fragOutput0.rgb;")
+    win.viewport.render_now()
+    assert mp.error_text.text().startswith("STALE: the shader snippet changed")
+    assert win.inspector.apply_snippet("")
+    win.viewport.render_now()
+    assert not mp.stale and not mp.error_text.text().startswith("STALE")
+    win.doc.set("objects.0.material.shininess", 50.0)
+    assert mp.error_text.text().startswith("STALE: the scene changed")
+    win.doc.undo()
+    assert not mp.error_text.text().startswith("STALE")
+    for replace in (lambda: win.new_scene(),
+                    lambda: win.open_file(_default_scene_copy(tmp_path)),
+                    lambda: _load_mesh(win, tmp_path, pv)):
+        measured()
+        assert replace()
+        text = mp.error_text.text()
+        assert mp.comparison is None and "mean" not in text and "STALE" not in text, text
+        assert mp.error_map.isHidden() and mp.error_map.last is None
+
+
+def _default_scene_copy(tmp_path):
+    from vislight.core.resources import DEFAULT_SCENE
+
+    path = tmp_path / "copy.toml"
+    path.write_text(open(DEFAULT_SCENE).read())
+    return path
+
+
+def _load_mesh(win, tmp_path, pv):
+    path = tmp_path / "ball.stl"
+    pv.Icosphere(radius=0.45, nsub=3).save(path)
+    return win.scene_panel.load_mesh(str(path))

@@ -193,3 +193,67 @@ def test_a_bad_lesson_file_is_one_line_naming_the_field(tmp_path):
     p2.write_text(good, encoding="utf-8")
     with pytest.raises(SceneError, match="NN-name.toml"):
         load_lesson(p2)
+
+
+def _with(scene, **edits):
+    from vislight.scene.load import apply_override
+
+    for key, value in edits.items():
+        scene = apply_override(scene, key.replace("__", "."), value, file="test")
+    return scene
+
+
+def test_lesson_3_rough_task_needs_a_highlight_to_see():
+    """Issue 25: with k_s = 0 (the first task) "rough" ticked with no highlight drawn."""
+    from vislight.lessons import lesson_by_number
+
+    les = lesson_by_number(3)
+    rough = les.tasks[2]
+    scene = _with(les.scene(), objects__0__material__shininess=3.0)
+    assert rough.met(scene, {})
+    assert not rough.met(_with(scene, objects__0__material__ks=[0.0, 0.0, 0.0]), {})
+    assert not rough.met(_with(scene, shading__terms=["ambient", "diffuse"]), {})
+
+
+def test_lesson_1_live_formula_follows_the_resolution():
+    """Issue 25: lesson 1's live p and n (the exact sphere's) never changed with the mesh."""
+    from vislight.lessons import fill, formula_values, lesson_by_number, light_at_view_point
+
+    les = lesson_by_number(1)
+    texts = []
+    for res in (24, 8):
+        scene = _with(les.scene(), objects__0__resolution=res)
+        values = formula_values(scene, light_at_view_point(scene, 0))
+        texts.append(fill(les.live["en"], values))
+    assert "the exact sphere" in texts[0]
+    assert "24 segments" in texts[0] and "8 segments" in texts[1] and texts[0] != texts[1]
+
+
+@pytest.mark.render
+def test_lesson_11_zero_apex_shows_only_when_lit_per_vertex():
+    """Issue 25: apex = zero "cannot be lit", but per fragment it looked as split."""
+    from vislight.lessons import lesson_by_number
+    from vislight.render.scene_view import SceneView
+
+    les = lesson_by_number(11)
+    task = les.tasks[1]
+
+    def tip(**edits):  # the mean brightness of the top eighth of the cone, 300x300
+        scene = _with(les.scene(), window__size=[300, 300], **edits)
+        view = SceneView(scene)
+        try:
+            img = view.image().astype(float).sum(axis=2)
+        finally:
+            view.close()
+        rows = np.flatnonzero(img.max(axis=1) > 30)
+        top = img[rows[0]:rows[0] + (rows[-1] - rows[0]) // 8]
+        return top[top > 30].mean(), scene
+
+    split_f, _ = tip(objects__0__apex="split")
+    zero_f, scene = tip(objects__0__apex="zero")
+    assert not task.met(scene, {})  # per fragment: looks as split, not asked for
+    assert abs(zero_f - split_f) < 0.05 * split_f
+    split_v, _ = tip(objects__0__apex="split", shading__interpolation="vertex")
+    zero_v, scene = tip(objects__0__apex="zero", shading__interpolation="vertex")
+    assert task.met(scene, {})
+    assert zero_v < 0.92 * split_v, (zero_v, split_v)  # the tip darkens

@@ -88,3 +88,40 @@ def test_probe_lists_each_lights_terms(gui_window):
     assert "light 1 (spot)" in text and "spot =" in text and "att =" in text
     pixel = img[h - 1 - int(h * 0.5), int(w * 0.45)].astype(float)
     assert np.abs(pixel - 255 * res.total).max() <= 5.0
+
+
+DIRECTIONAL = {**{k: v for k, v in SMALL_SCENE.items() if k != "light"},
+               "lights": [{"type": "directional", "direction": [1.0, -2.0, -3.0]}]}
+
+
+def test_a_directional_light_reads_as_the_way_its_light_travels(gui_window):
+    """Issue 25: "directional from (...)" named the opposite of l."""
+    win = gui_window(DIRECTIONAL)
+    panel = win.light_panel
+    item = panel.list.item(0)
+    assert item.text() == "0: directional along (1, -2, -3)"
+    assert "l = -direction = (-1, 2, 3)" in item.toolTip()
+    assert "travels" in panel.direction.toolTip() and "l = -direction" in panel.direction.toolTip()
+    h, w = win.viewport.image().shape[:2]
+    win.probe.set_active(True)
+    res = win.probe.pick(w // 2, h // 2)
+    assert res is not None
+    assert res.lights[0].l == pytest.approx(np.array([-1.0, 2.0, 3.0]) / 14 ** 0.5, abs=1e-6)
+    assert "l = unit(-direction) = (-0.267,  0.535,  0.802)" in win.probe.text.text()
+
+
+def test_direction_boxes_keep_what_the_user_did_not_touch(gui_window, qtbot):
+    """Issue 25: the boxes clamped [1, -2, -3] to (1, -1, -1) and the first edit wrote it."""
+    from gui_support import type_value
+
+    win = gui_window(DIRECTIONAL)
+    win.docks["Light"].raise_()
+    boxes = win.light_panel.direction.boxes
+    assert [b.value() for b in boxes] == [1.0, -2.0, -3.0]
+    type_value(qtbot, boxes[0], "0.5")
+    assert win.doc.scene.lights[0].direction == [0.5, -2.0, -3.0]
+    win.doc.set("lights.0.direction", [0.5, -2.0, -0.123456])  # more decimals than shown
+    type_value(qtbot, boxes[1], "-1.5")
+    assert win.doc.scene.lights[0].direction == [0.5, -1.5, -0.123456]
+    # the attenuation boxes are named as the equation names them
+    assert [b.prefix() for b in win.light_panel.attenuation.boxes] == ["kc ", "kl ", "kq "]

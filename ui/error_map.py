@@ -7,6 +7,8 @@ statistics on the pixels both cover, minus a silhouette band.
 
 from __future__ import annotations
 
+import contextlib
+
 import numpy as np
 from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg
 from matplotlib.figure import Figure
@@ -23,6 +25,34 @@ def view_camera_scene(view):
             "view_up": list(cam.GetViewUp()), "view_angle": cam.GetViewAngle()}
     scene = view.scene.model_copy(update={"camera": type(view.scene.camera)(**data)})
     return scene, (int(w), int(h))
+
+
+@contextlib.contextmanager
+def lit_surface_only(view):
+    """Hide everything drawn that is not a lit object while the view is measured.
+
+    The normals' arrows and their colour bar, the light handles, the probe's arrows, the
+    heatmap and any other overlay are no surface of the scene: drawn, they would count
+    as rendering error (and as coverage). Each comes back as it was.
+    """
+    lit = [oa.actor for oa in view.objects]
+    hidden = []
+    renderers = view.plotter.ren_win.GetRenderers()
+    renderers.InitTraversal()
+    for _ in range(renderers.GetNumberOfItems()):
+        ren = renderers.GetNextItem()
+        props = ren.GetViewProps()
+        props.InitTraversal()
+        for _ in range(props.GetNumberOfItems()):
+            prop = props.GetNextProp()
+            if prop.GetVisibility() and not any(prop is a for a in lit):
+                prop.SetVisibility(False)
+                hidden.append(prop)
+    try:
+        yield
+    finally:
+        for prop in hidden:
+            prop.SetVisibility(True)
 
 
 def correct_lighting(scene):
@@ -96,6 +126,7 @@ def measure_view(view, band: int = 2, max_pixels: int | None = None, correct: bo
         for ov in view.overlays:
             if hasattr(ov, "measuring"):
                 marks.enter_context(ov.measuring())
+        marks.enter_context(lit_surface_only(view))  # the arrows, legends, handles too
         view.render()
         img = read_pixels(view.plotter.ren_win)
         mask = read_coverage(view.plotter.ren_win)

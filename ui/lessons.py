@@ -7,6 +7,12 @@ probed), and its "try this" tasks, ticked while met: the checks are evaluated on
 document after every change. Tasks once done are remembered in QSettings, with the lesson
 last open.
 
+Nothing is lost on the way: every scene a lesson puts in (*Reset*, *Next*, *Previous*, the
+chooser) is one undo step, after the window's Save / Discard / Cancel question when the
+scene has unsaved edits (Discard keeps a recovery copy of them). The document's ``tag``
+says which lesson's scene it holds, so undoing back to another lesson's scene shows that
+lesson, and one undone to a file shows the lesson without its scene.
+
 The window's hooks are small: Help > Lessons and ``vislight gui --lesson N`` call
 :func:`attach` (the dock is built on first use).
 """
@@ -16,7 +22,7 @@ from __future__ import annotations
 from PySide6 import QtCore, QtWidgets
 from vislight_ui import translation
 from vislight_ui.translation import tr
-from vislight_ui.widgets import plain_label, plain_message_box
+from vislight_ui.widgets import plain_label
 
 from vislight.core.errors import VislightError
 from vislight.lessons import Lesson, fill, formula_values, light_at_view_point, load_lessons
@@ -39,8 +45,10 @@ class QtLessonsPanel(QtWidgets.QWidget):
         Its ``result`` (the probed point) feeds the live formula.
     rendered : Signal, optional
         Emitted after each frame (the probe draws after a pick): the formula follows it.
-    confirm : callable, optional
-        ``confirm() -> bool`` before a lesson replaces unsaved edits of another scene.
+    ask : callable, optional
+        ``ask(action) -> bool`` before a lesson's scene replaces unsaved edits (the
+        window's :meth:`~vislight_ui.main_window.QtMainWindow.maybe_save`); ``action``
+        names what replaces them. False: the scene stays.
 
     Signals
     -------
@@ -50,18 +58,16 @@ class QtLessonsPanel(QtWidgets.QWidget):
 
     error = QtCore.Signal(str)
 
-    def __init__(self, doc, settings: QtCore.QSettings, probe=None, rendered=None, confirm=None,
+    def __init__(self, doc, settings: QtCore.QSettings, probe=None, rendered=None, ask=None,
                  lessons: list[Lesson] | None = None, parent=None):
         super().__init__(parent)
         self.doc = doc
         self.settings = settings
         self.probe = probe
-        self.confirm = confirm
+        self.ask = ask
         self.lessons = lessons if lessons is not None else load_lessons()
         self.lesson: Lesson | None = None
         self.met: list[bool] = []
-        self._ours = False  # the document holds a lesson's scene (edited or not)
-        self._replacing = False
         self._probe_seen = None  # the probe result the formula shows
         self._build()
         self._timer = QtCore.QTimer(self, singleShot=True, interval=120)
@@ -160,50 +166,76 @@ class QtLessonsPanel(QtWidgets.QWidget):
     def show_lesson(self, number: int | None = None, *, load_scene: bool = True) -> bool:
         """Open lesson ``number`` (1-based; the remembered one when None).
 
-        The lesson's scene replaces the document's (after ``confirm`` when there are unsaved
-        edits of another scene). Returns False when the user kept their scene.
+        The lesson's scene replaces the document's, as one undo step (after ``ask`` when
+        the scene has unsaved edits). Returns False when the user kept their scene: the
+        lesson shown stays (the first one opened is shown without its scene, *Load the
+        lesson's scene* brings it).
         """
         number = self.remembered_lesson() if number is None else int(number)
         if not 1 <= number <= len(self.lessons):
             self.error.emit(f"no lesson {number}; there are lessons 1..{len(self.lessons)}")
             return False
         lesson = self.lessons[number - 1]
-        if load_scene and not self._load(lesson):
+        if load_scene and not self._load(lesson, tr("Lesson {0}'s scene").format(number)):
+            if self.lesson is None:  # the first one: its text, without its scene
+                self._show(lesson)
+            else:
+                self.chooser.setCurrentIndex(self.lesson.number - 1)
             return False
-        self.lesson = lesson
-        self.settings.setValue(CURRENT_KEY, number)
-        self._show_text()
-        self.evaluate()
+        self._show(lesson)
         return True
 
-    def _load(self, lesson: Lesson) -> bool:
-        if self.doc.dirty and not self._ours and self.confirm is not None and not self.confirm():
-            return False
+    def _show(self, lesson: Lesson) -> None:
+        self.lesson = lesson
+        self.settings.setValue(CURRENT_KEY, lesson.number)
+        self._show_text()
+        self.evaluate()
+
+    def _load(self, lesson: Lesson, action: str) -> bool:
+        """Put the lesson's scene into the document (one undo step); False: not put in."""
         try:
             scene = lesson.scene()
         except VislightError as exc:
             self.error.emit(exc.one_line())
             return False
-        self.doc.path = None  # Save asks where: a lesson file is not a plain scene file
-        self._replacing = True
+        tag = ("lesson", lesson.id)
+        if self.doc.tag == tag and self.doc.scene == scene:
+            return True  # the lesson's scene as it is: nothing to replace
+        if self.doc.dirty and self.ask is not None and not self.ask(action):
+            return False
         try:
-            self.doc.replace(scene)
-        finally:
-            self._replacing = False
-        self._ours = True
+            # untitled: Save asks where (a lesson file is not a plain scene file)
+            self.doc.replace(scene, untitled=True, undoable=True, tag=tag)
+        except VislightError as exc:
+            self.error.emit(exc.one_line())
+            return False
         return True
+
+    @property
+    def scene_loaded(self) -> bool:
+        """Whether the document holds the shown lesson's scene (edited or not)."""
+        return self.lesson is not None and self.doc.tag == ("lesson", self.lesson.id)
 
     @property
     def lesson_file(self):
         """The file of the lesson whose scene the document holds (edited or not), else None."""
-        return self.lesson.path if self.lesson is not None and self._ours else None
+        lesson = self._tagged_lesson()
+        return lesson.path if lesson is not None else None
 
-    def reset(self) -> None:
-        """Bring back the lesson's scene (the edits are dropped)."""
-        if self.lesson is not None:
-            self._ours = True  # no question: the user asked for it
-            self._load(self.lesson)
-            self.evaluate()
+    def _tagged_lesson(self) -> Lesson | None:
+        """The lesson whose scene the document holds (its ``tag``), else None."""
+        tag = self.doc.tag
+        if isinstance(tag, tuple) and len(tag) == 2 and tag[0] == "lesson":
+            return next((les for les in self.lessons if les.id == tag[1]), None)
+        return None
+
+    def reset(self) -> bool:
+        """Bring back the lesson's scene (one undo step, asked first when edited)."""
+        if self.lesson is None:
+            return False
+        ok = self._load(self.lesson, tr("The lesson's own scene"))
+        self.evaluate()
+        return ok
 
     def next(self) -> None:
         """Open the next lesson."""
@@ -249,7 +281,11 @@ class QtLessonsPanel(QtWidgets.QWidget):
             return []
         scene = self.doc.scene
         cache: dict = {}  # each quantity measured once for all the tasks
-        self.met = [task.met(scene, cache) for task in self.lesson.tasks]
+        loaded = self.scene_loaded
+        # another scene (the user kept theirs, or opened a file): no task is met in it
+        self.met = [loaded and task.met(scene, cache) for task in self.lesson.tasks]
+        self.reset_button.setText(tr("Reset the scene") if loaded
+                                  else tr("Load the lesson's scene"))
         done = self.done_tasks()
         lang = translation.language()
         for task, box, label, met in zip(self.lesson.tasks, self.task_boxes, self.task_labels,
@@ -264,7 +300,8 @@ class QtLessonsPanel(QtWidgets.QWidget):
         n_lessons = sum(all(t.id in done for t in les.tasks) for les in self.lessons)
         self.progress.setText(
             tr("Tasks done: {0} of {1}. Lessons done: {2} of {3}.")
-            .format(n_done, len(self.lesson.tasks), n_lessons, len(self.lessons)))
+            .format(n_done, len(self.lesson.tasks), n_lessons, len(self.lessons))
+            + ("" if loaded else " " + tr("The view shows another scene than the lesson's.")))
         self.update_formula()
         return self.met
 
@@ -296,8 +333,10 @@ class QtLessonsPanel(QtWidgets.QWidget):
 
     # -- following the document -----------------------------------------------------------
     def _on_doc_change(self, key: str) -> None:
-        if Change(key).whole_scene and not self._replacing:
-            self._ours = False  # another scene was opened
+        if Change(key).whole_scene:  # undo may bring back another lesson's scene
+            lesson = self._tagged_lesson()
+            if lesson is not None and lesson is not self.lesson:
+                self._show(lesson)
         self._timer.start()
 
     def probed(self):
@@ -343,20 +382,9 @@ def attach(win) -> QtLessonsPanel:
         win.lessons_dock.raise_()
         return panel
 
-    def confirm() -> bool:
-        box = plain_message_box(
-            win, QtWidgets.QMessageBox.Icon.Question, "vislight",
-            tr("Replace the unsaved scene with the lesson's? A copy is kept for recovery."))
-        buttons = QtWidgets.QMessageBox.StandardButton
-        box.setStandardButtons(buttons.Yes | buttons.No)
-        box.setDefaultButton(buttons.No)
-        if box.exec() != buttons.Yes:
-            return False
-        win.keep_unsaved()
-        return True
-
     panel = QtLessonsPanel(win.doc, win.settings, probe=getattr(win, "probe", None),
-                           rendered=win.viewport.rendered, confirm=confirm)
+                           rendered=win.viewport.rendered,
+                           ask=lambda action: win.maybe_save(action, keep=True))
     panel.error.connect(win.show_error)
     dock = QtWidgets.QDockWidget(tr("Lessons"), win)
     dock.setObjectName("dock-lessons")

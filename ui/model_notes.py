@@ -31,7 +31,8 @@ TOOLTIPS = _Translated({
     "light.type": QT_TR_NOOP("point: l points from the surface to the light's position; "
                   "directional: l is the same everywhere"),
     "light.position": QT_TR_NOOP("the point light's position (l = unit(light - p))"),
-    "light.direction": QT_TR_NOOP("the direction the directional light shines from (l)"),
+    "light.direction": QT_TR_NOOP("the way the directional light travels, or a spot's axis "
+                       "(need not be unit length); l = -direction points towards the light"),
     "light.ambient": QT_TR_NOOP("Ia: the ambient light intensity (per RGB channel), in Ia ka"),
     "light.diffuse": QT_TR_NOOP("Id: the light's diffuse intensity, in Id kd (n.l)"),
     "light.specular": QT_TR_NOOP("Is: the light's specular intensity, in Is ks (r.v)^n"),

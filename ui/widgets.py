@@ -99,6 +99,10 @@ def spin_box(lo: float, hi: float, step: float = 0.05, decimals: int = 3) -> QtW
 class QtVectorEdit(QtWidgets.QWidget):
     """``n`` spin boxes side by side editing one vector.
 
+    The vector is kept as it was set, exactly: a component the boxes cannot show (more
+    decimals than they have, or outside their range) is sent back unchanged when the user
+    edits another one. Only the component the user touched changes.
+
     Signals
     -------
     value_changed(list)
@@ -117,20 +121,23 @@ class QtVectorEdit(QtWidgets.QWidget):
         for i in range(n):
             s = spin_box(lo, hi, step, decimals)
             s.setPrefix(f"{labels[i]} " if labels else "")
-            s.valueChanged.connect(self._on_component_change)
+            s.valueChanged.connect(lambda v, i=i: self._on_component_change(i, v))
             lay.addWidget(s)
             self.boxes.append(s)
+        self._value = [s.value() for s in self.boxes]
 
     def value(self) -> list[float]:
-        """The vector shown."""
-        return [s.value() for s in self.boxes]
+        """The vector: as set, with the components the user changed since."""
+        return list(self._value)
 
     def set_value(self, v) -> None:
-        """Show ``v`` without emitting ``value_changed``."""
-        for s, x in zip(self.boxes, v):
-            set_silently(s, s.setValue, float(x))
+        """Show ``v`` without emitting ``value_changed`` (kept exactly, see the class)."""
+        self._value = [float(x) for x in v]
+        for s, x in zip(self.boxes, self._value):
+            set_silently(s, s.setValue, x)
 
-    def _on_component_change(self, _v: float) -> None:
+    def _on_component_change(self, i: int, v: float) -> None:
+        self._value[i] = float(v)
         self.value_changed.emit(self.value())
 
 

@@ -36,8 +36,20 @@
         <translation>Vrati izvornu scenu lekcije</translation>
     </message>
     <message>
+        <source>Lesson {0}'s scene</source>
+        <translation>Scena lekcije {0}</translation>
+    </message>
+    <message>
+        <source>The lesson's own scene</source>
+        <translation>Izvorna scena lekcije</translation>
+    </message>
+    <message>
         <source>Ticked while the task is met</source>
         <translation>Označeno dok je zadatak ispunjen</translation>
+    </message>
+    <message>
+        <source>Load the lesson's scene</source>
+        <translation>Učitaj scenu lekcije</translation>
     </message>
     <message>
         <source>done before</source>
@@ -46,6 +58,10 @@
     <message>
         <source>Tasks done: {0} of {1}. Lessons done: {2} of {3}.</source>
         <translation>Riješeno zadataka: {0} od {1}. Završeno lekcija: {2} od {3}.</translation>
+    </message>
+    <message>
+        <source>The view shows another scene than the lesson's.</source>
+        <translation>Prikaz ne pokazuje scenu lekcije.</translation>
     </message>
     <message>
         <source>At the probed point of object {0}:</source>
@@ -57,7 +73,7 @@
     </message>
     <message>
         <source>Replace the unsaved scene with the lesson's? A copy is kept for recovery.</source>
-        <translation>Zamijeniti nespremljenu scenu scenom lekcije? Kopija se čuva za oporavak.</translation>
+        <translation type="vanished">Zamijeniti nespremljenu scenu scenom lekcije? Kopija se čuva za oporavak.</translation>
     </message>
     <message>
         <source>Lessons</source>
@@ -121,9 +137,25 @@
 </translation>
     </message>
     <message>
+        <source>not measured yet: Compare now</source>
+        <translation>još nije izmjereno: Usporedi sada</translation>
+    </message>
+    <message>
         <source>STALE: the camera moved since
 </source>
         <translation>ZASTARJELO: kamera se pomaknula
+</translation>
+    </message>
+    <message>
+        <source>STALE: the scene changed since
+</source>
+        <translation>ZASTARJELO: scena se promijenila
+</translation>
+    </message>
+    <message>
+        <source>STALE: the shader snippet changed since
+</source>
+        <translation>ZASTARJELO: isječak sjenčara se promijenio
 </translation>
     </message>
     <message>
@@ -218,11 +250,33 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>from {0}</source>
-        <translation>iz smjera {0}</translation>
+        <translation type="vanished">iz smjera {0}</translation>
+    </message>
+    <message>
+        <source>point</source>
+        <extracomment>the light types' names, shown through tr()</extracomment>
+        <translation>točkasti</translation>
+    </message>
+    <message>
+        <source>directional</source>
+        <translation>usmjereni</translation>
+    </message>
+    <message>
+        <source>spot</source>
+        <translation>reflektor</translation>
+    </message>
+    <message>
+        <source>along {0}</source>
+        <extracomment>the largest direction component the boxes take (a direction need not be unit length)</extracomment>
+        <translation>u smjeru {0}</translation>
     </message>
     <message>
         <source>at {0}</source>
         <translation>u {0}</translation>
+    </message>
+    <message>
+        <source>travels along {0}; l = -direction = {1} points towards the light</source>
+        <translation>putuje u smjeru {0}; l = -smjer = {1} pokazuje prema izvoru</translation>
     </message>
     <message>
         <source>Add</source>
@@ -257,8 +311,12 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
         <translation>Is zrcalno</translation>
     </message>
     <message>
+        <source>attenuation</source>
+        <translation>prigušenje</translation>
+    </message>
+    <message>
         <source>attenuation kc kl kq</source>
-        <translation>prigušenje kc kl kq</translation>
+        <translation type="vanished">prigušenje kc kl kq</translation>
     </message>
     <message>
         <source>spot cutoff</source>
@@ -522,6 +580,10 @@ boje interpolirane)</translation>
         <translation>prig. = {0}  refl. = {1}</translation>
     </message>
     <message>
+        <source>l = unit(-direction) = {0}</source>
+        <translation>l = jed(-smjer) = {0}</translation>
+    </message>
+    <message>
         <source>light {0}</source>
         <translation>svjetlo {0}</translation>
     </message>
@@ -600,6 +662,10 @@ boje interpolirane)</translation>
     <message>
         <source>a named material (ka, kd, ks and n together) from data/materials.toml</source>
         <translation>imenovani materijal (ka, kd, ks i n zajedno) iz data/materials.toml</translation>
+    </message>
+    <message>
+        <source>the way the directional light travels, or a spot's axis (need not be unit length); l = -direction points towards the light</source>
+        <translation>smjer kojim putuje svjetlost usmjerenog izvora ili os reflektora (ne mora biti jedinične duljine); l = -smjer pokazuje prema izvoru</translation>
     </message>
     <message>
         <source>kc, kl, kq: Id and Is are divided by kc + kl d + kq d^2 (d: the distance to the light)</source>
@@ -765,7 +831,7 @@ boje interpolirane)</translation>
     </message>
     <message>
         <source>the direction the directional light shines from (l)</source>
-        <translation>smjer iz kojeg svijetli usmjereni izvor (l)</translation>
+        <translation type="vanished">smjer iz kojeg svijetli usmjereni izvor (l)</translation>
     </message>
     <message>
         <source>&amp;Lessons</source>
@@ -1094,6 +1160,10 @@ boje interpolirane)</translation>
     <message>
         <source>Discard the copy</source>
         <translation>Odbaci kopiju</translation>
+    </message>
+    <message>
+        <source>Discarded, they stay one Undo away, and a copy is kept for recovery.</source>
+        <translation>Odbačene ostaju dostupne jednim Poništi, a kopija se čuva za oporavak.</translation>
     </message>
     <message>
         <source>Lobe</source>

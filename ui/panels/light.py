@@ -28,11 +28,28 @@ TWO_SIDED = ("auto", QT_TR_NOOP("on"), QT_TR_NOOP("off"))  # shown through tr()
 _TWO_SIDED_VALUES = ("auto", True, False)  # [lighting].two_sided, by the combo's index
 
 
+#: the light types' names, shown through tr()
+TYPE_NAMES = {"point": QT_TR_NOOP("point"), "directional": QT_TR_NOOP("directional"),
+              "spot": QT_TR_NOOP("spot")}
+#: the largest direction component the boxes take (a direction need not be unit length)
+DIRECTION_MAX = 1000.0
+
+
 def describe(j: int, light) -> str:
-    """One line of the light list: index, type and where it is."""
-    where = (tr("from {0}").format(_vec(light.direction)) if light.type == "directional"
+    """One line of the light list: index, type and where it is.
+
+    A directional light's ``direction`` is the way its light travels (l = -direction
+    points towards it): ``0: directional along (-0.5, -0.4, -1)``.
+    """
+    where = (tr("along {0}").format(_vec(light.direction)) if light.type == "directional"
              else tr("at {0}").format(_vec(light.position)))
-    return f"{j}: {light.type} {where}"
+    return f"{j}: {tr(TYPE_NAMES[light.type])} {where}"
+
+
+def describe_l(light) -> str:
+    """A directional light's l, spelled out: ``l = -direction = (0.5, 0.4, 1)``."""
+    return tr("travels along {0}; l = -direction = {1} points towards the light").format(
+        _vec(light.direction), _vec([-x for x in light.direction]))
 
 
 def _vec(v) -> str:
@@ -72,7 +89,8 @@ class QtLightPanel(QtPanel):
         self.position = QtVectorEdit(3, -1000, 1000, 0.1)
         self.position.value_changed.connect(lambda v: self._edit_light("position", v))
         f.addRow(tr("position"), self.position)
-        self.direction = QtVectorEdit(3, -1, 1, 0.05)
+        # not unit length: a file's [1, -2, -3] is shown and kept as it is
+        self.direction = QtVectorEdit(3, -DIRECTION_MAX, DIRECTION_MAX, 0.05)
         self.direction.value_changed.connect(lambda v: self._edit_light("direction", v))
         f.addRow(tr("direction"), self.direction)
         self.colors = {}
@@ -82,9 +100,9 @@ class QtLightPanel(QtPanel):
             edit.value_changed.connect(lambda v, n=name: self._edit_light(n, v))
             f.addRow(label, edit)
             self.colors[name] = edit
-        self.attenuation = QtVectorEdit(3, 0, 100, 0.05)
+        self.attenuation = QtVectorEdit(3, 0, 100, 0.05, labels=("kc", "kl", "kq"))
         self.attenuation.value_changed.connect(lambda v: self._edit_light("attenuation", v))
-        f.addRow(tr("attenuation kc kl kq"), self.attenuation)
+        f.addRow(tr("attenuation"), self.attenuation)
         self.cutoff = QtWidgets.QDoubleSpinBox()
         self.cutoff.setRange(0.0, 90.0)
         self.cutoff.setDecimals(1)
@@ -132,6 +150,8 @@ class QtLightPanel(QtPanel):
             self.list.clear()
             for j, li in enumerate(lights):
                 item = QtWidgets.QListWidgetItem(describe(j, li))
+                if li.type == "directional":
+                    item.setToolTip(describe_l(li))
                 item.setFlags(item.flags() | QtCore.Qt.ItemFlag.ItemIsUserCheckable)
                 item.setCheckState(QtCore.Qt.CheckState.Checked if li.enabled
                                    else QtCore.Qt.CheckState.Unchecked)

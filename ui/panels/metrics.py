@@ -1,6 +1,9 @@
 """The Metrics panel: frame time, triangles, shader builds, regime warnings, error.
 
 The error is against the exact reference: live for small windows, on demand otherwise.
+The numbers shown are of one picture: once the picture changes (the camera, an edit, the
+shader snippet) they are marked STALE; a new scene, or an object's new shape or mesh file,
+clears them and the heatmap (they were of something no longer there).
 """
 
 from __future__ import annotations
@@ -14,7 +17,7 @@ from vislight_ui.widgets import mono_label, plain_label
 
 from vislight.core.errors import VislightError
 from vislight.core.regimes import regime_warnings
-from vislight.scene.changes import Kind
+from vislight.scene.changes import Change, Kind
 from vislight.scene.document import same_view
 
 #: the largest view (pixels) for which the error is recomputed after every change
@@ -65,23 +68,69 @@ class QtMetricsPanel(QtPanel):
         self.comparison = None
         self.correct_comparison = None
         self._measured_pose = None
+        self._measured = None  # (scene, snippet) of the picture measured
         self._result_text = ""
-        self._stale_shown = False
+        self._stale_shown: str | None = None  # the STALE line shown
         self.overlay = None
         self.refresh()
 
     def _on_frame(self, ms: float) -> None:
         self.frames.append(ms)
         self._show_numbers()
+        self._show_stale()  # a snippet changes the picture without changing the document
+
+    def _on_doc_change(self, key: str) -> None:
+        if self._measured is not None and (Change(key).whole_scene or self._new_objects()):
+            self.clear_error()  # numbers of another scene, or of shapes no longer there
+        super()._on_doc_change(key)
+
+    def _new_objects(self) -> bool:
+        def shapes(scene):
+            return [(o.shape, getattr(o, "path", None)) for o in scene.objects]
+
+        return shapes(self.doc.scene) != shapes(self._measured[0])
+
+    def clear_error(self) -> None:
+        """Forget the numbers and the heatmap measured (a new scene is shown)."""
+        self.comparison = self.correct_comparison = None
+        self._measured_pose = self._measured = None
+        self._result_text = ""
+        self._stale_shown = None
+        self.error_text.setText(tr("not measured yet: Compare now"))
+        if self.error_map is not None:
+            self.error_map.hide()
+            self.error_map.last = None
+        if self.overlay is not None:
+            self.overlay.hide()
+
+    def _snippet(self) -> str:
+        from vislight.render.snippets import SnippetSlot
+
+        slot = next((ov for ov in self.viewport.view.overlays if isinstance(ov, SnippetSlot)),
+                    None)
+        return slot.good if slot is not None else ""
+
+    def stale_reason(self) -> str | None:
+        """Why the numbers shown are no longer of the picture on screen (None: they are)."""
+        if self._measured is None:
+            return None
+        if not same_view(self.doc.get("camera"), self._measured_pose):
+            return tr("STALE: the camera moved since\n")
+        scene, snippet = self._measured
+        if self.doc.scene.model_copy(update={"camera": scene.camera}) != scene:
+            return tr("STALE: the scene changed since\n")
+        if self._snippet() != snippet:
+            return tr("STALE: the shader snippet changed since\n")
+        return None
 
     def _show_stale(self) -> None:
-        """Mark the numbers shown STALE once the document's camera left the measured one."""
-        if self._result_text and self.stale and not self._stale_shown:
-            self._stale_shown = True
-            self.error_text.setText(tr("STALE: the camera moved since\n")
-                                    + self._result_text)
-        elif self._stale_shown and not self.stale:
-            self._stale_shown = False
+        """Mark the numbers shown STALE once the picture left the measured one."""
+        reason = self.stale_reason() if self._result_text else None
+        if reason is not None and reason != self._stale_shown:
+            self._stale_shown = reason
+            self.error_text.setText(reason + self._result_text)
+        elif self._stale_shown and reason is None:
+            self._stale_shown = None
             self.error_text.setText(self._result_text)
 
     def _show_numbers(self) -> None:
@@ -109,9 +158,8 @@ class QtMetricsPanel(QtPanel):
 
     @property
     def stale(self) -> bool:
-        """Whether the numbers shown were measured with another camera (the document's)."""
-        return self._measured_pose is not None and not same_view(
-            self.doc.get("camera"), self._measured_pose)
+        """Whether the numbers shown were measured of another picture (see :meth:`stale_reason`)."""
+        return self.stale_reason() is not None
 
     def compare_now(self, live: bool = False) -> bool:
         """Measure the view against both references and show the heatmap.
@@ -123,6 +171,7 @@ class QtMetricsPanel(QtPanel):
         if self.error_map is None:
             self.error_map = QtErrorMap()
             self._layout.insertWidget(self._layout.count() - 1, self.error_map)
+        self.error_map.show()
         if self.overlay is not None:
             self.overlay.hide()  # measure the scene, not the heatmap
         from vislight_ui.error_map import shrink_factor, uses_model_matrix
@@ -139,6 +188,7 @@ class QtMetricsPanel(QtPanel):
             return False
         self.comparison, self.correct_comparison = comp, correct
         self._measured_pose = self.doc.get("camera")
+        self._measured = (self.doc.scene, self._snippet())
         k = shrink_factor(tuple(view.plotter.ren_win.GetSize()), limit)
         size_note = tr("  (at 1/{0} size)").format(k) if k > 1 else ""
 
@@ -154,7 +204,7 @@ class QtMetricsPanel(QtPanel):
                  else tr("  the same: every object uses"),
                  "" if correct is not None else tr("  the inverse transpose")]
         self._result_text = "\n".join(x for x in lines if x)
-        self._stale_shown = False
+        self._stale_shown = None
         self.error_text.setText(self._result_text)
         self.error_map.show_map(err, "max over channels")
         if self.overlay_box.isChecked():

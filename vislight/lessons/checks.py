@@ -8,7 +8,10 @@ A check is a TOML inline table, one of::
     { all = [ {...}, {...} ] }                                        # every one holds
     { any = [ {...}, {...} ] }                                        # one of them holds
 
-``key`` is a dotted scene key as ``--set`` takes it; ``quantity`` names one of
+``key`` is a dotted scene key as ``--set`` takes it, read as drawn: a shading key
+(``shading.terms``, ``objects.0.shading.model``) is the shading an object is drawn with,
+the scene's ``[shading]`` with the object's override over it; ``shading.<field>`` holds
+when it holds for every object. ``quantity`` names one of
 :data:`vislight.lessons.quantities.QUANTITIES` (measured on the scene); ``object``
 defaults to 0; ``channel`` (``r``, ``g``, ``b``, ``max``, ``min``, ``sum``; default
 ``max``) reduces a per-channel quantity. Operators: ``<  <=  >  >=  ==  !=`` (numbers
@@ -26,6 +29,7 @@ from typing import Any
 from vislight.core.errors import SceneError
 from vislight.lessons.quantities import CHANNELS, QUANTITIES, pick_channel
 from vislight.scene.document import get_value
+from vislight.scene.load import canonical_key
 
 OPS = ("<", "<=", ">", ">=", "==", "!=", "between", "in", "not_in", "contains", "excludes")
 
@@ -50,7 +54,8 @@ class Check:
         """
         if self.key is not None:
             try:
-                return get_value(scene, self.key)
+                drawn = _drawn_shading(scene, self.key)
+                return drawn[0] if drawn is not None else get_value(scene, self.key)
             except (KeyError, IndexError, TypeError, AttributeError, ValueError):
                 return None
         if self.object >= len(scene.objects):
@@ -76,6 +81,13 @@ class Check:
             return all(c.met(scene, cache) for c in self.all)
         if self.any:
             return any(c.met(scene, cache) for c in self.any)
+        if self.key is not None:
+            try:
+                drawn = _drawn_shading(scene, self.key)
+            except (KeyError, IndexError, TypeError, AttributeError, ValueError):
+                return False
+            if drawn is not None:  # what every object it names is drawn with
+                return all(compare(v, self.op, self.value) for v in drawn)
         return compare(self.measure(scene, cache), self.op, self.value)
 
     def leaves(self) -> list[Check]:
@@ -83,6 +95,30 @@ class Check:
         if self.all or self.any:
             return [leaf for c in (*self.all, *self.any) for leaf in c.leaves()]
         return [self]
+
+
+def _drawn_shading(scene, key: str) -> list[Any] | None:
+    """The drawn values of a shading key, one per object it names (None: not one).
+
+    ``shading.<field>``: every object's (the scene's ``[shading]`` and each object's
+    override over it); ``objects.<i>.shading.<field>``: object i's.
+
+    >>> from vislight.scene import parse_scene
+    >>> s = parse_scene({"objects": [{}, {"shading": {"terms": ["ambient"]}}]})
+    >>> _drawn_shading(s, "shading.terms")
+    [['ambient', 'diffuse', 'specular'], ['ambient']]
+    >>> _drawn_shading(s, "objects.1.shading.terms"), _drawn_shading(s, "light.position")
+    ([['ambient']], None)
+    """
+    parts = canonical_key(key).split(".")
+    if len(parts) == 2 and parts[0] == "shading":
+        indices = range(len(scene.objects))
+    elif len(parts) == 4 and parts[0] == "objects" and parts[2] == "shading" \
+            and parts[1].isascii() and parts[1].isdigit():
+        indices = [int(parts[1])]
+    else:
+        return None
+    return [scene.shading_for(i).model_dump()[parts[-1]] for i in indices]
 
 
 def _equal(a: Any, b: Any) -> bool:

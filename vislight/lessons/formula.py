@@ -15,13 +15,13 @@ import re
 import numpy as np
 
 from vislight.core.transforms import unit
-from vislight.lessons.quantities import highlight_half_width_deg, shininess_of
+from vislight.lessons.quantities import chord_error_pct, highlight_half_width_deg, shininess_of
 
 #: every name a live template may use
 VALUE_NAMES = (
     "n", "l", "r", "v", "p", "n_dot_l", "brightness", "r_dot_v", "theta", "n_len", "shininess", "half_width",
     "cos_n", "Ia", "Id", "Is", "ka", "kd", "ks", "ambient", "diffuse", "specular", "color",
-    "shown", "normal_matrix", "model", "interpolation",
+    "shown", "normal_matrix", "model", "interpolation", "resolution", "chord",
 )
 _PLACEHOLDER = re.compile(r"\{([A-Za-z_]+)\}")
 
@@ -49,6 +49,7 @@ def formula_values(scene, point_light) -> dict[str, str]:
     rdv = float(np.dot(pl.r, pl.v))
     shin = shininess_of(scene, i)
     color = np.asarray(pl.ambient) + np.asarray(pl.diffuse) + np.asarray(pl.specular)
+    chord = chord_error_pct(scene, i) if obj.shape != "mesh" else None
     return {
         "n": _vec(n), "l": _vec(pl.l), "r": _vec(pl.r), "v": _vec(pl.v), "p": _vec(pl.point),
         "n_dot_l": f"{ndl:.3f}", "brightness": f"{float(np.dot(pl.l, n)):.3f}", "r_dot_v": f"{rdv:.3f}",
@@ -62,6 +63,9 @@ def formula_values(scene, point_light) -> dict[str, str]:
         "ambient": _vec(pl.ambient), "diffuse": _vec(pl.diffuse), "specular": _vec(pl.specular),
         "color": _vec(color), "shown": _vec(np.clip(color, 0.0, 1.0)),
         "normal_matrix": sh.normal_matrix, "model": sh.model, "interpolation": sh.interpolation,
+        # the mesh drawn: segments around, and how far its chords fall inside the shape
+        "resolution": str(getattr(obj, "resolution", "?")),
+        "chord": f"{chord:.2f}%" if chord is not None else "?",
     }
 
 

@@ -59,20 +59,26 @@ class Recovery:
         return f"unsaved changes to {what} from {when}"
 
 
-def slot_name(source: str | os.PathLike | None) -> str:
-    """The file stem of a source's recovery slot."""
+def slot_name(source: str | os.PathLike | None, tag: str = "") -> str:
+    """The file stem of a source's recovery slot (``tag``: a second slot of the source)."""
+    suffix = f"-{tag}" if tag else ""
     if source is None:
-        return "untitled"
+        return f"untitled{suffix}"
     p = Path(source).expanduser().absolute()
     key = hashlib.sha1(str(p).encode("utf-8", "surrogatepass")).hexdigest()[:10]
-    return f"{p.stem}-{key}"
+    return f"{p.stem}-{key}{suffix}"
 
 
-def keep(scene: Scene, source: str | os.PathLike | None = None) -> Path:
-    """Keep ``scene`` (unsaved work on ``source``, or an untitled scene); return its file."""
+def keep(scene: Scene, source: str | os.PathLike | None = None, *, tag: str = "") -> Path:
+    """Keep ``scene`` (unsaved work on ``source``, or an untitled scene); return its file.
+
+    ``tag`` names a slot of its own beside the source's: e.g. ``"replaced"`` for work a
+    lesson's scene replaced, which the window's later copies of its new scene (under the
+    same source) do not overwrite.
+    """
     folder = recovery_dir()
     folder.mkdir(parents=True, exist_ok=True)
-    stem = slot_name(source)
+    stem = slot_name(source, tag)
     path = folder / f"{stem}.toml"
     save_scene(scene, path, overwrite_invalid=True)  # our own file: a broken one is replaced
     note = {
