@@ -113,7 +113,7 @@ def measure_view(view, band: int = 2, max_pixels: int | None = None, correct: bo
     """
     import contextlib
 
-    from vislight.core.metrics import compare, compared_pixels, error_map
+    from vislight.core.metrics import compare, error_map, pixels_for
     from vislight.core.reference import render_reference
     from vislight.render.measure import read_coverage
     from vislight.render.scene_view import read_pixels
@@ -138,7 +138,8 @@ def measure_view(view, band: int = 2, max_pixels: int | None = None, correct: bo
     err = np.asarray(error_map(img, reference.image), float)
     if err.ndim == 3:
         err = err.max(axis=2)
-    where = compared_pixels(mask, reference.mask, band)
+    # the pixels the figures count (the outline too, by default): the picture says the same
+    where = pixels_for(mask, reference.mask, band, comp.silhouettes)
     return np.where(where, err, np.nan), comp
 
 
