@@ -116,8 +116,8 @@ MUTANTS = [
     # interpolation, flat normals, two-sided lighting, normal matrices in the shaders
     M("glsl: Gouraud colours not clamped before interpolation", "glsl",
       (VS, "c = vlModel == 3 ? c : clamp(c, 0.0, 1.0);", "c = c;")),
-    M("glsl: Gouraud lit at the object-space position", "glsl",
-      (VS, "vec3 vlPos = (vlModelRel * vertexMC).xyz;", "vec3 vlPos = vertexMC.xyz;")),
+    M("glsl: Gouraud lit at the view-space position (not taken to world space)", "glsl",
+      (VS, "vec3 vlPos = (vlViewToRel * vertexVCVSOutput).xyz;", "vec3 vlPos = vertexVCVSOutput.xyz;")),
     M("glsl: Gouraud normal without the normal matrix", "glsl",
       (VS, "vec3 n = vlNormalMatrix * normalMC;", "vec3 n = normalMC;")),
     M("glsl: Phong-shading normal without the normal matrix", "glsl",

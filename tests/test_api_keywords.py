@@ -8,10 +8,9 @@ interior pixels (mean below 0.1/255), the tolerance of ``tests/test_lights.py``'
 comparison with VTK's lighting; a mesh with sharp edges may have a pixel in a thousand
 over it, where the two renders' multisamples fall on different faces.
 
-The offline meshes of ``pyvista.examples`` are scaled to unit size: VTK's automatic
-vertex-buffer shift-scale, which pyvista's mappers keep on, moves a large mesh's points
-in the buffer, and our vertex shader reads them as given (the scene view switches it off;
-an actor's inner mapper only exists after its first frame). See
+The offline meshes of ``pyvista.examples`` are scaled to unit size here; at their own size
+(VTK's automatic vertex-buffer shift-scale then stores the points shifted and scaled, and
+our shader takes VTK's view-space position, which undoes it) see
 ``test_a_large_mesh_is_lit_like_a_unit_one``.
 """
 
@@ -49,7 +48,7 @@ def _meshes():
 
     return {
         "sphere": pv.Sphere(theta_resolution=64, phi_resolution=64),
-        "nut": _unit(examples.load_nut()),  # no normals: computed on a copy
+        "nut": _unit(examples.load_nut()),  # no normals: computed by a filter
         "hexbeam": _unit(examples.load_hexbeam()),  # an UnstructuredGrid
         "uniform": _unit(examples.load_uniform()),  # ImageData
     }
@@ -398,8 +397,6 @@ def test_what_is_not_a_surface_actor_is_a_typeerror_naming_the_argument():
     pl.close()
 
 
-@pytest.mark.xfail(strict=True, reason="VTK's automatic VBO shift-scale on pyvista's "
-                   "mapper: our vertex shader reads the shifted points (reported to the lead)")
 def test_a_large_mesh_is_lit_like_a_unit_one():
     from pyvista import examples
 

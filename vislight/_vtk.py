@@ -22,6 +22,7 @@ from vtkmodules.vtkCommonCore import (
     vtkPoints,
     vtkStringOutputWindow,
     vtkVersion,
+    reference,
 )
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkDataSet, vtkPolyData
 from vtkmodules.vtkCommonMath import vtkMatrix4x4

@@ -29,6 +29,7 @@ from vislight.render.shader import (
     LightingUniforms,
     install_replacements,
     remove_replacements,
+    set_actor_defines,
 )
 from vislight.scene import Light, Material, Scene, apply_override, parse_scene
 
@@ -286,6 +287,71 @@ def _model_dict(model) -> dict:
     return {k: list(v) if isinstance(v, tuple) else v for k, v in model.model_dump().items()}
 
 
+# -- colour by data -------------------------------------------------------------------------------
+#: ka and kd of an actor coloured by data when no material colour is given: grey, so the
+#: colours show as mapped (the ambient and diffuse part of a face lit head-on is the colour)
+DATA_KA = (0.2, 0.2, 0.2)
+DATA_KD = (0.8, 0.8, 0.8)
+
+#: how VTK brings the data colour to the shader -> our defines (vislight/shaders/lighting.glsl)
+_DATA_DEFINES = {
+    None: "",
+    "vertex": "#define VL_DATA_COLOR\n",  # colours per point (scalarColor)
+    "texture": "#define VL_DATA_COLOR\n#define VL_DATA_COLOR_TEXTURE\n",  # colortexture
+    "cell": "#define VL_DATA_COLOR\n#define VL_DATA_COLOR_CELL\n",  # per cell (textureC)
+}
+
+
+def data_color_path(actor) -> str | None:
+    """How VTK colours ``actor`` by its data now, as its mapper decides it (None: it does not).
+
+    ``"texture"``: point scalars through the lookup table's colour texture (pyvista's
+    default, ``interpolate_before_map=True``); ``"vertex"``: colours per point (direct RGB,
+    ``rgb=True``, or ``interpolate_before_map=False``); ``"cell"``: colours per cell.
+    """
+    mapper = actor.GetMapper()
+    if mapper is None or not mapper.GetScalarVisibility():
+        return None
+    mapper.Update()
+    data = mapper.GetInput()
+    if data is None:
+        return None
+    cell = vtk.reference(0)
+    scalars = vtk.vtkMapper.GetScalars(data, mapper.GetScalarMode(), mapper.GetArrayAccessMode(),
+                                       mapper.GetArrayId(), mapper.GetArrayName(), cell)
+    if scalars is None:
+        return None
+    if int(cell):
+        return "cell"
+    return "texture" if mapper.CanUseTextureMapForColoring(data) else "vertex"
+
+
+def _vtk_material(actor, data: bool) -> dict:
+    """ka, kd, ks and shininess as VTK lights the actor's property.
+
+    ``ka = Ambient * AmbientColor``, ``kd = Diffuse * DiffuseColor``, ``ks = Specular *
+    SpecularColor``; coloured by data (``data``), the data colour stands in for the ambient
+    and the diffuse colour, so ka and kd are grey there.
+    """
+    prop = actor.GetProperty()
+    white = np.ones(3)
+    ambient = white if data else np.asarray(prop.GetAmbientColor(), float)
+    diffuse = white if data else np.asarray(prop.GetDiffuseColor(), float)
+    return {"ka": (prop.GetAmbient() * ambient).tolist(),
+            "kd": (prop.GetDiffuse() * diffuse).tolist(),
+            "ks": (prop.GetSpecular() * np.asarray(prop.GetSpecularColor(), float)).tolist(),
+            "shininess": float(prop.GetSpecularPower())}
+
+
+def _with_material(scene: Scene, values: dict, where: str) -> Scene:
+    for name, value in values.items():
+        try:
+            scene = apply_override(scene, f"objects.0.material.{name}", _plain(value), file=where)
+        except VislightError as exc:
+            raise ValueError(exc.one_line()) from None
+    return scene
+
+
 class LitActor:
     """The handle :func:`apply_lighting` returns: our lighting on one actor.
 
@@ -355,9 +421,17 @@ class LitActor:
         prop = actor.GetProperty()
         self._saved_prop = (prop.GetInterpolation(), prop.GetLighting())
         self._saved_input = self._ensure_normals()
+        self._data = data_color_path(actor)  # how VTK colours it by data (None: it does not)
+        set_actor_defines(actor, _DATA_DEFINES[self._data])
         install_replacements(actor, program="phong")
         self._uniforms = LightingUniforms(actor)
-        self._observer = renderer.AddObserver(vtk.vtkCommand.StartEvent, self._on_render)
+        self._observer: int | None = None
+        self._follow(True)
+        # the renderer's props: when the actor leaves (remove_actor, clear, a name= re-add)
+        # the renderer lets go of the handle (see _follow); the watcher holds it weakly
+        props = renderer.GetViewProps()
+        self._props = weakref.ref(props)
+        self._watch = _watch_membership(props, weakref.ref(self))
         self._push()
 
     def __setattr__(self, name: str, value) -> None:
@@ -473,26 +547,61 @@ class LitActor:
 
     # -- keeping VTK in step ---------------------------------------------------------------
     def _ensure_normals(self):
-        """Give the mapper point normals (computed, on a copy) if its mesh has none.
+        """Give the mapper point normals (computed) if its mesh has none.
 
-        Returns what to restore on :meth:`remove` (None when the mesh was left alone).
+        The normals are a VTK filter on the user's mesh, not a copy: VTK runs it again when
+        the mesh changes (``mesh.points[:] = ...`` marks it modified), so an edit in place
+        shows, lit with its new normals, as plain pyvista shows it. Sharp edges over 30
+        degrees are kept (the points there split); a mesh that is not PolyData goes through
+        its surface first. Returns what to restore on :meth:`remove` (None when the mesh
+        was left alone).
         """
         mapper = self.actor.GetMapper()
         mapper.Update()
         data = mapper.GetInput()
         if data is None or data.GetPointData().GetNormals() is not None:
             return None
-        import pyvista as pv
-
-        surface = pv.wrap(data)
-        if not isinstance(surface, pv.PolyData):
-            surface = surface.extract_surface(algorithm="dataset_surface")
-        with_normals = surface.compute_normals(cell_normals=False, split_vertices=True,
-                                               feature_angle=30.0)
-        connection = mapper.GetInputConnection(0, 0) if mapper.GetNumberOfInputConnections(0) else None
-        saved = ("connection", connection) if connection is not None else ("data", data)
-        mapper.SetInputData(with_normals)
+        if mapper.GetNumberOfInputConnections(0):
+            saved, source = ("connection", mapper.GetInputConnection(0, 0)), None
+        else:  # a mapper given its data directly
+            saved, source = ("data", data), data
+        port = saved[1] if source is None else None
+        if not data.IsA("vtkPolyData"):
+            surface = vtk.vtkDataSetSurfaceFilter()
+            surface.SetInputConnection(port) if port is not None else surface.SetInputData(source)
+            port, source = surface.GetOutputPort(), None
+        # pyvista's compute_normals(cell_normals=False, split_vertices=True)
+        normals = vtk.vtkPolyDataNormals()
+        normals.SetComputeCellNormals(False)
+        normals.SetComputePointNormals(True)
+        normals.SetSplitting(True)
+        normals.SetFeatureAngle(30.0)
+        normals.SetConsistency(True)
+        normals.SetAutoOrientNormals(False)
+        normals.SetNonManifoldTraversal(True)
+        normals.SetInputConnection(port) if port is not None else normals.SetInputData(source)
+        mapper.SetInputConnection(normals.GetOutputPort())
+        mapper.Update()
         return saved
+
+    def _follow(self, on: bool) -> None:
+        """Observe the renderer's frames (``on``), or stop: the observer owns the handle."""
+        renderer = self.renderer
+        if renderer is None or on == (self._observer is not None):
+            return
+        if on:
+            self._observer = renderer.AddObserver(vtk.vtkCommand.StartEvent, self._on_render)
+            self._key = None
+        else:
+            renderer.RemoveObserver(self._observer)
+            self._observer = None
+
+    def _membership_changed(self) -> None:
+        """The renderer's props changed: follow its frames while it draws the actor."""
+        renderer = self.renderer
+        if renderer is None or self._removed:
+            return
+        self._follow(bool(renderer.HasViewProp(self.actor)))
 
     def _world(self) -> np.ndarray:
         return _matrix(self.actor.GetMatrix())
@@ -522,13 +631,18 @@ class LitActor:
         if lights is not None:
             scene = apply_override(scene, "lights", lights, file=_WHERE)
         eye = np.asarray(camera.GetPosition(), float)
-        self._uniforms.set_all(scene, 0, eye, self._world(), closed=self._lit_as_closed())
+        self._uniforms.set_all(scene, 0, eye, self._world(), closed=self._lit_as_closed(),
+                               view=_matrix(camera.GetModelViewTransformMatrix()))
 
     def _lit_as_closed(self) -> bool:
         # a translucent closed surface shows its inside: both sides are lit, as VTK does
         return self._closed and self.actor.GetProperty().GetOpacity() >= 1.0
 
     def _on_render(self, *_args) -> None:
+        data = data_color_path(self.actor)
+        if data != self._data:  # scalars shown or hidden (VTK rebuilds its program too)
+            self._data = data
+            set_actor_defines(self.actor, _DATA_DEFINES[data])
         camera = self.renderer.GetActiveCamera()
         world = self._world()
         lights = self._live_lights(camera)
@@ -554,9 +668,12 @@ class LitActor:
         if self._removed:
             return
         self._removed = True
-        if self.renderer is not None:
-            self.renderer.RemoveObserver(self._observer)
+        self._follow(False)
+        props = self._props()
+        if props is not None:
+            props.RemoveObserver(self._watch)
         remove_replacements(self.actor)
+        set_actor_defines(self.actor, "")
         sp = self.actor.GetShaderProperty()
         for uniforms in (sp.GetVertexCustomUniforms(), sp.GetFragmentCustomUniforms()):
             names = [uniforms.GetNthUniformName(i) for i in range(uniforms.GetNumberOfUniforms())]
@@ -579,6 +696,24 @@ class LitActor:
     def __repr__(self) -> str:
         state = "removed" if self._removed else f"{self.model}, {self.interpolation}"
         return f"<LitActor {state}, shininess {self.shininess:g}>"
+
+
+def _watch_membership(props, handle_ref) -> int:
+    """Observe a renderer's props for one handle, held weakly; return the observer's tag.
+
+    The observer removes itself once the handle is gone.
+    """
+    tag = [0]
+
+    def on_modified(caller, _event):
+        handle = handle_ref()
+        if handle is None:
+            caller.RemoveObserver(tag[0])
+            return
+        handle._membership_changed()
+
+    tag[0] = props.AddObserver(vtk.vtkCommand.ModifiedEvent, on_modified)
+    return tag[0]
 
 
 def _material_dict(value, where: str) -> dict:
@@ -764,12 +899,17 @@ def apply_lighting(actor, plotter, *, model: str = "phong", interpolation: str =
     The actor keeps its mesh, its place in the plotter and pyvista's other shader features
     (its replacements go through pyvista's ``Actor.add_shader_replacement``, under the
     feature name ``"vislight"``); its colour comes from the material, not from
-    ``add_mesh``'s ``color`` or scalars (:func:`add_lit_mesh` maps pyvista's ``color``,
-    ``ambient``, ``diffuse``, ``specular`` and ``specular_power`` to the material). A mesh
-    without point normals is drawn with normals computed on a copy (sharp edges over 30
-    degrees kept). ``show_edges`` is drawn by VTK's own lighting, which ours replaces: the
-    surface is lit, but its edges do not show (a warning says so); add them as a mesh of
-    their own.
+    ``add_mesh``'s ``color`` (:func:`add_lit_mesh` maps pyvista's ``color``, ``ambient``,
+    ``diffuse``, ``specular`` and ``specular_power`` to the material). An actor that shows
+    scalars is coloured by its data: the colour VTK maps at each point or cell multiplies
+    ``ka`` and ``kd`` (grey ``DATA_KA``, ``DATA_KD`` when neither nor a preset is given),
+    as VTK's ColorMaterial makes it the ambient and the diffuse colour. A texture on the
+    actor multiplies the lit colour, as VTK applies it. A mesh without point normals is
+    drawn with normals computed by a VTK filter on it (sharp edges over 30 degrees kept),
+    so an edit of the mesh in place shows. ``show_edges`` is drawn by VTK's own lighting,
+    which ours replaces: the surface is lit, but its edges do not show (a warning says
+    so); add them as a mesh of their own. The plotter keeps the handle while it draws the
+    actor, and lets go when the actor is removed.
 
     Parameters
     ----------
@@ -832,6 +972,9 @@ def apply_lighting(actor, plotter, *, model: str = "phong", interpolation: str =
     >>> pl.close()
     """
     renderer = _check_actor(actor, plotter)
+    if preset is None and data_color_path(actor) is not None:  # coloured by data: grey
+        ka = DATA_KA if ka is None else ka
+        kd = DATA_KD if kd is None else kd
     scene, source = _prepare(_WHERE, renderer, model=model, interpolation=interpolation,
                              normal_matrix=normal_matrix, terms=terms, ka=ka, kd=kd, ks=ks,
                              shininess=shininess, preset=preset, light=light, stacklevel=2)
@@ -959,9 +1102,11 @@ def _pyvista_material(plotter, kwargs: dict, ours: dict, where: str) -> dict:
     power = kwargs.get("specular_power")
     power = params.specular_power if power is None else \
         _number(power, "specular_power", where, 0.0, 128.0, low_open=True)
-    if kwargs.get("color") is None or kwargs.get("color") is True:
-        kwargs["color"] = plotter.renderer.next_color  # what add_mesh would take
-    color = np.array(_color(kwargs["color"], "color", where))
+    given = kwargs.get("color")
+    # what add_mesh would take (not passed on: pyvista then shows the mesh's active
+    # scalars, as plain add_mesh does; the values are read again from what it drew)
+    color = np.array(_color(plotter.renderer.next_color if given is None or given is True
+                            else given, "color", where))
     for name in ("ambient", "diffuse", "specular", "specular_power"):
         if kwargs.get(name) is not None:
             kwargs[name] = _plain(kwargs[name])
@@ -1060,6 +1205,7 @@ def add_lit_mesh(plotter, mesh, *, model: str = "phong", interpolation: str | No
     _check_keywords(kwargs, where)
     ours = {"ka": ka, "kd": kd, "ks": ks, "shininess": shininess, "preset": preset}
     material = _pyvista_material(plotter, kwargs, ours, where)
+    pyvista_material = bool(material)
     material.update({k: v for k, v in ours.items() if v is not None and k != "preset"})
     if interpolation is None:
         interpolation = "flat" if kwargs.get("smooth_shading") is False else "fragment"
@@ -1081,6 +1227,14 @@ def add_lit_mesh(plotter, mesh, *, model: str = "phong", interpolation: str | No
         raise
     try:
         renderer = _check_actor(actor, plotter, where, "mesh")
+        data = data_color_path(actor) is not None
+        mine = {k for k, v in ours.items() if v is not None and k != "preset"}
+        if pyvista_material:  # pyvista's keywords: the values VTK lights the actor with
+            scene = _with_material(scene, {k: v for k, v in _vtk_material(actor, data).items()
+                                           if k not in mine}, where)
+        elif data and preset is None:  # coloured by data, no material colour given: grey
+            scene = _with_material(scene, {k: v for k, v in (("ka", DATA_KA), ("kd", DATA_KD))
+                                           if k not in mine}, where)
         return _attach(actor, renderer, scene, source, stacklevel=2)
     except BaseException:
         _undo(plotter, before)

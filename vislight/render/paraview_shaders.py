@@ -10,9 +10,9 @@ equations), with a generated prelude that turns each uniform into a constant:
 * the values are the dict :func:`~vislight.scene.uniforms.uniforms_for` gives, the one
   the VTK views upload (so every uniform the GLSL reads is covered, whatever its name);
 * of the uniforms it sets per frame, relative to the eye (:data:`PER_EYE`), the
-  camera-relative model matrix becomes VTK's ``MCVCMatrix`` (the data are written in world
-  coordinates, so ``MCVCMatrix * vertexMC`` is the view-space position: the eye at the
-  origin, the same lighting as camera-relative world space up to a rotation); the normal
+  view-to-camera-relative matrix becomes the identity (the shader starts from VTK's
+  view-space position, ``MCVCMatrix * vertexMC``: the eye at the origin, the same
+  lighting as camera-relative world space up to a rotation); the normal
   matrices are composed with the world-to-view rotation (the normalised columns of
   ``MCVCMatrix``: ParaView's mapper may shift and scale coordinates per axis, so neither
   it nor VTK's ``normalMatrix`` is the bare rotation); the lights (and an infinite
@@ -99,10 +99,14 @@ def record_uniforms(scene, index: int, world: np.ndarray):
     return values, set(EYE_RELATIVE), program_name(scene, index)
 
 
-def _check_model_rel(name: str, kind: str, args: tuple, world: np.ndarray) -> None:
-    got = np.asarray(args[0], float).reshape(4, 4).T  # column-major
-    if kind != "Matrix4x4" or not np.allclose(got, world):
-        raise ValueError(f"per-frame uniform {name} is not the camera-relative model matrix: "
+#: the per-frame matrix that takes VTK's view-space position to camera-relative world space:
+#: ParaView's shader lights in view space, so it is the identity there
+VIEW_TO_REL = "vlViewToRel"
+
+
+def _check_view_to_rel(name: str, kind: str, args: tuple) -> None:
+    if name != VIEW_TO_REL or kind != "Matrix4x4":
+        raise ValueError(f"per-frame uniform {name} is not the view-to-camera-relative matrix: "
                          "the ParaView generator does not know how to replace it")
 
 
@@ -129,7 +133,7 @@ def _viewer_in_view(name: str, kind: str, args: tuple, view: np.ndarray) -> str:
 
 
 #: the eye-relative uniforms, and how each goes into view space (the
-#: camera-relative model matrix becomes VTK's MCVCMatrix, separately); a new one fails
+#: view-to-camera-relative matrix becomes the identity, separately); a new one fails
 #: loudly in the generator (and its test) until it is added here
 PER_EYE = {"vlLightGeom": _light_geometry_in_view, "vlViewer": _viewer_in_view}
 
@@ -162,8 +166,8 @@ def preludes(scene, index: int, world: np.ndarray) -> tuple[str, str, str, str]:
         kind, args = values[name]
         t, decl = _declaration(name, kind, args)
         if name in per_eye and t == "mat4":
-            _check_model_rel(name, kind, args, world)
-            vs_defs.append(f"#define {name} MCVCMatrix")
+            _check_view_to_rel(name, kind, args)
+            vs_defs.append(f"#define {name} mat4(1.0)")
         elif name in per_eye and name in PER_EYE:
             consts.append(PER_EYE[name](name, kind, args, view))
         elif name in per_eye:

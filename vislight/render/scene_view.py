@@ -109,11 +109,9 @@ def mesh_actor(mesh: TriMesh, world: np.ndarray | None = None
     mapper = vtk.vtkPolyDataMapper()
     mapper.SetInputData(to_polydata(mesh))
     mapper.ScalarVisibilityOff()
-    # VTK's default (auto) shift-scale stores a small or off-centre mesh's points shifted
-    # and scaled in the vertex buffer and folds the inverse into its own matrices only; our
-    # vertex shader applies vlModelRel to vertexMC itself, so it needs the points as given
-    # (with it, a 0.02-wide plane was lit as if 50 times larger: 13 deg off at its edges)
-    mapper.SetVBOShiftScaleMethod(0)  # vtkOpenGLVertexBufferObject.DISABLE_SHIFT_SCALE
+    # VTK's default (auto) shift-scale may store the points shifted and scaled in the
+    # vertex buffer: our vertex shader takes VTK's view-space position (which undoes it),
+    # so that is left as VTK chooses
     actor = vtk.vtkActor()
     actor.SetMapper(mapper)
     if world is not None:
@@ -270,7 +268,8 @@ class SceneView:
 
     def _uniforms(self, oa: ObjectActor) -> dict:
         return uniforms_for(self.scene, oa.index, self.eye(), world=oa.world, closed=oa.closed,
-                            towards_viewer=self._towards_viewer(), normal_mode=oa.normal_mode)
+                            towards_viewer=self._towards_viewer(), normal_mode=oa.normal_mode,
+                            view=self.view())
 
     def _upload(self, oa: ObjectActor) -> int:
         return oa.uniforms.upload(self._uniforms(oa), program_name(self.scene, oa.index))
@@ -371,6 +370,11 @@ class SceneView:
         """The camera position VTK is using now."""
         return np.asarray(self.renderer.GetActiveCamera().GetPosition(), float)
 
+    def view(self) -> np.ndarray:
+        """The world-to-view matrix VTK is drawing with now."""
+        m = self.renderer.GetActiveCamera().GetModelViewTransformMatrix()
+        return np.array([[m.GetElement(i, j) for j in range(4)] for i in range(4)], float)
+
     def _warm_programs(self) -> list:
         """Have VTK build every lighting program (:data:`PROGRAMS`) in the first frame.
 
@@ -404,7 +408,8 @@ class SceneView:
 
     def _on_render_start(self, *_args) -> None:
         # per frame, only when the camera moved: the eye-relative uniforms (PER_EYE) change
-        key = self.eye().tobytes() + self._towards_viewer().tobytes()
+        # (the view matrix too: a roll about the view direction turns vlViewToRel)
+        key = self.eye().tobytes() + self._towards_viewer().tobytes() + self.view().tobytes()
         if key == self._eye_key:
             return
         self._eye_key = key

@@ -75,10 +75,18 @@ DEFINES = {f"{base}_spot": "#define VL_SPOT_LIGHTS\n" for base in ("phong", "gou
 NORMAL_DEC = "//VTK::Normal::Dec"
 
 
-def stage_code(program: str, tag: str, files: tuple[str, ...]) -> str:
-    """The GLSL of one replacement of ``program`` (its defines before the lighting)."""
+def stage_code(program: str, tag: str, files: tuple[str, ...], defines: str = "") -> str:
+    """The GLSL of one replacement of ``program`` (its defines before the lighting).
+
+    ``defines``: the actor's own (:func:`set_actor_defines`), put before each stage's
+    declarations too (the geometry stage's first replacement is at ``Light::Dec``).
+    """
     code = replacement_code(files)
-    return DEFINES.get(program, "") + code if tag == NORMAL_DEC else code
+    if tag == NORMAL_DEC:
+        return DEFINES.get(program, "") + defines + code
+    if tag == "//VTK::Light::Dec" and defines:  # the geometry stage's declarations
+        return defines + code
+    return code
 
 
 @functools.cache
@@ -98,6 +106,35 @@ FEATURE = "vislight"
 #: actor -> (program, snippet) of the replacements we put on it: state kept here, not as
 #: attributes on VTK objects (a pyvista ``Actor`` refuses new attributes)
 _INSTALLED: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+#: actor -> GLSL ``#define`` lines of its own (colouring by data: ``VL_DATA_COLOR`` ...),
+#: chosen when the lighting is installed, kept when the program switches
+_ACTOR_DEFINES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def actor_defines(actor: vtk.vtkActor) -> str:
+    """The ``#define`` lines our replacements on ``actor`` have of their own (``""``: none)."""
+    return _ACTOR_DEFINES.get(actor, "")
+
+
+def set_actor_defines(actor: vtk.vtkActor, defines: str) -> bool:
+    """Give ``actor``'s replacements these ``#define`` lines; return whether they changed.
+
+    A change re-installs the replacements (VTK compiles the new source once, then caches
+    it): for what changes how VTK itself draws the actor (scalars shown or not), when VTK
+    rebuilds its program anyway.
+    """
+    if actor_defines(actor) == defines:
+        return False
+    if defines:
+        _ACTOR_DEFINES[actor] = defines
+    else:
+        _ACTOR_DEFINES.pop(actor, None)
+    now = installed(actor)
+    if now is not None:
+        install_replacements(actor, now[1], now[0])
+    return True
 
 
 def installed(actor: vtk.vtkActor) -> tuple[str, str] | None:
@@ -145,8 +182,9 @@ def install_replacements(
     program = program or (installed(actor) or ("phong", ""))[0]
     remove_replacements(actor)
     sp = actor.GetShaderProperty()
+    defines = actor_defines(actor)
     for stage, tag, first, files in PROGRAMS[program]:
-        code = stage_code(program, tag, files)
+        code = stage_code(program, tag, files, defines)
         if stage == "fragment" and tag == LIGHT_IMPL and extra_fragment:
             code += "\n  // user snippet\n" + extra_fragment + "\n"
         if hasattr(actor, "add_shader_replacement"):
@@ -207,10 +245,13 @@ class LightingUniforms(UniformUploader):
     """An uploader with a one-call form: every uniform of a scene object (the Python API)."""
 
     def set_all(self, scene, index: int, eye: np.ndarray, world: np.ndarray,
-                closed: bool | None = None) -> int:
-        """Upload :func:`~vislight.scene.uniforms.uniforms_for` object ``index`` (and its program)."""
-        return self.upload(uniforms_for(scene, index, eye, world=world, closed=closed),
-                           program_name(scene, index))
+                closed: bool | None = None, view: np.ndarray | None = None) -> int:
+        """Upload :func:`~vislight.scene.uniforms.uniforms_for` object ``index`` (and its program).
+
+        ``view``: the camera's world-to-view matrix VTK draws with.
+        """
+        return self.upload(uniforms_for(scene, index, eye, world=world, closed=closed,
+                                        view=view), program_name(scene, index))
 
 
 class ShaderBuildCounter:

@@ -16,7 +16,7 @@ is a dict comparison). Matrices are column-major, as GLSL stores them.
 >>> u["vlModel"], u["vlLightCount"], u["vlShininess"]
 (('i', (1,)), ('i', (1,)), ('f', (20.0,)))
 >>> program_name(Scene(), 0), sorted(PER_EYE)
-('phong', ['vlLightGeom', 'vlModelRel', 'vlViewer'])
+('phong', ['vlLightGeom', 'vlViewToRel', 'vlViewer'])
 """
 
 from __future__ import annotations
@@ -29,10 +29,11 @@ import numpy as np
 from vislight.core.lighting import (
     CLOSED_SHAPES,
     INTERPOLATION_CODES,
+    LECTURE_SHININESS,
     MODEL_CODES,
     NO_CONE,
-    two_sided,
 )
+from vislight.core.shading_point import lit_two_sided
 from vislight.core.transforms import (
     NORMAL_MATRIX_MODES,
     analyze,
@@ -49,10 +50,11 @@ Uniform = tuple[str, tuple]
 #: so the shader's ``normalize(xyz - p)`` is the exact direction without reading a w flag,
 #: and ``|FAR * d|^2 = 1e30`` is still a float32
 FAR = 1e15
-#: the lecture's exponent (its shader's ``pow(..., 8.0)``)
-LECTURE_EXPONENT = 8.0
-#: the uniforms that depend on the eye (the camera position): set again when it moves
-PER_EYE = frozenset({"vlModelRel", "vlLightGeom", "vlViewer"})
+#: the lecture's exponent (its shader's ``pow(..., 8.0)``), defined once in the equations
+LECTURE_EXPONENT = LECTURE_SHININESS
+#: the uniforms that depend on the camera (its position, and for ``vlViewToRel`` its
+#: orientation): set again when it moves
+PER_EYE = frozenset({"vlViewToRel", "vlLightGeom", "vlViewer"})
 
 
 def enabled_lights(lights) -> list:
@@ -156,6 +158,40 @@ def light_geometry(lights, eye: np.ndarray) -> np.ndarray:
     return geom
 
 
+def look_at(eye: Sequence[float], focal_point: Sequence[float],
+            view_up: Sequence[float]) -> np.ndarray:
+    """The world-to-view matrix of a camera at ``eye`` looking at ``focal_point`` (VTK's).
+
+    Rows: right, up and backwards (view space looks down -z), then ``-R @ eye``.
+    """
+    eye = np.asarray(eye, float)
+    back = eye - np.asarray(focal_point, float)
+    if not np.linalg.norm(back) > 0.0:  # the eye on the focal point: looking down -z
+        back = np.array([0.0, 0.0, 1.0])
+    back = back / np.linalg.norm(back)
+    right = np.cross(np.asarray(view_up, float), back)
+    if not np.linalg.norm(right) > 1e-12:  # looking along the view up: any right will do
+        right = np.cross([1.0, 0.0, 0.0] if abs(back[0]) < 0.9 else [0.0, 1.0, 0.0], back)
+    right = right / np.linalg.norm(right)
+    up = np.cross(back, right)
+    view = np.eye(4)
+    view[:3, :3] = [right, up, back]
+    view[:3, 3] = -view[:3, :3] @ eye
+    return view
+
+
+def view_to_relative(view: np.ndarray, eye: Sequence[float]) -> np.ndarray:
+    """``vlViewToRel``: view space to camera-relative world space, ``T(-eye) @ inverse(view)``.
+
+    The shader takes VTK's view-space position (``MCVCMatrix * vertexMC``, which includes
+    any shift and scale VTK stored the points with) there; the translation is small
+    (computed in float64), so float32 stays precise for objects far from the origin.
+    """
+    rel = np.linalg.inv(np.asarray(view, float))
+    rel[:3, 3] -= np.asarray(eye, float)
+    return rel
+
+
 def _flat(values) -> tuple:
     return tuple(float(x) for x in np.ravel(values))
 
@@ -181,7 +217,8 @@ def is_closed(obj, closed: bool | None = None) -> bool:
 
 def uniforms_for(scene, index: int, eye: Sequence[float], *, world: np.ndarray | None = None,
                  closed: bool | None = None, towards_viewer: Sequence[float] | None = None,
-                 normal_mode: str | None = None) -> dict[str, Uniform]:
+                 normal_mode: str | None = None, view: np.ndarray | None = None
+                 ) -> dict[str, Uniform]:
     """Every uniform our GLSL reads for object ``index`` of ``scene``, seen from ``eye``.
 
     Parameters
@@ -203,6 +240,10 @@ def uniforms_for(scene, index: int, eye: Sequence[float], *, world: np.ndarray |
     normal_mode : str, optional
         One of :data:`~vislight.core.transforms.NORMAL_MATRIX_MODES` in place of the
         shading's ``normal_matrix`` (the transform lab draws the third).
+    view : ndarray (4, 4), optional
+        The camera's world-to-view matrix VTK draws with (``GetModelViewTransformMatrix``):
+        the shader takes VTK's view-space position back to camera-relative world space
+        (default: :func:`look_at` from ``eye`` to the scene camera's focal point).
 
     Returns
     -------
@@ -233,10 +274,13 @@ def uniforms_for(scene, index: int, eye: Sequence[float], *, world: np.ndarray |
     normal_code = (-1.0 if sh.model == "lecture"
                    else 0.0 if mode == "inverse-transpose-unnormalized" else 1.0)
     # a flattened object (rank 2: scale 0 on an axis) is an open, flat surface: both of its
-    # sides can face the eye
-    lit_two_sided = two_sided(lighting.two_sided, is_closed(obj, closed) and not flattens)
-    rel = np.eye(4)
-    rel[:3, 3] = -eye
+    # sides can face the eye (the decision is shading_point's, shared with the reference)
+    both_sides = lit_two_sided(lighting.two_sided, obj.shape, world, closed)
+    if view is None:
+        view = look_at(eye, scene.camera.focal_point, scene.camera.view_up)
+    on_ambient = "ambient" in sh.terms and sh.model != "lecture"
+    base_ambient = (np.asarray(lighting.global_ambient, float) * np.asarray(obj.material.ka, float)
+                    if on_ambient else np.zeros(3))
     viewer = ([0.0, 0.0, 0.0, 1.0] if lighting.local_viewer
               else [*(np.asarray(towards_viewer, float) * FAR), 0.0])
     return {
@@ -246,14 +290,15 @@ def uniforms_for(scene, index: int, eye: Sequence[float], *, world: np.ndarray |
         "vlShininess": ("f", (LECTURE_EXPONENT if sh.model == "lecture"
                               else float(obj.material.shininess),)),
         "vlBaseColor": ("3f", (_flat(base),)),
+        "vlBaseAmbient": ("3f", (_flat(base_ambient),)),
         "vlLightColor": ("Matrix4x4v", _mat_array(colors)),
         "vlLightCount": ("i", (len(lights),)),
         "vlNormalMatrix": ("Matrix3x3", _mat(nm)),
         "vlFaceToObject": ("Matrix3x3", _mat(np.eye(3) if flattens else world[:3, :3].T)),
         "vlFaceNormalMatrix": ("Matrix3x3", _mat(np.eye(3) if flattens else nm)),
         "vlFrontSign": ("f", (orientation(world),)),
-        "vlTwoSided": ("f", (1.0 if lit_two_sided else 0.0,)),
-        "vlModelRel": ("Matrix4x4", _mat(rel @ world)),
+        "vlTwoSided": ("f", (1.0 if both_sides else 0.0,)),
+        "vlViewToRel": ("Matrix4x4", _mat(view_to_relative(view, eye))),
         "vlLightGeom": ("Matrix4x4v", _mat_array(light_geometry(lights, eye))),
         "vlViewer": ("4f", (_flat(viewer),)),
     }

@@ -4,3 +4,7 @@
 //   float vlTwoSided    1: two-sided lighting (GL_LIGHT_MODEL_TWO_SIDE)
 in vec3 vlPosOrColor;
 in vec3 vlBackColor;
+#ifdef VL_DATA_COLOR_CELL
+in vec3 vlSpec;
+in vec3 vlBackSpec;
+#endif

@@ -4,3 +4,9 @@ in vec3 vlPosOrColorVSOut[];
 out vec3 vlPosOrColorGSOut;
 in vec3 vlBackColorVSOut[];
 out vec3 vlBackColorGSOut;
+#ifdef VL_DATA_COLOR_CELL
+in vec3 vlSpecVSOut[];
+out vec3 vlSpecGSOut;
+in vec3 vlBackSpecVSOut[];
+out vec3 vlBackSpecGSOut;
+#endif

@@ -36,6 +36,8 @@
 //   mat4 vlLightColor[8] columns: [0] A_i, [1] D_i, [2] S_i (xyz), as above (0 for lambert's
 //                       S_i, which has no specular term)
 //   vec3 vlBaseColor    E, as above
+//   vec3 vlBaseAmbient  Ga*ka (0 with the ambient term off, and for the lecture): the part
+//                       of E that a data colour multiplies (VL_DATA_COLOR, below)
 //   vec4 vlViewer       v = normalize(xyz - p): a local viewer has xyz = 0 (the eye, w = 1),
 //                       an infinite one a point FAR along v (w = 0, not read here)
 //   float vlShininess   the exponent: the material's, or the lecture's 8
@@ -63,8 +65,11 @@ vec3 vlSafeNormalize(vec3 v)
   return len2 > 1e-30 ? v * inversesqrt(len2) : vec3(0.0);
 }
 
-// Light i's share at p (n, v as vlShade has them), added to col.
-vec3 vlAddLight(int i, vec3 n, vec3 p, vec3 v, float ndlFloor, bool blinn, vec3 col)
+// Light i's share at p (n, v as vlShadeParts has them), added to the two sums: ad, the
+// ambient and diffuse part (what a data colour multiplies: it stands in for ka and kd's
+// colour), and sp, the specular part.
+void vlAddLight(int i, vec3 n, vec3 p, vec3 v, float ndlFloor, bool blinn,
+                inout vec3 ad, inout vec3 sp)
 {
   mat4 g = vlLightGeom[i];
   vec3 toL = g[0].xyz - p;
@@ -85,11 +90,13 @@ vec3 vlAddLight(int i, vec3 n, vec3 p, vec3 v, float ndlFloor, bool blinn, vec3 
   float s = ndl > ndlFloor ? pow(max(c, 0.0), vlShininess) : 0.0;
   float dn = max(ndl, ndlFloor);
   mat4 k = vlLightColor[i];
-  return col + f * (k[0].xyz + dn * k[1].xyz + s * k[2].xyz);
+  ad += f * (k[0].xyz + dn * k[1].xyz);
+  sp += (f * s) * k[2].xyz;
 }
 
-// n: the normal (as given), p: the camera-relative position. Returns the unclamped colour.
-vec3 vlShade(vec3 n, vec3 p)
+// n: the normal (as given), p: the camera-relative position. The sums over the lights:
+// ad = sum_i f_i (A_i + D_i dn_i), sp = sum_i f_i S_i S'_i (unclamped).
+void vlShadeParts(vec3 n, vec3 p, out vec3 ad, out vec3 sp)
 {
   bool blinn = vlModel == 2;
   // the lecture uses n with the length the matrix gave it, and so does the transform
@@ -97,15 +104,40 @@ vec3 vlShade(vec3 n, vec3 p)
   n = vlNormalMode > 0.5 ? vlSafeNormalize(n) : n;
   float ndlFloor = vlNormalMode < -0.5 ? -1e30 : 0.0;
   vec3 v = vlSafeNormalize(vlViewer.xyz - p);
-  vec3 col = vlBaseColor;
+  ad = vec3(0.0);
+  sp = vec3(0.0);
   // a do-while: llvmpipe tests a loop's condition at its end, so a for loop would run
   // its body once more with every lane masked off (measured: one light cost as two).
   // With no light on, slot 0 holds zero colours and adds nothing.
   int i = 0;
   do
   {
-    col = vlAddLight(i, n, p, v, ndlFloor, blinn, col);
+    vlAddLight(i, n, p, v, ndlFloor, blinn, ad, sp);
     ++i;
   } while (i < vlLightCount);
-  return col;
 }
+
+// n: the normal (as given), p: the camera-relative position. Returns the unclamped colour.
+vec3 vlShade(vec3 n, vec3 p)
+{
+  vec3 ad, sp;
+  vlShadeParts(n, p, ad, sp);
+  return vlBaseColor + ad + sp;
+}
+
+#ifdef VL_DATA_COLOR
+// Colour by data (VL_DATA_COLOR: the actor shows scalars): the colour c VTK mapped (the
+// lookup table's, or the data's own RGB) multiplies ka and kd, as VTK's ColorMaterial
+// makes it the ambient and the diffuse colour:
+//   I = e + c*(Ga*ka + sum_i f_i (A_i + D_i dn_i)) + sum_i f_i S_i S'_i
+// vlBaseAmbient is Ga*ka (E = e + Ga*ka without data). The lecture's highlight is kd's
+// too, so c multiplies it there.
+vec3 vlWithColor(vec3 ad, vec3 sp, vec3 c)
+{
+  return vlBaseColor - vlBaseAmbient + c * (vlBaseAmbient + ad) + (vlModel == 3 ? c * sp : sp);
+}
+// The fragment's data colour, from VTK's own Color::Impl (ambientColor = Ambient * c,
+// diffuseColor = Diffuse * c, whichever of VTK's paths: colour texture, vertex colours
+// or cell colours); white when the property has neither (only the fragment stage).
+#define vlFragmentDataColor (diffuseIntensity > 0.0 ? diffuseColor / diffuseIntensity : (ambientIntensity > 0.0 ? ambientColor / ambientIntensity : vec3(1.0)))
+#endif

@@ -6,3 +6,5 @@
 #define vlNormal vlNormalVSOut
 #define vlPosOrColor vlPosOrColorVSOut
 #define vlBackColor vlBackColorVSOut
+#define vlSpec vlSpecVSOut
+#define vlBackSpec vlBackSpecVSOut
