@@ -40,7 +40,8 @@ if _sys.argv[:1] == ["-m"]:
 
 import types  # noqa: E402
 
-from vislight._version import __version__
+# __version__ comes from the leaf module vislight._version on first use (__getattr__): the
+# vislight command's first module imports nothing before its Ctrl-C handler is in
 
 #: the names ``vislight`` lends from :mod:`vislight.api`, imported on first use (PEP 562)
 API_NAMES = (
@@ -75,6 +76,10 @@ class CallablePackage(types.ModuleType):
 
 
 def __getattr__(name: str):
+    if name == "__version__":
+        from vislight._version import __version__
+
+        return __version__
     if name in API_NAMES:
         import importlib
 
@@ -88,4 +93,4 @@ def __getattr__(name: str):
 
 
 def __dir__() -> list[str]:
-    return sorted({*globals(), *API_NAMES})
+    return sorted({*globals(), *API_NAMES, "__version__"})
