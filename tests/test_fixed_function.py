@@ -14,9 +14,9 @@ import pytest
 from fixed_function import available, render_fixed_function
 
 from vislight.core.metrics import erode
+from vislight.core.shading_point import surface_closed
 from vislight.core.transforms import analyze
 from vislight.scene import parse_scene
-from vislight.scene.uniforms import is_closed
 
 WHY = available()
 pytestmark = [pytest.mark.render,
@@ -26,8 +26,9 @@ pytestmark = [pytest.mark.render,
 def both(render, scene):
     """Our Gouraud render and fixed-function OpenGL's, and the pixels to compare."""
     ours, view = render(scene)
-    meshes = [(oa.index, oa.mesh, is_closed(view.scene.objects[oa.index], oa.closed)
-               and not analyze(oa.world).flattens) for oa in view.objects]
+    meshes = [(oa.index, oa.mesh, surface_closed(view.scene.objects[oa.index].shape,
+                                                 analyze(oa.world).flattens, oa.closed))
+              for oa in view.objects]
     theirs = render_fixed_function(view.scene, meshes)
     bg = np.asarray(scene.window.background) * 255
     cover = lambda img: np.abs(img.astype(int) - bg).max(-1) > 0  # noqa: E731

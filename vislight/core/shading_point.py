@@ -28,6 +28,18 @@ from vislight.core.lighting import CLOSED_SHAPES, LightingParams, LitTerms, shad
 from vislight.core.transforms import analyze, normal_matrix, object_matrix, unit
 
 
+def surface_closed(shape: str, flattens: bool, closed: bool | None = None) -> bool:
+    """Whether a drawn surface encloses a volume (``two_sided = "auto"`` lights it one-sided).
+
+    An analytic shape is closed when it is one of
+    :data:`~vislight.core.lighting.CLOSED_SHAPES`, a mesh when the caller measured it so
+    (``closed``: every edge has two faces; default open); a model matrix that flattens the
+    object (rank 2) opens it.
+    """
+    is_closed = bool(closed) if shape == "mesh" else shape in CLOSED_SHAPES
+    return is_closed and not flattens
+
+
 def lit_two_sided(setting: bool | str, shape: str, world: np.ndarray,
                   closed: bool | None = None) -> bool:
     """Whether an object is lit two-sided (its back faces with the negated normal).
@@ -51,8 +63,7 @@ def lit_two_sided(setting: bool | str, shape: str, world: np.ndarray,
     >>> lit_two_sided("auto", "sphere", np.diag([1.0, 1.0, 0.0, 1.0]))
     True
     """
-    is_closed = bool(closed) if shape == "mesh" else shape in CLOSED_SHAPES
-    return two_sided(setting, is_closed and not analyze(world).flattens)
+    return two_sided(setting, surface_closed(shape, analyze(world).flattens, closed))
 
 
 def shader_normals(object_normals: np.ndarray, world: np.ndarray, mode: str, model: str,
@@ -140,14 +151,8 @@ def shade_point(scene, index: int, point, object_normal, *, eye=None, towards_vi
     >>> n.tolist(), float(t.diffuse[0].max())
     ([-0.0, -0.0, -1.0], 0.0)
     """
-    obj = scene.objects[index]
-    sh = scene.shading_for(index)
-    world = object_matrix(obj) if world is None else np.asarray(world, float)
-    eye = np.asarray(scene.camera.position if eye is None else eye, float)
+    sh, world, eye, params, both = _setting(scene, index, eye, towards_viewer, world, closed)
     point = np.asarray(point, float)
-    params = LightingParams.from_scene(scene, index)
-    params = _seen_from(params, eye, towards_viewer)
-    both = lit_two_sided(scene.lighting.two_sided, obj.shape, world, closed)
     n = shader_normals(np.asarray(object_normal, float)[None], world, sh.normal_matrix,
                        sh.model, eye - point, both)[0]
     return n, shade(n[None], point[None], params)
@@ -174,16 +179,12 @@ def shade_triangle(scene, index: int, points, object_normals, weights, *, eye=No
     colour : ndarray (3,)
         The colour drawn there: the weighted sum of the clamped vertex colours, clamped.
     """
-    obj = scene.objects[index]
-    sh = scene.shading_for(index)
-    world = object_matrix(obj) if world is None else np.asarray(world, float)
-    eye = np.asarray(scene.camera.position if eye is None else eye, float)
+    sh, world, eye, params, both = _setting(scene, index, eye, towards_viewer, world, closed)
     pts = np.asarray(points, float)
     w = np.asarray(weights, float)
     n_obj = np.asarray(object_normals, float)
-    params = _seen_from(LightingParams.from_scene(scene, index), eye, towards_viewer)
     n = shader_normals(n_obj, world, sh.normal_matrix, sh.model, eye - pts, both_sides=False)
-    if lit_two_sided(scene.lighting.two_sided, obj.shape, world, closed):
+    if both:
         true_n = normal_matrix(world, "inverse-transpose") @ (w @ n_obj)
         if np.dot(true_n, eye - w @ pts) < 0.0:  # the fragment is a back face
             n = -n
@@ -192,13 +193,18 @@ def shade_triangle(scene, index: int, points, object_normals, weights, *, eye=No
     return _interpolate(lit, w), np.clip(w @ vertex_colours, 0.0, 1.0)
 
 
-def _seen_from(params: LightingParams, eye: np.ndarray, towards_viewer) -> LightingParams:
+def _setting(scene, index: int, eye, towards_viewer, world, closed):
+    """What both shading functions start from: shading, matrix, eye, parameters, two-sided."""
     from dataclasses import replace
 
-    out = replace(params, camera_position=np.asarray(eye, float))
+    obj = scene.objects[index]
+    world = object_matrix(obj) if world is None else np.asarray(world, float)
+    eye = np.asarray(scene.camera.position if eye is None else eye, float)
+    params = replace(LightingParams.from_scene(scene, index), camera_position=eye)
     if towards_viewer is not None:
-        out = replace(out, view_direction=unit(np.asarray(towards_viewer, float)))
-    return out
+        params = replace(params, view_direction=unit(np.asarray(towards_viewer, float)))
+    both = lit_two_sided(scene.lighting.two_sided, obj.shape, world, closed)
+    return scene.shading_for(index), world, eye, params, both
 
 
 def _interpolate(t: LitTerms, w: np.ndarray) -> LitTerms:

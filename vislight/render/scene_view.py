@@ -33,7 +33,7 @@ from vislight.render.shader import (
 )
 from vislight.scene import Scene
 from vislight.scene.changes import Change, Kind
-from vislight.scene.uniforms import program_name, uniforms_for
+from vislight.scene.uniforms import eye_uniforms, program_name, surface_uniforms, uniforms_for
 
 #: the kinds of change that leave every uniform as it is
 NO_UNIFORMS = frozenset({Kind.CAMERA, Kind.WINDOW, Kind.ARROWS, Kind.LABEL, Kind.QUALITY,
@@ -162,6 +162,8 @@ class ObjectActor:
     """For a mesh: whether every edge has two faces (two-sided lighting's "auto")."""
     normal_mode: str | None = None
     """A normal-matrix mode in place of the scene's (the transform lab's third mode)."""
+    surface: tuple | None = field(default=None, repr=False)
+    """(scene, matrix, closed, mode, uniforms): the eye-independent uniforms last computed."""
     pick_cache: tuple | None = field(default=None, repr=False)
     """(mesh, matrix, world triangles) of the last pick (:mod:`vislight.render.pick`)."""
 
@@ -266,13 +268,22 @@ class SceneView:
         """Object ``i``'s uniforms for the eye VTK draws from now (what :meth:`_upload` sends)."""
         return self._uniforms(self.objects[i])
 
-    def _uniforms(self, oa: ObjectActor) -> dict:
-        return uniforms_for(self.scene, oa.index, self.eye(), world=oa.world, closed=oa.closed,
-                            towards_viewer=self._towards_viewer(), normal_mode=oa.normal_mode,
+    def _uniforms(self, oa: ObjectActor, eye: dict | None = None) -> dict:
+        """:func:`uniforms_for`, its eye-independent part kept while scene and object stay."""
+        s = oa.surface
+        if (s is None or s[0] is not self.scene or not np.array_equal(s[1], oa.world)
+                or s[2:4] != (oa.closed, oa.normal_mode)):
+            s = oa.surface = (self.scene, oa.world, oa.closed, oa.normal_mode,
+                              surface_uniforms(self.scene, oa.index, world=oa.world,
+                                               closed=oa.closed, normal_mode=oa.normal_mode))
+        return {**s[4], **(eye if eye is not None else self._eye_uniforms())}
+
+    def _eye_uniforms(self) -> dict:
+        return eye_uniforms(self.scene, self.eye(), towards_viewer=self._towards_viewer(),
                             view=self.view())
 
-    def _upload(self, oa: ObjectActor) -> int:
-        return oa.uniforms.upload(self._uniforms(oa), program_name(self.scene, oa.index))
+    def _upload(self, oa: ObjectActor, eye: dict | None = None) -> int:
+        return oa.uniforms.upload(self._uniforms(oa, eye), program_name(self.scene, oa.index))
 
     def set_normal_mode(self, i: int, mode: str | None) -> None:
         """Draw object ``i``'s normals with ``mode`` in place of the scene's (None: the scene's).
@@ -413,8 +424,9 @@ class SceneView:
         if key == self._eye_key:
             return
         self._eye_key = key
+        eye = self._eye_uniforms()  # the same for every object
         for oa in self.objects:
-            self._upload(oa)
+            self._upload(oa, eye)
 
     # -- output ---------------------------------------------------------------------------
     @property

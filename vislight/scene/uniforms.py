@@ -27,13 +27,13 @@ from typing import Any
 import numpy as np
 
 from vislight.core.lighting import (
-    CLOSED_SHAPES,
     INTERPOLATION_CODES,
     LECTURE_SHININESS,
     MODEL_CODES,
     NO_CONE,
+    two_sided,
 )
-from vislight.core.shading_point import lit_two_sided
+from vislight.core.shading_point import surface_closed
 from vislight.core.transforms import (
     NORMAL_MATRIX_MODES,
     analyze,
@@ -206,20 +206,14 @@ def _mat_array(columns: np.ndarray) -> tuple:
     return (len(columns), _flat(columns))
 
 
-def is_closed(obj, closed: bool | None = None) -> bool:
-    """Whether an object's surface is closed (for ``two_sided = "auto"``).
-
-    An analytic shape is closed when it is one of :data:`CLOSED_SHAPES`; a mesh when the
-    caller measured it so (``closed``: every edge has two faces; default open).
-    """
-    return bool(closed) if obj.shape == "mesh" else obj.shape in CLOSED_SHAPES
-
-
 def uniforms_for(scene, index: int, eye: Sequence[float], *, world: np.ndarray | None = None,
                  closed: bool | None = None, towards_viewer: Sequence[float] | None = None,
                  normal_mode: str | None = None, view: np.ndarray | None = None
                  ) -> dict[str, Uniform]:
     """Every uniform our GLSL reads for object ``index`` of ``scene``, seen from ``eye``.
+
+    The union of :func:`surface_uniforms` (what the scene says about the object) and
+    :func:`eye_uniforms` (what moves with the camera, :data:`PER_EYE`).
 
     Parameters
     ----------
@@ -233,7 +227,8 @@ def uniforms_for(scene, index: int, eye: Sequence[float], *, world: np.ndarray |
     world : ndarray (4, 4), optional
         The model matrix drawn (default: the object's, :func:`object_matrix`).
     closed : bool, optional
-        For a mesh: whether it is closed (see :func:`is_closed`).
+        For a mesh: whether it is closed (see
+        :func:`~vislight.core.shading_point.lit_two_sided`).
     towards_viewer : sequence of 3 float, optional
         The unit vector from the focal point to the eye: the infinite viewer's ``v``
         (``local_viewer = false``; default: the scene camera's).
@@ -250,16 +245,26 @@ def uniforms_for(scene, index: int, eye: Sequence[float], *, world: np.ndarray |
     dict
         Uniform name -> ``(setter, args)``; the names of :data:`PER_EYE` change with ``eye``.
     """
+    world = object_matrix(scene.objects[index]) if world is None else world
+    return {**surface_uniforms(scene, index, world=world, closed=closed,
+                               normal_mode=normal_mode),
+            **eye_uniforms(scene, eye, towards_viewer=towards_viewer, view=view)}
+
+
+def surface_uniforms(scene, index: int, *, world: np.ndarray | None = None,
+                     closed: bool | None = None,
+                     normal_mode: str | None = None) -> dict[str, Uniform]:
+    """The uniforms that do not move with the camera: model, material, light colours, matrices.
+
+    A view computes them once per edit and keeps them while the camera moves
+    (parameters as :func:`uniforms_for`'s).
+    """
     obj = scene.objects[index]
     sh = scene.shading_for(index)
     world = object_matrix(obj) if world is None else np.asarray(world, float)
-    eye = np.asarray(eye, float)
     mode = normal_mode or sh.normal_matrix
     lights = enabled_lights(scene.lights)
     lighting = scene.lighting
-    if towards_viewer is None:
-        d = np.asarray(scene.camera.position, float) - np.asarray(scene.camera.focal_point, float)
-        towards_viewer = d / np.linalg.norm(d)
     base, colors = light_products(sh.model, sh.terms, obj.material, lights,
                                   lighting.global_ambient)
     if mode not in NORMAL_MATRIX_MODES:
@@ -275,14 +280,10 @@ def uniforms_for(scene, index: int, eye: Sequence[float], *, world: np.ndarray |
                    else 0.0 if mode == "inverse-transpose-unnormalized" else 1.0)
     # a flattened object (rank 2: scale 0 on an axis) is an open, flat surface: both of its
     # sides can face the eye (the decision is shading_point's, shared with the reference)
-    both_sides = lit_two_sided(lighting.two_sided, obj.shape, world, closed)
-    if view is None:
-        view = look_at(eye, scene.camera.focal_point, scene.camera.view_up)
+    both_sides = two_sided(lighting.two_sided, surface_closed(obj.shape, flattens, closed))
     on_ambient = "ambient" in sh.terms and sh.model != "lecture"
     base_ambient = (np.asarray(lighting.global_ambient, float) * np.asarray(obj.material.ka, float)
                     if on_ambient else np.zeros(3))
-    viewer = ([0.0, 0.0, 0.0, 1.0] if lighting.local_viewer
-              else [*(np.asarray(towards_viewer, float) * FAR), 0.0])
     return {
         "vlModel": ("i", (MODEL_CODES[sh.model],)),
         "vlInterp": ("i", (INTERPOLATION_CODES[sh.interpolation],)),
@@ -298,8 +299,29 @@ def uniforms_for(scene, index: int, eye: Sequence[float], *, world: np.ndarray |
         "vlFaceNormalMatrix": ("Matrix3x3", _mat(np.eye(3) if flattens else nm)),
         "vlFrontSign": ("f", (orientation(world),)),
         "vlTwoSided": ("f", (1.0 if both_sides else 0.0,)),
+    }
+
+
+def eye_uniforms(scene, eye: Sequence[float], *,
+                 towards_viewer: Sequence[float] | None = None,
+                 view: np.ndarray | None = None) -> dict[str, Uniform]:
+    """The uniforms that move with the camera (:data:`PER_EYE`): the same for every object.
+
+    Parameters as :func:`uniforms_for`'s.
+    """
+    eye = np.asarray(eye, float)
+    lighting = scene.lighting
+    if towards_viewer is None:
+        d = np.asarray(scene.camera.position, float) - np.asarray(scene.camera.focal_point, float)
+        towards_viewer = d / np.linalg.norm(d)
+    if view is None:
+        view = look_at(eye, scene.camera.focal_point, scene.camera.view_up)
+    viewer = ([0.0, 0.0, 0.0, 1.0] if lighting.local_viewer
+              else [*(np.asarray(towards_viewer, float) * FAR), 0.0])
+    return {
         "vlViewToRel": ("Matrix4x4", _mat(view_to_relative(view, eye))),
-        "vlLightGeom": ("Matrix4x4v", _mat_array(light_geometry(lights, eye))),
+        "vlLightGeom": ("Matrix4x4v", _mat_array(light_geometry(enabled_lights(scene.lights),
+                                                                eye))),
         "vlViewer": ("4f", (_flat(viewer),)),
     }
 
