@@ -62,3 +62,31 @@ def test_names_and_labels_that_look_like_html_show_as_text(gui_window, tmp_path,
         assert texts, [lab.text() for lab in box.findChildren(QtWidgets.QLabel)]
         for lab in texts:
             assert _rendered_as_text(lab), f"dialog label {lab.text()!r} is rich text"
+
+
+def test_the_lessons_question_names_a_hostile_file_as_text(gui_window, tmp_path, monkeypatch):
+    """Reset / Next in the Lessons dock over an edited file asks; the question names the file
+    (with a newline, quotes, a backslash, markup and an emoji in it) as the characters it is."""
+    from PySide6 import QtWidgets
+
+    name = f"{MARK}\nline two"
+    path = tmp_path / f"{name}.toml"
+    path.write_text(SCENE)
+    win = gui_window(path=path, size=(1200, 800), hide=())
+    win.doc.set("objects.0.material.shininess", 55.0)
+    boxes = []
+
+    def fake_exec(box):
+        boxes.append(box)
+        return QtWidgets.QMessageBox.StandardButton.Cancel
+
+    monkeypatch.setattr(QtWidgets.QMessageBox, "exec", fake_exec)
+    win.show_lessons(1)  # asks before the lesson's scene replaces the edited file
+    QtWidgets.QApplication.processEvents()
+    assert win.doc.path == path and win.doc.dirty  # Cancel kept the user's scene
+    assert boxes, "no question was asked"
+    for box in boxes:
+        texts = [lab for lab in box.findChildren(QtWidgets.QLabel) if MARK in lab.text()]
+        assert texts and any("line two" in lab.text() for lab in texts)
+        for lab in texts:
+            assert _rendered_as_text(lab), f"dialog label {lab.text()!r} is rich text"
