@@ -32,13 +32,16 @@ PHONG_FS = "vislight/shaders/phong_fs_impl.glsl"
 PHONG_VS = "vislight/shaders/phong_vs_impl.glsl"
 NUMPY = "vislight/core/lighting.py"
 TRANSFORMS = "vislight/core/transforms.py"
-SHADER_PY = "vislight/render/shader.py"
+UNIFORMS_PY = "vislight/scene/uniforms.py"  # the uniforms the shader reads (numpy)
+SHADING_POINT = "vislight/core/shading_point.py"
+SCENE_VIEW = "vislight/render/scene_view.py"
 
 #: the test files run against each mutant, fastest and most pointed first
 TESTS = ["tests/test_hand_derived.py", "tests/test_lighting.py", "tests/test_povray.py",
          "tests/test_render.py", "tests/test_reference.py", "tests/test_transforms.py",
          "tests/test_baselines.py", "tests/test_failure_regimes.py",
-         "tests/test_gouraud_vertices.py"]
+         "tests/test_gouraud_vertices.py", "tests/test_shading_point.py",
+         "tests/test_change_kinds.py", "tests/test_api_scalars.py"]
 
 
 @dataclass(frozen=True)
@@ -84,9 +87,9 @@ HALF_GLSL = (GLSL, "vlSafeNormalize(l + v)", "vlSafeNormalize(l - v)")
 HALF_NP = (NUMPY, "unit(l_vec + v)", "unit(l_vec - v)")
 REFL_GLSL = (GLSL, "dot(reflect(-l, n), v)", "dot(reflect(l, n), v)")
 REFL_NP = (NUMPY, "cos = _dot(reflect(-l_vec, n), v)", "cos = _dot(reflect(l_vec, n), v)")
-LECT16_GLSL = (SHADER_PY, "LECTURE_EXPONENT = 8.0", "LECTURE_EXPONENT = 16.0")
+LECT16_GLSL = (UNIFORMS_PY, "LECTURE_EXPONENT = LECTURE_SHININESS", "LECTURE_EXPONENT = 16.0")
 LECT16_NP = (NUMPY, "LECTURE_SHININESS = 8.0", "LECTURE_SHININESS = 16.0")
-AMBKD_GLSL = (SHADER_PY, "* np.asarray(li.ambient, float) * ka", "* np.asarray(li.ambient, float) * kd")
+AMBKD_GLSL = (UNIFORMS_PY, "* np.asarray(li.ambient, float) * ka", "* np.asarray(li.ambient, float) * kd")
 AMBKD_NP = (NUMPY, "* p.ka", "* p.kd")
 
 MUTANTS = [
@@ -100,18 +103,18 @@ MUTANTS = [
     M("glsl: v = normalize(p) (towards the scene)", "glsl",
       (GLSL, "vlSafeNormalize(vlViewer.xyz - p)", "vlSafeNormalize(p - vlViewer.xyz)")),
     M("glsl: normal not re-normalised", "glsl", (GLSL, "? vlSafeNormalize(n) : n", "? n : n")),
-    M("shader.py: ambient uses kd", "glsl", AMBKD_GLSL),
-    M("shader.py: specular uses kd", "glsl",
-      (SHADER_PY, "* np.asarray(li.specular, float) * ks", "* np.asarray(li.specular, float) * kd")),
+    M("uniforms.py: ambient uses kd", "glsl", AMBKD_GLSL),
+    M("uniforms.py: specular uses kd", "glsl",
+      (UNIFORMS_PY, "* np.asarray(li.specular, float) * ks", "* np.asarray(li.specular, float) * kd")),
     M("glsl: directional light sign (l = direction of travel)", "glsl",
-      (SHADER_PY, "geom[i, 0] = [*(-d * FAR), 0.0]", "geom[i, 0] = [*(d * FAR), 0.0]")),
+      (UNIFORMS_PY, "geom[i, 0] = [*(-d * FAR), 0.0]", "geom[i, 0] = [*(d * FAR), 0.0]")),
     # the lecture model
     M("glsl: lecture normal re-normalised", "glsl",
-      (SHADER_PY, 'mode = -1.0 if self.model == "lecture" else',
-       'mode = 1.0 if self.model == "lecture" else')),
+      (UNIFORMS_PY, 'normal_code = (-1.0 if sh.model == "lecture"',
+       'normal_code = (1.0 if sh.model == "lecture"')),
     M("glsl: lecture exponent 16", "glsl", LECT16_GLSL),
-    M("shader.py: lecture diffuse 0.25 b", "glsl",
-      (SHADER_PY, 'colors[i, 1, :3] = on["diffuse"] * 0.5 * kd',
+    M("uniforms.py: lecture diffuse 0.25 b", "glsl",
+      (UNIFORMS_PY, 'colors[i, 1, :3] = on["diffuse"] * 0.5 * kd',
        'colors[i, 1, :3] = on["diffuse"] * 0.25 * kd')),
     # interpolation, flat normals, two-sided lighting, normal matrices in the shaders
     M("glsl: Gouraud colours not clamped before interpolation", "glsl",
@@ -140,7 +143,9 @@ MUTANTS = [
     M("numpy: Blinn-Phong exponent x 4", "numpy", BLINN4_NP),
     M("numpy: half vector l - v", "numpy", HALF_NP),
     M("numpy: Phong reflect(l, n)", "numpy", REFL_NP),
-    M("numpy: lecture exponent 16", "numpy", LECT16_NP),
+    # (the lecture's exponent is one constant now, read by the uniforms too: planted there
+    # it is the same mistake on both sides)
+    M("both: the lecture's one constant 16", "both", LECT16_NP),
     M("numpy: directional light sign", "numpy",
       ((NUMPY, "np.broadcast_to(-p.light_direction", "np.broadcast_to(p.light_direction"),
        (NUMPY, "np.broadcast_to(-light.direction", "np.broadcast_to(light.direction"))),
@@ -150,7 +155,6 @@ MUTANTS = [
     M("both: diffuse x 0.97", "both", DIFF97_GLSL, DIFF97_NP),
     M("both: half vector l - v", "both", HALF_GLSL, HALF_NP),
     M("both: Phong reflect(l, n)", "both", REFL_GLSL, REFL_NP),
-    M("both: lecture exponent 16", "both", LECT16_GLSL, LECT16_NP),
     M("both: ambient uses kd", "both", AMBKD_GLSL, AMBKD_NP),
     # the normal matrix, computed once in numpy and used by the shader and the reference
     M("both: normal matrix inv(M) (not transposed)", "both",
@@ -159,18 +163,29 @@ MUTANTS = [
       (TRANSFORMS, "return cof / det", "return cof / abs(det)")),
     M("glsl: spot cone test inverted", "glsl",
       (GLSL, "cs >= g[1].w ? pow(", "cs < g[1].w ? pow(")),
-    M("shader.py: spot programs never chosen", "glsl",
-      (SHADER_PY, 'return f"{base}_spot" if spots else base', "return base")),
+    M("uniforms.py: spot programs never chosen", "glsl",
+      (UNIFORMS_PY, 'return f"{base}_spot" if spots else base', "return base")),
     # the products light_products multiplies on the CPU for the shader
-    M("shader.py: global ambient not times ka", "glsl",
-      (SHADER_PY, "+ np.asarray(global_ambient, float) * ka)", "+ np.asarray(global_ambient, float))")),
-    M("shader.py: lambert gets the specular term", "glsl",
-      (SHADER_PY, 'spec = on["specular"] * (model != "lambert")', 'spec = on["specular"]')),
-    M("shader.py: a term switched off still drawn (diffuse)", "glsl",
-      (SHADER_PY, 'colors[i, 1, :3] = on["diffuse"] * np.asarray', "colors[i, 1, :3] = np.asarray")),
-    M("shader.py: the scene's normal matrix ignored (always mat3(M))", "glsl",
-      (SHADER_PY, "nm = normal_matrix(self.world_matrix, mode)",
-       'nm = normal_matrix(self.world_matrix, "model")')),
+    M("uniforms.py: global ambient not times ka", "glsl",
+      (UNIFORMS_PY, "+ np.asarray(global_ambient, float) * ka)", "+ np.asarray(global_ambient, float))")),
+    M("uniforms.py: lambert gets the specular term", "glsl",
+      (UNIFORMS_PY, 'spec = on["specular"] * (model != "lambert")', 'spec = on["specular"]')),
+    M("uniforms.py: a term switched off still drawn (diffuse)", "glsl",
+      (UNIFORMS_PY, 'colors[i, 1, :3] = on["diffuse"] * np.asarray', "colors[i, 1, :3] = np.asarray")),
+    M("uniforms.py: the scene's normal matrix ignored (always mat3(M))", "glsl",
+      (UNIFORMS_PY, "nm = normal_matrix(world, mode)", 'nm = normal_matrix(world, "model")')),
+    # the one shading point (probe, lessons, reference) and the view's uniform cache
+    M("numpy: a back face lit two-sided keeps its front normal (shading_point)", "numpy",
+      (SHADING_POINT, "n = np.where(back[:, None], -n, n)", "n = n")),
+    M("numpy: the probe's Gouraud colour from unclamped vertex colours", "numpy",
+      (SHADING_POINT, 'else lit.total', "else lit.unclamped")),
+    # colour by data (the API's scalars): what the mapped colour multiplies
+    M("glsl: a data colour tints the highlight", "glsl",
+      (GLSL, "(vlModel == 3 ? c * sp : sp)", "c * sp")),
+    M("glsl: a data colour leaves the global ambient untinted", "glsl",
+      (GLSL, "vlBaseColor - vlBaseAmbient + c * (vlBaseAmbient + ad)", "vlBaseColor + c * ad")),
+    M("render: the view keeps an object's uniforms after the scene changed", "glsl",
+      (SCENE_VIEW, "s is None or s[0] is not self.scene or ", "s is None or ")),
 ]
 
 IGNORE = shutil.ignore_patterns(".venv", ".git", "out", "__pycache__", ".pytest_cache",

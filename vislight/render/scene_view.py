@@ -4,8 +4,10 @@
 step with edits: :meth:`SceneView.apply` takes the :class:`~vislight.scene.changes.Change`
 and does the least work its kind needs (new geometry only for shape, size, resolution and
 normals; a new model matrix for a transform). The uniforms are a pure function of the
-scene (:func:`~vislight.scene.uniforms.uniforms_for`); after an edit, and per frame when
-the camera moved, each object's dict is computed and only what differs is uploaded.
+scene (:func:`~vislight.scene.uniforms.uniforms_for`): after an edit each object's
+eye-independent part is computed once (and kept while the scene and its matrix stay), per
+frame when the camera moved only the eye-relative part, once for all objects; the uploader
+sends only what differs.
 """
 
 from __future__ import annotations
