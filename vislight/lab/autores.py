@@ -158,6 +158,15 @@ def _cache_key(scene, index: int, size, margin: float) -> str:
     return json.dumps([single, margin], sort_keys=True, default=str)
 
 
+def _measure(probe, res: int, tried: list, tris: dict) -> float:
+    """The probe's error at ``res`` (0 where it covers no pixel), noted in ``tried``/``tris``."""
+    stats, n = probe.error(res)
+    e = stats.metric(probe.metric) if stats.pixels else 0.0
+    tried.append((res, e))
+    tris[res] = n
+    return e
+
+
 def _confirm(scene, index: int, chosen: int, tol: float, tried: list, tris: dict):
     """Check ``chosen`` at the window's own size; step up until it meets ``tol`` there.
 
@@ -171,11 +180,7 @@ def _confirm(scene, index: int, chosen: int, tol: float, tried: list, tris: dict
     full = ObjectProbe(scene, index, tuple(scene.window.size))
 
     def err(r: int) -> float:
-        stats, n = full.error(r)
-        e = stats.metric(full.metric) if stats.pixels else 0.0
-        tried.append((r, e))
-        tris[r] = n
-        return e
+        return _measure(full, r, tried, tris)
 
     try:
         res = chosen
@@ -236,11 +241,7 @@ def choose_resolution(scene, index: int, size=None, margin: float = MARGIN,
     tris: dict[int, int] = {}
 
     def err(res: int) -> float:
-        stats, n = probe.error(res)
-        e = stats.metric(probe.metric) if stats.pixels else 0.0
-        tried.append((res, e))
-        tris[res] = n
-        return e
+        return _measure(probe, res, tried, tris)
 
     try:
         if not probe.reference.mask.any():  # nothing of it in view: the coarsest will do
