@@ -73,8 +73,8 @@ def frames(resolution: int, n: int, rounds: int = 3) -> dict:
 
     The rounds alternate without/with so that a load change on a shared machine hits both.
     """
-    from vislight.render.arrows import NormalArrows
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.arrows import NormalArrows
+    from vislight.rendering.scene_view import SceneView
 
     off, on = scene(resolution, False), scene(resolution, True)
     view = SceneView(off)
@@ -104,8 +104,8 @@ def frames(resolution: int, n: int, rounds: int = 3) -> dict:
 
 
 def build_ours(resolution: int, q) -> None:
-    from vislight.render.arrows import NormalArrows
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.arrows import NormalArrows
+    from vislight.rendering.scene_view import SceneView
 
     view = SceneView(scene(resolution, False))
     view.render()
@@ -123,7 +123,7 @@ def build_glyph(resolution: int, q) -> None:
     import pyvista as pv
 
     from vislight.core.geometry import sphere
-    from vislight.render.scene_view import to_polydata
+    from vislight.rendering.scene_view import to_polydata
 
     poly = to_polydata(sphere(0.5, resolution))
     with PeakRSS() as mem:

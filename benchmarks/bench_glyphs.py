@@ -2,7 +2,7 @@
 
 For N arrows on a sphere (800x600, MSAA 0): the build time (new arrows + first frame) and
 the median frame time of ``vtkGlyph3D`` geometry, ``vtkGlyph3DMapper`` instancing and line
-segments (``vislight.render.arrows.ArrowSet``). Prints one row per (N, technique) and the
+segments (``vislight.rendering.arrows.ArrowSet``). Prints one row per (N, technique) and the
 ratios to the fastest.
 
     .venv/bin/python benchmarks/bench_glyphs.py [--counts 3000 30000 300000] [--frames 5]
@@ -20,7 +20,7 @@ os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 import numpy as np  # noqa: E402
 import pyvista as pv  # noqa: E402
 
-from vislight.render.arrows import TECHNIQUES, ArrowSet  # noqa: E402
+from vislight.rendering.arrows import TECHNIQUES, ArrowSet  # noqa: E402
 
 
 def measure(technique: str, n: int, frames: int, size=(800, 600)) -> dict:

@@ -70,7 +70,7 @@ def cold_start(starts: int, settings: str) -> tuple[float, float]:
 
 def bare_render(size: tuple[int, int], resolution: int, frames: int = 10) -> float:
     """Median ms of a bare offscreen SceneView frame (no Qt) after a uniform change."""
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.scene_view import SceneView
     from vislight.scene import parse_scene
     from vislight.scene.load import apply_override
 

@@ -25,8 +25,8 @@ import numpy as np  # noqa: E402
 import pyvista as pv  # noqa: E402
 import vtk  # noqa: E402
 
-from vislight.render.scene_view import SceneView, to_polydata, vtk_matrix  # noqa: E402
-from vislight.render.shader import LightingUniforms  # noqa: E402
+from vislight.rendering.scene_view import SceneView, to_polydata, vtk_matrix  # noqa: E402
+from vislight.rendering.shader import LightingUniforms  # noqa: E402
 from vislight.scene import parse_scene  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -1,4 +1,4 @@
-"""The probe's pick (vislight.render.pick) against VTK's vtkCellPicker, side by side.
+"""The probe's pick (vislight.rendering.pick) against VTK's vtkCellPicker, side by side.
 
 For spheres of growing resolution, offscreen: CPU milliseconds per pick at three pixels
 on the sphere, for both pickers in the same run: the first round of three (ours prepares
@@ -24,8 +24,8 @@ from vtkmodules.vtkRenderingCore import vtkCellPicker  # noqa: E402
 
 from vislight.core.resources import SCENES_DIR  # noqa: E402
 from vislight.core.transforms import transform_points  # noqa: E402
-from vislight.render.pick import pick_ray, pick_surface  # noqa: E402
-from vislight.render.scene_view import SceneView  # noqa: E402
+from vislight.rendering.pick import pick_ray, pick_surface  # noqa: E402
+from vislight.rendering.scene_view import SceneView  # noqa: E402
 from vislight.scene import apply_override, load_scene, parse_scene  # noqa: E402
 
 PIXELS = ((210, 230), (150, 260), (200, 200))

@@ -23,7 +23,7 @@ os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 import pyvista as pv  # noqa: E402
 import vtk  # noqa: E402
 
-from vislight.render.scene_view import SceneView, to_polydata, vtk_matrix  # noqa: E402
+from vislight.rendering.scene_view import SceneView, to_polydata, vtk_matrix  # noqa: E402
 from vislight.scene import parse_scene  # noqa: E402
 
 

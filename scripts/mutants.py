@@ -34,7 +34,7 @@ NUMPY = "vislight/core/lighting.py"
 TRANSFORMS = "vislight/core/transforms.py"
 UNIFORMS_PY = "vislight/scene/uniforms.py"  # the uniforms the shader reads (numpy)
 SHADING_POINT = "vislight/core/shading_point.py"
-SCENE_VIEW = "vislight/render/scene_view.py"
+SCENE_VIEW = "vislight/rendering/scene_view.py"
 
 #: the test files run against each mutant, fastest and most pointed first
 TESTS = ["tests/test_hand_derived.py", "tests/test_lighting.py", "tests/test_povray.py",

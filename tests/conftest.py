@@ -56,7 +56,7 @@ def pytest_addoption(parser):
 RENDER_FIXTURES = {"render", "image_baseline"}
 GUI_FIXTURES = {"qtbot", "qapp"}
 #: docstring examples (--doctest-modules) in these vislight folders may draw
-RENDER_DOCTEST_DIRS = ("render", "api", "lab", "cli")
+RENDER_DOCTEST_DIRS = ("rendering", "api", "lab", "cli")
 
 
 def pytest_collection_modifyitems(config, items):
@@ -104,7 +104,7 @@ def scene_dict():
 def render():
     """Render a Scene (or scene dict) offscreen; returns (image uint8 HxWx3, view figures)."""
     from vislight.lab.autores import auto_resolutions
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.scene_view import SceneView
     from vislight.scene import Scene, parse_scene
 
     views = []

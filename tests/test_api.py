@@ -11,7 +11,7 @@ import pytest
 from PIL import Image
 
 import vislight as vl
-from vislight.render.shader import ShaderBuildCounter, installed
+from vislight.rendering.shader import ShaderBuildCounter, installed
 
 pytestmark = pytest.mark.render
 
@@ -57,7 +57,7 @@ def test_api_names_load_on_first_use():
     for name in vl.API_NAMES:
         assert getattr(vl, name) is not None
         assert name in dir(vl)
-    assert callable(vl.render) and vl.render.__name__ == "vislight.render"  # the callable package
+    assert vl.render is vislight.api.render  # the function; the VTK adapters: vislight.rendering
     with pytest.raises(AttributeError):
         vl.no_such_name  # noqa: B018
 

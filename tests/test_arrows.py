@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from vislight.render.arrows import (
+from vislight.rendering.arrows import (
     COLORS,
     TECHNIQUES,
     ArrowSet,
@@ -97,7 +97,7 @@ def test_density_follows_the_projected_area_and_zoom(render):
 
 def test_arrows_spread_evenly_over_the_surface():
     from vislight.core.geometry import sphere
-    from vislight.render.arrows import candidates
+    from vislight.rendering.arrows import candidates
 
     m = sphere(0.5, 64)  # vertices crowd at the poles, the area does not
     c = candidates(m)
@@ -107,7 +107,7 @@ def test_arrows_spread_evenly_over_the_surface():
     assert np.mean(np.abs(m.points[:, 2]) > 0.45) > 0.2  # while a quarter of the vertices
     assert sorted(priority_order(np.ones(5), seed=1)) == list(range(5))
     # the lazily sorted prefix is the prefix of the full order
-    from vislight.render.arrows import PriorityOrder
+    from vislight.rendering.arrows import PriorityOrder
 
     w = np.random.default_rng(3).uniform(0.1, 1.0, 50000)
     lazy = PriorityOrder(w, seed=2)

@@ -83,7 +83,7 @@ def test_auto_counts_the_outline_a_viewer_sees():
     """The default sphere at 400x300: the choice meets the tolerance with its faceted
     outline counted (the banded figure, which hides it, picked a mesh 1.05/255 off)."""
     from vislight.core.metrics import counted_pixels, error_stats
-    from vislight.render.readback import read_frame
+    from vislight.rendering.readback import read_frame
 
     s = load_scene(SCENES_DIR / "default.toml")
     s = apply_override(s, "window.size", [400, 300])

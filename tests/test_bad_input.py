@@ -198,7 +198,7 @@ def test_a_good_render_without_a_display_prints_nothing_on_stderr(tmp_path):
                                   "not_toml"])
 def test_load_checked_refuses_what_the_cli_refuses(name):
     from vislight.core.errors import SceneError
-    from vislight.render.preflight import load_checked
+    from vislight.rendering.preflight import load_checked
 
     path = CORPUS / "scenes" / f"{name}.toml"
     field, _ = expectations(path)
@@ -208,7 +208,7 @@ def test_load_checked_refuses_what_the_cli_refuses(name):
 
 
 def test_load_checked_returns_the_warnings():
-    from vislight.render.preflight import load_checked
+    from vislight.rendering.preflight import load_checked
 
     scene, warnings = load_checked(CORPUS / "warn_scenes" / "quads.toml")
     assert scene.objects[0].shape == "mesh"

@@ -13,7 +13,7 @@ import pytest
 from image_compare import compare_images
 
 from vislight.core.resources import SCENES_DIR
-from vislight.render.readback import read_coverage
+from vislight.rendering.readback import read_coverage
 from vislight.scene import apply_override, load_scene
 
 pytestmark = pytest.mark.render

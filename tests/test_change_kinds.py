@@ -76,7 +76,7 @@ def test_every_field_of_the_schema_has_a_kind():
 
 @pytest.mark.render
 def test_an_edit_drawn_on_a_live_view_is_the_edited_scene_drawn_afresh():
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.scene_view import SceneView
 
     base = parse_scene(BASE)
     live = SceneView(base)
@@ -108,7 +108,7 @@ _BASE_IMAGE: dict = {}
 
 
 def _image_of(scene) -> np.ndarray:
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.scene_view import SceneView
 
     if "img" not in _BASE_IMAGE:
         view = SceneView(scene)

@@ -137,7 +137,7 @@ def test_highlight_shift_is_found():
 
 @pytest.mark.render
 def test_render_terms_sum_to_the_render_where_nothing_clamps(render):
-    from vislight.render.measure import render_terms
+    from vislight.rendering.measure import render_terms
 
     s = parse_scene({"window": {"size": [200, 150]},
                      "objects": [{"shape": "sphere", "resolution": 48}]})
@@ -152,7 +152,7 @@ def test_render_terms_sum_to_the_render_where_nothing_clamps(render):
 
 @pytest.mark.render
 def test_render_terms_follow_object_overrides_and_restore_them(render):
-    from vislight.render.measure import render_terms
+    from vislight.rendering.measure import render_terms
 
     s = parse_scene({"window": {"size": [200, 150]},
                      "objects": [{"shape": "sphere", "resolution": 48,
@@ -166,7 +166,7 @@ def test_render_terms_follow_object_overrides_and_restore_them(render):
 
 @pytest.mark.render
 def test_measure_per_term_figures_and_vertex_highlight_failure():
-    from vislight.render.measure import measure
+    from vislight.rendering.measure import measure
 
     s = parse_scene({"window": {"size": [200, 150]},
                      "objects": [{"shape": "sphere", "resolution": 16,

@@ -10,7 +10,7 @@ import pytest
 from vislight.core import metrics
 from vislight.core.reference import render_reference
 from vislight.core.regimes import regime_warnings
-from vislight.render.measure import measure, read_coverage
+from vislight.rendering.measure import measure, read_coverage
 from vislight.scene import apply_override, parse_scene
 
 

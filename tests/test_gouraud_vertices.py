@@ -96,7 +96,7 @@ def _selected(p, n):
 
 @pytest.fixture(scope="module")
 def vislight_points():
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.scene_view import SceneView
 
     view = SceneView(_scene())
     prop = view.objects[0].actor.GetProperty()

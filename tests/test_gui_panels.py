@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from gui_support import centre, choose, covered, type_value, wheel, without_handles
 
-from vislight.render.measure import read_coverage
+from vislight.rendering.measure import read_coverage
 
 pytestmark = pytest.mark.gui
 

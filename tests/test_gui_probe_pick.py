@@ -16,8 +16,8 @@ from gui_support import vtk_to_qt
 
 from vislight.core.resources import SCENES_DIR
 from vislight.core.transforms import transform_points
-from vislight.render.pick import display_to_world, pick_ray
-from vislight.render.readback import read_depth
+from vislight.rendering.pick import display_to_world, pick_ray
+from vislight.rendering.readback import read_depth
 
 pytestmark = pytest.mark.gui
 

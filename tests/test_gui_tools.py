@@ -9,7 +9,7 @@ import pytest
 from gui_support import GUI_SCENE, answer_dialog, covered, without_handles
 
 from vislight.core.lighting import LightingParams, shade
-from vislight.render.shader import snippet_of
+from vislight.rendering.shader import snippet_of
 from vislight.scene import load_scene, scene_to_dict
 
 pytestmark = pytest.mark.gui
@@ -468,7 +468,7 @@ def test_in_the_matrix_split_each_pane_draws_its_own_normals(gui_window):
     win.set_split_mode("model | inverse-transpose")
     panes = win.split.panes
     assert [p.view.scene.arrows.which for p in panes] == ["model", "inverse-transpose"]
-    from vislight.render.arrows import NormalArrows
+    from vislight.rendering.arrows import NormalArrows
 
     for p, mode in zip(panes, ("model", "inverse-transpose")):
         p.image()

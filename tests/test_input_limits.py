@@ -1,7 +1,7 @@
 """The input side: the whole bad-input corpus through every entry point, limits.
 
 Every command that reads a scene (render, compare, normals, transforms, run, gui, paraview) goes
-through :func:`vislight.render.preflight.load_checked`; each corpus file must give the same
+through :func:`vislight.rendering.preflight.load_checked`; each corpus file must give the same
 one line and exit 2 through each of them, in-process and (a sample of every class) as a
 real subprocess. Then the inputs the corpus cannot hold as files: FIFOs, /dev/zero, a 50 MB
 path, a BOM, an empty file; and the limits themselves (triangle budget, nesting, ranges).
@@ -179,7 +179,7 @@ def test_a_scene_over_the_size_limit(tmp_path, capfd):
 
 
 def test_a_utf8_bom_is_skipped(tmp_path):
-    from vislight.render.preflight import load_checked
+    from vislight.rendering.preflight import load_checked
 
     scene = tmp_path / "s.toml"
     scene.write_bytes(b"\xef\xbb\xbf" + GOOD.encode())
@@ -192,7 +192,7 @@ def test_a_utf8_bom_is_skipped(tmp_path):
 
 @pytest.mark.parametrize("text", ["", "\n\n", "# only a comment\n"])
 def test_an_empty_scene_file_warns(text, tmp_path, capfd):
-    from vislight.render.preflight import load_checked
+    from vislight.rendering.preflight import load_checked
 
     scene = tmp_path / "s.toml"
     scene.write_text(text)
@@ -248,7 +248,7 @@ def test_a_deeply_nested_override(tmp_path, capfd):
 def test_the_triangle_budget_counts_the_whole_scene(tmp_path, monkeypatch):
     from vislight.core.errors import SceneError
     from vislight.core.geometry import sphere
-    from vislight.render.preflight import load_checked
+    from vislight.rendering.preflight import load_checked
 
     one = sphere(resolution=32).n_faces
     scene = tmp_path / "s.toml"
@@ -267,7 +267,7 @@ def test_the_budget_counts_meshes_with_shapes(tmp_path, monkeypatch):
 
     from vislight.core.errors import SceneError
     from vislight.core.geometry import sphere
-    from vislight.render.preflight import load_checked
+    from vislight.rendering.preflight import load_checked
 
     mesh = pv.Sphere(theta_resolution=24, phi_resolution=16)
     mesh.save(tmp_path / "m.ply")
@@ -284,7 +284,7 @@ def test_the_budget_is_checked_before_anything_is_built(tmp_path, monkeypatch):
     """Eight spheres at 2048 are refused without building a single vertex."""
     from vislight.core import geometry
     from vislight.core.errors import SceneError
-    from vislight.render.preflight import load_checked
+    from vislight.rendering.preflight import load_checked
 
     def no_build(*_a, **_k):
         raise AssertionError("a shape was built")

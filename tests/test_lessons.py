@@ -233,7 +233,7 @@ def test_lesson_1_live_formula_follows_the_resolution():
 def test_lesson_11_zero_apex_shows_only_when_lit_per_vertex():
     """Issue 25: apex = zero "cannot be lit", but per fragment it looked as split."""
     from vislight.lessons import lesson_by_number
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.scene_view import SceneView
 
     les = lesson_by_number(11)
     task = les.tasks[1]

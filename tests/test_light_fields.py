@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import pytest
 
-from vislight.render.preflight import load_checked
+from vislight.rendering.preflight import load_checked
 
 POINT_WITH_CONE = """[window]
 size = [200, 150]

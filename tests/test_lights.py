@@ -182,7 +182,7 @@ MANY = [
 @pytest.mark.render
 @pytest.mark.parametrize("lighting", [{}, {"local_viewer": False}])
 def test_glsl_with_several_lights_matches_the_exact_reference(lighting):
-    from vislight.render.measure import measure
+    from vislight.rendering.measure import measure
 
     scene = parse_scene({
         "window": {"size": [240, 180]}, "lights": MANY,
@@ -204,7 +204,7 @@ def test_glsl_with_several_lights_matches_the_exact_reference(lighting):
 def test_glsl_matches_vtks_own_spot_and_attenuated_lights(render):
     # VTK's built-in lighting has the same attenuation and spot model as OpenGL (its
     # lights' ambient colours are ignored, so the material's ka is 0 here)
-    from vislight.render.builtin import BuiltinView
+    from vislight.rendering.builtin import BuiltinView
 
     scene = parse_scene({
         "window": {"size": [240, 180]}, "lights": MANY[:3],

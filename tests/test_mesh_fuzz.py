@@ -182,7 +182,7 @@ def test_unusable_file_normals_and_unknown_users_say_what_is_wrong(tmp_path):
     import pyvista as pv
 
     from vislight.core.errors import VislightError
-    from vislight.render.preflight import load_checked
+    from vislight.rendering.preflight import load_checked
 
     m = pv.Sphere(theta_resolution=8, phi_resolution=8)
     normals = m.point_data["Normals"]

@@ -80,7 +80,7 @@ def test_every_apex_strategy_is_free_of_nan_and_zero_where_drawn(apex):
 @pytest.mark.parametrize(("make", "surf"), SHAPES[:4], ids=IDS[:4])
 def test_computed_normal_error_falls_with_resolution(make, surf):
     means = {"area": [], "angle": [], "vtk": []}
-    from vislight.render.vtk_normals import vtk_normals
+    from vislight.rendering.vtk_normals import vtk_normals
 
     for res in (16, 32, 64, 128):
         mesh = make(res)

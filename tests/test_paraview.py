@@ -25,8 +25,8 @@ from PIL import Image
 from vislight.cli import main as cli_main
 from vislight.core.metrics import erode
 from vislight.core.resources import SCENES_DIR
-from vislight.render.paraview_shaders import paraview_replacements, record_uniforms
-from vislight.render.shader import PROGRAMS, glsl
+from vislight.rendering.paraview_shaders import paraview_replacements, record_uniforms
+from vislight.rendering.shader import PROGRAMS, glsl
 from vislight.scene import load_scene
 
 pytestmark = pytest.mark.render  # the generator tessellates through VTK, pvbatch renders

@@ -135,7 +135,7 @@ def _three_spheres(render, size=(698, 579)):
 
 def _through(view, v):
     """Shift the camera (no turn) until the ray of a pixel runs exactly through ``v``."""
-    from vislight.render.pick import pick_ray
+    from vislight.rendering.pick import pick_ray
 
     ren = view.renderer
     ren.SetWorldPoint(*v, 1.0)
@@ -157,7 +157,7 @@ def test_the_view_picks_every_vertex_and_edge_of_the_three_spheres_in_front(rend
     """Each visible vertex and edge midpoint of the three coarse spheres, a pixel's ray
     exactly through it (the camera shifted): the view's pick is that point, that object.
     (vtkCellPicker got 22 of these 510 wrong, the back of a sphere.)"""
-    from vislight.render.pick import pick_surface
+    from vislight.rendering.pick import pick_surface
 
     view = _three_spheres(render)
     cam = view.renderer.GetActiveCamera()
@@ -188,8 +188,8 @@ def test_the_view_picks_what_its_depth_buffer_shows(render, parallel):
     """Over a grid of pixels: a pick where something is drawn, at the depth drawn there
     (the pick is at a pixel's corner: its depth is between the four pixels' around it),
     and none on the background."""
-    from vislight.render.pick import pick_surface
-    from vislight.render.readback import read_depth
+    from vislight.rendering.pick import pick_surface
+    from vislight.rendering.readback import read_depth
 
     view = _three_spheres(render, (420, 200))
     ren = view.renderer
@@ -222,7 +222,7 @@ def test_the_view_picks_what_its_depth_buffer_shows(render, parallel):
 
 @pytest.mark.render
 def test_a_hidden_object_is_not_picked_and_the_nearer_object_wins(render):
-    from vislight.render.pick import pick_surface
+    from vislight.rendering.pick import pick_surface
     from vislight.scene import parse_scene
 
     # a small sphere in front of a big one, both on the axis

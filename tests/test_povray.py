@@ -25,7 +25,7 @@ import numpy as np
 import pytest
 from povray_scene import povray, render_pov
 
-from vislight.render.readback import read_coverage
+from vislight.rendering.readback import read_coverage
 from vislight.scene import parse_scene
 
 pytestmark = pytest.mark.render

@@ -237,7 +237,7 @@ def test_mesh_has_no_reference():
 def test_flattened_objects_are_the_flat_shape_they_become(render, shape, scale):
     """A rank-2 matrix flattens the shape into a plane: the reference draws that flat
     shape (lit with the plane's normal), and agrees with the flattened mesh's render."""
-    from vislight.render.measure import read_coverage
+    from vislight.rendering.measure import read_coverage
 
     s = parse_scene({"window": {"size": [200, 150]}, "camera": {"position": [0.8, 0.6, 2.0]},
                      "objects": [{"shape": shape, "resolution": 64,
@@ -266,8 +266,8 @@ def _interior(mask_a, mask_b):
 @pytest.mark.render
 def test_reference_agrees_with_vtk_builtin_phong_on_a_fine_sphere():
     """Two independent implementations: within 1/255 on interior pixels."""
-    from vislight.render.builtin import BuiltinView
-    from vislight.render.measure import read_coverage
+    from vislight.rendering.builtin import BuiltinView
+    from vislight.rendering.measure import read_coverage
 
     s = parse_scene(SPHERE)
     view = BuiltinView(s)
@@ -293,8 +293,8 @@ def test_reference_agrees_with_vtk_builtin_phong_on_a_fine_sphere():
 @pytest.mark.render
 def test_our_phong_shader_matches_vtk_builtin(render, extra):
     """External check: 2/255 max, 0.5/255 mean on interior pixels."""
-    from vislight.render.builtin import BuiltinView
-    from vislight.render.measure import read_coverage
+    from vislight.rendering.builtin import BuiltinView
+    from vislight.rendering.measure import read_coverage
 
     s = parse_scene({"window": {"size": [240, 180]},
                      "objects": [{"shape": "sphere", "resolution": 48}], **extra})
@@ -314,8 +314,8 @@ def test_our_phong_shader_matches_vtk_builtin(render, extra):
 
 @pytest.mark.render
 def test_fragment_error_converges_with_resolution():
-    from vislight.render.measure import measure
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.measure import measure
+    from vislight.rendering.scene_view import SceneView
 
     s = parse_scene({"window": {"size": [200, 150]},
                      "objects": [{"shape": "sphere", "resolution": 8,
@@ -335,8 +335,8 @@ def test_fragment_error_converges_with_resolution():
 
 @pytest.mark.render
 def test_fragment_beats_vertex_beats_flat_on_a_specular_scene():
-    from vislight.render.measure import measure
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.measure import measure
+    from vislight.rendering.scene_view import SceneView
 
     s = parse_scene({"window": {"size": [200, 150]},
                      "objects": [{"shape": "sphere", "resolution": 24,
@@ -358,7 +358,7 @@ def test_fragment_beats_vertex_beats_flat_on_a_specular_scene():
 def test_fine_tessellations_converge_to_each_exact_shape(render, shape):
     """The mesh builders and the ray-caster are independent: a fine fragment-shaded mesh
     must match the exact shape within 1/255 mean (away from silhouettes)."""
-    from vislight.render.measure import read_coverage
+    from vislight.rendering.measure import read_coverage
 
     s = parse_scene({
         "window": {"size": [200, 150]},
@@ -378,7 +378,7 @@ def test_fine_tessellations_converge_to_each_exact_shape(render, shape):
 
 @pytest.mark.render
 def test_mirrored_objects_keep_outward_normals(render):
-    from vislight.render.measure import read_coverage
+    from vislight.rendering.measure import read_coverage
 
     def scene(sx):
         return parse_scene({"window": {"size": [200, 150]},

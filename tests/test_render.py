@@ -10,7 +10,7 @@ from vislight.core.geometry import sphere
 from vislight.core.lighting import LightingParams, shade
 from vislight.core.resources import SCENES_DIR
 from vislight.core.transforms import normal_matrix, object_matrix, transform_points
-from vislight.render.readback import read_coverage
+from vislight.rendering.readback import read_coverage
 from vislight.scene import apply_override, load_scene, parse_scene
 
 pytestmark = pytest.mark.render

@@ -36,7 +36,7 @@ RUN = """
 import sys
 from pathlib import Path
 import vislight.cli.run as run_command
-import vislight.render.scene_view as scene_view
+import vislight.rendering.scene_view as scene_view
 
 class NoRender:
     def __init__(self, *args, **kwargs):

@@ -19,8 +19,8 @@ import itertools
 import numpy as np
 import pytest
 
-from vislight.render.pick import pick_surface
-from vislight.render.scene_view import SceneView
+from vislight.rendering.pick import pick_surface
+from vislight.rendering.scene_view import SceneView
 from vislight.scene import parse_scene
 
 pytestmark = pytest.mark.render

@@ -273,7 +273,7 @@ import os, signal, sys
 if sys.argv[1] == "ours":
     from vislight.core import interrupt as signals
     signals.install()
-from vislight.render.scene_view import SceneView
+from vislight.rendering.scene_view import SceneView
 from vislight.scene import parse_scene
 
 view = SceneView(parse_scene({"window": {"size": [64, 48]}, "objects": [{"resolution": 8}]}))

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from vislight.core.errors import ShaderError
-from vislight.render.snippets import parse_compile_log
+from vislight.rendering.snippets import parse_compile_log
 
 MESA_LOG = """\
 ERROR: In vtkShaderProgram.cxx, line 1282
@@ -40,7 +40,7 @@ def test_parse_other_drivers_and_errors_outside_the_snippet():
 
 @pytest.fixture
 def view():
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.scene_view import SceneView
     from vislight.scene import parse_scene
 
     v = SceneView(parse_scene({
@@ -53,7 +53,7 @@ def view():
 
 @pytest.mark.render
 def test_snippet_compiles_fails_and_keeps_the_last_good(view, capfd):
-    from vislight.render.snippets import SnippetSlot
+    from vislight.rendering.snippets import SnippetSlot
 
     before = view.image()[75, 100].tolist()
     slot = SnippetSlot(view)
@@ -75,7 +75,7 @@ def test_snippet_compiles_fails_and_keeps_the_last_good(view, capfd):
 @pytest.mark.render
 @pytest.mark.parametrize("bad", ["}", "fragOutput0 = ;", "#version 100", "void main() {}"])
 def test_hostile_snippets_are_errors(view, bad, capfd):
-    from vislight.render.snippets import SnippetSlot
+    from vislight.rendering.snippets import SnippetSlot
 
     slot = SnippetSlot(view)
     reference = view.image()
@@ -87,7 +87,7 @@ def test_hostile_snippets_are_errors(view, bad, capfd):
 
 @pytest.mark.render
 def test_snippet_survives_a_rebuild_and_clears(view):
-    from vislight.render.snippets import SnippetSlot
+    from vislight.rendering.snippets import SnippetSlot
 
     plain = view.image()[75, 100].tolist()
     slot = SnippetSlot(view)

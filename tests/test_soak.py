@@ -51,7 +51,7 @@ def _fails_to_load(path: Path) -> bool:
 
 
 #: bad files the GUI's File > Open must refuse: those the loader rejects, and bad meshes
-#: (the scene-level checks of ``vislight.render.preflight`` are not called by the GUI yet)
+#: (the scene-level checks of ``vislight.rendering.preflight`` are not called by the GUI yet)
 BAD_FOR_GUI = [p for p in BAD_SCENES if p.name.startswith("mesh_") or _fails_to_load(p)]
 ACTIONS = int(os.environ.get("VISLIGHT_SOAK_ACTIONS", "2000"))
 WARMUP = min(200, ACTIONS // 4)
@@ -87,7 +87,7 @@ def program_log(monkeypatch):
     """Record every shader program VTK draws with, and its source, for all views."""
     import vtk
 
-    from vislight.render.shader import ShaderBuildCounter
+    from vislight.rendering.shader import ShaderBuildCounter
 
     log = {"programs": set(), "sources": set(), "views": []}
     original = ShaderBuildCounter.watch
@@ -278,7 +278,7 @@ def test_long_session(gui_window, program_log, tmp_path, capsys):
     assert programs == sources > 0, f"{programs} programs for {sources} distinct sources"
     # at most every program (with and without spots; Phong; Gouraud and flat) with each
     # snippet the session applies, per view
-    from vislight.render.shader import PROGRAMS
+    from vislight.rendering.shader import PROGRAMS
 
     bound = len(PROGRAMS) * len(Session.GOOD_SNIPPETS) * views
     assert sources <= bound, f"{sources} shader sources in {views} views: rebuilds?"

@@ -275,7 +275,7 @@ def test_computed_normals_include_their_own_error():
 
 
 def _view(scene):
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.scene_view import SceneView
 
     return SceneView(scene)
 
@@ -445,8 +445,8 @@ def test_far_translation_of_the_whole_scene_keeps_the_image(render):
 def _against_reference(view, scene, mode):
     from vislight.core.metrics import compare
     from vislight.core.reference import render_reference
-    from vislight.render.measure import read_coverage
-    from vislight.render.scene_view import read_pixels
+    from vislight.rendering.measure import read_coverage
+    from vislight.rendering.scene_view import read_pixels
 
     exact = apply_override(scene, "shading.normal_matrix", "inverse-transpose")
     ref = render_reference(exact)

@@ -43,7 +43,7 @@ def make_window(scene_path: str | None = None, size=DEFAULT_SIZE, settings=None)
     from vislight_ui.main_window import QtMainWindow
 
     from vislight.core.resources import DEFAULT_SCENE
-    from vislight.render.preflight import load_checked
+    from vislight.rendering.preflight import load_checked
     from vislight.scene import SceneDocument
 
     path = scene_path or DEFAULT_SCENE
@@ -82,7 +82,7 @@ def startup_inputs(args: argparse.Namespace) -> list[Path]:
     (``--lesson N``, ``vislight lesson N``) the lesson's own file and the files it reads.
     """
     from vislight.core.resources import DEFAULT_SCENE
-    from vislight.render.preflight import scene_inputs
+    from vislight.rendering.preflight import scene_inputs
     from vislight.scene import load_scene
 
     files: list[Path] = []

@@ -115,8 +115,8 @@ def measure_view(view, band: int = 2, max_pixels: int | None = None, correct: bo
 
     from vislight.core.metrics import compare, error_map, pixels_for
     from vislight.core.reference import render_reference
-    from vislight.render.measure import read_coverage
-    from vislight.render.scene_view import read_pixels
+    from vislight.rendering.measure import read_coverage
+    from vislight.rendering.scene_view import read_pixels
 
     scene, size = view_camera_scene(view)
     if correct:

@@ -41,9 +41,9 @@ from vislight_ui.viewport import QtViewport
 from vislight_ui.widgets import QtInputManners, plain_label, plain_message_box
 
 from vislight.core.errors import VislightError
-from vislight.render.arrows import NormalArrows
-from vislight.render.preflight import check_scene as preflight_check
-from vislight.render.preflight import load_checked
+from vislight.rendering.arrows import NormalArrows
+from vislight.rendering.preflight import check_scene as preflight_check
+from vislight.rendering.preflight import load_checked
 from vislight.scene import SceneDocument, autosave
 from vislight.scene.changes import Change, Kind
 

@@ -1,6 +1,6 @@
 """The point probe: click the surface, see n, l, r, v there and each lighting term.
 
-:func:`vislight.render.pick.pick_surface` finds the triangle and the point under the mouse:
+:func:`vislight.rendering.pick.pick_surface` finds the triangle and the point under the mouse:
 the intersection of the pixel's ray with the triangles nearest to the eye, the point the
 view shows (not VTK's cell picker, which can prefer a far triangle where the ray runs
 through a vertex or along an edge). The normal is the one the shader uses there: the
@@ -34,7 +34,7 @@ from vtkmodules.vtkCommonCore import vtkCommand
 from vislight.core.lighting import LightingParams, light_vectors, reflect
 from vislight.core.shading_point import shade_point, shade_triangle
 from vislight.core.transforms import normal_matrix, transform_points, unit
-from vislight.render.pick import pick_surface
+from vislight.rendering.pick import pick_surface
 from vislight.scene.changes import Change
 
 ARROW_COLORS = {"n": (1.0, 1.0, 1.0), "l": (1.0, 0.85, 0.2), "r": (0.3, 0.9, 1.0),

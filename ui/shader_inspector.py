@@ -3,7 +3,7 @@
 The snippet is GLSL appended to our fragment lighting code (``install_replacements(actor,
 extra_fragment=...)``), after ``fragOutput0`` is written, so it can post-process the colour
 (``fragOutput0.rgb = vec3(1.0) - fragOutput0.rgb;``). The compiling is
-:class:`vislight.render.snippets.SnippetSlot`'s: it renders once with VTK's output captured,
+:class:`vislight.rendering.snippets.SnippetSlot`'s: it renders once with VTK's output captured,
 and on a compile error puts the last good snippet back (so the picture stays) and raises a
 ShaderError naming the snippet line, which the inspector shows.
 """
@@ -19,7 +19,7 @@ from vislight_ui.widgets import plain_label
 
 from vislight.core.errors import ShaderError
 from vislight.core.resources import SHADER_DIR
-from vislight.render.snippets import SnippetSlot
+from vislight.rendering.snippets import SnippetSlot
 
 EXAMPLE = ("// e.g. show the lighting as a negative:\n"
            "// fragOutput0.rgb = vec3(1.0) - fragOutput0.rgb;\n")

@@ -21,7 +21,7 @@ from vtkmodules.vtkRenderingCore import vtkTextActor
 from vislight.core.errors import VislightError
 from vislight.lab.autores import auto_resolutions
 from vislight.lab.lod import TRIANGLE_BUDGET, PreviewLOD
-from vislight.render.scene_view import SceneView, read_pixels
+from vislight.rendering.scene_view import SceneView, read_pixels
 from vislight.scene.changes import Change
 
 #: how long after the last edit "auto" resolutions are re-chosen (ms)
@@ -120,7 +120,7 @@ class QtViewport(QtWidgets.QWidget):
         """Show a new version of the scene; ``False`` (and ``error``) if it cannot be drawn.
 
         The document checked the scene before it committed it
-        (:func:`vislight.render.preflight.check_scene`), so this fails only where the world
+        (:func:`vislight.rendering.preflight.check_scene`), so this fails only where the world
         changed since (a mesh file deleted); the view then keeps what it showed.
         """
         old_dir, old_res = self.view.base_dir, dict(self.view.resolutions)

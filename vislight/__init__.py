@@ -19,7 +19,7 @@ Layers, from the bottom:
   camera, the exact reference renderer, metrics);
 * :mod:`vislight.normals`, :mod:`vislight.scene` and :mod:`vislight.mesh`: normals, the
   scene model, users' mesh files;
-* :mod:`vislight.render`: the VTK adapters (our GLSL as shader replacements);
+* :mod:`vislight.rendering`: the VTK adapters (our GLSL as shader replacements);
 * :mod:`vislight.lab`: the bench, the transform lab, the automatic resolution;
 * :mod:`vislight.cli`: the command line;
 * :mod:`vislight.api`: the Python API.
@@ -38,7 +38,6 @@ if _sys.argv[:1] == ["-m"]:
 
     _interrupt.install_for_console()
 
-import types  # noqa: E402
 
 # __version__ comes from the leaf module vislight._version on first use (__getattr__): the
 # vislight command's first module imports nothing before its Ctrl-C handler is in
@@ -60,21 +59,6 @@ API_NAMES = (
 __all__ = ["__version__", *API_NAMES]
 
 
-class CallablePackage(types.ModuleType):
-    """The class of the package :mod:`vislight.render`, which is also ``vl.render``.
-
-    ``vislight.render`` is a subpackage (the VTK adapters), and Python binds a subpackage
-    to its parent's attribute of the same name when it is imported; so the API's
-    ``vl.render(scene)`` is that package, called: it runs :func:`vislight.api.render`.
-    """
-
-    def __call__(self, scene_or_path, size=None):
-        """Render a scene: :func:`vislight.api.render` (offscreen, ``(H, W, 3)`` uint8)."""
-        import importlib
-
-        return importlib.import_module("vislight.api.scenes")._render(scene_or_path, size, depth=1)
-
-
 def __getattr__(name: str):
     if name == "__version__":
         from vislight._version import __version__
@@ -82,9 +66,6 @@ def __getattr__(name: str):
         return __version__
     if name in API_NAMES:
         import importlib
-
-        if name == "render":  # the subpackage, callable (CallablePackage)
-            return importlib.import_module("vislight.render")
 
         value = getattr(importlib.import_module("vislight.api"), name)
         globals()[name] = value

@@ -1,7 +1,7 @@
 """The VTK classes vislight uses, imported module by module.
 
 ``import vtk`` loads every VTK module (about 0.4 s here, a third of the GUI's cold start);
-this module loads only the ones we need. Use it as ``from vislight.render import _vtk as
+this module loads only the ones we need. Use it as ``from vislight.rendering import _vtk as
 vtk`` so the code still reads ``vtk.vtkActor``.
 """
 

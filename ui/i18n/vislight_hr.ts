@@ -229,8 +229,8 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
         <translation>boja prema pogrešci kuta</translation>
     </message>
     <message>
-        <source>(the arrows overlay, vislight/render/arrows.py, is not installed yet: these settings are saved with the scene)</source>
-        <translation>(prikaz strelica, vislight/render/arrows.py, još nije instaliran: ove se postavke spremaju sa scenom)</translation>
+        <source>(the arrows overlay, vislight/rendering/arrows.py, is not installed yet: these settings are saved with the scene)</source>
+        <translation>(prikaz strelica, vislight/rendering/arrows.py, još nije instaliran: ove se postavke spremaju sa scenom)</translation>
     </message>
     <message>
         <source>drawn</source>

@@ -104,7 +104,7 @@ class QtMetricsPanel(QtPanel):
             self.overlay.hide()
 
     def _snippet(self) -> str:
-        from vislight.render.snippets import SnippetSlot
+        from vislight.rendering.snippets import SnippetSlot
 
         slot = next((ov for ov in self.viewport.view.overlays if isinstance(ov, SnippetSlot)),
                     None)

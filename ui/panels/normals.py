@@ -45,7 +45,7 @@ class QtNormalsPanel(QtPanel):
         self.color_by_error.toggled.connect(self._on_color_by_error_change)
         f.addRow(self.color_by_error)
         self.note = QtWidgets.QLabel(
-            "" if available else tr("(the arrows overlay, vislight/render/arrows.py, is not "
+            "" if available else tr("(the arrows overlay, vislight/rendering/arrows.py, is not "
                                     "installed yet: these settings are saved with the scene)"))
         self.note.setWordWrap(True)
         f.addRow(self.note)

@@ -24,7 +24,7 @@ import numpy as np
 
 from vislight import _vtk as vtk
 from vislight.core.errors import VislightError
-from vislight.render.shader import (
+from vislight.rendering.shader import (
     MAX_LIGHTS,
     LightingUniforms,
     install_replacements,

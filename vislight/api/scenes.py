@@ -74,7 +74,7 @@ def _checked(scene_or_path, size=None, depth: int = 0) -> tuple[Scene, str, Path
     public function.
     """
     from vislight.core.regimes import regime_warnings
-    from vislight.render.preflight import check_scene
+    from vislight.rendering.preflight import check_scene
 
     scene, name, base = _scene_and_dir(scene_or_path, size)
     for w in [*check_scene(scene, name, base), *regime_warnings(scene)]:
@@ -112,8 +112,8 @@ def render(scene_or_path, size: tuple[int, int] | None = None) -> np.ndarray:
 def _render(scene_or_path, size, depth: int) -> np.ndarray:
     _offscreen_default()
     from vislight.lab.autores import resolve_scene
-    from vislight.render.readback import read_pixels
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.readback import read_pixels
+    from vislight.rendering.scene_view import SceneView
 
     scene, _name, base = _checked(scene_or_path, size, depth)
     view = SceneView(resolve_scene(scene), base_dir=base)
@@ -189,7 +189,7 @@ def compare(scene_or_path, size: tuple[int, int] | None = None, *, band: int = 2
     _offscreen_default()
     from vislight.core.reference import check_reference_object
     from vislight.lab.autores import auto_choices, resolve_scene
-    from vislight.render.measure import measure
+    from vislight.rendering.measure import measure
 
     if band < 0:
         raise ValueError(f"band: expected 0 or more pixels, got {band}")
@@ -240,7 +240,7 @@ def plot(scene_or_path, *, off_screen: bool | None = None, notebook: bool | None
     import pyvista as pv
 
     from vislight.lab.autores import resolve_scene
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.scene_view import SceneView
 
     scene, _name, base = _checked(scene_or_path, window_size)
     plotter = pv.Plotter(off_screen=off_screen, notebook=notebook,

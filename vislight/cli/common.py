@@ -31,11 +31,11 @@ def add_scene_arguments(p: argparse.ArgumentParser) -> None:
 def scene_from_args(args: argparse.Namespace) -> tuple[Scene, Path]:
     """Load ``args.scene``, apply ``--size`` and ``--set`` (validated like the file), check it.
 
-    Through :func:`vislight.render.preflight.load_checked`, the one load path of every
+    Through :func:`vislight.rendering.preflight.load_checked`, the one load path of every
     command and the GUI. Warnings (an empty file, repaired mesh files) go to stderr; every
     error is a ``VislightError``.
     """
-    from vislight.render.preflight import load_checked
+    from vislight.rendering.preflight import load_checked
 
     path = Path(args.scene)
     scene, warnings = load_checked(path, args.overrides, getattr(args, "size", None))

@@ -7,7 +7,7 @@ import json
 import sys
 
 from vislight.cli.common import add_scene_arguments, atomic_output, scene_from_args
-from vislight.render.preflight import scene_inputs
+from vislight.rendering.preflight import scene_inputs
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -88,7 +88,7 @@ def run(args: argparse.Namespace) -> int:
     from vislight.core.reference import check_reference_object
     from vislight.core.regimes import regime_warnings
     from vislight.lab.autores import auto_choices, resolve_scene
-    from vislight.render.measure import measure
+    from vislight.rendering.measure import measure
 
     for i, obj in enumerate(scene.objects):
         check_reference_object(obj, i, str(path))

@@ -15,7 +15,7 @@ import json
 
 from vislight.cli.common import add_scene_arguments, scene_from_args
 from vislight.core.outputs import save_image
-from vislight.render.preflight import scene_inputs
+from vislight.rendering.preflight import scene_inputs
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -31,7 +31,7 @@ def computed_errors(mesh, surface, feature_angle: float) -> dict:
     """Exact-normal error of normals computed from the faces: ours (area, angle) and VTK's."""
     from vislight.normals.computed import compute_normals
     from vislight.normals.diagnostics import angle_stats, diagnose
-    from vislight.render.vtk_normals import vtk_normals
+    from vislight.rendering.vtk_normals import vtk_normals
 
     out = {}
     for name, m in (("area", compute_normals(mesh, "area", feature_angle)),
@@ -48,7 +48,7 @@ def object_entry(scene, i: int, base_dir, with_computed: bool = True) -> dict:
     from vislight.core.transforms import object_matrix
     from vislight.normals.computed import Surface
     from vislight.normals.diagnostics import object_report
-    from vislight.render.scene_view import fixed_resolution, object_mesh
+    from vislight.rendering.scene_view import fixed_resolution, object_mesh
 
     obj = scene.objects[i]
     res = fixed_resolution(obj) if obj.shape != "mesh" else None
@@ -94,8 +94,8 @@ def run(args: argparse.Namespace) -> int:
               "objects": [object_entry(scene, i, base, not args.no_computed)
                           for i in range(len(scene.objects))]}
     if args.output:
-        from vislight.render.arrows import NormalArrows
-        from vislight.render.scene_view import SceneView, read_pixels
+        from vislight.rendering.arrows import NormalArrows
+        from vislight.rendering.scene_view import SceneView, read_pixels
         from vislight.scene import apply_override
 
         shown = apply_override(scene, "arrows.show", True, file="vislight normals")

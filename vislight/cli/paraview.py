@@ -8,7 +8,7 @@ Writes, beside ``OUT.py``:
   their normals computed as vislight does);
 * ``OUT_objectI_shaders.json``: that object's ``ShaderReplacements`` (our GLSL, with the
   scene's model, material, light, interpolation and normal matrix baked in; see
-  :mod:`vislight.render.paraview_shaders`); the ParaView GUI's Shader Replacements
+  :mod:`vislight.rendering.paraview_shaders`); the ParaView GUI's Shader Replacements
   property can load it too;
 * ``OUT.py``: reads the pieces, applies the replacements (``UseShaderReplacements = 1``),
   sets the camera, renders and saves a screenshot (``OUT.png``, or the path given after
@@ -184,7 +184,7 @@ def script_text(scene, indices: list[int], pieces: list[int] | None = None,
 
 def _planned_outputs(out: Path, meshes: dict[int, int], pieces: int) -> list[Path]:
     """Every file the command writes: the script, and per object its shaders and data."""
-    from vislight.render.paraview_data import split_faces
+    from vislight.rendering.paraview_data import split_faces
 
     data_dir = out.parent / f"{out.stem}_data"
     files = [out]
@@ -210,9 +210,9 @@ def write_paraview(scene, base_dir: Path, out: Path, pieces: int = 2, *, inputs=
     from vislight.core.outputs import OutputPlan
     from vislight.core.transforms import check_renderable, object_matrix
     from vislight.lab.autores import resolve_scene
-    from vislight.render.paraview_data import split_faces, write_pieces
-    from vislight.render.paraview_shaders import paraview_replacements
-    from vislight.render.scene_view import object_mesh
+    from vislight.rendering.paraview_data import split_faces, write_pieces
+    from vislight.rendering.paraview_shaders import paraview_replacements
+    from vislight.rendering.scene_view import object_mesh
 
     scene = resolve_scene(scene)
     out = Path(out)
@@ -260,7 +260,7 @@ def paraview_warnings(scene) -> list[str]:
 def run(args: argparse.Namespace) -> int:
     """Write the ParaView script for a scene."""
     from vislight.core.errors import VislightError
-    from vislight.render.preflight import scene_inputs
+    from vislight.rendering.preflight import scene_inputs
 
     if args.pieces < 1:
         raise VislightError(f"expected at least 1 piece, got {args.pieces}", "--pieces")

@@ -9,7 +9,7 @@ import sys
 
 from vislight.cli.common import add_scene_arguments, scene_from_args
 from vislight.core.outputs import save_image
-from vislight.render.preflight import scene_inputs
+from vislight.rendering.preflight import scene_inputs
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -53,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
     check_memory(scene.window.size, "--size" if args.size else f"{path}: [window].size",
                  multisamples=scene.window.multisamples)
     from vislight.core.regimes import regime_warnings
-    from vislight.render.scene_view import SceneView, read_pixels
+    from vislight.rendering.scene_view import SceneView, read_pixels
 
     for w in regime_warnings(scene):
         print(f"warning: {path}: {w}", file=sys.stderr)

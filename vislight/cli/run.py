@@ -8,7 +8,7 @@ from pathlib import Path
 
 from vislight.core.outputs import save_image
 from vislight.core.resources import DEFAULT_SCENE, SCENES_DIR
-from vislight.render.preflight import scene_inputs
+from vislight.rendering.preflight import scene_inputs
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -24,7 +24,7 @@ def run(args: argparse.Namespace) -> int:
     """Render the default scene (and the other shipped scenes) headless into ``out/``."""
     from vislight.cli.limits import check_memory
     from vislight.core.outputs import OutputPlan, check_output_dir
-    from vislight.render.preflight import load_checked
+    from vislight.rendering.preflight import load_checked
 
     check_output_dir(args.out, "-o")
     if args.scene:
@@ -60,7 +60,7 @@ def run(args: argparse.Namespace) -> int:
 def _render_all(loaded, out: Path, inputs) -> None:
     """Render each loaded ``(path, scene)`` into ``out/<stem>.png``."""
     from vislight.lab.autores import resolve_scene
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.scene_view import SceneView
 
     for path, scene in loaded:
         view = SceneView(resolve_scene(scene), base_dir=path.parent)

@@ -45,7 +45,7 @@ def object_reports(scene, file: str) -> list[dict]:
     """Matrix report and per-mode angle errors for every object of ``scene``."""
     from vislight.core.transforms import NORMAL_MATRIX_MODES, analyze, object_matrix
     from vislight.normals.matrix_error import normal_error
-    from vislight.render.scene_view import fixed_resolution, object_mesh
+    from vislight.rendering.scene_view import fixed_resolution, object_mesh
 
     out = []
     for i, obj in enumerate(scene.objects):
@@ -111,7 +111,7 @@ def run(args: argparse.Namespace) -> int:
         raise VislightError("the sweeps need an analytic shape as the first object, not a mesh",
                             str(path), "[[objects]][0].shape")
     from vislight.core.outputs import OutputPlan
-    from vislight.render.preflight import scene_inputs
+    from vislight.rendering.preflight import scene_inputs
 
     out_dir = Path(args.output)
     # every chart and transforms.json checked before the sweeps: none may be the scene or

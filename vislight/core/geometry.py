@@ -274,7 +274,7 @@ def build(obj, resolution: int | None = None) -> TriMesh:
 
 
 #: the resolutions ``resolution = "auto"`` chooses from (segments around), 3 to 512; the
-#: triangle budget counts an auto object at the last (:mod:`vislight.render.preflight`)
+#: triangle budget counts an auto object at the last (:mod:`vislight.rendering.preflight`)
 RESOLUTION_LADDER = (3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512)
 
 

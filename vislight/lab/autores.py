@@ -125,7 +125,7 @@ class ObjectProbe:
 
     def _ensure_view(self):
         if self._view is None:
-            from vislight.render.scene_view import SceneView
+            from vislight.rendering.scene_view import SceneView
 
             self._view = SceneView(self.scene)
         return self._view
@@ -133,7 +133,7 @@ class ObjectProbe:
     def error(self, resolution: int):
         """The :class:`~vislight.core.metrics.ErrorStats` and triangles at ``resolution``."""
         from vislight.core.metrics import error_stats, pixels_for
-        from vislight.render.readback import read_frame
+        from vislight.rendering.readback import read_frame
         from vislight.scene import apply_override
 
         view = self._ensure_view()

@@ -177,7 +177,7 @@ class _Runner:
     def measure_point(self, view, scene, key_changes, sweep: str, shape: str) -> dict:
         from vislight.core.metrics import compare
         from vislight.core.reference import render_reference
-        from vislight.render.readback import read_frame
+        from vislight.rendering.readback import read_frame
 
         obj = scene.objects[0]
         sh = scene.shading_for(0)
@@ -217,7 +217,7 @@ class _Runner:
             self.progress()
 
     def main_sweep(self, rows: list[dict]) -> None:
-        from vislight.render.scene_view import SceneView
+        from vislight.rendering.scene_view import SceneView
 
         cfg = self.config
         for shape in cfg.shapes:
@@ -237,7 +237,7 @@ class _Runner:
 
     def failure_sweep(self, rows: list[dict]) -> None:
         """The sphere with the Phong model: each interpolation up the ladder until it meets."""
-        from vislight.render.scene_view import SceneView
+        from vislight.rendering.scene_view import SceneView
 
         cfg = self.config
         view = SceneView(shape_scene("sphere", cfg.size))
@@ -261,7 +261,7 @@ class _Runner:
 
     def lights_sweep(self, rows: list[dict]) -> None:
         """The sphere, each interpolation, with 1 .. 8 lights (uniforms only)."""
-        from vislight.render.scene_view import SceneView
+        from vislight.rendering.scene_view import SceneView
 
         cfg = self.config
         if not cfg.light_counts:
@@ -288,7 +288,7 @@ class _Runner:
         point (``sweep = "auto"``, ``auto_met`` says whether it met the tolerance).
         """
         from vislight.lab.autores import choose_resolution
-        from vislight.render.scene_view import SceneView
+        from vislight.rendering.scene_view import SceneView
 
         cfg = self.config
         for shape in cfg.shapes:
@@ -312,7 +312,7 @@ class _Runner:
 
 def run_bench(config: BenchConfig, progress=None) -> BenchResult:
     """Run the sweeps; ``progress()`` is called once per point (skipped ones too)."""
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.scene_view import SceneView
 
     t0 = time.perf_counter()
     probe = SceneView(shape_scene("sphere", config.size))

@@ -50,7 +50,7 @@ def decimate(mesh: TriMesh, triangles: int, feature_angle: float = 30.0) -> TriM
     The normals are computed again on the decimated faces (angle-weighted, split at
     ``feature_angle``), as vislight computes a mesh file's.
     """
-    from vislight.render.scene_view import to_polydata
+    from vislight.rendering.scene_view import to_polydata
 
     n = mesh.n_faces
     if triangles >= n:
@@ -67,7 +67,7 @@ def decimate(mesh: TriMesh, triangles: int, feature_angle: float = 30.0) -> TriM
 
 
 class PreviewLOD:
-    """The previews of one :class:`~vislight.render.scene_view.SceneView`, and the swap.
+    """The previews of one :class:`~vislight.rendering.scene_view.SceneView`, and the swap.
 
     Parameters
     ----------
@@ -92,7 +92,7 @@ class PreviewLOD:
 
     def prepare(self, background: bool = True) -> None:
         """Build the previews: analytic ones now, decimated meshes in a thread."""
-        from vislight.render.scene_view import object_mesh, to_polydata
+        from vislight.rendering.scene_view import object_mesh, to_polydata
 
         view, scene = self.view, self.view.scene
         total = max(1, view.triangles)

@@ -127,8 +127,8 @@ def image_step(step: Step, base: Scene, sweep: str, size: tuple[int, int], view=
     """
     from vislight.core.metrics import compare
     from vislight.core.reference import render_reference
-    from vislight.render.readback import read_frame
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.readback import read_frame
+    from vislight.rendering.scene_view import SceneView
 
     scene = lab_scene(base, sweep_transform(sweep, step.value), size)
     exact = scene if scene.shading.normal_matrix == "inverse-transpose" else parse_scene(

@@ -2,9 +2,9 @@
 
 :func:`uniforms_for` is the one place that turns a scene object into the values our GLSL
 reads (``vislight/shaders/*.glsl``). The VTK views upload its dict through a diffing
-uploader (:class:`vislight.render.shader.UniformUploader`: only the entries that changed go
+uploader (:class:`vislight.rendering.shader.UniformUploader`: only the entries that changed go
 to VTK); the ParaView export bakes the same dict into constants
-(:mod:`vislight.render.paraview_shaders`); the probe and the tests read it. Nothing else
+(:mod:`vislight.rendering.paraview_shaders`); the probe and the tests read it. Nothing else
 keeps a copy of the model, the material or the lights for the shader.
 
 Each value is ``(setter, args)``: the ``vtkUniforms.SetUniform<setter>(name, *args)`` call

@@ -26,8 +26,8 @@ from vislight.core.transforms import check_renderable, object_matrix
 from vislight.mesh.checks import is_closed
 from vislight.mesh.read import file_normals_problem, read_mesh, resolve_path
 from vislight.normals.computed import compute_normals, weld
-from vislight.render.readback import read_pixels
-from vislight.render.shader import (
+from vislight.rendering.readback import read_pixels
+from vislight.rendering.shader import (
     PROGRAMS,
     ShaderBuildCounter,
     UniformUploader,
@@ -167,7 +167,7 @@ class ObjectActor:
     surface: tuple | None = field(default=None, repr=False)
     """(scene, matrix, closed, mode, uniforms): the eye-independent uniforms last computed."""
     pick_cache: tuple | None = field(default=None, repr=False)
-    """(mesh, matrix, world triangles) of the last pick (:mod:`vislight.render.pick`)."""
+    """(mesh, matrix, world triangles) of the last pick (:mod:`vislight.rendering.pick`)."""
 
 
 class SceneView:
@@ -199,7 +199,7 @@ class SceneView:
         self.builds = ShaderBuildCounter()
         self.objects: list[ObjectActor] = []
         self.overlays: list = []  # objects with apply(view, key); e.g. the normals arrows
-        from vislight.render.arrows import NormalArrows  # the scene's [arrows] table
+        from vislight.rendering.arrows import NormalArrows  # the scene's [arrows] table
 
         self.overlays.append(NormalArrows())
         self.frame_ms: list[float] = []

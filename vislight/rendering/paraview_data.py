@@ -2,7 +2,7 @@
 
 The points are written in world coordinates (the object's model matrix applied here, in
 float64, as VTK applies the actor's matrix) and the normals in object space: the shader
-replacements of :mod:`vislight.render.paraview_shaders` take them through the scene's own
+replacements of :mod:`vislight.rendering.paraview_shaders` take them through the scene's own
 normal matrix, as vislight's renderer does. The triangles are split into ``pieces``
 contiguous runs, each with only the points it uses, so that ``mpiexec -n K pvbatch`` reads
 one share per rank (ParaView's parallel reader hands the pieces out) and IceT composites.

@@ -11,7 +11,7 @@ put back, so the view keeps drawing.
 
 Examples
 --------
->>> from vislight.render.scene_view import SceneView
+>>> from vislight.rendering.scene_view import SceneView
 >>> from vislight.scene import Scene
 >>> view = SceneView(Scene.model_validate({"window": {"size": [64, 48]}}))
 >>> slot = SnippetSlot(view)
@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 from vislight import _vtk as vtk
 from vislight.core.errors import ShaderError
-from vislight.render.shader import install_replacements, snippet_of
+from vislight.rendering.shader import install_replacements, snippet_of
 
 #: the comment :func:`install_replacements` puts before the snippet
 MARKER = "// user snippet"

@@ -1,4 +1,4 @@
-"""Normals drawn as arrows: an overlay of a :class:`~vislight.render.scene_view.SceneView`.
+"""Normals drawn as arrows: an overlay of a :class:`~vislight.rendering.scene_view.SceneView`.
 
 The scene's ``[arrows]`` table drives it: ``show``; ``which`` normal matrix
 (``"inverse-transpose"``, ``"model"`` or ``"both"`` in two colours, so the naive ones are

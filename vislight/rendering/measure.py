@@ -9,7 +9,7 @@ import numpy as np
 
 from vislight.core.metrics import TERMS, Comparison, compare, compare_lights
 from vislight.core.reference import ReferenceImage, render_reference
-from vislight.render.readback import (
+from vislight.rendering.readback import (
     read_coverage,  # noqa: F401  (imported from here too)
     read_frame,
     read_pixels,
@@ -115,7 +115,7 @@ def measure(scene, base_dir: Path | None = None, view=None, terms: bool = True,
     silhouettes : {"counted", "banded"}
         Whether coverage errors count (:func:`vislight.core.metrics.compare`).
     """
-    from vislight.render.scene_view import SceneView
+    from vislight.rendering.scene_view import SceneView
 
     reference = render_reference(scene, file=file)
     own = view is None

@@ -1,4 +1,4 @@
-"""Which surface point a pixel of a :class:`~vislight.render.scene_view.SceneView` shows.
+"""Which surface point a pixel of a :class:`~vislight.rendering.scene_view.SceneView` shows.
 
 The pixel's ray runs from the near clipping plane to the far one (as ``vtkPicker``'s);
 each visible object's triangles, taken to world space by the actor's matrix, are

@@ -3,7 +3,7 @@
 ParaView (5.11) takes shader replacements on a representation as JSON (its
 ``ShaderReplacements`` property, read only with ``UseShaderReplacements = 1``) but has no
 way to set custom uniforms. So the replacements are assembled exactly as
-:mod:`vislight.render.shader` assembles them for VTK (:data:`PROGRAMS`,
+:mod:`vislight.rendering.shader` assembles them for VTK (:data:`PROGRAMS`,
 :func:`stage_code`: the same ``vislight/shaders/*.glsl`` files, no second copy of the
 equations), with a generated prelude that turns each uniform into a constant:
 
@@ -29,7 +29,7 @@ from __future__ import annotations
 import numpy as np
 
 from vislight import _vtk as vtk
-from vislight.render.shader import LIGHT_IMPL, PROGRAMS, has_spots, program_for, stage_code
+from vislight.rendering.shader import LIGHT_IMPL, PROGRAMS, has_spots, program_for, stage_code
 from vislight.scene.uniforms import PER_EYE as EYE_RELATIVE
 from vislight.scene.uniforms import program_name, uniforms_for
 

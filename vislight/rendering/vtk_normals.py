@@ -2,7 +2,7 @@
 
 The numpy modules compute normals themselves (:func:`vislight.normals.computed.compute_normals`);
 this adapter asks VTK for its own, so the diagnostics can put the two side by side. VTK
-code lives here, under ``vislight.render``, never in the numpy modules.
+code lives here, under ``vislight.rendering``, never in the numpy modules.
 """
 
 from __future__ import annotations

@@ -30,7 +30,7 @@ import pyvista as pv
 from vislight import _vtk as vtk
 from vislight.core.errors import VislightError
 from vislight.core.transforms import object_matrix
-from vislight.render.scene_view import (
+from vislight.rendering.scene_view import (
     fixed_resolution,
     mesh_actor,
     object_mesh,
