@@ -45,7 +45,13 @@ def test_open_save_round_trip_and_a_bad_file_keeps_the_scene(gui_window, tmp_pat
     assert win.open_file(out)
     assert scene_to_dict(win.doc.scene) == scene_to_dict(saved)
     assert win.recent_files()[0] == str(out.resolve())
-    assert not win.doc.can_undo  # a new file starts a new history
+    # opening is one undo step: Undo brings back the discarded edit, unsaved, with its file
+    assert win.doc.can_undo
+    win.undo_action.trigger()
+    assert win.doc.get("objects.0.radius") == 0.2 and win.doc.dirty
+    assert win.windowTitle().startswith(f"{out.name} *")
+    win.redo_action.trigger()
+    assert scene_to_dict(win.doc.scene) == scene_to_dict(saved) and not win.doc.dirty
     png = tmp_path / "view.png"
     win.export_view(png)
     from PIL import Image
@@ -406,7 +412,7 @@ def test_the_layout_is_remembered(gui_window, tmp_path):
     settings = QtCore.QSettings(str(tmp_path / "settings.ini"), QtCore.QSettings.Format.IniFormat)
     assert settings.value("state") is not None
     again = gui_window()
-    assert again._default_sizes is None  # the saved layout was used, not the default one
+    assert again.layout_._pending is None  # the saved layout was used, not the default one
     assert again.docks["Normals"].isHidden()
 
 

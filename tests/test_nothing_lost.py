@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from vislight.core.errors import SceneError
-from vislight.scene import SceneDocument, autosave, load_scene, parse_scene, save_scene
+from vislight.scene import Scene, SceneDocument, autosave, load_scene, parse_scene, save_scene
 from vislight.scene import load as load_module
 
 
@@ -186,10 +186,27 @@ def test_a_broken_recovery_is_moved_aside_not_deleted(recovery, scene):
     assert len(autosave.pending()) == 1
 
 
-def test_recovery_dir_defaults_to_the_user_cache(monkeypatch, tmp_path):
+def test_recovery_dir_is_the_user_state_folder_not_the_cache(monkeypatch, tmp_path):
+    """Cache cleaners purge ~/.cache; a recovery is the user's work: the state folder."""
     monkeypatch.delenv(autosave.ENV, raising=False)
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    monkeypatch.setenv("XDG_STATE_HOME", str(tmp_path / "state"))
     if sys.platform.startswith("linux"):
-        assert autosave.recovery_dir() == tmp_path / "cache" / "vislight" / "recovery"
+        assert autosave.recovery_dir() == tmp_path / "state" / "vislight" / "recovery"
+    assert "cache" not in autosave.recovery_dir().parts
     monkeypatch.setenv(autosave.ENV, str(tmp_path / "x"))
     assert autosave.recovery_dir() == Path(tmp_path / "x")
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="XDG folders")
+def test_recoveries_an_older_version_kept_in_the_cache_are_moved_over(monkeypatch, tmp_path):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    monkeypatch.setenv("XDG_STATE_HOME", str(tmp_path / "state"))
+    old = tmp_path / "cache" / "vislight" / "recovery"
+    monkeypatch.setenv(autosave.ENV, str(old))  # written where 0.x wrote it
+    autosave.keep(Scene(), tmp_path / "work.toml")
+    monkeypatch.delenv(autosave.ENV)
+    kept = autosave.pending()
+    assert [r.source for r in kept] == [tmp_path / "work.toml"]
+    assert kept[0].path.parent == tmp_path / "state" / "vislight" / "recovery"
+    assert not list(old.glob("*.toml"))  # moved, not copied: offered once

@@ -20,10 +20,12 @@ from pathlib import Path
 
 from PySide6 import QtCore, QtGui, QtWidgets
 from PySide6.QtCore import QT_TR_NOOP
+from vislight_ui.dock_layout import DockLayout
 from vislight_ui.light_handles import LightHandles
 from vislight_ui.lobe import QtLobePlot
+from vislight_ui.menus import build_menus, shortcuts_text
 from vislight_ui.message_log import QtMessageLog, button_text
-from vislight_ui.model_notes import EQUATION, object_name
+from vislight_ui.model_notes import object_name
 from vislight_ui.panels.base import QtSelection
 from vislight_ui.panels.light import QtLightPanel
 from vislight_ui.panels.material import QtMaterialPanel
@@ -34,7 +36,7 @@ from vislight_ui.panels.shading import QtShadingPanel
 from vislight_ui.panels.transform import QtTransformPanel
 from vislight_ui.probe import QtProbePanel
 from vislight_ui.shader_inspector import QtShaderInspector
-from vislight_ui.split_view import SPLIT_MODES, QtSplitView
+from vislight_ui.split_view import QtSplitView
 from vislight_ui.translation import tr
 from vislight_ui.view_marks import ViewMarks
 from vislight_ui.viewport import QtViewport
@@ -43,21 +45,13 @@ from vislight_ui.widgets import QtInputManners, plain_label, plain_message_box
 from vislight.core.errors import VislightError
 from vislight.rendering.arrows import NormalArrows
 from vislight.rendering.preflight import check_scene as preflight_check
-from vislight.rendering.preflight import load_checked
-from vislight.scene import SceneDocument, autosave
+from vislight.scene import SceneDocument
 from vislight.scene.changes import Change, Kind
+from vislight.session import FileSession, Question, RecentFiles
+from vislight.session.files import describe_error
 
 SCENE_FILTER = "Scenes (*.toml);;All files (*)"
 PNG_FILTER = "PNG images (*.png)"
-MAX_RECENT = 8
-#: the docks' names (keys of ``QtMainWindow.docks``), shown through tr()
-DOCK_NAMES = (QT_TR_NOOP("Scene"), QT_TR_NOOP("Shading"), QT_TR_NOOP("Material"),
-              QT_TR_NOOP("Light"), QT_TR_NOOP("Transform"), QT_TR_NOOP("Normals"),
-              QT_TR_NOOP("Metrics"), QT_TR_NOOP("Specular lobe"), QT_TR_NOOP("Probe"),
-              QT_TR_NOOP("Shader"))
-#: the left column's width at a first start (the Light panel's rows need about 352 px)
-LEFT_WIDTH = 360
-
 #: the questions and answers of the "unsaved changes" dialogs (one place, for tr())
 #: the dialogs' texts, marked for lupdate here and translated where they are shown
 ASK = {
@@ -120,7 +114,13 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.ask_on_close = True  # False: close keeps unsaved work as a recovery, silently
         #: ``ask_unsaved(text) -> "save" | "discard" | "cancel"`` (a dialog by default)
         self.ask_unsaved = self._ask_unsaved_dialog
-        self._kept_sources: set = set()  # recovery slots this window wrote
+        #: open / new / save / recovery: the rules, without Qt (the dialogs are callbacks)
+        self.files = FileSession(
+            doc, ask=self._ask, save_as=self._ask_save_path,
+            extra_inputs=lambda: [f for f in [getattr(getattr(self, "lessons", None),
+                                                      "lesson_file", None)] if f is not None],
+            recent=RecentFiles(lambda: self.settings.value("recent", []),
+                               lambda v: self.settings.setValue("recent", v)))
         # validate, commit, then draw: an edit is checked as a pure function of the new
         # scene (the transforms, the sizes, the mesh files, the budget: what the command
         # line checks before it draws), so no edit is committed and then taken back, and no
@@ -132,22 +132,22 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.light_handles = LightHandles(self.viewport, doc, self.show_error)
 
         self.panels = []
-        self.docks: dict[str, QtWidgets.QDockWidget] = {}
-        self.headers: dict[str, QtWidgets.QLabel] = {}
-        self._compact = False
+        self.layout_ = DockLayout(self, self.settings)  # the docks' places: dock_layout.py
+        self.docks = self.layout_.docks
+        self.headers = self.layout_.headers
         # the views follow the document before the panels do (a panel may show what the
         # view chose, e.g. an "auto" resolution)
         self.doc.changed.connect(self._on_doc_change)
         self._build_panels()
         self._build_log()
+        self.layout_.arrange()
         self._build_menus()
         self._build_status()
         self.viewport.rendered.connect(self._on_frame)
         self._hook_slider_drags()
         self.selection.changed.connect(self._on_selection_change)
         self._update_dock_titles()
-        self._default_state = self.saveState()  # View > Reset layout
-        self._restore_layout()
+        self.layout_.restore()  # the user's own layout, when one is remembered
         self._update_title()
         self._keep_timer = QtCore.QTimer(self)  # a crash loses at most a minute of edits
         self._keep_timer.setInterval(60_000)
@@ -157,45 +157,11 @@ class QtMainWindow(QtWidgets.QMainWindow):
         QtWidgets.QApplication.instance().installEventFilter(self._manners)
 
     # -- building -----------------------------------------------------------------------
-    def _dock(self, name: str, widget: QtWidgets.QWidget, area,
-              scroll: bool = True) -> QtWidgets.QDockWidget:
-        """A dock holding ``widget`` under a header line (which object it edits).
-
-        The panel sits in a scroll area; ``scroll=False``: the widget scrolls its own parts,
-        and its buttons stay in sight.
-        """
-        dock = QtWidgets.QDockWidget(tr(name), self)  # the name: one of DOCK_NAMES
-        dock.setObjectName(f"dock-{name.lower().replace(' ', '-')}")
-        body = QtWidgets.QWidget()
-        lay = QtWidgets.QVBoxLayout(body)
-        lay.setContentsMargins(0, 0, 0, 0)
-        lay.setSpacing(0)
-        header = plain_label("")
-        header.setObjectName("panel-header")
-        header.setStyleSheet("QLabel { font-weight: bold; padding: 2px 6px; }")
-        header.hide()
-        lay.addWidget(header)
-        if scroll:
-            area_ = QtWidgets.QScrollArea()
-            area_.setWidgetResizable(True)
-            area_.setFrameShape(QtWidgets.QFrame.Shape.NoFrame)
-            area_.setWidget(widget)
-            lay.addWidget(area_, 1)
-        else:
-            lay.addWidget(widget, 1)
-        dock.setWidget(body)
-        self.addDockWidget(area, dock)
-        self.docks[name] = dock
-        self.headers[name] = header
-        return dock
-
     def scroll_area(self, name: str) -> QtWidgets.QScrollArea | None:
         """The scroll area around a dock's panel (None for a dock without one)."""
-        return self.docks[name].widget().findChild(QtWidgets.QScrollArea)
+        return self.layout_.scroll_area(name)
 
     def _build_panels(self) -> None:
-        left = QtCore.Qt.DockWidgetArea.LeftDockWidgetArea
-        right = QtCore.Qt.DockWidgetArea.RightDockWidgetArea
         vp = self.viewport
         self.scene_panel = QtScenePanel(
             self.doc, self.selection, lambda i: _object_attr(vp, i, "resolution"))
@@ -218,150 +184,41 @@ class QtMainWindow(QtWidgets.QMainWindow):
                   self.probe, self.inspector):
             p.error.connect(self.show_error)
             self.panels.append(p)
-        # the left column: what the scene is and how it is lit, one panel at a time (each
-        # gets the column's whole height: nothing cut off at 1024x700); the right column:
-        # the transform and the measures above, the lobe below; the probe's table and the
-        # shader editor in a short strip under the view
-        d_scene = self._dock("Scene", self.scene_panel, left)
-        d_shading = self._dock("Shading", self.shading_panel, left)
-        d_material = self._dock("Material", self.material_panel, left)
-        d_light = self._dock("Light", self.light_panel, left)
-        d_transform = self._dock("Transform", self.transform_panel, right)
-        d_normals = self._dock("Normals", self.normals_panel, right)
-        d_metrics = self._dock("Metrics", self.metrics_panel, right)
-        d_lobe = self._dock("Specular lobe", self.lobe, right)
-        bottom = QtCore.Qt.DockWidgetArea.BottomDockWidgetArea
-        corner = QtCore.Qt.Corner
-        self.setCorner(corner.BottomLeftCorner, left)  # the strip is under the view only
-        self.setCorner(corner.BottomRightCorner, right)
-        d_probe = self._dock("Probe", self.probe, bottom)
-        d_shader = self._dock("Shader", self.inspector, bottom, scroll=False)
-        for a, b in ((d_scene, d_shading), (d_shading, d_material), (d_material, d_light),
-                     (d_transform, d_normals), (d_normals, d_metrics), (d_probe, d_shader)):
-            self.tabifyDockWidget(a, b)
-        for d in (d_scene, d_transform, d_lobe, d_shader):
-            d.raise_()
-        self._default_sizes = ([d_transform, d_lobe, d_shader], [480, 230, 270],
-                               [d_scene, d_transform], [LEFT_WIDTH, 330])
-        self._layout_sizes = self._default_sizes
+        lay = self.layout_
+        for name, panel in (("Scene", self.scene_panel), ("Shading", self.shading_panel),
+                            ("Material", self.material_panel), ("Light", self.light_panel),
+                            ("Transform", self.transform_panel), ("Normals", self.normals_panel),
+                            ("Metrics", self.metrics_panel), ("Specular lobe", self.lobe),
+                            ("Probe", self.probe)):
+            lay.add(name, panel)
+        lay.add("Shader", self.inspector, scroll=False)
         self.shading_panel.scope.currentTextChanged.connect(
             lambda _t: self._update_dock_titles())
 
     def fit_docks_to_height(self) -> None:
-        """In a short window (under 820 px): the right column one tab group, the probe left.
-
-        The Transform panel and the lobe do not both fit the right column's height; the
-        strip under the view is too short for the probe's point and terms (about 20 lines
-        in a column 360 px wide).
-        """
-        if self.height() >= 820 or self._compact:
-            return
-        self._compact = True
-        d = self.docks
-        right = QtCore.Qt.DockWidgetArea.RightDockWidgetArea
-        left = QtCore.Qt.DockWidgetArea.LeftDockWidgetArea
-        for name, area, beside in (("Specular lobe", right, "Metrics"), ("Probe", left, "Light")):
-            hidden = d[name].isHidden()  # closed by the user (or a test): stays closed
-            self.removeDockWidget(d[name])
-            self.addDockWidget(area, d[name])
-            self.tabifyDockWidget(d[beside], d[name])
-            d[name].setHidden(hidden)
-        d["Transform"].raise_()
-        d["Scene"].raise_()
-        d["Shader"].raise_()
-        d["Specular lobe"].setWindowTitle(tr("Lobe"))  # four tab names in a narrow column
-        self._default_sizes = ([d["Shader"]], [190], [d["Scene"], d["Transform"]],
-                               [LEFT_WIDTH, 305])
+        """In a short window: every panel keeps a column's whole height (see dock_layout)."""
+        self.layout_.fit_to_height()
 
     def hide_stray_tab_bars(self) -> None:
-        """Hide dock tab bars Qt left over from layout passes (drawn over the status bar).
-
-        Qt 6 can keep an unused QTabBar of a tabified dock group visible at a stale place;
-        a used tab bar sits right under one of its group's docks.
-        """
-        docks = [d for d in self.docks.values() if d.isVisible() and not d.isFloating()]
-        for tb in self.findChildren(QtWidgets.QTabBar, options=QtCore.Qt.FindChildOption.
-                                    FindDirectChildrenOnly):
-            r = tb.geometry()
-            names = {tb.tabText(i) for i in range(tb.count())}
-            used = any(d.windowTitle() in names and abs(d.geometry().bottom() + 1 - r.top()) <= 3
-                       and d.geometry().left() <= r.center().x() <= d.geometry().right()
-                       for d in docks)
-            tb.setVisible(used)
+        """Hide dock tab bars Qt left over from layout passes (see dock_layout)."""
+        self.layout_.hide_stray_tab_bars()
 
     def showEvent(self, event) -> None:  # noqa: N802 - Qt's name
-        """Tidy Qt's dock tab bars once the layout has settled."""
+        """Size a first start's columns and tidy Qt's dock tab bars once shown."""
         super().showEvent(event)
-        if self._default_sizes is not None:  # a first start: no remembered layout
-            self.fit_docks_to_height()
-            v, vs, h, hs = self._default_sizes
-            self.resizeDocks(v, vs, QtCore.Qt.Orientation.Vertical)
-            self.resizeDocks(h, hs, QtCore.Qt.Orientation.Horizontal)
-            self._default_sizes = None
-        QtCore.QTimer.singleShot(0, self.hide_stray_tab_bars)
-
-    def _action(self, menu, text: str, slot, shortcut=None, checkable=False) -> QtGui.QAction:
-        act = QtGui.QAction(text, self)
-        if shortcut is not None:
-            act.setShortcut(QtGui.QKeySequence(shortcut))
-        act.setCheckable(checkable)
-        act.triggered.connect(slot)
-        menu.addAction(act)
-        return act
+        self.layout_.on_show()
 
     def _build_menus(self) -> None:
-        bar = self.menuBar()
-        keys = QtGui.QKeySequence.StandardKey
-        m = bar.addMenu(tr("&File"))
-        self._action(m, tr("&New"), self._on_new_click, keys.New)
-        self._action(m, tr("&Open..."), self._on_open_click, keys.Open)
-        self.recent_menu = m.addMenu(tr("Open &recent"))
-        self._action(m, tr("&Save"), self._on_save_click, keys.Save)
-        self._action(m, tr("Save &as..."), self._on_save_as_click, keys.SaveAs)
-        m.addSeparator()
-        self._action(m, tr("Export &view as PNG..."), self._on_export_view_click, "Ctrl+E")
-        self._action(m, tr("Export &window as PNG..."), self._on_export_window_click, "Ctrl+Shift+E")
-        self._action(m, tr("Export the specular lobe &chart..."), self._on_export_chart_click)
-        m.addSeparator()
-        self._action(m, tr("&Quit"), self.close, keys.Quit)
-        e = bar.addMenu(tr("&Edit"))
-        self.undo_action = self._action(e, tr("&Undo"), self._on_undo_click, keys.Undo)
-        self.redo_action = self._action(e, tr("&Redo"), self._on_redo_click, keys.Redo)
-        v = bar.addMenu(tr("&View"))
-        self._action(v, tr("&Reset camera"), self._on_reset_camera_click, "R")
-        self.probe_action = self._action(v, tr("&Probe a point (click the surface)"),
-                                         self._on_probe_toggle, "P", checkable=True)
-        sm = v.addMenu(tr("&Split view"))
-        group = QtGui.QActionGroup(self)
-        self.split_actions = {}
-        for i, mode in enumerate([QT_TR_NOOP("single"), *SPLIT_MODES]):
-            act = self._action(sm, tr(mode), lambda _c=False, md=mode: self.set_split_mode(md),
-                               f"Ctrl+{i + 1}", checkable=True)
-            group.addAction(act)
-            self.split_actions[mode] = act
-        self.split_actions["single"].setChecked(True)
-        self.labels_action = self._action(v, tr("Object &labels in the view"),
-                                          self.marks_labels, "L", checkable=True)
-        self._action(v, tr("Reset &layout"), self.reset_layout)
-        v.addSeparator()
-        for dock in self.docks.values():
-            v.addAction(dock.toggleViewAction())
-        h = bar.addMenu(tr("&Help"))
-        self._action(h, tr("&Lessons"), lambda: self.show_lessons(), "F1")
-        self._action(h, tr("&Keyboard shortcuts"), self._on_shortcuts_click, "Ctrl+F1")
-        self._action(h, tr("&Documentation"), self._on_docs_click)
-        self._action(h, tr("&About vislight"), self._on_about_click)
+        build_menus(self)  # menus.py; the slots are the window's
         self._update_recent_menu()
+
+    def shortcuts_text(self) -> str:
+        """Every menu action with a shortcut, one per line (Help > Keyboard shortcuts)."""
+        return shortcuts_text(self)
 
     def _build_log(self) -> None:
         self.message_log = QtMessageLog()
-        dock = QtWidgets.QDockWidget(tr("Messages"), self)
-        dock.setObjectName("dock-messages")
-        dock.setWidget(self.message_log)
-        self.addDockWidget(QtCore.Qt.DockWidgetArea.BottomDockWidgetArea, dock)
-        self.docks["Messages"] = dock
-        self.tabifyDockWidget(self.docks["Shader"], dock)
-        dock.hide()
+        self.layout_.add("Messages", self.message_log, header=False)
 
     def _build_status(self) -> None:
         self.frame_label = plain_label("")
@@ -429,18 +286,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
     def reset_layout(self) -> None:
         """View > Reset layout: every dock back where a first start puts it."""
-        for dock in self.docks.values():
-            dock.setFloating(False)
-        self.restoreState(self._default_state)
-        self.docks["Messages"].hide()
-        self._compact = False
-        self._default_sizes = self._layout_sizes
-        self.fit_docks_to_height()
-        v, vs, h, hs = self._default_sizes
-        self._default_sizes = None
-        self.resizeDocks(v, vs, QtCore.Qt.Orientation.Vertical)
-        self.resizeDocks(h, hs, QtCore.Qt.Orientation.Horizontal)
-        QtCore.QTimer.singleShot(0, self.hide_stray_tab_bars)
+        self.layout_.reset()
 
     def _hook_slider_drags(self) -> None:
         """Any panel slider drag draws the coarser level of detail (see QtViewport.begin_drag)."""
@@ -494,86 +340,74 @@ class QtMainWindow(QtWidgets.QMainWindow):
         answer = box.exec()
         return {b.Save: "save", b.Discard: "discard"}.get(b(answer), "cancel")
 
-    def _scene_name(self) -> str:
-        return str(self.doc.path) if self.doc.path else tr(ASK["untitled"])
+    def _ask(self, question: Question) -> str:
+        """The session's unsaved-work question, as the window's dialog (``ask_unsaved``)."""
+        name = str(question.source) if question.source else tr(ASK["untitled"])
+        text = tr(ASK["unsaved"]).format(name=name, action=question.action)
+        return self.ask_unsaved(text + ("\n" + tr(ASK["kept"]) if question.keep else ""))
 
-    def maybe_save(self, action: str, *, keep: bool = False) -> bool:
+    def _ask_save_path(self) -> str | None:
+        name = self.doc.path.name if self.doc.path else "scene.toml"
+        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, tr("Save the scene"),
+                                                        self.dialog_dir(name), SCENE_FILTER)
+        return path or None
+
+    def maybe_save(self, action: str, *, keep: bool = False, leaving: bool = False) -> bool:
         """Before ``action`` replaces unsaved edits: ask Save / Discard / Cancel.
 
-        ``keep=True``: the action is one undo step (a lesson's scene), and Discard keeps a
-        recovery copy of the edits (:meth:`keep_replaced`); the question says so.
-        Returns True when the action may go on (saved, discarded, or nothing unsaved).
+        See :meth:`vislight.session.FileSession.maybe_save`; a save or a recovery copy that
+        fails is shown, and the action does not go on. Returns True when it may.
         """
-        if not self.doc.dirty:
-            return True
-        text = tr(ASK["unsaved"]).format(name=self._scene_name(), action=action)
-        answer = self.ask_unsaved(text + ("\n" + tr(ASK["kept"]) if keep else ""))
-        if answer == "save":
-            return self.save_file()
-        if answer == "discard":
-            if keep:
-                self.keep_replaced()
-                return True
-            self._forget_recoveries()
-            self.doc.mark_clean()  # nothing is kept of it on the way out
-            return True
-        return False
+        try:
+            return self.files.maybe_save(action, keep=keep, leaving=leaving)
+        except (OSError, VislightError) as exc:
+            what = tr("cannot keep a recovery copy: {0}") if keep else tr("cannot save {0}: {1}")
+            self.show_error(what.format(describe_error(exc)) if keep else
+                            what.format(self.doc.path or "", describe_error(exc)))
+            return False
 
     def open_file(self, path: str | Path, *, ask: bool = True) -> bool:
-        """Open a scene file; on any error the current scene stays and the error is shown.
+        """Open a scene file (one undo step); on any error the current scene stays, shown.
 
         Unsaved edits are not replaced without asking (``ask=False``: the caller asked).
         """
         try:
-            scene, warnings = load_checked(path)  # what the CLI accepts, and no more
-        except (VislightError, OSError) as exc:  # a broken file: nothing to ask about
-            self.show_error(exc.one_line() if isinstance(exc, VislightError) else str(exc))
+            opened = self.files.open(path, ask=ask, action=tr(ASK["open"]).format(path=path))
+        except (VislightError, OSError) as exc:  # a broken file: nothing asked or replaced
+            self.show_error(describe_error(exc))
             return False
-        if ask and not self.maybe_save(tr(ASK["open"]).format(path=path)):
+        if opened is None:
             return False
-        try:
-            # the document asks the view first: a file it cannot draw (a missing mesh
-            # file...) is refused and the current scene stays
-            self.doc.replace(scene, path)
-        except (VislightError, OSError) as exc:
-            self.show_error(exc.one_line() if isinstance(exc, VislightError) else str(exc))
-            return False
-        self._add_recent(path)
-        for w in warnings:
+        self._update_recent_menu()
+        for w in opened.warnings:
             self.message_log.add("warning", f"{path}: {w}")
-        note = f" ({'; '.join(warnings)})" if warnings else ""
+        note = f" ({'; '.join(opened.warnings)})" if opened.warnings else ""
         self.statusBar().showMessage(tr("opened {0}{1}").format(path, note), 8000)
         return True
 
     def new_scene(self, *, ask: bool = True) -> bool:
-        """Start an untitled default scene (asks first about unsaved edits)."""
-        from vislight.core.resources import DEFAULT_SCENE
-        from vislight.scene import load_scene
-
-        if ask and not self.maybe_save(tr(ASK["new"])):
-            return False
+        """Start an untitled default scene, one undo step (asks first about unsaved edits)."""
         try:
-            self.doc.replace(load_scene(DEFAULT_SCENE), untitled=True)
-        except VislightError as exc:
-            self.show_error(exc.one_line())
+            done = self.files.new(ask=ask, action=tr(ASK["new"]))
+        except (VislightError, OSError) as exc:
+            self.show_error(describe_error(exc))
             return False
         self._update_title()
-        return True
+        return done
 
     def save_file(self, path: str | Path | None = None) -> bool:
-        """Save the scene to ``path`` or its own file.
+        """Save the scene to ``path`` or its own file (Save As when it has none).
 
         Its camera is the document's: where the user left the view.
         """
-        target = path or self.doc.path
-        if target is None:
-            return self._on_save_as_click()
         try:
-            saved = self.doc.save(target, inputs=self.input_files(own_file=False))
+            saved = self.files.save(path)
         except (OSError, VislightError) as exc:
-            self.show_error(tr("cannot save {0}: {1}").format(target, exc))
+            self.show_error(tr("cannot save {0}: {1}").format(path or self.doc.path or "", exc))
             return False
-        self._add_recent(saved)
+        if saved is None:  # Save As cancelled
+            return False
+        self._update_recent_menu()
         self._update_title()
         self.statusBar().showMessage(tr("saved {0}").format(saved), 5000)
         return True
@@ -597,17 +431,12 @@ class QtMainWindow(QtWidgets.QMainWindow):
         return [self.viewport, *(self.split.panes if self.split is not None else [])]
 
     def _add_recent(self, path) -> None:
-        path = str(Path(path).resolve())
-        recent = [p for p in self.recent_files() if p != path]
-        self.settings.setValue("recent", [path, *recent][:MAX_RECENT])
+        self.files.recent.add(path)
         self._update_recent_menu()
 
     def recent_files(self) -> list[str]:
         """Recently opened or saved scenes, newest first."""
-        value = self.settings.value("recent", [])
-        if isinstance(value, str):
-            value = [value]
-        return [str(v) for v in (value or [])]
+        return self.files.recent.files()
 
     def _update_recent_menu(self) -> None:
         self.recent_menu.clear()
@@ -636,35 +465,15 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.save_file()
 
     def _on_save_as_click(self) -> bool:
-        name = self.doc.path.name if self.doc.path else "scene.toml"
-        path, _ = QtWidgets.QFileDialog.getSaveFileName(self, tr("Save the scene"),
-                                                        self.dialog_dir(name), SCENE_FILTER)
+        path = self._ask_save_path()
         return bool(path) and self.save_file(path)
 
-    def _on_doc_saved(self, path) -> None:
+    def _on_doc_saved(self, _path) -> None:
         self._home_camera = self.doc.get("camera")  # the file's camera now
-        # the work is in a file now: no recovery of it (under any name) is offered again
-        self._forget_recoveries()
-        autosave.discard(path)
-
-    def _forget_recoveries(self) -> None:
-        for source in self._kept_sources:
-            autosave.discard(source)
-        self._kept_sources.clear()
 
     def input_files(self, *, own_file: bool = True) -> list[Path]:
-        """The files the current document reads: nothing the window writes may be one.
-
-        Its scene file (with ``own_file``; Save writes it, of course), each mesh file of the
-        scene, and the file of the lesson whose scene it holds.
-        """
-        from vislight.mesh.read import resolve_path
-
-        files = [self.doc.path] if own_file and self.doc.path is not None else []
-        files += [resolve_path(o.path, self.doc.base_dir) for o in self.doc.scene.objects
-                  if getattr(o, "shape", None) == "mesh" and getattr(o, "path", None)]
-        lesson = getattr(getattr(self, "lessons", None), "lesson_file", None)
-        return files + ([lesson] if lesson is not None else [])
+        """The files the current document reads: nothing the window writes may be one."""
+        return self.files.input_files(own_file=own_file)
 
     def export_view(self, path: str | Path) -> None:
         """Save the 3D view (the split panes side by side in split mode) as a PNG."""
@@ -790,77 +599,24 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
         return attach(self).show_lesson(number)
 
-    def _on_about_click(self) -> None:
-        from vislight import __version__
-
-        QtWidgets.QMessageBox.about(
-            self, tr("About vislight"),
-            f"vislight {__version__}: a lab for the Phong illumination model.\n\n"
-            f"{EQUATION}\n\n"
-            "Our GLSL lighting in VTK, exact reference renders, normals and transforms.")
-
-    def shortcuts_text(self) -> str:
-        """Every menu action with a shortcut, one per line."""
-        rows = []
-        for menu in self.menuBar().findChildren(QtWidgets.QMenu):
-            for act in menu.actions():
-                key = act.shortcut().toString(QtGui.QKeySequence.SequenceFormat.NativeText)
-                if key and not act.isSeparator():
-                    rows.append(f"{key:>16}   {act.text().replace('&', '')}")
-        mouse = ["", "In the view:", "  left drag   rotate", "  wheel       zoom",
-                 "  shift drag  pan", "  drag the yellow ball   move the light",
-                 "  click (probe mode, P)   the equation's terms at that point"]
-        return "\n".join([*dict.fromkeys(rows), *mouse])
-
-    def _on_shortcuts_click(self) -> None:
-        box = QtWidgets.QMessageBox(self)
-        box.setWindowTitle(tr("Keyboard shortcuts"))
-        box.setText("<pre>" + self.shortcuts_text() + "</pre>")
-        box.exec()
-
-    def _on_docs_click(self) -> None:
-        from vislight.core.resources import SCENES_DIR
-
-        docs = Path(SCENES_DIR).resolve().parents[1] / "docs" / "gui.md"
-        url = QtCore.QUrl.fromLocalFile(str(docs)) if docs.exists() else QtCore.QUrl(
-            "https://pypi.org/project/vislight/")
-        if not QtGui.QDesktopServices.openUrl(url):
-            self.show_warning(f"cannot open {url.toString()}: see docs/gui.md")
-
     # -- layout -----------------------------------------------------------------------------
-    def _restore_layout(self) -> None:
-        geom = self.settings.value("geometry")
-        state = self.settings.value("state")
-        if geom is not None:
-            self.restoreGeometry(geom)
-        if state is not None and self.restoreState(state):
-            self._default_sizes = None
-
     def save_layout(self) -> None:
         """Remember the window geometry and dock layout."""
-        self.settings.setValue("geometry", self.saveGeometry())
-        self.settings.setValue("state", self.saveState())
-        self.settings.sync()
+        self.layout_.save()
 
     # -- nothing lost ------------------------------------------------------------------------
     def keep_unsaved(self) -> Path | None:
         """Keep unsaved edits in the recovery folder (on exit, and every minute)."""
         try:
-            if self.doc.dirty:
-                self._kept_sources.add(self.doc.path)
-            return autosave.keep_document(self.doc)
+            return self.files.keep_unsaved()
         except (OSError, VislightError) as exc:
             self.show_error(tr("cannot keep a recovery copy: {0}").format(exc))
             return None
 
     def keep_replaced(self) -> Path | None:
-        """Keep the unsaved scene in a recovery slot of its own before a lesson replaces it.
-
-        The window's later copies (of the lesson's scene) do not overwrite it, nor does a
-        save of another scene forget it; it is offered on the next start like any other.
-        """
+        """Keep the unsaved scene in a recovery slot of its own before a lesson replaces it."""
         try:
-            return autosave.keep(self.doc.scene, self.doc.path, tag="replaced")
+            return self.files.keep_replaced()
         except (OSError, VislightError) as exc:
             self.show_error(tr("cannot keep a recovery copy: {0}").format(exc))
             return None
@@ -871,23 +627,20 @@ class QtMainWindow(QtWidgets.QMainWindow):
         ``ask(recovery) -> bool`` decides (a dialog by default); restored or declined, the
         recovery is forgotten. Returns True when a scene was restored.
         """
-        kept = autosave.pending()
-        if not kept:
+        rec = self.files.pending_recovery()
+        if rec is None:
             return False
-        rec = kept[0]
-        restore = bool((ask or self._ask_restore_dialog)(rec))
-        if restore:
-            try:
-                # the restored scene keeps its own origin: an untitled one stays untitled
-                self.doc.replace(rec.scene, rec.source, untitled=rec.source is None,
-                                 unsaved=True)
-            except VislightError as exc:
-                self.show_error(f"cannot restore {rec.describe()}: {exc.one_line()}")
-                return False  # kept: it may draw on another day (a mesh file back)
-            self._update_title()
-            self.statusBar().showMessage(tr("restored {0}").format(self.describe_recovery(rec)), 8000)
-        autosave.discard(rec)
-        return restore
+        if not (ask or self._ask_restore_dialog)(rec):
+            self.files.decline(rec)
+            return False
+        try:
+            self.files.restore(rec)
+        except VislightError as exc:
+            self.show_error(f"cannot restore {rec.describe()}: {exc.one_line()}")
+            return False  # kept: it may draw on another day (a mesh file back)
+        self._update_title()
+        self.statusBar().showMessage(tr("restored {0}").format(self.describe_recovery(rec)), 8000)
+        return True
 
     @staticmethod
     def describe_recovery(rec) -> str:
@@ -918,7 +671,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         if getattr(self, "_shut", False):
             super().closeEvent(event)
             return
-        if self.ask_on_close and not self.maybe_save(tr(ASK["quit"])):
+        if self.ask_on_close and not self.maybe_save(tr(ASK["quit"]), leaving=True):
             event.ignore()
             return
         self.keep_unsaved()  # not asked (the session ends): kept for the next start
@@ -936,6 +689,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.doc.changed.disconnect(self._on_doc_change)
         self.doc.history_changed.disconnect(self._update_title)
         self.doc.saved.disconnect(self._on_doc_saved)
+        self.files.close()
         self.doc.checks.clear()
         for p in self.panels:
             p.detach()

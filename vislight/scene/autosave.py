@@ -8,9 +8,12 @@ has its own slot (``key`` is a hash of its path; ``untitled`` for a scene never 
 two windows do not overwrite each other's work. A recovery that no longer loads is moved
 aside (``.broken``), never deleted.
 
-The folder is ``$VISLIGHT_RECOVERY_DIR`` when set (tests), else the user cache folder:
-``$XDG_CACHE_HOME/vislight/recovery`` (``~/.cache`` by default), ``~/Library/Caches`` on
-macOS, ``%LOCALAPPDATA%`` on Windows.
+The folder is ``$VISLIGHT_RECOVERY_DIR`` when set (tests), else the user's *state* folder
+(platformdirs' ``user_state_path``): ``$XDG_STATE_HOME/vislight/recovery``
+(``~/.local/state`` by default) on Linux, ``~/Library/Application Support`` on macOS,
+``%LOCALAPPDATA%`` on Windows. Not the cache folder: cache cleaners (``bleachbit``, a
+disk-space tool, ``rm -rf ~/.cache``) purge caches, and a recovery is the user's work.
+Copies an older vislight kept in the cache folder are moved over on first use.
 """
 
 from __future__ import annotations
@@ -18,10 +21,12 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import sys
+import shutil
 import time
 from dataclasses import dataclass
 from pathlib import Path
+
+import platformdirs
 
 from vislight.core.atomic_write import write_text_atomic
 from vislight.core.errors import SceneError
@@ -34,13 +39,32 @@ def recovery_dir() -> Path:
     """The folder recoveries live in (created on first use by :func:`keep`)."""
     if os.environ.get(ENV):
         return Path(os.environ[ENV])
-    if sys.platform == "darwin":
-        base = Path.home() / "Library" / "Caches"
-    elif os.name == "nt":
-        base = Path(os.environ.get("LOCALAPPDATA", Path.home() / "AppData" / "Local"))
-    else:
-        base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
-    return base / "vislight" / "recovery"
+    return platformdirs.user_state_path("vislight", appauthor=False) / "recovery"
+
+
+def legacy_recovery_dir() -> Path | None:
+    """Where vislight 0.x kept recoveries (the user cache folder); None under ``$VISLIGHT_RECOVERY_DIR``."""
+    if os.environ.get(ENV):
+        return None
+    return platformdirs.user_cache_path("vislight", appauthor=False) / "recovery"
+
+
+def _adopt_legacy(folder: Path) -> None:
+    """Move recoveries from the old cache folder into ``folder`` (never over a newer one)."""
+    old = legacy_recovery_dir()
+    if old is None or not old.is_dir() or old.resolve() == folder.resolve():
+        return
+    for path in old.iterdir():
+        if path.suffix not in (".toml", ".json") and not path.name.endswith(".broken"):
+            continue
+        target = folder / path.name
+        if target.exists():
+            continue
+        folder.mkdir(parents=True, exist_ok=True)
+        try:
+            shutil.move(str(path), target)
+        except OSError:
+            continue  # left where it was: read again next time
 
 
 @dataclass
@@ -115,6 +139,7 @@ def pending() -> list[Recovery]:
     was kept (the work went into the file) is forgotten, not offered.
     """
     folder = recovery_dir()
+    _adopt_legacy(folder)
     if not folder.is_dir():
         return []
     out = []

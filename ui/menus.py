@@ -1,0 +1,120 @@
+"""The main window's menu bar: File, Edit, View, Help, and the Help menu's own dialogs.
+
+:func:`build_menus` makes the menus of a :class:`~vislight_ui.main_window.QtMainWindow`
+and sets the actions other code reaches for on the window (``undo_action``,
+``redo_action``, ``probe_action``, ``labels_action``, ``split_actions``,
+``recent_menu``). The slots stay the window's: a menu entry does what the window does.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from PySide6 import QtCore, QtGui, QtWidgets
+from PySide6.QtCore import QT_TR_NOOP
+from vislight_ui.model_notes import EQUATION
+from vislight_ui.split_view import SPLIT_MODES
+from vislight_ui.translation import tr
+
+#: what the mouse does in the view (Help > Keyboard shortcuts, after the menus' keys)
+MOUSE = ("", "In the view:", "  left drag   rotate", "  wheel       zoom",
+         "  shift drag  pan", "  drag the yellow ball   move the light",
+         "  click (probe mode, P)   the equation's terms at that point")
+
+
+def _action(win, menu, text: str, slot, shortcut=None, checkable=False) -> QtGui.QAction:
+    act = QtGui.QAction(text, win)
+    if shortcut is not None:
+        act.setShortcut(QtGui.QKeySequence(shortcut))
+    act.setCheckable(checkable)
+    act.triggered.connect(slot)
+    menu.addAction(act)
+    return act
+
+
+def build_menus(win) -> None:
+    """Fill ``win``'s menu bar (its docks must exist: View lists them)."""
+    bar = win.menuBar()
+    keys = QtGui.QKeySequence.StandardKey
+    m = bar.addMenu(tr("&File"))
+    _action(win, m, tr("&New"), win._on_new_click, keys.New)
+    _action(win, m, tr("&Open..."), win._on_open_click, keys.Open)
+    win.recent_menu = m.addMenu(tr("Open &recent"))
+    _action(win, m, tr("&Save"), win._on_save_click, keys.Save)
+    _action(win, m, tr("Save &as..."), win._on_save_as_click, keys.SaveAs)
+    m.addSeparator()
+    _action(win, m, tr("Export &view as PNG..."), win._on_export_view_click, "Ctrl+E")
+    _action(win, m, tr("Export &window as PNG..."), win._on_export_window_click, "Ctrl+Shift+E")
+    _action(win, m, tr("Export the specular lobe &chart..."), win._on_export_chart_click)
+    m.addSeparator()
+    _action(win, m, tr("&Quit"), win.close, keys.Quit)
+    e = bar.addMenu(tr("&Edit"))
+    win.undo_action = _action(win, e, tr("&Undo"), win._on_undo_click, keys.Undo)
+    win.redo_action = _action(win, e, tr("&Redo"), win._on_redo_click, keys.Redo)
+    v = bar.addMenu(tr("&View"))
+    _action(win, v, tr("&Reset camera"), win._on_reset_camera_click, "R")
+    win.probe_action = _action(win, v, tr("&Probe a point (click the surface)"),
+                               win._on_probe_toggle, "P", checkable=True)
+    sm = v.addMenu(tr("&Split view"))
+    group = QtGui.QActionGroup(win)
+    win.split_actions = {}
+    for i, mode in enumerate([QT_TR_NOOP("single"), *SPLIT_MODES]):
+        act = _action(win, sm, tr(mode), lambda _c=False, md=mode: win.set_split_mode(md),
+                      f"Ctrl+{i + 1}", checkable=True)
+        group.addAction(act)
+        win.split_actions[mode] = act
+    win.split_actions["single"].setChecked(True)
+    win.labels_action = _action(win, v, tr("Object &labels in the view"), win.marks_labels, "L",
+                                checkable=True)
+    _action(win, v, tr("Reset &layout"), win.reset_layout)
+    v.addSeparator()
+    for dock in win.docks.values():
+        v.addAction(dock.toggleViewAction())
+    h = bar.addMenu(tr("&Help"))
+    _action(win, h, tr("&Lessons"), lambda: win.show_lessons(), "F1")
+    _action(win, h, tr("&Keyboard shortcuts"), lambda: show_shortcuts(win), "Ctrl+F1")
+    _action(win, h, tr("&Documentation"), lambda: open_docs(win))
+    _action(win, h, tr("&About vislight"), lambda: show_about(win))
+
+
+def shortcuts_text(win) -> str:
+    """Every menu action with a shortcut, one per line, then what the mouse does."""
+    rows = []
+    for menu in win.menuBar().findChildren(QtWidgets.QMenu):
+        for act in menu.actions():
+            key = act.shortcut().toString(QtGui.QKeySequence.SequenceFormat.NativeText)
+            if key and not act.isSeparator():
+                rows.append(f"{key:>16}   {act.text().replace('&', '')}")
+    return "\n".join([*dict.fromkeys(rows), *MOUSE])
+
+
+def show_shortcuts(win) -> None:
+    """Help > Keyboard shortcuts."""
+    box = QtWidgets.QMessageBox(win)
+    box.setWindowTitle(tr("Keyboard shortcuts"))
+    box.setTextFormat(QtCore.Qt.TextFormat.PlainText)
+    box.setText(shortcuts_text(win))
+    box.setStyleSheet("QLabel { font-family: monospace; }")
+    box.exec()
+
+
+def show_about(win) -> None:
+    """Help > About vislight."""
+    from vislight import __version__
+
+    QtWidgets.QMessageBox.about(
+        win, tr("About vislight"),
+        f"vislight {__version__}: a lab for the Phong illumination model.\n\n"
+        f"{EQUATION}\n\n"
+        "Our GLSL lighting in VTK, exact reference renders, normals and transforms.")
+
+
+def open_docs(win) -> None:
+    """Help > Documentation: docs/gui.md of a source checkout, else the project's page."""
+    from vislight.core.resources import SCENES_DIR
+
+    docs = Path(SCENES_DIR).resolve().parents[1] / "docs" / "gui.md"
+    url = QtCore.QUrl.fromLocalFile(str(docs)) if docs.exists() else QtCore.QUrl(
+        "https://pypi.org/project/vislight/")
+    if not QtGui.QDesktopServices.openUrl(url):
+        win.show_warning(f"cannot open {url.toString()}: see docs/gui.md")
