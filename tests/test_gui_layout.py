@@ -190,3 +190,139 @@ def test_the_shader_buttons_stay_in_sight_after_apply(gui_window, qtbot):
         top_left = b.mapTo(dock, QtCore.QPoint(0, 0))
         assert dock.rect().contains(top_left) and b.isVisible()
     assert np.mean(covered(win.viewport.image())) > 0.05
+
+
+def _eight_lights_scene(tmp_path):
+    """three_spheres with 8 lights, each kind, as a learner who pressed Add seven times."""
+    import tomllib
+
+    data = tomllib.loads((SCENES_DIR / "three_spheres.toml").read_text())
+    data.pop("light", None)
+    kinds = [{"type": "point", "position": [2.0, 2.0, 3.0]},
+             {"type": "directional", "direction": [1.0, -2.0, -3.0]},
+             {"type": "spot", "position": [0.0, 3.0, 2.0], "direction": [0.0, -1.0, -0.6],
+              "spot_cutoff": 25.0}]
+    data["lights"] = [dict(kinds[i % 3], diffuse=[0.2, 0.2, 0.2], specular=[0.2, 0.2, 0.2])
+                      for i in range(8)]
+    import tomli_w
+
+    path = tmp_path / "eight_lights.toml"
+    path.write_text(tomli_w.dumps(data))
+    return path
+
+
+def _window_in(qtbot, tmp_path, size, lang, scene):
+    from PySide6 import QtCore, QtWidgets
+    from vislight_ui import translation
+    from vislight_ui.app import make_window
+
+    translation.install(QtWidgets.QApplication.instance(), lang)
+    settings = QtCore.QSettings(str(tmp_path / f"{lang}{size[0]}.ini"),
+                                QtCore.QSettings.Format.IniFormat)
+    win = make_window(str(scene), size, settings)
+    qtbot.addWidget(win, before_close_func=lambda w: setattr(w, "ask_on_close", False))
+    win.show()
+    qtbot.waitExposed(win)
+    _settle()
+    return win
+
+
+def _lesson_cut(win) -> list[str]:
+    """What of the open lesson a learner cannot see without scrolling."""
+    from PySide6 import QtCore
+
+    panel, dock = win.lessons, win.lessons_dock
+    area = dock.widget()
+    view = area.viewport().rect()
+    out = []
+    for w in [panel.reset_button, panel.progress, *panel.task_labels]:
+        if not w.isVisible():
+            continue
+        top = w.mapTo(area.viewport(), QtCore.QPoint(0, 0))
+        r = QtCore.QRect(top, w.size())
+        if not view.contains(r):
+            out.append(f"lesson {panel.lesson.number}: {type(w).__name__} "
+                       f"{w.text()[:40]!r} at y {r.top()}-{r.bottom()} of {view.height()}")
+    if area.horizontalScrollBar().isVisible():
+        out.append(f"lesson {panel.lesson.number}: scrolls sideways")
+    return out
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("lang", ["en", "hr"])
+@pytest.mark.parametrize("size", [(1400, 900), (1024, 700)])
+def test_every_lesson_fits_with_the_view_in_sight(qtbot, tmp_path, size, lang):
+    """Each lesson open in turn: its tasks and the solved / reset line are in sight, and
+    the 3D view keeps the size the docs promise (>= 340x450)."""
+    from PySide6 import QtWidgets
+    from vislight_ui import translation
+
+    from vislight.lessons import load_lessons
+
+    win = _window_in(qtbot, tmp_path, size, lang, SCENES_DIR / "three_spheres.toml")
+    win.ask_unsaved = lambda text: "discard"
+    try:
+        cut = []
+        for n in range(1, len(load_lessons()) + 1):
+            assert win.show_lessons(n)
+            _settle(150)
+            cut += _lesson_cut(win)
+            vp = win.viewport
+            if vp.width() < 340 or vp.height() < 450:
+                cut.append(f"lesson {n}: the view is {vp.width()}x{vp.height()}")
+        assert cut == [], cut
+    finally:
+        win.doc.mark_clean()
+        win.close()
+        translation.install(QtWidgets.QApplication.instance(), "en")
+
+
+def test_resizing_lays_the_docks_out_again(qtbot, tmp_path):
+    """1400x900 -> 1024x700 -> 1400x900 by resizing the window: compact and back, nothing
+    cut at either size, the view kept at >= 340x450 at 1024x700."""
+    win = _first_start_window(qtbot, tmp_path, (1400, 900))
+    try:
+        lobe = win.docks["Specular lobe"]
+        assert not win.tabifiedDockWidgets(lobe) and not win.layout_.compact
+        win.resize(1024, 700)
+        _settle(400)
+        assert win.layout_.compact and win.docks["Metrics"] in win.tabifiedDockWidgets(lobe)
+        vp = win.viewport
+        assert vp.width() >= 340 and vp.height() >= 450, (vp.width(), vp.height())
+        assert _cut(win) == []
+        win.resize(1400, 900)
+        _settle(400)
+        assert not win.layout_.compact and not win.tabifiedDockWidgets(lobe)
+        assert lobe.windowTitle() == "Specular lobe" and lobe.isVisible()
+        assert _cut(win) == []
+    finally:
+        win.doc.mark_clean()
+        win.close()
+
+
+def test_a_remembered_layout_that_squeezes_the_view_is_corrected(qtbot, tmp_path):
+    """A layout saved on a wide screen (the right column dragged to 800 px) reopened in a
+    1024 px window: the side columns give the view back its 340 px."""
+    from PySide6 import QtCore
+    from vislight_ui.app import make_window
+
+    ini = tmp_path / "wide.ini"
+    settings = QtCore.QSettings(str(ini), QtCore.QSettings.Format.IniFormat)
+    win = make_window(str(SCENES_DIR / "three_spheres.toml"), (1400, 900), settings)
+    win.show()
+    qtbot.waitExposed(win)
+    _settle()
+    win.resizeDocks([win.docks["Transform"]], [800], QtCore.Qt.Orientation.Horizontal)
+    _settle(100)
+    assert win.viewport.width() < 340  # the user made it so
+    win.ask_on_close = False
+    win.close()
+    settings = QtCore.QSettings(str(ini), QtCore.QSettings.Format.IniFormat)
+    again = make_window(str(SCENES_DIR / "three_spheres.toml"), (1024, 700), settings)
+    qtbot.addWidget(again, before_close_func=lambda w: setattr(w, "ask_on_close", False))
+    again.resize(1024, 700)
+    again.show()
+    qtbot.waitExposed(again)
+    _settle(400)
+    assert again.layout_._pending is None  # the remembered layout, corrected, not the default
+    assert again.viewport.width() >= 340, again.viewport.width()

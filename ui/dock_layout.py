@@ -40,6 +40,10 @@ RAISED = ("Scene", "Transform", "Specular lobe", "Shader")
 LEFT_WIDTH = 360
 #: a window shorter than this (px) gets the compact layout
 COMPACT_BELOW = 820
+#: the smallest 3D view (px) the layout keeps at 1024x700 (docs/gui.md promises it)
+MIN_VIEW = (340, 450)
+#: the Lessons dock's width: the most it takes, the least where the window is narrow
+LESSON_WIDTH = (290, 440)
 
 
 @dataclass(frozen=True)
@@ -160,9 +164,80 @@ class DockLayout:
         """The window is shown: a first start sizes its columns; stray tab bars go."""
         if self._pending is not None:  # a first start: no remembered layout
             self.fit_to_height()
-            self._apply(self._pending)
-            self._pending = None
+            sizes, self._pending = self._pending, None
+            self._apply(sizes)
+        else:  # a remembered layout: made for another screen, perhaps
+            if self.window.height() < COMPACT_BELOW:
+                self.compact = True  # what fit_to_height would do is in the state already
+            QtCore.QTimer.singleShot(0, self.keep_view_room)
         QtCore.QTimer.singleShot(0, self.hide_stray_tab_bars)
+
+    def uncompact(self) -> None:
+        """A window grown past :data:`COMPACT_BELOW`: the compact moves undone.
+
+        The lobe goes back under the right column and the probe under the view; the
+        user's other arrangements stay.
+        """
+        if not self.compact:
+            return
+        self.compact = False
+        d = self.docks
+        for name, _area, _beside in COMPACT_MOVES:
+            hidden = d[name].isHidden()
+            self.window.removeDockWidget(d[name])
+            self.window.addDockWidget(PLACES[name], d[name])
+            d[name].setHidden(hidden)
+        self.window.tabifyDockWidget(d["Probe"], d["Shader"])
+        d["Shader"].raise_()
+        d["Specular lobe"].setWindowTitle(tr("Specular lobe"))
+
+    def on_resize(self) -> None:
+        """The window was resized: compact or not by its new height, the view kept.
+
+        Crossing :data:`COMPACT_BELOW` either way lays the docks out as a first start at
+        that size would, keeping the view at least :data:`MIN_VIEW`; a resize within one
+        regime leaves the user's sizes alone.
+        """
+        if self._pending is not None:  # not shown yet: on_show lays it out
+            return
+        moved = self.compact != (self.window.height() < COMPACT_BELOW)
+        if self.window.height() < COMPACT_BELOW:
+            self.fit_to_height()
+            sizes, self._pending = self._pending or COMPACT_SIZES, None
+        else:
+            self.uncompact()
+            sizes = SIZES
+        if not moved:  # within one regime the user's sizes stay as they made them
+            return
+        self.window.layout().activate()  # the moved docks laid out, or the sizes are undone
+        self._apply(sizes)
+        self.window.layout().activate()
+        self.keep_view_room()
+        QtCore.QTimer.singleShot(0, self.hide_stray_tab_bars)
+
+    def keep_view_room(self) -> None:
+        """Narrow the side columns until the 3D view is at least :data:`MIN_VIEW` wide.
+
+        A column never gets narrower than its panels need.
+        """
+        view = self.window.centralWidget()
+        if view is None:
+            return
+        short = MIN_VIEW[0] - view.width()
+        if short <= 0:
+            return
+        for area in (RIGHT, LEFT):
+            docks = [d for d in self.docks.values() if d.isVisible() and not d.isFloating()
+                     and self.window.dockWidgetArea(d) == area]
+            if not docks or short <= 0:
+                continue
+            widest = max(docks, key=lambda d: d.width())
+            least = max(d.minimumSizeHint().width() for d in docks)
+            give = min(short, widest.width() - least)
+            if give > 0:
+                self.window.resizeDocks([widest], [widest.width() - give],
+                                        QtCore.Qt.Orientation.Horizontal)
+                short -= give
 
     def reset(self) -> None:
         """View > Reset layout: every dock back where a first start puts it."""

@@ -89,7 +89,7 @@ class QtLessonsPanel(QtWidgets.QWidget):
         self.chooser.setToolTip(tr("Choose a lesson"))
         self.chooser.setSizeAdjustPolicy(
             QtWidgets.QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
-        self.chooser.setMinimumContentsLength(12)
+        self.chooser.setMinimumContentsLength(5)  # the number and a word: fits 300 px
         self.chooser.activated.connect(lambda i: self.show_lesson(i + 1))
         self.next_button = QtWidgets.QPushButton(tr("Next ▶"))
         self.next_button.setToolTip(tr("The next lesson"))
@@ -100,7 +100,11 @@ class QtLessonsPanel(QtWidgets.QWidget):
         lay.addLayout(row)
         self.text = QtWidgets.QTextBrowser()
         self.text.setOpenExternalLinks(False)
-        self.text.setMinimumHeight(160)
+        # the text scrolls itself: the tasks and the solved / reset line below it stay in
+        # sight in a short column (1024x700: about 560 px for the whole lesson)
+        self.text.setMinimumHeight(90)
+        policy = QtWidgets.QSizePolicy.Policy
+        self.text.setSizePolicy(policy.Expanding, policy.Ignored)  # what is left, not its hint
         lay.addWidget(self.text, 3)
         self.live_title = plain_label()
         self.live_title.setWordWrap(True)
@@ -118,6 +122,7 @@ class QtLessonsPanel(QtWidgets.QWidget):
         self.task_labels: list[QtWidgets.QLabel] = []
         bottom = QtWidgets.QHBoxLayout()
         self.progress = plain_label()
+        self.progress.setWordWrap(True)  # two lines in a narrow column, not a wider one
         self.reset_button = QtWidgets.QPushButton(tr("Reset the scene"))
         self.reset_button.setToolTip(tr("Bring back the lesson's own scene"))
         self.reset_button.clicked.connect(self.reset)
@@ -365,9 +370,22 @@ class QtLessonsPanel(QtWidgets.QWidget):
 
 
 def _make_room(win, dock) -> None:
-    """Room for the text: wider than the panels, most of the column's height."""
-    win.resizeDocks([dock], [440], QtCore.Qt.Orientation.Horizontal)
-    column = win.centralWidget().height() if win.centralWidget() is not None else win.height()
+    """Room for the text: wider than the panels where the window allows it, tall.
+
+    Most of the column's height; the 3D view keeps at least
+    :data:`~vislight_ui.dock_layout.MIN_VIEW` (a 1024 px window: the lesson gets about
+    300 px, as the Transform panel does).
+    """
+    from vislight_ui.dock_layout import LESSON_WIDTH, MIN_VIEW
+
+    left = win.docks.get("Scene")
+    left_w = left.width() if left is not None and left.isVisible() and not left.isFloating() else 0
+    room = win.width() - left_w - MIN_VIEW[0] - 24  # the docks' separators and margins
+    width = max(min(LESSON_WIDTH), min(max(LESSON_WIDTH), room))
+    win.resizeDocks([dock], [width], QtCore.Qt.Orientation.Horizontal)
+    # the dock column's height: the window's less its menu and status bars (the view's
+    # own height is less where the strip under it is open)
+    column = win.height() - win.menuBar().height() - win.statusBar().height()
     probe = win.docks.get("Probe")
     if probe is not None and probe.isVisible() and not probe.isFloating():
         win.resizeDocks([probe], [190], QtCore.Qt.Orientation.Vertical)

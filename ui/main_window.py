@@ -203,6 +203,12 @@ class QtMainWindow(QtWidgets.QMainWindow):
         """Hide dock tab bars Qt left over from layout passes (see dock_layout)."""
         self.layout_.hide_stray_tab_bars()
 
+    def resizeEvent(self, event) -> None:  # noqa: N802 - Qt's name
+        """Lay the docks out again for the new size (compact below 820 px, the view kept)."""
+        super().resizeEvent(event)
+        if self.isVisible():
+            QtCore.QTimer.singleShot(0, self.layout_.on_resize)
+
     def showEvent(self, event) -> None:  # noqa: N802 - Qt's name
         """Size a first start's columns and tidy Qt's dock tab bars once shown."""
         super().showEvent(event)
