@@ -13,7 +13,7 @@ import vislight as vl
 
 out = output_dir() / "api_gouraud_vs_phong.png"
 
-pl = pv.Plotter(off_screen=True, shape=(1, 3), window_size=(400, 150), border=False)
+pl = pv.Plotter(off_screen=True, shape=(1, 3), window_size=[400, 150], border=False)
 for col, interpolation in enumerate(["flat", "vertex", "fragment"]):
     pl.subplot(0, col)
     actor = pl.add_mesh(pv.Sphere(theta_resolution=12, phi_resolution=12))

@@ -8,7 +8,7 @@ import vislight as vl
 out = output_dir() / "api_materials.png"
 
 names = vl.examples.materials()[:8]
-pl = pv.Plotter(off_screen=True, shape=(2, 4), window_size=(400, 210), border=False)
+pl = pv.Plotter(off_screen=True, shape=(2, 4), window_size=[400, 210], border=False)
 for i, name in enumerate(names):
     pl.subplot(i // 4, i % 4)
     vl.add_lit_mesh(pl, pv.Sphere(theta_resolution=48, phi_resolution=48), preset=name,

@@ -10,11 +10,13 @@ import pyvista as pv
 from _output import output_dir, saved
 
 import vislight as vl
+from vislight.scene.schema import NormalMatrixName
 
 out = output_dir() / "api_normal_matrix.png"
 
-pl = pv.Plotter(off_screen=True, shape=(1, 2), window_size=(400, 170), border=False)
-labels = {"model": "M itself (naive)", "inverse-transpose": "inverse transpose"}
+pl = pv.Plotter(off_screen=True, shape=(1, 2), window_size=[400, 170], border=False)
+labels: dict[NormalMatrixName, str] = {"model": "M itself (naive)",
+                                       "inverse-transpose": "inverse transpose"}
 for col, normal_matrix in enumerate(labels):
     pl.subplot(0, col)
     actor = pl.add_mesh(pv.Sphere(radius=0.5, theta_resolution=64, phi_resolution=64))

@@ -12,7 +12,7 @@ import vislight as vl
 
 out = output_dir() / "api_own_mesh.png"
 
-pl = pv.Plotter(off_screen=True, window_size=(400, 300))
+pl = pv.Plotter(off_screen=True, window_size=[400, 300])
 vl.add_lit_mesh(pl, examples.load_nut(), model="blinn-phong", preset="brass")
 pl.show(screenshot=out)
 saved(out)

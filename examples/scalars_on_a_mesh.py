@@ -8,6 +8,8 @@ plotter's lights (``light="plotter"``) and VTK's keywords our Phong model is VTK
 colour.
 """
 
+from typing import Any
+
 import pyvista as pv
 from _output import output_dir, saved
 from pyvista import examples
@@ -17,9 +19,9 @@ import vislight as vl
 out = output_dir() / "api_scalars.png"
 
 hills = examples.load_random_hills()  # point scalars "Elevation"
-look = {"scalars": "Elevation", "cmap": "viridis", "ambient": 0.2, "diffuse": 0.7,
-        "specular": 0.4, "specular_power": 30, "smooth_shading": True}
-pl = pv.Plotter(off_screen=True, shape=(1, 3), window_size=(400, 190), border=False)
+look: dict[str, Any] = {"scalars": "Elevation", "cmap": "viridis", "ambient": 0.2,
+                        "diffuse": 0.7, "specular": 0.4, "specular_power": 30, "smooth_shading": True}
+pl = pv.Plotter(off_screen=True, shape=(1, 3), window_size=[400, 190], border=False)
 pl.subplot(0, 0)
 pl.add_mesh(hills, show_scalar_bar=False, **look)  # VTK's own lighting
 pl.add_text("VTK", position=(0.04, 0.86), viewport=True, font_size=8)

@@ -312,7 +312,14 @@ def test_opacity_is_vtks_and_a_translucent_closed_mesh_shows_its_lit_inside():
     ({"light": 5}, "light: expected a dict"),
     ({"light": "plotterr"}, "light: expected a light"),
     ({"model": "gouraud"}, "model: Input should be"),
+    ({"interpolation": "gouraud"}, 'interpolation: Input should be \'flat\', \'vertex\' or '
+                                   '\'fragment\', got \'gouraud\'; did you mean "vertex"?'),
+    ({"normal_matrix": "naive"}, 'normal_matrix: Input should be \'inverse-transpose\' or '
+                                 '\'model\', got \'naive\'; did you mean "model"?'),
+    ({"terms": 5}, "[shading].terms: expected a list of terms"),  # was 'int' is not iterable
+    ({"preset": "unobtanium"}, "presets (data/materials.toml): brass, bronze, chrome"),
     ({"style": "bogus"}, "plotter.add_mesh refused it"),
+    ({"scalars": "nope"}, "plotter.add_mesh refused it: Data array (nope) not present"),  # KeyError
 ])
 def test_a_bad_argument_is_one_line_and_leaves_nothing_behind(kwargs, words):
     """Errors were raised after add_mesh (the mesh stayed, lit by VTK); impostor styles

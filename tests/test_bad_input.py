@@ -127,9 +127,12 @@ def test_internal_error_is_one_line(monkeypatch, tmp_path, capfd):
     err = capfd.readouterr().err
     assert rc == 1
     assert err.count("\n") == 1 and err.startswith("error: internal error (RuntimeError")
-    monkeypatch.setenv("VISLIGHT_TRACEBACK", "1")
-    with pytest.raises(RuntimeError):
-        main(["render", str(CORPUS / "scenes" / "not_toml.toml")])
+    assert "-vv" in err  # says how to get the traceback
+    monkeypatch.setenv("VISLIGHT_TRACEBACK", "1")  # a log level now: the traceback, then the line
+    rc = main(["render", str(CORPUS / "scenes" / "not_toml.toml")])
+    err = capfd.readouterr().err
+    assert rc == 1 and "Traceback (most recent call last)" in err and "in boom" in err
+    assert err.startswith("error: internal error (RuntimeError: something broke over two lines)")
 
 
 @pytest.mark.render

@@ -44,6 +44,7 @@ def test_gui_without_the_gui_extra_is_one_line_naming_it():
             f"        if name.split('.')[0] == {blocked!r}:\n"
             "            raise ModuleNotFoundError(f'No module named {name!r}')\n"
             "sys.meta_path.insert(0, Block())\n"
+            "sys.argv[0] = '/usr/bin/vislight'  # the console script (a program's import raises)\n"
             "from vislight_ui.main import main\n"
             "sys.exit(main(['gui']))\n"
         )

@@ -124,6 +124,38 @@ def test_the_wheel_holds_only_vislight_names_and_all_the_package(wheel):
     meta = zipfile.ZipFile(whl).read("vislight-0.1.0.dist-info/METADATA").decode()
     assert "Requires-Python: >=3.11" in meta and "License-Expression: MIT" in meta
     assert 'Provides-Extra: gui' in meta and "superqt" not in meta.lower()
+    # the license the metadata declares, as a file; the type hints for users' checkers
+    assert "License-File: LICENSE" in meta
+    license_text = zipfile.ZipFile(whl).read("vislight-0.1.0.dist-info/licenses/LICENSE").decode()
+    assert license_text == (REPO / "LICENSE").read_text() and license_text.startswith("MIT License")
+    assert PYPROJECT["project"]["license"] == "MIT" and "vislight/py.typed" in names
+
+
+@pytest.mark.slow
+def test_the_sdist_leaves_the_tests_out_and_builds_the_same_wheel(wheel, tmp_path):
+    """The tests need the repository (baselines, fixtures, git, Xvfb): left out, as pyvista
+    leaves its own out (MANIFEST.in); what builds the wheel is all there."""
+    import tarfile
+
+    src = _source_copy(tmp_path / "src")
+    dist = tmp_path / "dist"
+    res = subprocess.run(
+        [sys.executable, "-c", "import sys; from setuptools import build_meta; "
+         "print(build_meta.build_sdist(sys.argv[1]))", str(dist)],
+        cwd=src, capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr[-3000:]
+    sdist = dist / res.stdout.split()[-1]
+    names = {n.split("/", 1)[1] for n in tarfile.open(sdist).getnames() if "/" in n}
+    assert {"LICENSE", "README.md", "pyproject.toml", "vislight/py.typed",
+            "vislight/data/materials.toml", "vislight/data/scenes/three_spheres.toml",
+            "ui/main.py"} <= names
+    assert not any(n.startswith(("tests/", "benchmarks/", "docs/", ".ci/")) for n in names)
+    res = subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps",
+                          "--no-build-isolation", "--no-cache-dir", "-w", str(tmp_path / "w"),
+                          str(sdist)], capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr[-3000:]
+    from_sdist = zipfile.ZipFile(next((tmp_path / "w").glob("*.whl"))).namelist()
+    assert sorted(from_sdist) == sorted(zipfile.ZipFile(wheel[0]).namelist())
 
 
 @pytest.mark.render

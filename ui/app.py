@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import argparse
+import logging
 import sys
 import time
 from pathlib import Path
 
 from vislight.core.errors import VislightError
+
+LOG = logging.getLogger(__name__)
 
 DEFAULT_SIZE = (1400, 900)
 
@@ -42,14 +45,15 @@ def make_window(scene_path: str | None = None, size=DEFAULT_SIZE, settings=None)
     """Build the main window on a scene file (the default scene without one)."""
     from vislight_ui.main_window import QtMainWindow
 
-    from vislight.core.resources import DEFAULT_SCENE
+    from vislight.core.resources import DEFAULT_SCENE, find_scene
     from vislight.rendering.preflight import load_checked
     from vislight.scene import SceneDocument
 
-    path = scene_path or DEFAULT_SCENE
+    # a shipped scene's name too (a file of that name here wins): the document holds the file
+    path = find_scene(scene_path) if scene_path else DEFAULT_SCENE
     scene, warnings = load_checked(path)  # the one load path: what `vislight render` accepts
     for warning in warnings:
-        print(f"warning: {path}: {warning}", file=sys.stderr)
+        LOG.warning(f"{path}: {warning}")
     doc = SceneDocument(scene, path)
     if scene_path is None:
         doc.path = None  # edits of the default scene are saved somewhere else
@@ -81,13 +85,14 @@ def startup_inputs(args: argparse.Namespace) -> list[Path]:
     The scene file (the default scene without one) and its mesh files, and with a lesson
     (``--lesson N``, ``vislight lesson N``) the lesson's own file and the files it reads.
     """
-    from vislight.core.resources import DEFAULT_SCENE
+    from vislight.core.resources import DEFAULT_SCENE, find_scene
     from vislight.rendering.preflight import scene_inputs
     from vislight.scene import load_scene
 
     files: list[Path] = []
     scene_path = Path(getattr(args, "scene", None) or DEFAULT_SCENE)
     try:
+        scene_path = find_scene(scene_path)
         files += scene_inputs(load_scene(scene_path), scene_path)
     except VislightError:  # the window's load says what is wrong, in its words
         files.append(scene_path)
@@ -150,8 +155,8 @@ def run_app(args: argparse.Namespace) -> int:
             win.offer_recovery()  # unsaved work a previous session kept on exit
             t0 += time.perf_counter() - asked  # the time a dialog was open is not start-up
         win.render_all()
-        win.statusBar().showMessage(f"first frame after {time.perf_counter() - t0:.2f} s",
-                                    8000)
+        win.statusBar().showMessage(
+            translation.tr("first frame after {0} s").format(f"{time.perf_counter() - t0:.2f}"), 8000)
         if not shot:
             return int(app.exec())
         try:

@@ -21,7 +21,8 @@ def has_display() -> bool:
 
 def add_gui_arguments(p: argparse.ArgumentParser) -> None:
     """Arguments of ``vislight gui``."""
-    p.add_argument("scene", nargs="?", help="scene file to open (default: the default scene)")
+    p.add_argument("scene", nargs="?", help="scene file, or a shipped scene's name (a file of "
+                   "that name in the working folder wins), to open (default: the default scene)")
     p.add_argument("--screenshot", metavar="OUT.png",
                    help="render the window, save it to OUT.png and exit")
     p.add_argument("--size", metavar="WxH", default=None, help="window size (default 1400x900)")
@@ -60,9 +61,11 @@ def run_gui(args: argparse.Namespace) -> int:
     if getattr(args, "scene", None):
         from vislight.core.errors import SceneError
         from vislight.core.input_files import check_input_file
+        from vislight.core.resources import find_scene
         from vislight.scene.load import MAX_SCENE_BYTES
 
-        check_input_file(args.scene, "a scene file (.toml)", MAX_SCENE_BYTES, SceneError)
+        check_input_file(find_scene(args.scene), "a scene file (.toml)", MAX_SCENE_BYTES,
+                         SceneError)
     check_gui_extra()
     from vislight.core.display import display_problem
 

@@ -31,6 +31,9 @@ from __future__ import annotations
 
 import sys as _sys
 
+#: True for type checkers only (typing.TYPE_CHECKING without importing typing at start-up)
+TYPE_CHECKING = False
+
 if _sys.argv[:1] == ["-m"]:
     # runpy is importing the package: for ``python -m vislight`` (not a user's ``import
     # vislight``, not ``python -m other``) the Ctrl-C handler goes in now, before the rest
@@ -58,19 +61,34 @@ API_NAMES = (
 
 __all__ = ["__version__", *API_NAMES]
 
+if TYPE_CHECKING:
+    # what type checkers and editors see: the real names and signatures (at run time they
+    # come from __getattr__ below, on first use; a test keeps the two lists equal)
+    from vislight._version import __version__ as __version__
+    from vislight.api import LitActor as LitActor
+    from vislight.api import add_lit_mesh as add_lit_mesh
+    from vislight.api import apply_lighting as apply_lighting
+    from vislight.api import compare as compare
+    from vislight.api import examples as examples
+    from vislight.api import lighting_of as lighting_of
+    from vislight.api import load_scene as load_scene
+    from vislight.api import plot as plot
+    from vislight.api import render as render
+    from vislight.api import render_reference as render_reference
+else:  # hidden from type checkers, so that a misspelt name is an error there, not Any
 
-def __getattr__(name: str):
-    if name == "__version__":
-        from vislight._version import __version__
+    def __getattr__(name: str):
+        if name == "__version__":
+            from vislight._version import __version__
 
-        return __version__
-    if name in API_NAMES:
-        import importlib
+            return __version__
+        if name in API_NAMES:
+            import importlib
 
-        value = getattr(importlib.import_module("vislight.api"), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module 'vislight' has no attribute {name!r}")
+            value = getattr(importlib.import_module("vislight.api"), name)
+            globals()[name] = value
+            return value
+        raise AttributeError(f"module 'vislight' has no attribute {name!r}")
 
 
 def __dir__() -> list[str]:

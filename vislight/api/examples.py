@@ -8,7 +8,7 @@ from __future__ import annotations
 import difflib
 from pathlib import Path
 
-from vislight.core.resources import SCENES_DIR
+from vislight.core.resources import SCENES_DIR, shipped_scenes
 from vislight.scene import Material, Scene, load_scene
 from vislight.scene.materials import load_presets
 
@@ -27,7 +27,7 @@ def scenes() -> list[str]:
     >>> "three_spheres" in vl.examples.scenes()
     True
     """
-    return sorted(p.stem for p in SCENES_DIR.glob("*.toml"))
+    return shipped_scenes()
 
 
 def _unknown(kind: str, name: str, known: list[str]) -> ValueError:

@@ -18,7 +18,7 @@ import difflib
 import functools
 import warnings
 import weakref
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -32,6 +32,10 @@ from vislight.rendering.shader import (
     set_actor_defines,
 )
 from vislight.scene import Light, Material, Scene, apply_override, parse_scene
+from vislight.scene.schema import InterpolationName, ModelName, NormalMatrixName
+
+if TYPE_CHECKING:  # for type checkers only: pyvista is imported on first use
+    import pyvista as pv
 
 #: actor -> a weak reference to its handle: one lighting per actor (a second apply_lighting
 #: replaces the first). The renderer's observer owns the handle, and the handle its actor.
@@ -756,7 +760,9 @@ def _lighting_scene(where: str = _WHERE, *, model="phong", interpolation="fragme
     shading: dict[str, Any] = {"model": model, "interpolation": interpolation,
                                "normal_matrix": normal_matrix}
     if terms is not None:
-        shading["terms"] = terms if isinstance(terms, str) else _plain(list(terms))
+        # a list of terms (numpy's too); anything else goes to the schema, which names it
+        iterable = not isinstance(terms, str) and hasattr(terms, "__iter__")
+        shading["terms"] = _plain(list(terms)) if iterable else terms
     obj = {"shape": "mesh", "path": "<your mesh>", "material": material}
     data: dict[str, Any] = {"shading": shading, "objects": [obj],
                             "lighting": {"global_ambient": _global_ambient(pyvista_lights)}}
@@ -877,9 +883,9 @@ def _prepare(where: str, renderer, *, model, interpolation, normal_matrix, terms
     return scene, source
 
 
-def _attach(actor, renderer, scene, source, stacklevel: int) -> LitActor:
+def _attach(actor, renderer, scene, source, stacklevel: int, where: str = _WHERE) -> LitActor:
     if actor.GetProperty().GetEdgeVisibility():
-        warnings.warn("apply_lighting: VTK draws show_edges into its own lighting, which ours "
+        warnings.warn(f"{where}: VTK draws show_edges into its own lighting, which ours "
                       "replaces: the edges do not show; add them as a mesh of their own "
                       "(plotter.add_mesh(mesh.extract_all_edges(), color='black'))",
                       stacklevel=stacklevel + 1)
@@ -891,9 +897,11 @@ def _attach(actor, renderer, scene, source, stacklevel: int) -> LitActor:
     return handle
 
 
-def apply_lighting(actor, plotter, *, model: str = "phong", interpolation: str = "fragment",
-                   normal_matrix: str = "inverse-transpose", terms=None, ka=None, kd=None,
-                   ks=None, shininess=None, preset: str | None = None, light=None) -> LitActor:
+def apply_lighting(actor: vtk.vtkActor, plotter: pv.BasePlotter, *, model: ModelName = "phong",
+                   interpolation: InterpolationName = "fragment",
+                   normal_matrix: NormalMatrixName = "inverse-transpose", terms: Any = None,
+                   ka: Any = None, kd: Any = None, ks: Any = None, shininess: Any = None,
+                   preset: str | None = None, light: Any = None) -> LitActor:
     """Light a pyvista (or plain VTK) actor with vislight's shaders.
 
     The actor keeps its mesh, its place in the plotter and pyvista's other shader features
@@ -978,10 +986,12 @@ def apply_lighting(actor, plotter, *, model: str = "phong", interpolation: str =
     scene, source = _prepare(_WHERE, renderer, model=model, interpolation=interpolation,
                              normal_matrix=normal_matrix, terms=terms, ka=ka, kd=kd, ks=ks,
                              shininess=shininess, preset=preset, light=light, stacklevel=2)
-    return _attach(actor, renderer, scene, source, stacklevel=2)
+    handle = _attach(actor, renderer, scene, source, stacklevel=2)
+    _watch_exports(plotter)
+    return handle
 
 
-def lighting_of(actor) -> LitActor | None:
+def lighting_of(actor: Any) -> LitActor | None:
     """The handle of the lighting :func:`apply_lighting` put on ``actor`` (None if none).
 
     Examples
@@ -1002,6 +1012,127 @@ def lighting_of(actor) -> LitActor | None:
     except TypeError:  # not weak-referenceable: not an actor we lit
         return None
     return ref() if ref is not None else None
+
+
+# -- what a browser draws without our shaders -----------------------------------------------------
+#: the plotter's methods that hand its scene to vtk.js, which lights it in the browser with
+#: its own lighting (our GLSL is not part of the scene it is given)
+VTKJS_METHODS = ("export_html", "export_vtksz")
+#: the notebook backends that draw with vtk.js (``"static"``, and trame's server-side
+#: rendering, ``"server"``, show pictures VTK rendered: our lighting)
+VTKJS_BACKENDS = ("client", "html")
+
+#: the plotters vislight lit an actor in: their vtk.js exports are watched (each once)
+_WATCHED: weakref.WeakSet = weakref.WeakSet()
+#: the plotters already warned about
+_WARNED: weakref.WeakSet = weakref.WeakSet()
+
+
+def lit_actor_count(plotter) -> int:
+    """How many actors of ``plotter`` vislight lights now (handles not removed)."""
+    count = 0
+    for renderer in plotter.renderers:
+        for actor in list(renderer.actors.values()):
+            handle = lighting_of(actor)
+            count += handle is not None and not handle._removed
+    return count
+
+
+def _warn_vtkjs(plotter, how: str) -> None:
+    """Warn, once for ``plotter``, that ``how`` shows its lit actors without our lighting."""
+    if plotter is None or plotter in _WARNED:
+        return
+    n = lit_actor_count(plotter)
+    if not n:
+        return
+    _WARNED.add(plotter)
+    warnings.warn(f"{how}: vtk.js draws this scene in the browser with its own lighting, so "
+                  f"vislight's lighting of {n} actor(s) (its shaders: the model, interpolation, "
+                  "material and lights) is lost there; for our lighting show a picture "
+                  "(pl.show(jupyter_backend='static'), pl.screenshot) or use trame's "
+                  "server-side rendering (jupyter_backend='server')", UserWarning, stacklevel=3)
+
+
+class _TrameWatch:
+    """``plotter.trame`` of a lit plotter: pyvista's trame component, warned about.
+
+    The component (``trame-pyvista``'s) is looked up through pyvista, on first use; its
+    vtk.js exports warn first. Kept in the plotter's own ``__dict__``, where pyvista keeps
+    the component itself: no class is changed.
+    """
+
+    def __init__(self, plotter):
+        self._plotter = weakref.ref(plotter)
+        self._component = None
+
+    def __getattr__(self, name: str):
+        plotter = self._plotter()
+        if self._component is None:
+            own = plotter.__dict__
+            own.pop("trame", None)
+            try:
+                self._component = plotter.trame  # pyvista's lookup (ImportError: no trame)
+            finally:
+                own["trame"] = self
+        value = getattr(self._component, name)
+        if name in VTKJS_METHODS and callable(value):
+            @functools.wraps(value)
+            def warned(*args, **kwargs):
+                _warn_vtkjs(self._plotter(), f"plotter.trame.{name}")
+                return value(*args, **kwargs)
+            return warned
+        return value
+
+
+def _watch_exports(plotter) -> None:
+    """Make ``plotter``'s vtk.js exports warn that our lighting does not go with them.
+
+    Only this plotter is changed: its ``export_html``, ``export_vtksz``, ``show`` (with
+    ``jupyter_backend="client"`` or ``"html"`` in a notebook) and ``trame`` are entries of
+    its own ``__dict__`` that warn once, then call pyvista's. pyvista's classes and every
+    other plotter are left as they are.
+    """
+    if plotter in _WATCHED:
+        return
+    _WATCHED.add(plotter)
+    own = plotter.__dict__  # as pyvista's component registry writes it (the plotter is frozen)
+    ref = weakref.ref(plotter)
+    cls = type(plotter)
+    for name in VTKJS_METHODS:
+        method = getattr(cls, name, None)
+        if method is None:
+            continue
+
+        def export(*args, _method=method, _name=name, **kwargs):
+            _warn_vtkjs(ref(), f"plotter.{_name}")
+            return _method(ref(), *args, **kwargs)
+
+        own[name] = functools.wraps(method)(export)
+    import pyvista as pv
+
+    show = getattr(cls, "show", None) if isinstance(plotter, pv.Plotter) else None
+    if show is not None:  # a notebook's plotter (not a Qt widget's show)
+        def show_watched(*args, **kwargs):
+            pl = ref()
+            backend = kwargs.get("jupyter_backend") or pv.global_theme.jupyter_backend
+            if getattr(pl, "notebook", False) and backend in VTKJS_BACKENDS:
+                _warn_vtkjs(pl, f"plotter.show(jupyter_backend={backend!r})")
+            return show(pl, *args, **kwargs)
+
+        own["show"] = functools.wraps(show)(show_watched)
+    if "trame" not in own and _has_trame_pyvista():  # else pl.trame stays pyvista's error
+        own["trame"] = _TrameWatch(plotter)
+
+
+@functools.cache
+def _has_trame_pyvista() -> bool:
+    """Whether trame-pyvista (which gives plotters ``.trame``) is installed."""
+    from importlib.util import find_spec
+
+    try:
+        return find_spec("trame_pyvista") is not None
+    except (ImportError, ValueError):
+        return False
 
 
 # -- add_mesh's keywords --------------------------------------------------------------------------
@@ -1145,10 +1276,12 @@ def _undo(plotter, before) -> None:
             plotter.remove_scalar_bar(title, render=False)
 
 
-def add_lit_mesh(plotter, mesh, *, model: str = "phong", interpolation: str | None = None,
-                 normal_matrix: str = "inverse-transpose", terms=None, ka=None, kd=None, ks=None,
-                 shininess=None, preset: str | None = None, light=None,
-                 **add_mesh_kwargs) -> LitActor:
+def add_lit_mesh(plotter: pv.BasePlotter, mesh: Any, *, model: ModelName = "phong",
+                 interpolation: InterpolationName | None = None,
+                 normal_matrix: NormalMatrixName = "inverse-transpose", terms: Any = None,
+                 ka: Any = None, kd: Any = None, ks: Any = None, shininess: Any = None,
+                 preset: str | None = None, light: Any = None,
+                 **add_mesh_kwargs: Any) -> LitActor:
     """Add a mesh to a plotter, lit by vislight: ``plotter.add_mesh`` + :func:`apply_lighting`.
 
     Every argument is checked first: on any error nothing is added to the plotter.
@@ -1217,10 +1350,15 @@ def add_lit_mesh(plotter, mesh, *, model: str = "phong", interpolation: str | No
     before = _props(plotter)
     try:
         actor = plotter.add_mesh(mesh, **kwargs)
-    except (TypeError, ValueError) as exc:
+    except (TypeError, ValueError, KeyError, NotImplementedError, OSError) as exc:
+        # one line, as TypeError (a mesh pyvista cannot wrap), ValueError (a bad value, an
+        # unknown scalars name: pyvista's KeyError) or the OSError of a mesh file not read
         _undo(plotter, before)
-        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        error = TypeError if isinstance(exc, TypeError) else ValueError
+        text = str(exc.args[0]) if isinstance(exc, KeyError) and exc.args else str(exc)
+        first = text.strip().splitlines()[0] if text.strip() else type(exc).__name__
+        error: type[Exception] = (
+            TypeError if isinstance(exc, (TypeError, NotImplementedError)) else
+            type(exc) if isinstance(exc, OSError) else ValueError)
         raise error(f"{where}: plotter.add_mesh refused it: {first}") from None
     except BaseException:
         _undo(plotter, before)
@@ -1235,7 +1373,9 @@ def add_lit_mesh(plotter, mesh, *, model: str = "phong", interpolation: str | No
         elif data and preset is None:  # coloured by data, no material colour given: grey
             scene = _with_material(scene, {k: v for k, v in (("ka", DATA_KA), ("kd", DATA_KD))
                                            if k not in mine}, where)
-        return _attach(actor, renderer, scene, source, stacklevel=2)
+        handle = _attach(actor, renderer, scene, source, stacklevel=2, where=where)
+        _watch_exports(plotter)
+        return handle
     except BaseException:
         _undo(plotter, before)
         raise

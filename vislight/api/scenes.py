@@ -1,8 +1,9 @@
 """Scene files from Python: load, render, ray-cast exactly, compare, plot.
 
-Each function takes a :class:`~vislight.scene.Scene` or the path of a scene file (mesh
-paths are then relative to the file's folder) and does what the command of the same name
-does: :func:`render` is ``vislight render``, :func:`compare` is ``vislight compare --json``.
+Each function takes a :class:`~vislight.scene.Scene`, the path of a scene file (mesh
+paths are then relative to the file's folder) or a shipped scene's name (``"three_spheres"``;
+a file at that path wins), and does what the command of the same name does:
+:func:`render` is ``vislight render``, :func:`compare` is ``vislight compare --json``.
 """
 
 from __future__ import annotations
@@ -12,9 +13,11 @@ import os
 import sys
 import warnings
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
+from vislight.core.resources import find_scene
 from vislight.scene import Scene, apply_override
 from vislight.scene import load_scene as _load_scene
 
@@ -33,7 +36,8 @@ def load_scene(path: str | os.PathLike) -> Scene:
     Parameters
     ----------
     path : str or os.PathLike
-        A TOML scene file (``docs/scene-format.md``).
+        A TOML scene file (``docs/scene-format.md``), or a shipped scene's name
+        (``vl.examples.scenes()``); a file at that path wins.
 
     Returns
     -------
@@ -43,31 +47,39 @@ def load_scene(path: str | os.PathLike) -> Scene:
     Raises
     ------
     vislight.core.errors.SceneError
-        One line naming the file and the field that is wrong.
+        One line naming the file and the field that is wrong (also a ``ValueError``).
+    TypeError
+        ``path`` is not a str or an ``os.PathLike`` (an int is not a file descriptor here).
 
     Examples
     --------
     >>> import vislight as vl
-    >>> scene = vl.load_scene(vl.examples.scene_path("three_spheres"))
+    >>> scene = vl.load_scene("three_spheres")  # a shipped scene, by name
     >>> [o.shading.interpolation for o in scene.objects]
     ['flat', 'vertex', 'fragment']
     """
-    return _load_scene(path)
+    return _load_scene(find_scene(path, "load_scene: path"))
 
 
-def _scene_and_dir(scene_or_path, size=None) -> tuple[Scene, str, Path | None]:
+def _scene_and_dir(scene_or_path, size=None,
+                   where: str = "render") -> tuple[Scene, str, Path | None]:
     """The scene, the name errors use, and the folder its mesh paths are relative to."""
     if isinstance(scene_or_path, Scene):
         scene, name, base = scene_or_path, "<scene>", None
+    elif not isinstance(scene_or_path, (str, os.PathLike)):
+        raise TypeError(f"{where}: scene_or_path: expected a vislight.scene.Scene, a scene "
+                        "file's path (str or os.PathLike) or a shipped scene's name, got "
+                        f"{type(scene_or_path).__name__}")
     else:
-        path = Path(scene_or_path)
-        scene, name, base = _load_scene(path), str(scene_or_path), path.parent
+        path = find_scene(scene_or_path, f"{where}: scene_or_path")
+        scene, name, base = _load_scene(path), str(path), path.parent
     if size is not None:
         scene = apply_override(scene, "window.size", [int(size[0]), int(size[1])], file="size")
     return scene, name, base
 
 
-def _checked(scene_or_path, size=None, depth: int = 0) -> tuple[Scene, str, Path | None]:
+def _checked(scene_or_path, size=None, depth: int = 0,
+             where: str = "render") -> tuple[Scene, str, Path | None]:
     """As :func:`_scene_and_dir`, with the checks ``vislight render`` makes (warnings).
 
     The warnings name the caller's line: ``depth`` counts the frames between it and the
@@ -76,13 +88,14 @@ def _checked(scene_or_path, size=None, depth: int = 0) -> tuple[Scene, str, Path
     from vislight.core.regimes import regime_warnings
     from vislight.rendering.preflight import check_scene
 
-    scene, name, base = _scene_and_dir(scene_or_path, size)
+    scene, name, base = _scene_and_dir(scene_or_path, size, where)
     for w in [*check_scene(scene, name, base), *regime_warnings(scene)]:
         warnings.warn(f"{name}: {w}", stacklevel=3 + depth)
     return scene, name, base
 
 
-def render(scene_or_path, size: tuple[int, int] | None = None) -> np.ndarray:
+def render(scene_or_path: Scene | str | os.PathLike,
+           size: tuple[int, int] | None = None) -> np.ndarray:
     """Render a scene through VTK with vislight's shaders, offscreen.
 
     The same pixels as ``vislight render SCENE -o OUT.png [--size WxH]`` writes.
@@ -90,7 +103,7 @@ def render(scene_or_path, size: tuple[int, int] | None = None) -> np.ndarray:
     Parameters
     ----------
     scene_or_path : Scene or str or os.PathLike
-        A scene, or a scene file.
+        A scene, a scene file, or a shipped scene's name (a file at that path wins).
     size : (width, height), optional
         Overrides the scene's ``[window].size``.
 
@@ -124,13 +137,15 @@ def _render(scene_or_path, size, depth: int) -> np.ndarray:
         view.close()
 
 
-def render_reference(scene_or_path, size: tuple[int, int] | None = None) -> np.ndarray:
+def render_reference(scene_or_path: Scene | str | os.PathLike,
+                     size: tuple[int, int] | None = None) -> np.ndarray:
     """Ray-cast a scene exactly (float64, analytic shapes), quantised as a framebuffer would.
 
     Parameters
     ----------
     scene_or_path : Scene or str or os.PathLike
-        A scene of analytic shapes (no ``shape = "mesh"``), or its file.
+        A scene of analytic shapes (no ``shape = "mesh"``), its file, or a shipped scene's
+        name.
     size : (width, height), optional
         Overrides the scene's ``[window].size``.
 
@@ -150,20 +165,20 @@ def render_reference(scene_or_path, size: tuple[int, int] | None = None) -> np.n
     from vislight.core.reference import check_reference_object
     from vislight.core.reference import render_reference as _reference
 
-    scene, name, _base = _scene_and_dir(scene_or_path, size)
+    scene, name, _base = _scene_and_dir(scene_or_path, size, "render_reference")
     for i, obj in enumerate(scene.objects):
         check_reference_object(obj, i, name)
     return _reference(scene, file=name).as_uint8()
 
 
-def compare(scene_or_path, size: tuple[int, int] | None = None, *, band: int = 2,
-            terms: bool = True) -> dict:
+def compare(scene_or_path: Scene | str | os.PathLike, size: tuple[int, int] | None = None, *,
+            band: int = 2, terms: bool = True) -> dict:
     """Render a scene through VTK and exactly; the error, as ``vislight compare --json``.
 
     Parameters
     ----------
     scene_or_path : Scene or str or os.PathLike
-        A scene of analytic shapes, or its file.
+        A scene of analytic shapes, its file, or a shipped scene's name.
     size : (width, height), optional
         Overrides the scene's ``[window].size`` (``--size``).
     band : int
@@ -193,7 +208,7 @@ def compare(scene_or_path, size: tuple[int, int] | None = None, *, band: int = 2
 
     if band < 0:
         raise ValueError(f"band: expected 0 or more pixels, got {band}")
-    scene, name, base = _checked(scene_or_path, size)
+    scene, name, base = _checked(scene_or_path, size, where="compare")
     for i, obj in enumerate(scene.objects):
         check_reference_object(obj, i, name)
     m = measure(resolve_scene(scene), base_dir=base, terms=terms, band=band, file=name)
@@ -202,8 +217,9 @@ def compare(scene_or_path, size: tuple[int, int] | None = None, *, band: int = 2
     return json.loads(json.dumps(out))
 
 
-def plot(scene_or_path, *, off_screen: bool | None = None, notebook: bool | None = None,
-         window_size: tuple[int, int] | None = None, **show_kwargs):
+def plot(scene_or_path: Scene | str | os.PathLike, *, off_screen: bool | None = None,
+         notebook: bool | None = None, window_size: tuple[int, int] | None = None,
+         **show_kwargs: Any) -> Any:
     """Show a scene in a pyvista Plotter, lit by vislight (``pyvista.plot`` for scenes).
 
     In Jupyter the plotter goes through pyvista's notebook backends
@@ -212,7 +228,7 @@ def plot(scene_or_path, *, off_screen: bool | None = None, notebook: bool | None
     Parameters
     ----------
     scene_or_path : Scene or str or os.PathLike
-        A scene, or a scene file.
+        A scene, a scene file, or a shipped scene's name (a file at that path wins).
     off_screen : bool, optional
         Draw without a window (pyvista's default when None).
     notebook : bool, optional
@@ -242,7 +258,7 @@ def plot(scene_or_path, *, off_screen: bool | None = None, notebook: bool | None
     from vislight.lab.autores import resolve_scene
     from vislight.rendering.scene_view import SceneView
 
-    scene, _name, base = _checked(scene_or_path, window_size)
+    scene, _name, base = _checked(scene_or_path, window_size, where="plot")
     plotter = pv.Plotter(off_screen=off_screen, notebook=notebook,
                          window_size=list(scene.window.size))
     SceneView(resolve_scene(scene), plotter=plotter, base_dir=base)

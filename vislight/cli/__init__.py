@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import logging
 import os
 import re
 import sys
@@ -18,7 +19,10 @@ import warnings
 
 from vislight._version import __version__
 from vislight.cli.streams import StdoutError
+from vislight.core import log
 from vislight.core.errors import VislightError
+
+LOG = logging.getLogger(__name__)
 
 #: subcommand -> (module, one-line help)
 COMMANDS: dict[str, tuple[str, str]] = {
@@ -30,6 +34,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "paraview": ("vislight.cli.paraview", "write a pvbatch script: the scene in ParaView, our lighting"),
     "run": ("vislight.cli.run", "the main job without a display: render the shipped scenes to out/"),
 }
+
+
+VERBOSE_HELP = ("say more on stderr: -v what is read, chosen and written; -vv also timings "
+                "and a bug's traceback (VISLIGHT_TRACEBACK=1 is -vv; VISLIGHT_LOG=LEVEL)")
 
 
 class OneLineParser(argparse.ArgumentParser):
@@ -62,10 +70,15 @@ def build_parser(extra: dict[str, tuple[str, str]] | None = None) -> argparse.Ar
         description="A lab for the Phong illumination model (VTK + custom GLSL).",
     )
     parser.add_argument("--version", action="version", version=f"vislight {__version__}")
+    parser.add_argument("-v", "--verbose", action="count", default=0, help=VERBOSE_HELP)
+    # -v after the command too (``vislight render x.toml -v``), as users type it
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("-v", "--verbose", action="count", default=argparse.SUPPRESS,
+                        help=VERBOSE_HELP)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     table = {**COMMANDS, **(extra or {})}
     for name, (module, help_text) in table.items():
-        p = sub.add_parser(name, help=help_text, description=help_text)
+        p = sub.add_parser(name, help=help_text, description=help_text, parents=[common])
         mod = importlib.import_module(module)
         mod.add_arguments(p)
         p.set_defaults(_run=mod.run)
@@ -96,6 +109,7 @@ def main(argv: list[str] | None = None, extra: dict[str, tuple[str, str]] | None
 def _main(argv: list[str] | None, extra: dict[str, tuple[str, str]] | None) -> int:
     parser = build_parser(extra)
     args = parser.parse_args(argv)
+    log.configure(getattr(args, "verbose", 0))
     if not getattr(args, "_run", None):
         parser.print_help()
         return 0
@@ -107,19 +121,20 @@ def _main(argv: list[str] | None, extra: dict[str, tuple[str, str]] | None) -> i
     except StdoutError:
         raise  # not a bug: main says it (a closed pipe: nothing; a full stdout: one line)
     except VislightError as exc:
-        print(f"error: {' '.join(exc.one_line().splitlines())}", file=sys.stderr)
+        LOG.error("%s", exc.one_line(), exc_info=log.tracebacks_on())
         return 2
     except Exception as exc:  # a bug, not bad input: still one line, unless asked for more
-        if os.environ.get("VISLIGHT_TRACEBACK"):
-            raise
         from vislight.core.input_files import WORKING_FOLDER_GONE, working_folder_gone
 
         if isinstance(exc, OSError) and working_folder_gone():  # the user's doing, not a bug
-            print(f"error: {WORKING_FOLDER_GONE}", file=sys.stderr)
+            LOG.error("%s", WORKING_FOLDER_GONE)
             return 2
         what = " ".join(str(exc).splitlines()) or type(exc).__name__
-        print(f"error: internal error ({type(exc).__name__}: {what}); "
-              "rerun with VISLIGHT_TRACEBACK=1 for the traceback", file=sys.stderr)
+        if log.tracebacks_on():  # -vv or VISLIGHT_TRACEBACK=1: the traceback, then the line
+            LOG.error("internal error (%s: %s)", type(exc).__name__, what, exc_info=True)
+        else:
+            LOG.error("internal error (%s: %s); rerun with -vv (or VISLIGHT_TRACEBACK=1) "
+                      "for the traceback", type(exc).__name__, what)
         return 1
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)

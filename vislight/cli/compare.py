@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
+import logging
 
 from vislight.cli.common import add_scene_arguments, atomic_output, scene_from_args
 from vislight.rendering.preflight import scene_inputs
+
+LOG = logging.getLogger(__name__)
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -93,14 +95,14 @@ def run(args: argparse.Namespace) -> int:
     for i, obj in enumerate(scene.objects):
         check_reference_object(obj, i, str(path))
     for w in regime_warnings(scene):
-        print(f"warning: {path}: {w}", file=sys.stderr)
+        LOG.warning(f"{path}: {w}")
     m = measure(resolve_scene(scene), base_dir=path.parent, terms=not args.no_terms, band=args.band,
                 file=str(path), silhouettes=args.silhouettes)
     c = m.comparison
     if c.error.pixels == 0:
         which = "render or reference" if c.silhouettes == "counted" else "both render and reference"
-        print(f"warning: {path}: no pixel is covered by {which} outside the "
-              f"{c.band} px silhouette band: the figures below say nothing", file=sys.stderr)
+        LOG.warning(f"{path}: no pixel is covered by {which} outside the "
+                    f"{c.band} px silhouette band: the figures below say nothing")
     out = {"scene": str(path), "size": list(scene.window.size), **c.to_dict(),
            "reference_ms": round(m.reference.ms, 1), "auto": auto_choices(scene)}
     if args.heatmap:

@@ -4,12 +4,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import statistics
-import sys
 
 from vislight.cli.common import add_scene_arguments, scene_from_args
 from vislight.core.outputs import save_image
 from vislight.rendering.preflight import scene_inputs
+
+LOG = logging.getLogger(__name__)
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -56,7 +58,7 @@ def run(args: argparse.Namespace) -> int:
     from vislight.rendering.scene_view import SceneView, read_pixels
 
     for w in regime_warnings(scene):
-        print(f"warning: {path}: {w}", file=sys.stderr)
+        LOG.warning(f"{path}: {w}")
     from vislight.lab.autores import resolve_scene
 
     view = SceneView(resolve_scene(scene), base_dir=path.parent)

@@ -3,17 +3,20 @@
 from __future__ import annotations
 
 import argparse
-import sys
+import logging
 from pathlib import Path
 
 from vislight.core.outputs import save_image
-from vislight.core.resources import DEFAULT_SCENE, SCENES_DIR
+from vislight.core.resources import DEFAULT_SCENE, SCENES_DIR, find_scene
 from vislight.rendering.preflight import scene_inputs
+
+LOG = logging.getLogger(__name__)
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     """Arguments of ``vislight run``."""
-    p.add_argument("scene", nargs="?", help="a scene file (default: the shipped scenes)")
+    p.add_argument("scene", nargs="?", help="a scene file, or a shipped scene's name (a file "
+                   "of that name in the working folder wins); default: every shipped scene")
     p.add_argument("--headless", action="store_true",
                    help="render to files even with a display (where run opens the GUI)")
     p.add_argument("-o", "--out", "--output", dest="out", default="out",
@@ -28,7 +31,7 @@ def run(args: argparse.Namespace) -> int:
 
     check_output_dir(args.out, "-o")
     if args.scene:
-        scenes = [Path(args.scene)]
+        scenes = [find_scene(args.scene)]
     else:
         scenes = [DEFAULT_SCENE] + sorted(p for p in SCENES_DIR.glob("*.toml") if p != DEFAULT_SCENE)
     out = Path(args.out)
@@ -36,7 +39,7 @@ def run(args: argparse.Namespace) -> int:
     for path in scenes:  # every scene loaded and checked (memory too) before any is drawn
         scene, warnings = load_checked(path)
         for warning in warnings:
-            print(f"warning: {path}: {warning}", file=sys.stderr)
+            LOG.warning(f"{path}: {warning}")
         check_memory(scene.window.size, f"{path}: [window].size",
                      multisamples=scene.window.multisamples)
         loaded.append((path, scene))
@@ -49,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
 
     prefix, warning = headless_note()  # a DISPLAY that does not answer: said, not silent
     if warning:
-        print(f"warning: run: {warning}", file=sys.stderr)
+        LOG.warning(f"run: {warning}")
     print(f"{prefix}rendering {len(scenes)} scene(s) headless into {out.resolve()}/")
     with plan.writing():
         _render_all(loaded, out, inputs)

@@ -28,8 +28,9 @@ SHORT = {"model": "model", "inverse-transpose": "inv-T",
 def add_arguments(p: argparse.ArgumentParser) -> None:
     """Arguments of ``vislight transforms``."""
     p.add_argument("scene", nargs="?", default=str(SCENES_DIR / "ellipsoid.toml"),
-                   help="scene whose matrices are reported and whose first object is swept "
-                        "(default: data/scenes/ellipsoid.toml)")
+                   help="scene (a file, or a shipped scene's name; a file of that name in "
+                        "the working folder wins) whose matrices are reported and whose first "
+                        "object is swept (default: data/scenes/ellipsoid.toml)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scene key, e.g. objects.0.transform.shear=[0,1,0]")
     p.add_argument("-o", "--output", metavar="DIR", default="out/transforms",

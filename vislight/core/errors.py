@@ -81,8 +81,8 @@ class VislightError(Exception):
         return ": ".join([*parts, self.message])
 
 
-class SceneError(VislightError):
-    """A scene file that does not parse or validate."""
+class SceneError(VislightError, ValueError):
+    """A scene file that does not parse or validate (also a ``ValueError``: a bad value)."""
 
 
 class MeshError(VislightError):

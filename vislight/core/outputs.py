@@ -13,11 +13,14 @@ folders made for them) when writing fails or a signal arrives.
 from __future__ import annotations
 
 import contextlib
+import logging
 import os
 from pathlib import Path
 
 from vislight.core.atomic_write import atomic_output, discard_all, resolve_output, shown
 from vislight.core.errors import OutputError, VislightError
+
+LOG = logging.getLogger(__name__)
 
 #: image formats by extension (Pillow's names)
 IMAGE_FORMATS = {".png": "PNG", ".jpg": "JPEG", ".jpeg": "JPEG", ".tif": "TIFF",
@@ -219,6 +222,7 @@ def save_image(path: str | os.PathLike, image, *, inputs=(), option: str | None 
     extra = {"quality": 95} if fmt == "JPEG" else {}
     with atomic_output(path, inputs=inputs, option=option) as tmp:
         Image.fromarray(image).save(tmp, format=fmt, **extra)
+    LOG.info("wrote %s (%dx%d %s)", path, image.shape[1], image.shape[0], fmt)
 
 
 def save_png(path: str | os.PathLike, image, **kwargs) -> None:

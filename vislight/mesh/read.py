@@ -11,8 +11,10 @@ dropped zero-area faces, flipped inward winding) are listed in ``mesh.info["warn
 from __future__ import annotations
 
 import contextlib
+import logging
 import os
 import re
+import time
 from collections import OrderedDict
 from pathlib import Path
 
@@ -23,6 +25,8 @@ from vislight.core.geometry import TriMesh
 from vislight.core.input_files import check_input_file, read_input_bytes
 from vislight.mesh.checks import check_mesh
 from vislight.mesh.headers import check_header
+
+LOG = logging.getLogger(__name__)
 
 #: the most triangles a mesh file may have (a guard against loading a huge file by mistake);
 #: the ``VISLIGHT_MAX_TRIANGLES`` environment variable overrides it
@@ -113,7 +117,11 @@ def read_mesh(path: str | Path, max_triangles: int | None = None) -> TriMesh:
     key = (str(path.resolve()), file, st.st_mtime_ns, st.st_size, limit)
     mesh = _CACHE.get(key)
     if mesh is None:
+        t0 = time.perf_counter()
         mesh = _read(*key)
+        LOG.info("read %s: %s triangles, %s vertices%s (%.0f ms)", file, f"{len(mesh.faces):,}",
+                 f"{len(mesh.points):,}", ", with normals" if mesh.normals is not None else "",
+                 1e3 * (time.perf_counter() - t0))
         _remember(key, mesh)
         if key not in _CACHE:  # too big to keep: nobody else holds it, no copy needed
             return mesh

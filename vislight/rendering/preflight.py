@@ -18,7 +18,9 @@ command and the GUI load a scene file: read, overrides, these checks.
 
 from __future__ import annotations
 
+import logging
 import os
+import time
 from pathlib import Path
 
 import numpy as np
@@ -27,6 +29,8 @@ from vislight.core.errors import SceneError, VislightError, show
 from vislight.core.geometry import RESOLUTION_LADDER, estimate_triangles
 from vislight.core.transforms import check_renderable, object_matrix
 from vislight.scene.load import field_name
+
+LOG = logging.getLogger(__name__)
 
 #: relative distance below which a point light counts as lying on a surface
 ON_SURFACE = 1e-6
@@ -220,7 +224,7 @@ def load_checked(path, overrides=(), size: str | tuple[int, int] | None = None,
     Parameters
     ----------
     path : path
-        The scene file.
+        The scene file, or a shipped scene's name (a file at that path wins).
     overrides : sequence of str or (key, value)
         ``section.key=value`` texts (as ``--set`` takes them) or parsed pairs.
     size : str or (int, int), optional
@@ -240,10 +244,13 @@ def load_checked(path, overrides=(), size: str | tuple[int, int] | None = None,
     VislightError
         For the first problem, as one line naming the file (or the option) and the field.
     """
+    from vislight.core.resources import find_scene
     from vislight.scene.load import apply_override, parse_override, read_scene
 
-    path = Path(path)
+    t0 = time.perf_counter()
+    path = find_scene(path)  # a shipped scene's name too; mesh paths are relative to its file
     scene, warnings = read_scene(path)
+    LOG.info("read %s: %d object(s), %d light(s)", path, len(scene.objects), len(scene.lights))
     pairs = [parse_override(o) if isinstance(o, str) else tuple(o) for o in overrides]
     if pairs:
         from vislight.scene.overrides import apply_overrides
@@ -260,6 +267,7 @@ def load_checked(path, overrides=(), size: str | tuple[int, int] | None = None,
 
         for i, obj in enumerate(scene.objects):
             check_reference_object(obj, i, str(path))
+    LOG.debug("checked %s in %.1f ms", path, 1e3 * (time.perf_counter() - t0))
     return scene, warnings
 
 

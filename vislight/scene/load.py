@@ -21,6 +21,7 @@ from pydantic import BaseModel, ValidationError
 from vislight.core.atomic_write import write_text_atomic
 from vislight.core.errors import SceneError, show
 from vislight.core.input_files import check_input_file, read_input_bytes
+from vislight.core.resources import find_scene
 from vislight.scene.materials import load_presets
 from vislight.scene.schema import Scene, normalise_light_shorthand
 
@@ -123,9 +124,10 @@ def _resolve_presets(data: dict, file: str) -> dict:
                              field_name(("objects", i, "material", "preset")))
         if name not in presets:
             near = difflib.get_close_matches(str(name), list(presets), n=1, cutoff=0.5)
-            hint = f'; did you mean "{near[0]}"?' if near else ""
+            hint = f'; did you mean "{near[0]}"? The' if near else "; the"
             raise SceneError(
-                f'unknown preset "{show(name, 80)}"{hint} (presets are in data/materials.toml)',
+                f'unknown preset "{show(name, 80)}"{hint} presets (data/materials.toml): '
+                f"{', '.join(presets)}",
                 file,
                 field_name(("objects", i, "material", "preset")),
             )
@@ -270,9 +272,11 @@ def _invisible_hint(text: str, error: str) -> str | None:
 def read_scene(path: str | os.PathLike) -> tuple[Scene, list[str]]:
     """Read and validate a scene file; return it with warnings about the file itself.
 
-    The path must be a regular file of at most :data:`MAX_SCENE_BYTES` (a FIFO, a device or
-    a folder is refused before anything reads it). A UTF-8 byte order mark is skipped. A
-    file that holds no settings at all gives a warning: the defaults are drawn.
+    ``path`` may be a shipped scene's name (``"three_spheres"``): a file at that path wins
+    (:func:`vislight.core.resources.find_scene`). The path must be a regular file of at
+    most :data:`MAX_SCENE_BYTES` (a FIFO, a device or a folder is refused before anything
+    reads it). A UTF-8 byte order mark is skipped. A file that holds no settings at all
+    gives a warning: the defaults are drawn.
 
     Returns
     -------
@@ -282,7 +286,10 @@ def read_scene(path: str | os.PathLike) -> tuple[Scene, list[str]]:
     ------
     SceneError
         If the file cannot be read, is not TOML or does not validate.
+    TypeError
+        If ``path`` is not a str or an ``os.PathLike`` (an int is no file descriptor here).
     """
+    path = find_scene(path)
     file = str(path)
     check_input_file(path, "a scene file (.toml)", MAX_SCENE_BYTES, SceneError)
     # opened without blocking and checked again: a name that became a FIFO since the stat

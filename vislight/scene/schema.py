@@ -7,17 +7,22 @@ format is documented in ``docs/scene-format.md``. Field names are the TOML keys.
 from __future__ import annotations
 
 import math
-from typing import Annotated, Literal
+from typing import Annotated, Literal, get_args
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, StrictBool, model_validator
 
 from vislight.core.errors import show
 
+#: the values of ``[shading]``'s keys as types (the Python API's parameters use them too)
+ModelName = Literal["lambert", "phong", "blinn-phong", "lecture"]
+InterpolationName = Literal["flat", "vertex", "fragment"]
+NormalMatrixName = Literal["inverse-transpose", "model"]
+
 SHAPES = ("sphere", "cylinder", "cone", "torus", "plane", "mesh")
-MODELS = ("lambert", "phong", "blinn-phong", "lecture")
-INTERPOLATIONS = ("flat", "vertex", "fragment")
+MODELS: tuple[str, ...] = get_args(ModelName)
+INTERPOLATIONS: tuple[str, ...] = get_args(InterpolationName)
 TERMS = ("ambient", "diffuse", "specular")
-NORMAL_MATRICES = ("inverse-transpose", "model")
+NORMAL_MATRICES: tuple[str, ...] = get_args(NormalMatrixName)
 NORMAL_SOURCES = ("analytic", "computed", "file")
 APEX_MODES = ("shared", "split", "zero")
 
@@ -314,19 +319,19 @@ def _terms(value: object) -> list[str]:
 class Shading(_Model):
     """How objects are lit: model, interpolation, terms and normal matrix."""
 
-    model: Literal["lambert", "phong", "blinn-phong", "lecture"] = "phong"
-    interpolation: Literal["flat", "vertex", "fragment"] = "fragment"
+    model: ModelName = "phong"
+    interpolation: InterpolationName = "fragment"
     terms: Terms = list(TERMS)
-    normal_matrix: Literal["inverse-transpose", "model"] = "inverse-transpose"
+    normal_matrix: NormalMatrixName = "inverse-transpose"
 
 
 class ShadingOverride(_Model):
     """Per-object overrides of ``[shading]``; keys left out use the scene's."""
 
-    model: Literal["lambert", "phong", "blinn-phong", "lecture"] | None = None
-    interpolation: Literal["flat", "vertex", "fragment"] | None = None
+    model: ModelName | None = None
+    interpolation: InterpolationName | None = None
     terms: Terms | None = None
-    normal_matrix: Literal["inverse-transpose", "model"] | None = None
+    normal_matrix: NormalMatrixName | None = None
 
 
 class Material(_Model):
