@@ -96,6 +96,17 @@ def test_a_full_stdout_is_one_line_exit_1(tmp_path):
     assert r.stderr == "error: stdout: cannot write: no space left on the device\n", r.stderr
 
 
+@pytest.mark.skipif(not os.path.exists("/dev/full"), reason="no /dev/full")
+@pytest.mark.parametrize("args", [["--help"], ["render", "--help"], ["--version"]])
+def test_help_into_a_full_stdout_is_one_line_exit_1(args):
+    """argparse swallows a failed write of its help: it said nothing and exited 0."""
+    with open("/dev/full", "w") as full:
+        r = subprocess.run([str(VISLIGHT), *args], stdout=full, stderr=subprocess.PIPE,
+                           text=True, timeout=120, env=_env())
+    assert r.returncode == 1, (r.returncode, r.stderr)
+    assert r.stderr == "error: stdout: cannot write: no space left on the device\n", r.stderr
+
+
 def test_in_process_callers_keep_their_stdout(capsys, tmp_path):
     """``cli.main`` puts its guard around ``sys.stdout`` back when it returns."""
     from vislight.cli import main

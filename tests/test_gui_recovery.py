@@ -185,3 +185,26 @@ def test_file_dialogs_open_in_the_scenes_folder(gui_window, tmp_path, monkeypatc
     win._on_save_as_click()
     win._on_export_view_click()
     assert asked == [str(folder), str(folder / "mine.toml"), str(folder)]
+
+
+def test_a_removed_working_folder_breaks_no_dialog(gui_window, tmp_path, monkeypatch):
+    """The working folder deleted while the app runs: the file dialogs open in the home
+    folder and an untitled scene's mesh folder is a path, not an exception in a slot."""
+    import os
+    from pathlib import Path
+
+    win = gui_window()
+    win.doc.path = None  # an untitled scene: its folders are the working folder's
+    gone = tmp_path / "gone"
+    gone.mkdir()
+    here = os.getcwd()
+    os.chdir(gone)
+    try:
+        gone.rmdir()
+        assert win.dialog_dir() == str(Path.home())
+        assert win.dialog_dir("scene.toml") == str(Path.home() / "scene.toml")
+        assert win.doc.base_dir == Path(".")
+        win.doc.set("objects.0.radius", 0.3)  # an edit still goes through, drawn
+        assert win.doc.get("objects.0.radius") == 0.3
+    finally:
+        os.chdir(here)

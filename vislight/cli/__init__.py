@@ -54,6 +54,16 @@ class OneLineParser(argparse.ArgumentParser):
         # ours starts with a digit, so anything like "-5..." is a value
         self._negative_number_matcher = re.compile(r"^-\.?\d")
 
+    def _print_message(self, message, file=None):
+        """Write ``--help`` / ``--version`` text; a write that fails is not swallowed.
+
+        argparse ignores an ``OSError`` here, so ``vislight --help > /dev/full`` printed
+        nothing and exited 0; the failure goes to :mod:`vislight.cli.streams` instead (a
+        closed pipe: quiet 141, a full disk: one line and 1), as every command's output does.
+        """
+        if message:
+            (file or sys.stderr).write(message)
+
     def error(self, message: str):
         """Print one line, ``error: FIELD: what``, and exit with 2."""
         m = re.match(r"argument ([^:]+): (.*)", " ".join(message.split()), re.S)

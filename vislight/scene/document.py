@@ -154,8 +154,18 @@ class SceneDocument:
 
     @property
     def base_dir(self) -> Path:
-        """The folder relative mesh paths are resolved against."""
-        return self.path.parent if self.path else Path.cwd()
+        """The folder relative mesh paths are resolved against.
+
+        An untitled scene's is the working folder; when that folder was removed while the
+        app runs, ``Path(".")``, which names nothing: a relative mesh path then fails with
+        the usual one-line "working folder removed" error, not an exception in a slot.
+        """
+        if self.path:
+            return self.path.parent
+        try:
+            return Path.cwd()
+        except FileNotFoundError:
+            return Path(".")
 
     @property
     def dirty(self) -> bool:
