@@ -176,6 +176,57 @@ def test_the_data_are_split_into_pieces_holding_every_triangle(tmp_path):
     assert (data / "object0.pvtp").read_text().count("<Piece ") == 3
 
 
+def _piece_boxes(data_dir, stem, count):
+    from vislight import _vtk as vtk
+
+    boxes, cells = [], 0
+    for k in range(count):
+        r = vtk.vtkXMLPolyDataReader()
+        r.SetFileName(str(data_dir / f"{stem}_{k}.vtp"))
+        r.Update()
+        b = np.array(r.GetOutput().GetBounds()).reshape(3, 2)
+        boxes.append(b)
+        cells += r.GetOutput().GetNumberOfCells()
+    return boxes, cells
+
+
+def _volume(b):
+    return float(np.prod(np.clip(b[:, 1] - b[:, 0], 0.0, None)))
+
+
+def test_pieces_of_a_shuffled_mesh_are_compact_blocks(tmp_path):
+    """A mesh whose faces come in random order: cut by index, each of 4 pieces spans the
+    whole box (the split by index it replaces: each piece 1.00 of its volume); split in
+    space, each holds 0.255 of it and two overlap only by the thin slabs the
+    triangles that cross a cut plane make."""
+    import pyvista as pv
+
+    from vislight.core.geometry import TriMesh
+    from vislight.rendering.paraview_data import spatial_pieces, write_pieces
+
+    sphere = pv.Sphere(radius=1.0, theta_resolution=80, phi_resolution=80).triangulate()
+    faces = sphere.faces.reshape(-1, 4)[:, 1:]
+    faces = faces[np.random.default_rng(3).permutation(len(faces))]
+    mesh = TriMesh(points=np.asarray(sphere.points, float), faces=faces,
+                   normals=np.asarray(sphere.point_normals, float))
+    write_pieces(tmp_path / "m.pvtp", mesh, np.eye(4), pieces=4)
+    boxes, cells = _piece_boxes(tmp_path, "m", 4)
+    assert cells == len(faces)
+    whole = _volume(np.array(sphere.bounds).reshape(3, 2))
+    for b in boxes:
+        assert _volume(b) <= 0.4 * whole, _volume(b) / whole
+    for i in range(4):
+        for j in range(i + 1, 4):
+            both = np.column_stack([np.maximum(boxes[i][:, 0], boxes[j][:, 0]),
+                                    np.minimum(boxes[i][:, 1], boxes[j][:, 1])])
+            assert _volume(both) <= 0.05 * whole, (i, j, _volume(both) / whole)
+    # the sizes are as even as the runs by index were, and every face is in one piece
+    parts = spatial_pieces(np.random.default_rng(0).normal(size=(1001, 3)), 7)
+    assert sorted(len(p) for p in parts) == [143] * 7
+    assert np.array_equal(np.sort(np.concatenate(parts)), np.arange(1001))
+    assert len(spatial_pieces(np.zeros((5, 3)), 1024)) == 5  # never an empty piece
+
+
 def test_the_script_turns_fxaa_off_and_knows_its_pieces(tmp_path, capsys):
     """pvbatch's default FXAA blurs silhouettes, a spot's cutoff ring and flat facets (on
     default.toml up to 71/255, 1,351 pixels over 2/255): the script turns it off; the
@@ -254,6 +305,38 @@ def test_two_ranks_give_the_same_picture_as_one(tmp_path):
           f"{two['wall_s']:.1f} s)", file=sys.stderr)
 
 
+@needs_paraview
+@pytest.mark.slow
+@pytest.mark.parametrize("scene_name", ["three_lights", "spotlight"])
+def test_the_lights_stay_in_the_world_when_the_camera_turns(scene_name, tmp_path):
+    """The shaders were written for the scene's camera; the script is then run with the
+    camera moved (as a user turns it in the GUI). The lights are ParaView lights fixed in
+    the world, so the picture is ``vislight render``'s from the moved camera, highlights
+    and spot cones included (had they followed the camera, as the light kit and the baked
+    lights did, the highlights would have turned with it)."""
+    scene_path = SCENES_DIR / f"{scene_name}.toml"
+    script = _generate(scene_path, tmp_path)
+    moved = [2.0, 0.6, 1.4] if scene_name == "three_lights" else [1.4, -1.2, 1.6]
+    text = open(script).read()
+    camera = re.search(r"^CAMERA = (.*)$", text, re.M)
+    new = json.loads(camera[1])
+    new["position"] = moved
+    with open(script, "w") as f:
+        f.write(text.replace(camera[0], "CAMERA = " + json.dumps(new)))
+    _pvbatch([PVBATCH, script, "--screenshot", str(tmp_path / "pv.png")], tmp_path)
+    ours = tmp_path / "ours.png"
+    assert cli_main(["render", str(scene_path), "-o", str(ours),
+                     "--set", f"camera.position={moved}"]) == 0
+    a = np.asarray(Image.open(tmp_path / "pv.png").convert("RGB"), int)
+    b = np.asarray(Image.open(ours).convert("RGB"), int)
+    assert np.abs(a - b).max() <= 1, f"{scene_name}: max {np.abs(a - b).max()}/255"
+    # and the camera did move: the scene camera's picture is another one
+    first = tmp_path / "first.png"
+    assert cli_main(["render", str(scene_path), "-o", str(first)]) == 0
+    c = np.asarray(Image.open(first).convert("RGB"), int)
+    assert np.abs(a - c).mean() > 5
+
+
 VARIANTS = {
     # mirrored, sheared and scaled, drawn flat (the face normal through vlFaceToObject and
     # vlFaceNormalMatrix) beside the lecture's model with the naive normal matrix
@@ -307,3 +390,339 @@ def test_a_pvpython_client_renders_through_a_pvserver(tmp_path):
     err, pixels = _interior_error(tmp_path / "remote.png", ours)
     assert pixels > 100000 and err <= 0.5, err
     print(f"\npvserver + pvpython client, default scene: {out['seconds']:.2f} s", file=sys.stderr)
+
+
+
+@needs_paraview
+@pytest.mark.slow
+def test_a_reverse_connection_with_a_connect_id(tmp_path):
+    """The server opens no port: the client listens (``--reverse PORT``), a ``pvserver
+    --reverse-connection`` connects to it, and both carry the same ``--connect-id``. A
+    server with another id is turned away (it exits at once); the client goes on waiting,
+    so it is stopped here. In a private network namespace, as the test above."""
+    unshare, pvserver = shutil.which("unshare"), shutil.which("pvserver")
+    pvpython = shutil.which("pvpython")
+    if unshare is None or pvserver is None or pvpython is None:
+        pytest.skip("needs unshare, pvserver and pvpython")
+    if subprocess.run([unshare, "-n", "true"], capture_output=True).returncode != 0:
+        pytest.skip("unshare -n is not permitted here (needs root or user namespaces)")
+    script = _generate(SCENES_DIR / "default.toml", tmp_path)
+    client_log, wrong_log, right_log = (tmp_path / f"{n}.log" for n in ("client", "wrong",
+                                                                         "right"))
+    server = f"{pvserver} --reverse-connection --client-host=localhost --server-port=11172"
+    shell = (
+        "ip link set lo up; "
+        f"{pvpython} --connect-id=4242 {script} --reverse 11172 "
+        f"--screenshot {tmp_path / 'reverse.png'} > {client_log} 2>&1 & client=$!; "
+        f"for i in $(seq 300); do grep -q Accepting {client_log} && break; sleep 0.1; done; "
+        # first a server with another id: it must give up, and the client draw nothing
+        f"{server} --connect-id=7 > {wrong_log} 2>&1; "
+        f"sleep 1; test -e {tmp_path / 'reverse.png'} && exit 3; "
+        f"{server} --connect-id=4242 > {right_log} 2>&1 & "
+        "wait $client; rc=$?; wait; cat " f"{client_log}; exit $rc"
+    )
+    out = _pvbatch([unshare, "-n", "sh", "-c", shell], tmp_path)
+    assert "Client connected" not in wrong_log.read_text()
+    assert "Client connected" in right_log.read_text()
+    ours = tmp_path / "ours.png"
+    assert cli_main(["render", str(SCENES_DIR / "default.toml"), "-o", str(ours)]) == 0
+    a = np.asarray(Image.open(tmp_path / "reverse.png").convert("RGB"), int)
+    b = np.asarray(Image.open(ours).convert("RGB"), int)
+    assert np.abs(a - b).max() <= 1, np.abs(a - b).max()
+    print(f"\nreverse connection, default scene: {out['seconds']:.2f} s", file=sys.stderr)
+
+# -- the ParaView GUI ----------------------------------------------------------------------
+PARAVIEW = shutil.which("paraview")
+
+
+def _gui_env(tmp_path, **extra) -> dict:
+    """A private settings folder: the user's own ParaView settings stay untouched, and the
+    Welcome dialog (modal on a first start: it holds back a --state until it is closed)
+    is off."""
+    env = _pv_env()
+    version = subprocess.run([PARAVIEW, "--version"], capture_output=True, text=True,
+                             env=env, timeout=60).stdout.split()[-1]
+    config = tmp_path / "config"
+    (config / "ParaView").mkdir(parents=True, exist_ok=True)
+    (config / "ParaView" / f"ParaView{version}.ini").write_text(
+        "[General]\nGeneralSettings.ShowWelcomeDialog=0\n")
+    env.update(HOME=str(tmp_path), XDG_CONFIG_HOME=str(config), **extra)
+    return env
+
+
+def _needs_the_gui():
+    from PIL import features
+
+    if PARAVIEW is None or not _DISPLAY:
+        pytest.skip("needs the paraview GUI and a private Xvfb")
+    if not features.check("xcb"):
+        pytest.skip("Pillow is built without XCB: it cannot grab the X screen")
+
+
+def _packed(rgb: np.ndarray) -> np.ndarray:
+    return (rgb[..., 0] << 16) | (rgb[..., 1] << 8) | rgb[..., 2]
+
+
+def _watch_the_gui(args, env, tmp_path, batch_png, screenshot=None, timeout=120):
+    """Start ``paraview ARGS`` and grab the X screen until it shows the object lit as
+    pvbatch drew it: at least half as many screen pixels in the colours of pvbatch's
+    object pixels as pvbatch has object pixels (the GUI's view is smaller than the scene's
+    window: 844x527 on a 1280x1024 screen, 0.77 of them). A black view, or a view in no
+    layout, shows none. Returns the last screen grab."""
+    from PIL import ImageGrab
+
+    batch = np.asarray(Image.open(batch_png).convert("RGB"), np.int64)
+    drawn = batch.sum(2) > 0
+    colours = np.unique(_packed(batch)[drawn])
+    proc = subprocess.Popen([PARAVIEW, *args], env=env, cwd=tmp_path,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    hits, screen = 0, None
+    try:
+        t0 = time.perf_counter()
+        while time.perf_counter() - t0 < timeout and proc.poll() is None:
+            time.sleep(1.0)
+            if screenshot is not None and not screenshot.exists():
+                continue
+            screen = np.asarray(ImageGrab.grab(xdisplay=env["DISPLAY"]).convert("RGB"),
+                                np.int64)
+            hits = int(np.isin(_packed(screen), colours).sum())
+            if hits >= 0.5 * drawn.sum():
+                break
+    finally:
+        proc.terminate()
+        log = proc.communicate(timeout=30)[0].decode(errors="replace")
+    Image.fromarray(screen.astype(np.uint8) if screen is not None
+                    else np.zeros((1, 1, 3), np.uint8)).save(tmp_path / "screen.png")
+    assert hits >= 0.5 * drawn.sum(), (f"the GUI shows {hits} pixels of the object's colours "
+                                       f"(pvbatch: {drawn.sum()})", log[-3000:])
+    return screen
+
+
+@needs_paraview
+@pytest.mark.slow
+@pytest.mark.parametrize("how", ["--script", "--state=OUT.py", "--state=OUT.pvsm"])
+def test_the_paraview_gui_opens_the_export(how, tmp_path):
+    """As a ParaView user opens it: ``paraview --script=OUT.py`` (Python gives such a script
+    no ``__file__``: here the export was moved after it was written, so the script finds
+    itself by the GUI's command line), ``paraview --state=OUT.py``, and the state file
+    ``pvbatch OUT.py --state OUT.pvsm`` writes. The view is in the layout, lit, and (where
+    the script runs in the GUI) the screenshot it writes when asked is pvbatch's picture."""
+    _needs_the_gui()
+    written = tmp_path / "written"
+    written.mkdir()
+    script = _generate(SCENES_DIR / "default.toml", written)
+    batch_png = tmp_path / "batch.png"
+    extra = ["--state", str(tmp_path / "OUT.pvsm")] if how.endswith(".pvsm") else []
+    out = _pvbatch([PVBATCH, script, "--screenshot", str(batch_png), *extra], tmp_path)
+    assert out["gui"] is False
+    gui_png = tmp_path / "gui.png"
+    env = _gui_env(tmp_path, VISLIGHT_PARAVIEW_SCREENSHOT=str(gui_png))
+    if how == "--script":
+        moved = tmp_path / "moved"
+        written.rename(moved)  # the path written into the script (ORIGIN) is gone
+        args = [f"--script={moved / 'default.py'}"]
+    elif how == "--state=OUT.py":
+        args = [f"--state={script}"]
+    else:
+        args = [f"--state={out['state']}"]
+    _watch_the_gui(args, env, tmp_path, batch_png,
+                   screenshot=None if how.endswith(".pvsm") else gui_png)
+    if how.endswith(".pvsm"):
+        assert not gui_png.exists()  # a state file writes no screenshot
+        return
+    a = np.asarray(Image.open(batch_png).convert("RGB"), int)
+    b = np.asarray(Image.open(gui_png).convert("RGB"), int)
+    assert a.shape == b.shape and np.abs(a - b).max() <= 1, np.abs(a - b).max()
+
+
+@needs_paraview
+@pytest.mark.slow
+def test_the_gui_writes_no_screenshot_unless_asked(tmp_path):
+    """In the GUI the script leaves the picture to the user: no OUT.png appears (pvbatch
+    writes one), and it does not overwrite one that is there."""
+    _needs_the_gui()
+    script = _generate(SCENES_DIR / "default.toml", tmp_path)
+    batch_png = tmp_path / "batch.png"
+    _pvbatch([PVBATCH, script, "--screenshot", str(batch_png)], tmp_path)
+    mine = tmp_path / "default.png"
+    mine.write_bytes(b"mine")
+    env = _gui_env(tmp_path)
+    env.pop("VISLIGHT_PARAVIEW_SCREENSHOT", None)
+    _watch_the_gui([f"--script={script}"], env, tmp_path, batch_png)
+    assert mine.read_bytes() == b"mine"
+
+
+# -- the macro: vislight's lighting on the user's own pipeline -------------------------------
+def _macro(tmp_path):
+    import importlib.util
+
+    path = tmp_path / "vislight_lighting.py"
+    assert cli_main(["paraview", "default", "--macro", str(path)]) == 0
+    spec = importlib.util.spec_from_file_location("vislight_lighting", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)  # no ParaView needed until apply()
+    return path, module
+
+
+def _numbers(line: str) -> np.ndarray:
+    """The numbers of ``const TYPE NAME = VALUE;`` (a scalar, or one vecN(...))."""
+    body = line.split("=", 1)[1].strip().rstrip(";")
+    inner = re.search(r"\(([^()]*)\)", body)
+    return np.array([float(x) for x in (inner[1] if inner else body).split(",")])
+
+
+@pytest.mark.parametrize("model", ["lambert", "phong", "blinn-phong", "lecture"])
+def test_the_macro_writes_the_constants_vislight_uploads(model, tmp_path):
+    """The macro's constants for a material and two ParaView lights (a coloured point light,
+    a spot) against :func:`uniforms_for` of the scene that says the same: lights with no
+    ambient colour, the light's colour for diffuse and specular, VTK's attenuation 1, 0, 0
+    and spot exponent 1. The oracle is vislight's own uniforms, not the macro's code."""
+    from vislight.scene.schema import Scene
+    from vislight.scene.uniforms import uniforms_for, value
+
+    _, macro = _macro(tmp_path)
+    ka, kd, ks, e, ga = [0.2, 0.1, 0.05], [0.8, 0.3, 0.2], [0.6, 0.5, 0.4], [0.05, 0.0, 0.1], \
+        [0.3, 0.2, 0.1]
+    lights = [("point", [0.9, 0.8, 0.7], -2.0),
+              ("spot", [0.5, 0.6, 0.7], float(np.cos(np.radians(25.0))))]
+    got = macro.glsl_constants(model, "fragment", ka, kd, ks, e, 35.0, ga, True, False, lights)
+    scene = Scene.model_validate({
+        "objects": [{"shape": "sphere", "material": {"ka": ka, "kd": kd, "ks": ks,
+                                                     "emission": e, "shininess": 35.0}}],
+        "shading": {"model": model},
+        "lighting": {"global_ambient": ga, "local_viewer": False, "two_sided": True},
+        "lights": [{"type": "point", "ambient": [0, 0, 0], "diffuse": lights[0][1],
+                    "specular": lights[0][1]},
+                   {"type": "spot", "direction": [0, 0, -1], "spot_cutoff": 25.0,
+                    "spot_exponent": 1.0, "ambient": [0, 0, 0], "diffuse": lights[1][1],
+                    "specular": lights[1][1]}]})
+    want = uniforms_for(scene, 0, np.zeros(3))
+    for name in ("vlModel", "vlShininess", "vlBaseColor", "vlBaseAmbient", "vlLightCount",
+                 "vlTwoSided", "vlNormalMode"):
+        assert np.allclose(_numbers(got[name]), np.ravel(value(want, name))), name
+    # the light colours, column by column (GLSL order), all 8 slots
+    mine = np.array([[float(x) for x in c.split(",")] for c in
+                     re.findall(r"mat4\(([^()]*)\)", got["vlLightColor"])])
+    assert np.allclose(mine.reshape(8, 4, 4), value(want, "vlLightColor"))
+    # the cone and attenuation columns of the geometry (its first column comes from VTK)
+    geom = np.array([[float(x) for x in c.split(",")] for c in
+                     re.findall(r"mat4\(([^()]*)\)", got["vlLightGeomBaked"])])
+    assert np.allclose(geom.reshape(8, 4, 4)[:, 1:3, 3], value(want, "vlLightGeom")[:, 1:3, 3])
+    assert np.allclose(geom.reshape(8, 4, 4)[:, 2, :3], value(want, "vlLightGeom")[:, 2, :3])
+    assert got["vlViewer"] == "const vec4 vlViewer = vec4(0.0, 0.0, 1e+15, 0.0);"
+
+
+def test_the_macro_carries_our_glsl_and_refuses_bad_properties(tmp_path):
+    path, macro = _macro(tmp_path)
+    text = path.read_text()
+    compile(text, str(path), "exec")
+    assert 'MODEL = "phong"' in text and "KD = [0.8, 0.3, 0.2]" in text  # default.toml's
+    reps = json.loads(macro.replacements([("point", [1.0, 1.0, 1.0], -2.0)]))
+    for stage, _tag, _first, files in PROGRAMS["phong"]:
+        if stage == "geometry":
+            continue
+        for f in files:  # every shipped GLSL file, verbatim
+            assert glsl(f) in "\n".join(r["replacement"] for r in reps), f
+    assert "@" not in json.dumps(reps)  # every marker written
+    for bad, says in (({"model": "gooch"}, "model: expected one of"),
+                      ({"kd": [1.2, 0, 0]}, "kd: expected 3 numbers from 0 to 1"),
+                      ({"shininess": 0}, "shininess: expected a number above 0")):
+        with pytest.raises(ValueError, match=says):
+            macro.replacements([], **bad)
+
+
+MACRO_USER = '''\
+import json, os, sys
+sys.path.insert(0, os.getcwd())
+from paraview.simple import *
+import vislight_lighting
+view = CreateView("RenderView")
+view.ViewSize = [400, 300]
+view.OrientationAxesVisibility = 0
+view.UseColorPaletteForBackground = 0
+view.Background = [0.0, 0.0, 0.0]
+view.UseFXAA = 0
+sphere = Sphere(Radius=0.5, ThetaResolution=96, PhiResolution=96)  # the user's pipeline
+SaveData("sphere.vtp", proxy=sphere)
+rep = Show(sphere, view)
+Render(view)
+view.CameraPosition = [0.3, 0.4, 2.5]
+view.CameraFocalPoint = [0.0, 0.0, 0.0]
+view.CameraViewUp = [0.0, 1.0, 0.0]
+view.CameraViewAngle = 30.0
+Render(view)
+SaveScreenshot("pv_default.png", view, ImageResolution=[400, 300])
+light = AddLight(view=view)
+light.Coords = "Scene"
+light.Type = "Positional"
+light.Position = [1.5, 1.2, 2.0]
+light.ConeAngle = 90.0
+shots = {}
+for name, props in CASES:
+    if name == "spot":  # the user makes the light a spot: the macro is run again
+        light.FocalPoint = [1.0, 0.8, 1.0]
+        light.ConeAngle = 12.0
+    vislight_lighting.apply(rep, view, **props)
+    SaveScreenshot("pv_%s.png" % name, view, ImageResolution=[400, 300])
+    if name == "phong":  # the user turns the camera: the light stays in the world
+        view.CameraPosition = [2.0, 0.6, 1.4]
+        Render(view)
+        SaveScreenshot("pv_moved.png", view, ImageResolution=[400, 300])
+        view.CameraPosition = [0.3, 0.4, 2.5]
+print(json.dumps({"lights": len(view.AdditionalLights), "light_kit": view.UseLight}))
+'''
+MACRO_CASES = [("phong", {}, []),
+               ("blinn_vertex", {"model": "blinn-phong", "interpolation": "vertex",
+                                 "shininess": 60},
+                ["shading.model=blinn-phong", "shading.interpolation=vertex",
+                 "objects.0.material.shininess=60"]),
+               ("lambert_flat", {"model": "lambert", "interpolation": "flat",
+                                 "global_ambient": [0.3, 0.3, 0.3]},
+                ["shading.model=lambert", "shading.interpolation=flat",
+                 "lighting.global_ambient=[0.3, 0.3, 0.3]"]),
+               ("lecture", {"model": "lecture"}, ["shading.model=lecture"]),
+               ("spot", {}, ["light.type=spot", "light.direction=[-0.5, -0.4, -1.0]",
+                             "light.spot_cutoff=12.0", "light.spot_exponent=1.0"])]
+
+
+@needs_paraview
+@pytest.mark.slow
+def test_the_macro_lights_a_paraview_sphere_as_vislight_does(tmp_path):
+    """A user's pipeline (ParaView's own Sphere source, a Scene light added in the view),
+    the macro applied with five settings: each picture is ``vislight render``'s of the same
+    triangles and normals (the sphere saved from ParaView, ``normals = "file"``) within
+    1/255 (the spot: but for a pixel on its cone's hard edge, measured 1 of 5,858 lit),
+    the camera turned too (the light stays in the world). ParaView's default
+    lighting (the light kit, a white surface) is another picture altogether."""
+    path, _ = _macro(tmp_path)
+    cases = [(name, props) for name, props, _ in MACRO_CASES]
+    (tmp_path / "user.py").write_text(MACRO_USER.replace("CASES", repr(cases)))
+    out = _pvbatch([PVBATCH, str(tmp_path / "user.py")], tmp_path)
+    assert out == {**out, "lights": 1, "light_kit": 0}
+    (tmp_path / "eq.toml").write_text(
+        '[window]\nsize = [400, 300]\nbackground = [0.0, 0.0, 0.0]\n'
+        '[camera]\nposition = [0.3, 0.4, 2.5]\nfocal_point = [0.0, 0.0, 0.0]\n'
+        'view_up = [0.0, 1.0, 0.0]\nview_angle = 30.0\n'
+        '[light]\ntype = "point"\nposition = [1.5, 1.2, 2.0]\nambient = [0.0, 0.0, 0.0]\n'
+        '[lighting]\ntwo_sided = true\n'
+        '[[objects]]\nshape = "mesh"\npath = "sphere.vtp"\nnormals = "file"\n'
+        '[objects.material]\nka = [0.2, 0.1, 0.1]\nkd = [0.8, 0.3, 0.2]\n'
+        'ks = [0.6, 0.6, 0.6]\nshininess = 20.0\n')
+    renders = [(name, sets) for name, _, sets in MACRO_CASES]
+    renders.append(("moved", ["camera.position=[2.0, 0.6, 1.4]"]))
+    for name, sets in renders:
+        ours = tmp_path / f"ours_{name}.png"
+        args = [a for kv in sets for a in ("--set", kv)]
+        assert cli_main(["render", str(tmp_path / "eq.toml"), "-o", str(ours), *args]) == 0
+        a = np.asarray(Image.open(tmp_path / f"pv_{name}.png").convert("RGB"), int)
+        b = np.asarray(Image.open(ours).convert("RGB"), int)
+        # the sphere is drawn (the spot's 12-degree cone lights a disc of it)
+        assert (b.sum(2) > 0).sum() > (3000 if name == "spot" else 30000), name
+        off = np.abs(a - b).max(axis=2)
+        if name == "spot":  # the cone's hard edge: a pixel there may fall either side
+            assert (off > 1).sum() <= 5, f"spot: {(off > 1).sum()} pixels over 1/255"
+        else:
+            assert off.max() <= 1, f"{name}: max {off.max()}/255"
+    default = np.asarray(Image.open(tmp_path / "pv_default.png").convert("RGB"), int)
+    phong = np.asarray(Image.open(tmp_path / "pv_phong.png").convert("RGB"), int)
+    assert np.abs(default - phong).mean() > 20

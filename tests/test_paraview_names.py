@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -77,7 +78,12 @@ def test_hostile_names_never_become_code(where, tmp_path):
             script = _generate(folder, name, None)
             assert script.name == f"{name}_paraview.py"
         text = script.read_text(encoding="utf-8")
-        texts.add(text)
+        # the one line that differs: where the script was written, as the bytes of its path
+        # (for the ParaView GUI, which runs a script without __file__): numbers only
+        origin = re.search(r"^ORIGIN = (.*)$", text, re.M)
+        assert re.fullmatch(r"\[\d+(, \d+)*\]", origin[1]), origin[1]
+        assert os.fsdecode(bytes(json.loads(origin[1]))) == str(script.resolve())
+        texts.add(text.replace(origin[0], "ORIGIN = ..."))
         compile(text, str(script), "exec")  # a name can no longer break the syntax
         report = _run_with_stand_in(script)
         shot = Path(report["screenshot"])
@@ -86,7 +92,8 @@ def test_hostile_names_never_become_code(where, tmp_path):
         assert (script.parent / f"{script.stem}_object0_shaders.json").is_file()
         assert (script.parent / f"{script.stem}_data" / "object1.pvtp").is_file()
         assert not list(tmp_path.rglob("PWNED")) and not Path("PWNED").exists()
-    # the scripts carry no user text at all: one and the same text for every name
+    # the scripts carry no user text at all: one and the same text for every name, but
+    # for the numbers of ORIGIN
     assert len(texts) == 1
 
 
@@ -99,6 +106,30 @@ def test_a_renamed_script_says_what_it_misses(tmp_path):
                        timeout=120, env=env)
     assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
     assert "q_object0_shaders.json" in r.stderr and "is missing" in r.stderr
+
+
+def test_without_file_the_script_finds_itself_where_it_was_written(tmp_path):
+    """ParaView's GUI runs a script with no ``__file__`` (so does ``exec(open(...).read())``
+    in pvpython): the script finds its files at the path it was written to (ORIGIN), run
+    from any folder; moved, it names the file it misses (one line, exit 2)."""
+    script = _generate(tmp_path / "s", "plain", "p")
+    env = {**os.environ, "PYTHONPATH": str(FAKE_PARAVIEW)}
+    run = ("import sys; text = open(sys.argv[1], encoding='utf-8').read(); sys.argv = ['']; "
+           "exec(compile(text, '<string>', 'exec'), {'__name__': '__main__'})")
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    r = subprocess.run([sys.executable, "-c", run, str(script)], capture_output=True,
+                       text=True, timeout=120, env=env, cwd=elsewhere)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert json.loads(r.stdout.strip().splitlines()[-1])["screenshot"] == str(
+        script.with_suffix(".png"))
+    copy = tmp_path / "copy.py"
+    copy.write_text(script.read_text(encoding="utf-8"), encoding="utf-8")
+    (tmp_path / "s").rename(tmp_path / "t")
+    r = subprocess.run([sys.executable, "-c", run, str(copy)], capture_output=True,
+                       text=True, timeout=120, env=env, cwd=elsewhere)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
+    assert "s/p_object0_shaders.json' is missing" in r.stderr, r.stderr
 
 
 def test_a_missing_piece_is_an_error_not_a_black_picture(tmp_path):
@@ -115,6 +146,20 @@ def test_a_missing_piece_is_an_error_not_a_black_picture(tmp_path):
         assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
         assert says in r.stderr and not (script.parent / "p.png").exists(), r.stderr
         assert "screenshot" not in r.stdout
+
+
+def test_no_server_is_one_line_not_a_local_picture(tmp_path):
+    """``paraview.simple.Connect`` returns None when no pvserver answers (or one with
+    another ``--connect-id``): the script says so, rather than drawing with no session."""
+    script = _generate(tmp_path / "s", "plain", "p")
+    env = {**os.environ, "PYTHONPATH": str(FAKE_PARAVIEW), "FAKE_PARAVIEW_REFUSE": "1"}
+    for extra, says in ((["--server", "localhost:11111"], "could not connect to a pvserver "
+                                                         "at 'localhost:11111'"),
+                        (["--reverse", "11111"], "no pvserver connected back on port 11111")):
+        r = subprocess.run([sys.executable, str(script), *extra], capture_output=True,
+                           text=True, timeout=120, env=env, cwd=script.parent)
+        assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
+        assert says in r.stderr and not (script.parent / "p.png").exists(), r.stderr
 
 
 @pytest.mark.skipif(shutil.which("pvbatch") is None, reason="ParaView is not installed")

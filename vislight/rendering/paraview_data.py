@@ -4,8 +4,9 @@ The points are written in world coordinates (the object's model matrix applied h
 float64, as VTK applies the actor's matrix) and the normals in object space: the shader
 replacements of :mod:`vislight.rendering.paraview_shaders` take them through the scene's own
 normal matrix, as vislight's renderer does. The triangles are split into ``pieces``
-contiguous runs, each with only the points it uses, so that ``mpiexec -n K pvbatch`` reads
-one share per rank (ParaView's parallel reader hands the pieces out) and IceT composites.
+compact blocks in space (a k-d tree over their centroids, :func:`spatial_pieces`), each
+with only the points it uses, so that ``mpiexec -n K pvbatch`` reads one share per rank
+(ParaView's parallel reader hands the pieces out) and IceT composites.
 """
 
 from __future__ import annotations
@@ -26,10 +27,57 @@ def world_points(mesh: TriMesh, world: np.ndarray) -> np.ndarray:
 
 
 def split_faces(n_faces: int, pieces: int) -> list[slice]:
-    """``pieces`` contiguous runs of faces, as even as can be (never an empty one)."""
+    """``pieces`` contiguous runs of faces, as even as can be (never an empty one).
+
+    Their count is the number of pieces written (:func:`spatial_pieces` makes as many).
+    """
     pieces = max(1, min(int(pieces), n_faces))
     edges = np.linspace(0, n_faces, pieces + 1).round().astype(int)
     return [slice(a, b) for a, b in zip(edges[:-1], edges[1:])]
+
+
+def face_centroids(points: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Each face's centroid (float64, one axis at a time: a third of the memory)."""
+    out = np.empty((len(faces), 3))
+    for axis in range(3):
+        column = points[:, axis]
+        out[:, axis] = (column[faces[:, 0]] + column[faces[:, 1]] + column[faces[:, 2]]) / 3.0
+    return out
+
+
+def spatial_pieces(centroids: np.ndarray, pieces: int) -> list[np.ndarray]:
+    """The faces of each piece, split in space: a k-d tree over the faces' centroids.
+
+    Each node cuts its faces at a plane across the longest axis of their centroids' box,
+    between as many faces as there are pieces on each side, so the pieces are as even as
+    :func:`split_faces`'s (never an empty one) and each is a compact block of the surface,
+    whatever order the faces come in, as ParaView's own redistribution (the
+    RedistributeDataSet filter, a k-d tree too) makes them. A piece's faces keep their
+    order. The pieces come in the tree's order, so a rank that reads consecutive pieces
+    holds a compact block too.
+
+    Returns
+    -------
+    list of ndarray
+        ``min(pieces, n)`` sorted arrays of face indices, together every face once.
+    """
+    n = len(centroids)
+    pieces = max(1, min(int(pieces), n))
+    out: list[np.ndarray] = []
+    stack = [(np.arange(n), pieces)]
+    while stack:  # depth first, left before right: the pieces in the tree's order
+        idx, k = stack.pop()
+        if k == 1:
+            out.append(np.sort(idx))
+            continue
+        k_left = k // 2
+        n_left = int(round(len(idx) * k_left / k))
+        c = centroids[idx]
+        axis = int(np.argmax(c.max(axis=0) - c.min(axis=0)))
+        order = np.argpartition(c[:, axis], n_left)
+        stack.append((idx[order[n_left:]], k - k_left))
+        stack.append((idx[order[:n_left]], k_left))
+    return out
 
 
 def _piece_polydata(points, normals, faces) -> vtk.vtkPolyData:
@@ -65,7 +113,7 @@ def write_pieces(path: Path, mesh: TriMesh, world: np.ndarray, pieces: int = 2) 
     normals = None if mesh.normals is None else np.asarray(mesh.normals, np.float32)
     faces = np.asarray(mesh.faces, np.int64)
     sources = []
-    for k, run in enumerate(split_faces(len(faces), pieces)):
+    for k, run in enumerate(spatial_pieces(face_centroids(points, faces), pieces)):
         name = f"{path.stem}_{k}.vtp"
         writer = vtk.vtkXMLPolyDataWriter()
         writer.SetInputData(_piece_polydata(points, normals, faces[run]))

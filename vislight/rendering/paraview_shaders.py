@@ -18,7 +18,9 @@ equations), with a generated prelude that turns each uniform into a constant:
   it nor VTK's ``normalMatrix`` is the bare rotation); the lights (and an infinite
   viewer's direction) are baked in the view space of the scene's camera, as the shader
   cannot learn the eye's world position: exact for the scene's camera, and a camera the
-  user turns in ParaView carries the lights with it.
+  user turns in ParaView carries the lights with it. With ``world_lights`` (what the
+  export uses) their positions and directions come instead from VTK's own light uniforms
+  every frame (:func:`world_light_code`): ParaView lights fixed in the world.
 
 The fragment stage gets the rotation from the vertex stage (a ``flat`` varying), as
 ParaView sets no uniform there either.
@@ -29,9 +31,10 @@ from __future__ import annotations
 import numpy as np
 
 from vislight import _vtk as vtk
+from vislight.core.lighting import NO_CONE
 from vislight.rendering.shader import LIGHT_IMPL, PROGRAMS, has_spots, program_for, stage_code
 from vislight.scene.uniforms import PER_EYE as EYE_RELATIVE
-from vislight.scene.uniforms import program_name, uniforms_for
+from vislight.scene.uniforms import enabled_lights, program_name, uniforms_for
 
 #: mat3 uniforms that take a vector into world space: composed with world -> view
 TO_WORLD = ("vlNormalMatrix", "vlFaceNormalMatrix")
@@ -132,6 +135,63 @@ def _viewer_in_view(name: str, kind: str, args: tuple, view: np.ndarray) -> str:
     return _declaration(name, "4f", (v,))[1]
 
 
+def world_light_code(kinds):
+    """GLSL that takes the lights' geometry from VTK's own light uniforms, every frame.
+
+    VTK (``vtkOpenGLRenderer``) sets, for the renderer's ``I``-th light that is on,
+    ``lightDirectionVCI`` (the way it shines, unit, view space) and, when some light is
+    positional, ``lightPositionVCI`` (view space), declaring them in the fragment stage. A
+    ParaView light with ``Coords = "Scene"`` stays where it is in the world as the camera
+    turns, and VTK's uniforms follow the camera for it. So ``vlLightGeom`` becomes a global
+    that this code fills from them: column 0 the position (w = 1), or a point ``FAR`` back
+    along the direction (w = 0); for a spot, column 1's axis; the rest (cone, attenuation,
+    exponent) as ``vlLightGeomBaked`` holds them.
+
+    Self-contained (builtins only): the ParaView macro (:mod:`vislight.rendering.paraview_macro`)
+    carries this function's source and runs it in ParaView's Python.
+
+    Parameters
+    ----------
+    kinds : list of str
+        Per light, in the renderer's order: ``"point"``, ``"spot"`` (a cone) or
+        ``"directional"``.
+
+    Returns
+    -------
+    declarations : str
+        The vertex stage's declarations of VTK's uniforms (VTK declares them in the
+        fragment stage only) and of the global ``vlLightGeom``.
+    fill : str
+        The statements that fill ``vlLightGeom`` (first in each stage's ``main``).
+    """
+    positional = any(k != "directional" for k in kinds)
+    fill = ["vlLightGeom = vlLightGeomBaked;"]
+    uniforms = []
+    for i, kind in enumerate(kinds):
+        uniforms.append(f"uniform vec3 lightDirectionVC{i};")
+        if positional:  # VTK declares the positions only when some light is positional
+            uniforms.append(f"uniform vec3 lightPositionVC{i};")
+        if kind == "directional":
+            fill.append(f"vlLightGeom[{i}][0] = vec4(lightDirectionVC{i} * -1e+15, 0.0);")
+        else:
+            fill.append(f"vlLightGeom[{i}][0] = vec4(lightPositionVC{i}, 1.0);")
+        if kind == "spot":
+            fill.append(f"vlLightGeom[{i}][1].xyz = lightDirectionVC{i};")
+    declarations = "\n".join(uniforms + ["mat4 vlLightGeom[8];"]) + "\n"
+    return declarations, "  " + "\n  ".join(fill) + "\n"
+
+
+def light_kinds(lights) -> list[str]:
+    """Per enabled light, its kind for :func:`world_light_code`.
+
+    The lights are :func:`~vislight.scene.uniforms.enabled_lights`'; a spot without a cone
+    lights as a point.
+    """
+    return ["directional" if li.type == "directional"
+            else "spot" if li.type == "spot" and li.spot_cutoff != NO_CONE else "point"
+            for li in enabled_lights(lights)]
+
+
 #: the eye-relative uniforms, and how each goes into view space (the
 #: view-to-camera-relative matrix becomes the identity, separately); a new one fails
 #: loudly in the generator (and its test) until it is added here
@@ -149,11 +209,23 @@ def view_matrix(camera) -> np.ndarray:
     return np.array([[m.GetElement(i, j) for j in range(4)] for i in range(4)])
 
 
-def preludes(scene, index: int, world: np.ndarray) -> tuple[str, str, str, str]:
-    """The generated GLSL of one object: (vertex decl, vertex impl, fragment decl, program)."""
+def preludes(scene, index: int, world: np.ndarray, world_lights: bool = False
+             ) -> tuple[str, str, str, str, str]:
+    """The generated GLSL of one object.
+
+    With ``world_lights`` the lights' positions and directions come from VTK's light
+    uniforms every frame (:func:`world_light_code`: ParaView lights, one per enabled light,
+    in order), so they stay fixed in the world as the camera turns; without, they are baked
+    in the view space of the scene's camera.
+
+    Returns
+    -------
+    tuple of str
+        (vertex decl, vertex impl, fragment decl, fragment impl, program).
+    """
     values, per_eye, program = record_uniforms(scene, index, world)
     view = view_matrix(scene.camera)
-    consts, vs_defs, fs_defs, vs_impl = [], [], [], []
+    consts, vs_defs, fs_defs, vs_impl, fs_impl = [], [], [], [], []
     # the rotation of world into view space: the columns of VTK's MCVCMatrix normalised
     # (ParaView's mapper may shift and scale the coordinates per axis, which MCVCMatrix
     # undoes, so neither it nor normalMatrix is the bare rotation)
@@ -187,20 +259,31 @@ def preludes(scene, index: int, world: np.ndarray) -> tuple[str, str, str, str]:
             consts.append(decl)
     head = ("// generated by `vislight paraview`: the uniforms of vislight/shaders baked in "
             f"for object {index}")
-    vs_dec = "\n".join([head, *consts, *vs_out, *vs_defs]) + "\n"
-    fs_dec = "\n".join([head, *consts, *fs_in, *fs_defs]) + "\n"
+    vs_lights = fs_lights = ""
+    if world_lights:
+        consts = [c.replace("const mat4 vlLightGeom[", "const mat4 vlLightGeomBaked[", 1)
+                  for c in consts]
+        vs_lights, fill = world_light_code(light_kinds(scene.lights))
+        fs_lights = "mat4 vlLightGeom[8];\n"  # VTK declares its uniforms in this stage
+        vs_impl.append(fill.strip())
+        fs_impl.append(fill.strip())
+    vs_dec = "\n".join([head, *consts, *vs_out, *vs_defs]) + "\n" + vs_lights
+    fs_dec = "\n".join([head, *consts, *fs_in, *fs_defs]) + "\n" + fs_lights
     vs_set = "  " + "\n  ".join(vs_impl) + "\n"
-    return vs_dec, vs_set, fs_dec, program
+    fs_set = "  " + "\n  ".join(fs_impl) + "\n" if fs_impl else ""
+    return vs_dec, vs_set, fs_dec, fs_set, program
 
 
-def paraview_replacements(scene, index: int, world: np.ndarray) -> list[dict]:
+def paraview_replacements(scene, index: int, world: np.ndarray,
+                          world_lights: bool = False) -> list[dict]:
     """ParaView's ``ShaderReplacements`` (as a list) that light object ``index`` our way.
 
     Each replacement keeps VTK's tag at its start where VTK must still put its own code
     there (ParaView applies a replacement before VTK's substitution of the tag), and
     leaves it out at the fragment stage's ``Light::Impl``, which ours replaces.
+    ``world_lights``: see :func:`preludes`.
     """
-    vs_dec, vs_set, fs_dec, program = preludes(scene, index, world)
+    vs_dec, vs_set, fs_dec, fs_set, program = preludes(scene, index, world, world_lights)
     if program != program_for(scene.shading_for(index).interpolation, has_spots(scene.lights)):
         raise ValueError("program mismatch")  # pragma: no cover - a uniforms_for change
     out = []
@@ -209,7 +292,7 @@ def paraview_replacements(scene, index: int, world: np.ndarray) -> list[dict]:
             continue
         code = stage_code(program, tag, files)
         if tag == LIGHT_IMPL and stage == "fragment":
-            text = code
+            text = fs_set + code
         elif tag == LIGHT_IMPL:
             text = f"{tag}\n{vs_set}{code}"
         else:

@@ -20,7 +20,25 @@ class _Proxy:
 
 
 def Connect(host, port):
+    """A connection, or None (as ParaView after its 60 s of retries) with FAKE_PARAVIEW_REFUSE."""
     CALLS.append(("Connect", host, int(port)))
+    return None if os.environ.get("FAKE_PARAVIEW_REFUSE") else servermanager.ActiveConnection
+
+
+def ReverseConnect(port):
+    CALLS.append(("ReverseConnect", int(port)))
+    return None if os.environ.get("FAKE_PARAVIEW_REFUSE") else servermanager.ActiveConnection
+
+
+def AddLight(view):
+    """A light: the script sets numbers on it (a name would be text)."""
+    CALLS.append(("AddLight",))
+    return _Proxy("light")
+
+
+def RenameSource(name, source):
+    assert isinstance(name, str)
+    CALLS.append(("RenameSource", name))
 
 
 def CreateView(kind):
