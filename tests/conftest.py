@@ -260,7 +260,7 @@ def gui_window(qtbot, tmp_path):
     guard.timeout.connect(_guard)
     guard.start()
 
-    def _make(scene=None, path=None, size=(1040, 400), hide=("Probe", "Shader")):
+    def _make(scene=None, path=None, size=(1040, 400), hide=("Probe", "Shader", "Vectors")):
         if path is not None:
             doc = SceneDocument.open(path)
         else:

@@ -170,3 +170,22 @@ def test_recent_files_survive_a_broken_stored_value(tmp_path):
     assert r.files() == [str((tmp_path / f"{i}.toml").resolve()) for i in (4, 3, 2)]
     box["r"] = None
     assert r.files() == []
+
+
+def test_a_shipped_scene_is_never_written(tmp_path):
+    """File > Open example then Save: Save asks where (as Save As); the shipped file stays."""
+    from vislight.core.resources import SCENES_DIR
+
+    shipped = SCENES_DIR / "cone.toml"
+    before = shipped.read_bytes()
+    doc = SceneDocument.open(shipped)
+    doc.set("objects.0.radius", 0.3)
+    asked = []
+    s, _ = _session(doc, [], save_as=lambda: asked.append(1) or None)
+    assert s.save() is None and asked == [1]  # Save asked where; cancelled: nothing written
+    with pytest.raises(OutputError, match="shipped with vislight"):
+        s.save(shipped)  # Save As onto it: refused in one line
+    mine = tmp_path / "my_cone.toml"
+    s2, _ = _session(doc, [], save_as=lambda: mine)
+    assert s2.save() == mine and "0.3" in mine.read_text()
+    assert shipped.read_bytes() == before

@@ -60,18 +60,13 @@ def _literals(annotation) -> list[str]:
 
 def _format_words() -> set[str]:
     """The scene format's own words (every Literal value of the schema), presets, symbols."""
-    from pydantic import BaseModel
 
     from vislight.lessons import QUANTITIES
-    from vislight.scene import schema
-    from vislight.scene.materials import load_presets
 
-    values = []
-    for obj in vars(schema).values():
-        if isinstance(obj, type) and issubclass(obj, BaseModel):
-            for f in obj.model_fields.values():
-                values += _literals(f.annotation)
-    values += list(load_presets()) + list(QUANTITIES)
+    # the scene format's values (phong, vertex, point, cone, brass ...) are not excused: the
+    # combo boxes show each in Croatian (with the file's word after it), and so must every
+    # other text; only the lessons' quantity names, symbols and proper names stay
+    values = list(QUANTITIES)
     words = {w for v in values for w in re.findall(r"[A-Za-z]+", v)}
     # symbols of the lecture's equations and units
     words.update({"R", "G", "B", "x", "y", "z", "n", "l", "r", "v", "c", "f", "p", "ka", "kd",
@@ -136,7 +131,8 @@ def untranslated(win, lesson_texts: list[str]) -> list[tuple[str, str]]:
     """The texts that are neither Croatian translations nor format words."""
     hr = {t for t in translations.messages().values() if t}
     # Qt's own tool tip of an action: its text without "&" and a trailing "..."
-    bare = {h.replace("&", "").removesuffix("...") for h in hr}
+    # Qt's own tool tip of an action: its text without "&" and a trailing "..." or "…"
+    bare = {h.replace("&", "").removesuffix("...").removesuffix("…") for h in hr}
     patterns = [re.compile("^" + re.sub(r"\\\{\d+\\\}", ".*?", re.escape(t)) + "$", re.S)
                 for t in hr if "{" in t]
     words = _format_words()
@@ -146,7 +142,7 @@ def untranslated(win, lesson_texts: list[str]) -> list[tuple[str, str]]:
             for lt in lesson_texts if "{" in lt]
 
     def ok(text: str) -> bool:
-        if text in hr or text.replace("&", "").removesuffix("...") in bare \
+        if text in hr or text.replace("&", "").removesuffix("...").removesuffix("…") in bare \
                 or any(p.match(text) for p in patterns):
             return True
         if any(text in lt or _plain(text).strip() in _plain(lt) for lt in lesson_texts):
@@ -249,3 +245,44 @@ def test_the_save_discard_and_restore_dialogs_speak_croatian(gui_window, monkeyp
     english = re.compile(r"\b(the|unsaved|changes|save|discard|cancel|restore|scene|copy)\b", re.I)
     for text in [title1, *texts1, *buttons1, title2, *texts2, *buttons2]:
         assert not english.search(text.replace("&", "")), f"English in a Croatian dialog: {text!r}"
+
+
+@pytest.mark.parametrize("name", ["three_lights", "spotlight", "cone", "ellipsoid"])
+def test_no_english_left_in_any_panel_state(gui_window, name):
+    """Every light of a scene selected in turn (point, directional, spot), every object, every
+    dock raised: the combo boxes' values, the terms, the Transform readout, the snippet's
+    first line, all in Croatian."""
+    from PySide6 import QtWidgets
+    from vislight_ui import translation
+
+    from vislight.core.resources import SCENES_DIR
+
+    app = QtWidgets.QApplication.instance()
+    translation.install(app, "hr")
+    try:
+        win = gui_window(path=SCENES_DIR / f"{name}.toml", size=(1400, 900), hide=())
+        bad = []
+        for j in range(len(win.doc.scene.lights)):
+            win.light_panel.list.setCurrentRow(j)
+            for i in range(len(win.doc.scene.objects)):
+                win.selection.set(i)
+                for dock in win.docks.values():
+                    dock.raise_()
+                win.render_all()
+                bad += [b for b in untranslated(win, []) if b not in bad]
+        assert bad == [], f"{len(bad)} English texts: {bad[:15]}"
+        from vislight_ui.value_names import VALUE_NAMES
+
+        win.selection.set(0)
+        shape = win.doc.scene.objects[0].shape
+        assert win.scene_panel.shape.currentText() == translation.tr(VALUE_NAMES[shape])
+        assert win.scene_panel.shape.value() == shape  # the file's value, whatever is shown
+        # choosing a Croatian item writes the file's word into the scene
+        box = win.shading_panel.interpolation
+        want = "fragment" if win.doc.scene.shading.interpolation == "vertex" else "vertex"
+        box.setCurrentIndex(box.findText(translation.tr(want)))
+        assert box.currentText() == {"vertex": "po vrhovima (vertex)",
+                                     "fragment": "po fragmentima (fragment)"}[want]
+        assert win.doc.scene.shading.interpolation == want
+    finally:
+        translation.install(app, "en")

@@ -227,6 +227,29 @@ def _window_in(qtbot, tmp_path, size, lang, scene):
     return win
 
 
+@pytest.mark.parametrize("lang", ["en", "hr"])
+@pytest.mark.parametrize("size", [(1400, 900), (1024, 700)])
+def test_eight_lights_fit_in_both_languages(qtbot, tmp_path, size, lang):
+    """The Light panel with 8 lights (its list, every field of a spot) in English and
+    Croatian: nothing scrolls sideways, nothing is cut, the view keeps its size."""
+    from PySide6 import QtWidgets
+    from vislight_ui import translation
+
+    win = _window_in(qtbot, tmp_path, size, lang, _eight_lights_scene(tmp_path))
+    try:
+        assert len(win.doc.scene.lights) == 8
+        for j in (0, 1, 2):  # a point, a directional and a spot light selected in turn
+            win.light_panel.list.setCurrentRow(j)
+            _settle(60)
+            assert _cut(win) == [], (j, lang)
+        vp = win.viewport
+        assert vp.width() >= 340 and vp.height() >= 450, (vp.width(), vp.height())
+    finally:
+        win.doc.mark_clean()
+        win.close()
+        translation.install(QtWidgets.QApplication.instance(), "en")
+
+
 def _lesson_cut(win) -> list[str]:
     """What of the open lesson a learner cannot see without scrolling."""
     from PySide6 import QtCore
@@ -283,7 +306,8 @@ def test_resizing_lays_the_docks_out_again(qtbot, tmp_path):
     win = _first_start_window(qtbot, tmp_path, (1400, 900))
     try:
         lobe = win.docks["Specular lobe"]
-        assert not win.tabifiedDockWidgets(lobe) and not win.layout_.compact
+        assert win.tabifiedDockWidgets(lobe) == [win.docks["Vectors"]]
+        assert not win.layout_.compact
         win.resize(1024, 700)
         _settle(400)
         assert win.layout_.compact and win.docks["Metrics"] in win.tabifiedDockWidgets(lobe)
@@ -292,7 +316,7 @@ def test_resizing_lays_the_docks_out_again(qtbot, tmp_path):
         assert _cut(win) == []
         win.resize(1400, 900)
         _settle(400)
-        assert not win.layout_.compact and not win.tabifiedDockWidgets(lobe)
+        assert not win.layout_.compact and win.tabifiedDockWidgets(lobe) == [win.docks["Vectors"]]
         assert lobe.windowTitle() == "Specular lobe" and lobe.isVisible()
         assert _cut(win) == []
     finally:

@@ -294,3 +294,28 @@ def test_a_task_reads_the_shading_the_view_draws(gui_window, qtbot):
                      pos=QtCore.QPoint(6, 8))
     panel.flush()
     assert not _ticks(panel)[1]
+
+
+def test_show_me_does_each_task_in_one_undo_step(gui_window, qtbot):
+    """Every task of every lesson: a real click on its "show me" ticks it; one Undo unticks
+    it and brings back the scene before."""
+    from PySide6 import QtCore
+
+    win = gui_window()
+    win.ask_unsaved = lambda text: "discard"
+    for lesson in LESSONS:
+        assert win.show_lessons(lesson.number)
+        panel = win.lessons
+        win.lessons_dock.raise_()
+        assert len(panel.show_buttons) == len(lesson.tasks)
+        for i, task in enumerate(lesson.tasks):
+            panel.reset()
+            before = scene_to_dict(win.doc.scene)
+            assert not _ticks(panel)[i]
+            button = panel.show_buttons[i]
+            qtbot.mouseClick(button, QtCore.Qt.MouseButton.LeftButton)
+            assert _ticks(panel)[i], (lesson.id, task.id)
+            win.undo_action.trigger()
+            panel.flush()
+            assert scene_to_dict(win.doc.scene) == before, task.id
+            assert not _ticks(panel)[i], task.id

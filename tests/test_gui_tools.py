@@ -185,12 +185,15 @@ def test_a_broken_snippet_keeps_the_last_good_shader(gui_window):
     after = vp.image()
     assert np.abs(after.astype(int) - inverted.astype(int)).max() <= 1
     # a rebuild (another object: new actors) keeps the good snippet on every actor, and
-    # the camera where the user left it
+    # the camera where the user left it (stepped back along its view to show the new
+    # object: the same focal point and direction)
     cam = vp.view.renderer.GetActiveCamera()
     cam.Azimuth(10.0)
-    pose = cam.GetPosition()
+    win.store_camera(vp)  # as the end of a drag does
+    focal, way = cam.GetFocalPoint(), cam.GetDirectionOfProjection()
     win.scene_panel.add_button.click()
-    assert cam.GetPosition() == pytest.approx(pose)
+    assert cam.GetFocalPoint() == pytest.approx(focal)
+    assert cam.GetDirectionOfProjection() == pytest.approx(way)
     assert len(vp.view.objects) == 2
     vp.render_now()
     good = "fragOutput0.rgb = vec3(1.0) - fragOutput0.rgb;"
@@ -555,3 +558,63 @@ def _load_mesh(win, tmp_path, pv):
     path = tmp_path / "ball.stl"
     pv.Icosphere(radius=0.45, nsub=3).save(path)
     return win.scene_panel.load_mesh(str(path))
+
+
+def test_the_heatmap_shows_the_real_error_of_naive_normals_and_reads_out_a_pixel(gui_window,
+                                                                                 qtbot):
+    """Naive normals: the heatmap and the overlay show the error against the correct
+    lighting (tens of 1/255), not the near-zero "lit the same way" one, unless the user
+    picks that; hovering the heatmap and the view reads out the pixel under the mouse."""
+    from PySide6 import QtCore
+
+    scene = dict(GUI_SCENE, shading={"normal_matrix": "model"},
+                 camera={"position": [2.6, 0.0, 0.0], "view_up": [0.0, 0.0, 1.0]},
+                 light={"position": [1.5, -2.0, 2.5]},
+                 objects=[{"shape": "sphere", "resolution": 64, "radius": 0.3,
+                           "transform": {"scale": [1.0, 1.0, 3.0]}}])
+    win = gui_window(scene, size=(1040, 500))
+    mp = win.metrics_panel
+    win.docks["Metrics"].raise_()
+    assert mp.compare_now()
+    assert mp.map_choice.isVisible() and mp.shown_map == "correct"
+    shown = mp.error_map.last
+    assert np.nanmax(shown) > 10 and shown is mp.maps["correct"]
+    assert np.nanmax(mp.maps["same"]) < np.nanmax(shown) / 3  # the two really differ
+    mp.map_choice.setCurrentIndex(0)  # the user's choice: lit the same way
+    assert mp.shown_map == "same" and mp.error_map.last is mp.maps["same"]
+    mp.map_choice.setCurrentIndex(1)
+    # hover the heatmap at its brightest pixel: the read-out names it and its value
+    err = mp.maps["correct"]
+    row, col = np.unravel_index(np.nanargmax(err), err.shape)
+    canvas = mp.error_map.canvas
+    mp.error_map.canvas.draw()
+    x, y = mp.error_map.ax.transData.transform((col, row))
+    ratio = canvas.device_pixel_ratio
+    pos = QtCore.QPoint(round(x / ratio), round((canvas.figure.bbox.height - y) / ratio))
+    from PySide6 import QtGui, QtWidgets
+
+    move = QtGui.QMouseEvent(QtCore.QEvent.Type.MouseMove, QtCore.QPointF(pos),
+                             QtCore.QPointF(canvas.mapToGlobal(pos)), QtCore.Qt.MouseButton.NoButton,
+                             QtCore.Qt.MouseButton.NoButton, QtCore.Qt.KeyboardModifier.NoModifier)
+    QtWidgets.QApplication.sendEvent(canvas, move)  # what a mouse over the heatmap sends
+    qtbot.waitUntil(lambda: "error" in mp.hover_text.text(), timeout=3000)
+    import re
+
+    m = re.match(r"pixel \((\d+), (\d+)\): error ([\d.]+)/255", mp.hover_text.text())
+    assert m, mp.hover_text.text()
+    c, r, got = int(m[1]), int(m[2]), float(m[3])
+    # the pixel under the mouse, to the map's scale: the heatmap draws the view's
+    # several hundred rows in about a hundred screen pixels
+    per_px = err.shape[0] / (mp.error_map.ax.get_window_extent().height / ratio)
+    assert abs(c - col) <= per_px + 1 and abs(r - row) <= per_px + 1, (c, r, col, row, per_px)
+    assert abs(got - float(err[r, c])) <= 0.05  # and its value, as measured
+    # and over the 3D view, with the overlay on: the pixel under the mouse
+    mp.overlay_box.setChecked(True)
+    assert mp.overlay is not None and mp.overlay.visible
+    iren = win.viewport.interactor
+    h = win.viewport.view.plotter.ren_win.GetSize()[1]
+    mid_row, mid_col = err.shape[0] // 2, err.shape[1] // 2
+    iren.SetEventInformation(mid_col, h - 1 - mid_row)
+    iren.InvokeEvent("MouseMoveEvent")
+    want = mp.pixel_text(mid_row, mid_col)
+    assert want and mp.hover_text.text() == want

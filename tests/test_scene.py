@@ -168,3 +168,20 @@ def test_set_overrides_need_not_come_in_a_valid_order():
     assert exc.value.one_line().startswith("--set objects.0.radius: [[objects]][0].radius")
     with pytest.raises(SceneError, match="needs a path"):
         apply_overrides(s, [("objects.0.shape", "mesh")])
+
+
+def test_undo_of_a_preset_brings_back_the_colours_it_filled():
+    """A preset edit changes ka, kd, ks and shininess too: Undo restores them all."""
+    from vislight.scene import SceneDocument
+    from vislight.scene.load import scene_to_dict
+
+    doc = SceneDocument()
+    before = scene_to_dict(doc.scene)
+    doc.set("objects.0.material.preset", "gold")
+    assert doc.get("objects.0.material.shininess") == 51.2
+    assert doc.undo() and scene_to_dict(doc.scene) == before
+    assert doc.redo() and doc.get("objects.0.material.preset") == "gold"
+    assert doc.get("objects.0.material.kd") == [0.75164, 0.60648, 0.22648]
+    doc.set("objects.0.material.kd", [1.0, 0.0, 0.0])  # a plain edit: still its own key
+    assert doc._undo[-1] == [("objects.0.material.kd", [0.75164, 0.60648, 0.22648],
+                              [1.0, 0.0, 0.0])]

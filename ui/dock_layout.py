@@ -22,24 +22,26 @@ LEFT, RIGHT, BOTTOM = Area.LeftDockWidgetArea, Area.RightDockWidgetArea, Area.Bo
 #: the docks' names (keys of ``DockLayout.docks``), shown through tr()
 DOCK_NAMES = (QT_TR_NOOP("Scene"), QT_TR_NOOP("Shading"), QT_TR_NOOP("Material"),
               QT_TR_NOOP("Light"), QT_TR_NOOP("Transform"), QT_TR_NOOP("Normals"),
-              QT_TR_NOOP("Metrics"), QT_TR_NOOP("Specular lobe"), QT_TR_NOOP("Probe"),
-              QT_TR_NOOP("Shader"), QT_TR_NOOP("Messages"))
+              QT_TR_NOOP("Metrics"), QT_TR_NOOP("Specular lobe"), QT_TR_NOOP("Vectors"),
+              QT_TR_NOOP("Probe"), QT_TR_NOOP("Shader"), QT_TR_NOOP("Messages"))
 #: the left column: what the scene is and how it is lit, one panel at a time (each gets
 #: the column's whole height: nothing cut off at 1024x700); the right column: the transform
-#: and the measures above, the lobe below; the probe's table and the shader editor in a
-#: short strip under the view
+#: and the measures above, the lobe below (the probe's vector figure behind it); the
+#: probe's table and the shader editor in a short strip under the view
 PLACES = {"Scene": LEFT, "Shading": LEFT, "Material": LEFT, "Light": LEFT,
           "Transform": RIGHT, "Normals": RIGHT, "Metrics": RIGHT, "Specular lobe": RIGHT,
-          "Probe": BOTTOM, "Shader": BOTTOM}
+          "Vectors": RIGHT, "Probe": BOTTOM, "Shader": BOTTOM}
 #: docks that share one place as tabs (the first is the group's anchor)
 TABS = (("Scene", "Shading", "Material", "Light"), ("Transform", "Normals", "Metrics"),
-        ("Probe", "Shader", "Messages"))
+        ("Specular lobe", "Vectors"), ("Probe", "Shader", "Messages"))
 #: the tab in front of each group at a first start
 RAISED = ("Scene", "Transform", "Specular lobe", "Shader")
 #: the left column's width at a first start (the Light panel's rows need about 352 px)
 LEFT_WIDTH = 360
 #: a window shorter than this (px) gets the compact layout
 COMPACT_BELOW = 820
+#: the dock tabs' side padding (px)
+TAB_PADDING = 5
 #: the smallest 3D view (px) the layout keeps at 1024x700 (docs/gui.md promises it)
 MIN_VIEW = (340, 450)
 #: the Lessons dock's width: the most it takes, the least where the window is narrow
@@ -58,8 +60,11 @@ SIZES = Sizes(vertical=(("Transform", 480), ("Specular lobe", 230), ("Shader", 2
               horizontal=(("Scene", LEFT_WIDTH), ("Transform", 330)))
 #: a short window: the Transform panel and the lobe do not both fit the right column's
 #: height (the lobe joins the right tabs), and the strip under the view is too short for
-#: the probe's point and terms (about 20 lines in a column 360 px wide: it joins the left)
-COMPACT_MOVES = (("Specular lobe", RIGHT, "Metrics"), ("Probe", LEFT, "Light"))
+#: the probe's point and terms (about 20 lines in a column 360 px wide: it joins the left);
+#: the vector figure, a fifth tab the right column has no width for, takes the probe's
+#: place under the view (beside the shader editor)
+COMPACT_MOVES = (("Specular lobe", RIGHT, "Metrics"), ("Probe", LEFT, "Light"),
+                 ("Vectors", BOTTOM, "Shader"))
 COMPACT_SIZES = Sizes(vertical=(("Shader", 190),),
                       horizontal=(("Scene", LEFT_WIDTH), ("Transform", 305)))
 
@@ -125,6 +130,9 @@ class DockLayout:
     def arrange(self) -> None:
         """Tab the groups, raise the front tabs, keep the first start's state for Reset."""
         win = self.window
+        # the dock tabs' side padding trimmed (the window's own tab bars only): four
+        # Croatian names, "Transformacija" first, fit the 305 px right column at 1024x700
+        win.setStyleSheet(f"QMainWindow > QTabBar::tab {{ padding: 5px {TAB_PADDING}px; }}")
         win.setCorner(QtCore.Qt.Corner.BottomLeftCorner, LEFT)  # the strip: under the view
         win.setCorner(QtCore.Qt.Corner.BottomRightCorner, RIGHT)
         for group in TABS:
@@ -188,7 +196,9 @@ class DockLayout:
             self.window.addDockWidget(PLACES[name], d[name])
             d[name].setHidden(hidden)
         self.window.tabifyDockWidget(d["Probe"], d["Shader"])
+        self.window.tabifyDockWidget(d["Specular lobe"], d["Vectors"])
         d["Shader"].raise_()
+        d["Specular lobe"].raise_()
         d["Specular lobe"].setWindowTitle(tr("Specular lobe"))
 
     def on_resize(self) -> None:

@@ -12,7 +12,8 @@ import contextlib
 import numpy as np
 from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg
 from matplotlib.figure import Figure
-from PySide6 import QtWidgets
+from PySide6 import QtCore, QtWidgets
+from vislight_ui.translation import tr
 
 from vislight.core.errors import VislightError
 
@@ -144,7 +145,15 @@ def measure_view(view, band: int = 2, max_pixels: int | None = None, correct: bo
 
 
 class QtErrorMap(QtWidgets.QWidget):
-    """A heatmap of |render - reference| (max over channels) with a colour bar."""
+    """A heatmap of |render - reference| (max over channels) with a colour bar.
+
+    Signals
+    -------
+    hovered(int, int)
+        The mouse is over the map's pixel (row, column); (-1, -1) when it left the map.
+    """
+
+    hovered = QtCore.Signal(int, int)
 
     def __init__(self, parent=None):
         super().__init__(parent)
@@ -161,6 +170,13 @@ class QtErrorMap(QtWidgets.QWidget):
         self._image = None
         self._bar = None
         self.last = None
+        self.canvas.mpl_connect("motion_notify_event", self._on_motion)
+
+    def _on_motion(self, event) -> None:
+        if event.inaxes is not self.ax or self.last is None or event.xdata is None:
+            self.hovered.emit(-1, -1)
+            return
+        self.hovered.emit(int(round(event.ydata)), int(round(event.xdata)))
 
     def show_map(self, err: np.ndarray, title: str = "") -> None:
         """Draw an error map (1/255 units; NaN = not compared)."""
@@ -170,7 +186,7 @@ class QtErrorMap(QtWidgets.QWidget):
             self._image = self.ax.imshow(err, cmap="inferno", vmin=0, vmax=vmax,
                                          interpolation="nearest")
             self._bar = self.figure.colorbar(self._image, ax=self.ax, shrink=0.9)
-            self._bar.set_label("error (1/255)", fontsize=7)  # as the overlay's bar
+            self._bar.set_label(tr("error (1/255)"), fontsize=7)  # as the overlay's bar
         else:
             self._image.set_data(err)
             self._image.set_clim(0, vmax)
@@ -212,7 +228,7 @@ class ViewHeatmapOverlay:
         self.lut.Build()
         self.bar = vtkScalarBarActor()
         self.bar.SetLookupTable(self.lut)
-        self.bar.SetTitle("error (1/255)")
+        self.bar.SetTitle(tr("error (1/255)"))
         self.bar.SetNumberOfLabels(4)
         self.bar.SetPosition(0.9, 0.1)
         self.bar.SetWidth(0.08)
@@ -224,6 +240,15 @@ class ViewHeatmapOverlay:
         self.visible = False
         self._pose = None
         self._observer = ren.GetActiveCamera().AddObserver("ModifiedEvent", self._on_camera)
+        #: ``f(x, y)`` called with the display pixel (VTK's, y up) under the mouse while shown
+        self.hovered: list = []
+        self._move = viewport.interactor.AddObserver("MouseMoveEvent", self._on_move, 1.0)
+
+    def _on_move(self, obj, _event) -> None:
+        if self.visible:
+            x, y = obj.GetEventPosition()
+            for f in self.hovered:
+                f(float(x), float(y))
 
     def _camera_pose(self):
         c = self.viewport.view.renderer.GetActiveCamera()
@@ -268,5 +293,6 @@ class ViewHeatmapOverlay:
         """Remove the actors and the camera observer."""
         ren = self.viewport.view.renderer
         ren.GetActiveCamera().RemoveObserver(self._observer)
+        self.viewport.interactor.RemoveObserver(self._move)
         ren.RemoveViewProp(self.actor)
         ren.RemoveViewProp(self.bar)

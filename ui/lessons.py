@@ -120,6 +120,7 @@ class QtLessonsPanel(QtWidgets.QWidget):
         lay.addWidget(self.tasks_box)
         self.task_boxes: list[QtWidgets.QCheckBox] = []
         self.task_labels: list[QtWidgets.QLabel] = []
+        self.show_buttons: list[QtWidgets.QToolButton] = []  # "show me": the task done
         bottom = QtWidgets.QHBoxLayout()
         self.progress = plain_label()
         self.progress.setWordWrap(True)  # two lines in a narrow column, not a wider one
@@ -261,12 +262,12 @@ class QtLessonsPanel(QtWidgets.QWidget):
         self.text.setHtml(
             f"<h3>{les.number}. {les.title[lang]}</h3>{les.text[lang]}"
             f"<p align='center' style='font-size: large'>{les.formula}</p>")
-        for w in (*self.task_boxes, *self.task_labels):
+        for w in (*self.task_boxes, *self.task_labels, *self.show_buttons):
             self.tasks_layout.removeWidget(w)
             w.hide()
             w.setParent(None)
             w.deleteLater()
-        self.task_boxes, self.task_labels = [], []
+        self.task_boxes, self.task_labels, self.show_buttons = [], [], []
         for i, task in enumerate(les.tasks):
             box = QtWidgets.QCheckBox()
             box.setAttribute(QtCore.Qt.WidgetAttribute.WA_TransparentForMouseEvents)
@@ -275,10 +276,38 @@ class QtLessonsPanel(QtWidgets.QWidget):
             label = QtWidgets.QLabel(task.text[lang])
             label.setWordWrap(True)
             label.setTextFormat(QtCore.Qt.TextFormat.RichText)
+            show = QtWidgets.QToolButton()
+            show.setText(tr("show me"))
+            show.setToolTip(tr("Do this task for me: the edits that meet it, one undo step "
+                               "(Edit > Undo takes them back)"))
+            show.setAutoRaise(True)
+            show.clicked.connect(lambda _c=False, n=i: self.show_me(n))
             self.tasks_layout.addWidget(box, i, 0, QtCore.Qt.AlignmentFlag.AlignTop)
             self.tasks_layout.addWidget(label, i, 1)
+            self.tasks_layout.addWidget(show, i, 2, QtCore.Qt.AlignmentFlag.AlignTop)
             self.task_boxes.append(box)
             self.task_labels.append(label)
+            self.show_buttons.append(show)
+
+    def show_me(self, i: int) -> bool:
+        """Do task ``i`` of the lesson: its solution's edits, as one undo step.
+
+        In a scene that is not the lesson's (the user kept theirs), the lesson's scene is
+        loaded first (asked about unsaved work, as Reset is). Returns whether it was done.
+        """
+        if self.lesson is None or not 0 <= i < len(self.lesson.tasks):
+            return False
+        if not self.scene_loaded and not self._load(self.lesson, tr("The lesson's own scene")):
+            return False
+        try:
+            with self.doc.record():
+                for key, value in self.lesson.tasks[i].solution:
+                    self.doc.set(key, value)
+        except VislightError as exc:
+            self.error.emit(exc.one_line())
+            return False
+        self.evaluate()
+        return True
 
     def evaluate(self) -> list[bool]:
         """Check every task on the document now; tick them and remember the ones met."""

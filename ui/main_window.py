@@ -38,6 +38,7 @@ from vislight_ui.probe import QtProbePanel
 from vislight_ui.shader_inspector import QtShaderInspector
 from vislight_ui.split_view import QtSplitView
 from vislight_ui.translation import tr
+from vislight_ui.vector_diagram import QtVectorDiagram
 from vislight_ui.view_marks import ViewMarks
 from vislight_ui.viewport import QtViewport
 from vislight_ui.widgets import QtInputManners, plain_label, plain_message_box
@@ -107,6 +108,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.split_mode = "single"
         # every SceneView carries its normals overlay, driven by the scene's [arrows] table
         self.arrows = NormalArrows.of(self.viewport.view)
+        if self.arrows is not None:  # the colour bar's title in the GUI's language
+            self.arrows.bar.SetTitle(tr("error (deg)"))
         self.marks = ViewMarks()  # selection outline, object labels, "all terms off"
         self.marks.attach(self.viewport.view)
 
@@ -130,6 +133,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.doc.saved.connect(self._on_doc_saved)
         self.doc.history_changed.connect(self._update_title)
         self.light_handles = LightHandles(self.viewport, doc, self.show_error)
+        self.light_handles.select_by_click(self.selection)  # a click on an object selects it
 
         self.panels = []
         self.layout_ = DockLayout(self, self.settings)  # the docks' places: dock_layout.py
@@ -178,10 +182,13 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.metrics_panel = QtMetricsPanel(self.doc, self.selection, self.viewport)
         self.lobe = QtLobePlot(self.doc, self.selection)
         self.probe = QtProbePanel(self.doc, self.selection, self.viewport)
+        self.vectors = QtVectorDiagram(self.doc, self.selection, self.probe,
+                                       lambda: self.light_panel.current)
+        self.light_panel.list.currentRowChanged.connect(lambda _row: self.vectors.redraw())
         self.inspector = QtShaderInspector(self.doc, self.selection, self.viewport)
         for p in (self.scene_panel, self.shading_panel, self.material_panel, self.light_panel,
                   self.transform_panel, self.normals_panel, self.metrics_panel, self.lobe,
-                  self.probe, self.inspector):
+                  self.vectors, self.probe, self.inspector):
             p.error.connect(self.show_error)
             self.panels.append(p)
         lay = self.layout_
@@ -189,7 +196,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
                             ("Material", self.material_panel), ("Light", self.light_panel),
                             ("Transform", self.transform_panel), ("Normals", self.normals_panel),
                             ("Metrics", self.metrics_panel), ("Specular lobe", self.lobe),
-                            ("Probe", self.probe)):
+                            ("Vectors", self.vectors), ("Probe", self.probe)):
             lay.add(name, panel)
         lay.add("Shader", self.inspector, scroll=False)
         self.shading_panel.scope.currentTextChanged.connect(
@@ -453,7 +460,12 @@ class QtMainWindow(QtWidgets.QMainWindow):
 
     def dialog_dir(self, name: str = "") -> str:
         """Where file dialogs open: the current scene's folder (with ``name`` in it)."""
-        folder = self.doc.path.parent if self.doc.path else Path.cwd()
+        folder = self.doc.path.parent if self.doc.path else None
+        if folder is None:
+            try:
+                folder = Path.cwd()
+            except FileNotFoundError:  # the working folder was removed: the home folder
+                folder = Path.home()
         return str(folder / name) if name else str(folder)
 
     def _on_new_click(self) -> None:

@@ -102,4 +102,6 @@ def ignored(model: str, control: str) -> str | None:
 def object_name(scene, i: int) -> str:
     """``"1: Gouraud"`` (its label) or ``"1: sphere"`` (its shape)."""
     o = scene.objects[i]
-    return f"{i}: {o.label}" if o.label else f"{i}: {o.shape}"
+    from vislight_ui.value_names import value_name
+
+    return f"{i}: {o.label}" if o.label else f"{i}: {value_name(o.shape)}"

@@ -35,10 +35,13 @@ from vislight.core.lighting import LightingParams, light_vectors, reflect
 from vislight.core.shading_point import shade_point, shade_triangle
 from vislight.core.transforms import normal_matrix, transform_points, unit
 from vislight.rendering.pick import pick_surface
-from vislight.scene.changes import Change
+from vislight.scene.changes import Change, Kind
 
 ARROW_COLORS = {"n": (1.0, 1.0, 1.0), "l": (1.0, 0.85, 0.2), "r": (0.3, 0.9, 1.0),
                 "v": (1.0, 0.4, 1.0)}
+#: changes that leave the probed surface point where it is: the same point is lit again
+RELIT = frozenset({Kind.LIGHTS, Kind.LIGHTING, Kind.MATERIAL, Kind.SHADING,
+                   Kind.OBJECT_SHADING})
 
 
 @dataclass
@@ -244,6 +247,22 @@ def _row(a) -> str:
 ARROW_PX = 70.0
 
 
+def aim(actor, direction) -> None:
+    """Turn an actor whose geometry points along +x to point along ``direction``.
+
+    The rotation is about the actor's origin (the arrow's foot), before its scale and
+    position (VTK's Prop3D matrix: position, then orientation, then scale).
+    """
+    d = unit(np.asarray(direction, float))
+    actor.SetOrientation(0.0, 0.0, 0.0)
+    axis = np.cross((1.0, 0.0, 0.0), d)
+    s, c = float(np.linalg.norm(axis)), float(d[0])
+    if s > 1e-12:
+        actor.RotateWXYZ(float(np.degrees(np.arctan2(s, c))), *(axis / s))
+    elif c < 0.0:
+        actor.RotateWXYZ(180.0, 0.0, 0.0, 1.0)
+
+
 def pixel_size(renderer, point) -> float:
     """The world length one pixel spans at ``point`` (in the view plane through it)."""
     cam = renderer.GetActiveCamera()
@@ -260,9 +279,16 @@ class QtProbePanel(QtPanel):
 
     It listens to every view shown (:meth:`set_views`): in a split view a click probes the
     pane clicked, with that pane's method (its scene variant), and draws the arrows there.
+    A light, material or shading edit (:data:`RELIT`) lights the same surface point again.
+
+    Signals
+    -------
+    result_changed()
+        :attr:`result` was replaced (a click, a miss, the point lit or seen anew).
     """
 
     title = "Probe"
+    result_changed = QtCore.Signal()
 
     def __init__(self, doc, selection, viewport, parent=None):
         super().__init__(doc, selection, parent)
@@ -298,6 +324,10 @@ class QtProbePanel(QtPanel):
         # probe mode went off)
         self._timer.timeout.connect(lambda: self._pick_at and self.pick(
             *self._pick_at, arrows=bool(self._arrows)))
+        # a RELIT edit: once the views have the new scene (after every listener), coalesced
+        self._relight = QtCore.QTimer(self, singleShot=True, interval=0)
+        self._relight.timeout.connect(lambda: self._picked is not None and self._evaluate(
+            arrows=bool(self._arrows)))
 
     def set_views(self, viewports) -> None:
         """Probe in these views from now on (the split view's panes, or the main view).
@@ -313,6 +343,7 @@ class QtProbePanel(QtPanel):
         self._blocks = None
         self.text.setText(tr("(no point probed)"))
         self.set_active(was)
+        self.result_changed.emit()
 
     def set_active(self, on: bool) -> None:
         """Turn probe mode on or off (left clicks pick instead of rotating while on)."""
@@ -363,6 +394,7 @@ class QtProbePanel(QtPanel):
             self.result = None
             self._clear_arrows()
             self.viewport.request_render()
+            self.result_changed.emit()
             return None
         self._picked = (hit.index, hit.cell, hit.weights, hit.point)
         return self._evaluate(arrows)
@@ -384,6 +416,7 @@ class QtProbePanel(QtPanel):
         self.text.setToolTip(tr("the factors:") + "\n" + format_factors(res, view.scene))
         if arrows:
             self._draw_arrows(res)
+        self.result_changed.emit()
         return res
 
     def _available_width(self) -> int:
@@ -428,6 +461,10 @@ class QtProbePanel(QtPanel):
                 self._pick_at = (int(round(x)), int(round(y)))
                 self._evaluate(arrows=bool(self._arrows))  # arrows only if shown
             return
+        if Change(key).kind in RELIT:
+            if self.result is not None and self._picked is not None:
+                self._relight.start()
+            return
         super()._on_doc_change(key)
 
     def refresh(self) -> None:
@@ -442,19 +479,26 @@ class QtProbePanel(QtPanel):
         return ARROW_PX * pixel_size(self._arrow_view.view.renderer, self.result.point)
 
     def _draw_arrows(self, res: ProbeResult) -> None:
-        self._clear_arrows()
-        plotter = self.viewport.interactor
-        self._arrow_view = self.viewport
-        for name, vec in (("n", unit(res.normal)), ("l", res.l), ("r", res.r), ("v", res.v)):
-            # a unit arrow placed and scaled per frame: a fixed length on screen
-            arrow = pv.Arrow(start=(0.0, 0.0, 0.0), direction=vec, scale=1.0, tip_length=0.25,
-                             tip_radius=0.06, shaft_radius=0.02)
-            actor = plotter.add_mesh(arrow, color=ARROW_COLORS[name], reset_camera=False,
-                                     pickable=False, name=f"probe-{name}", lighting=False)
+        vectors = (("n", unit(res.normal)), ("l", res.l), ("r", res.r), ("v", res.v))
+        if not (self._arrows and self._arrow_view is self.viewport):
+            self._clear_arrows()
+            plotter = self.viewport.interactor
+            self._arrow_view = self.viewport
+            for name, _vec in vectors:
+                # a unit arrow along x, aimed, placed and scaled per frame: a fixed length
+                # on screen
+                arrow = pv.Arrow(start=(0.0, 0.0, 0.0), direction=(1.0, 0.0, 0.0), scale=1.0,
+                                 tip_length=0.25, tip_radius=0.06, shaft_radius=0.02)
+                actor = plotter.add_mesh(arrow, color=ARROW_COLORS[name], reset_camera=False,
+                                         pickable=False, name=f"probe-{name}", lighting=False)
+                self._arrows.append(actor)
+            self._scale_observer = self.viewport.view.renderer.AddObserver(
+                vtkCommand.StartEvent, self._scale_arrows)
+        # the arrows shown are aimed again, not made again (add_mesh costs ~40 ms an arrow
+        # here, and a light drag re-lights the point every frame)
+        for actor, (_name, vec) in zip(self._arrows, vectors):
+            aim(actor, vec)
             actor.SetPosition(*res.point)
-            self._arrows.append(actor)
-        self._scale_observer = self.viewport.view.renderer.AddObserver(
-            vtkCommand.StartEvent, self._scale_arrows)
         self._scale_arrows()
         self.viewport.request_render()
 

@@ -5,8 +5,10 @@
 Writes ``gui_main.png`` and ``gui_main_1024.png`` (the window at 1400x900 and 1024x700 on
 flat | Gouraud | Phong, labels on), ``gui_split.png`` (flat | Gouraud | Phong, linked
 cameras), ``gui_probe.png`` (the
-ellipsoid with both normal matrices' arrows and a probed point) and ``gui_error.png`` (a coarse
-Gouraud sphere, its error against the exact reference over the view).
+ellipsoid with both normal matrices' arrows and a probed point), ``gui_error.png`` (a coarse
+Gouraud sphere, its error against the exact reference over the view) and
+``gui_light_handles.png`` (three_lights: the lights' handles, the directional one's arrow),
+``gui_vector_diagram.png`` (a probed point of the default sphere and its Vectors dock).
 Any scene's window: ``vislight gui SCENE --screenshot OUT.png [--size WxH]``.
 """
 
@@ -94,6 +96,35 @@ def error_picture(out: Path) -> None:
     _close(win)
 
 
+def light_handles_picture(out: Path) -> None:
+    """Three lights in hand: the key's and fill's disks, the rim's arrow on its sphere.
+
+    Seen from the right (the rim light, behind the objects, shows its arrow side on), with
+    the handle sphere drawn as while its disk is dragged.
+    """
+    win = _window(SCENES_DIR / "three_lights.toml")
+    win.doc.set_camera({"position": [3.4, 1.5, 2.4]})
+    win.docks["Light"].raise_()
+    win.light_panel.list.setCurrentRow(2)  # the directional rim light, its swatch and form
+    win.light_handles.sphere_actor.VisibilityOn()
+    win.render_all()
+    screenshot(win, out)
+    _close(win)
+
+
+def vector_picture(out: Path) -> None:
+    """The Vectors dock beside the probe: n, l, r, v and the lobe at a probed point."""
+    win = _window(SCENES_DIR / "default.toml")
+    w, h = win.viewport.interactor.ren_win.GetSize()
+    win.probe.set_active(True)
+    win.probe.pick(int(w * 0.56), int(h * 0.6))
+    win.docks["Vectors"].raise_()
+    win.docks["Probe"].raise_()
+    win.render_all()
+    screenshot(win, out)
+    _close(win)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Write the pictures into the folder given (``docs/images`` by default)."""
     argv = sys.argv[1:] if argv is None else argv
@@ -105,7 +136,10 @@ def main(argv: list[str] | None = None) -> int:
     split_picture(folder / "gui_split.png")
     probe_picture(folder / "gui_probe.png")
     error_picture(folder / "gui_error.png")
-    for name in ("gui_split.png", "gui_probe.png", "gui_error.png"):
+    light_handles_picture(folder / "gui_light_handles.png")
+    vector_picture(folder / "gui_vector_diagram.png")
+    print(f"wrote {folder / 'gui_vector_diagram.png'}")
+    for name in ("gui_split.png", "gui_probe.png", "gui_error.png", "gui_light_handles.png"):
         print(f"wrote {folder / name}")
     return 0
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 import re
 
 from PySide6 import QtGui, QtWidgets
+from PySide6.QtCore import QT_TR_NOOP
 from vislight_ui.panels.base import QtPanel
 from vislight_ui.translation import tr
 from vislight_ui.widgets import plain_label
@@ -21,8 +22,9 @@ from vislight.core.errors import ShaderError
 from vislight.core.resources import SHADER_DIR
 from vislight.rendering.snippets import SnippetSlot
 
-EXAMPLE = ("// e.g. show the lighting as a negative:\n"
-           "// fragOutput0.rgb = vec3(1.0) - fragOutput0.rgb;\n")
+#: the snippet box's first text: a GLSL comment, in the GUI's language (the code stays)
+EXAMPLE_NOTE = QT_TR_NOOP("e.g. show the lighting as a negative:")
+EXAMPLE_CODE = "// fragOutput0.rgb = vec3(1.0) - fragOutput0.rgb;\n"
 _LINE = re.compile(r"line (\d+)")
 
 
@@ -55,7 +57,7 @@ class QtShaderInspector(QtPanel):
         editor = QtWidgets.QWidget()
         el = QtWidgets.QVBoxLayout(editor)
         el.setContentsMargins(2, 2, 2, 2)
-        self.snippet = QtWidgets.QPlainTextEdit(EXAMPLE)
+        self.snippet = QtWidgets.QPlainTextEdit(f"// {tr(EXAMPLE_NOTE)}\n{EXAMPLE_CODE}")
         self.snippet.setFont(font)
         el.addWidget(self.snippet, 1)
         row = QtWidgets.QHBoxLayout()

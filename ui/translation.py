@@ -45,6 +45,7 @@ def install(app: QtCore.QCoreApplication, lang: str | None = None) -> str:
     lang = choose(lang)
     if lang not in LANGUAGES:
         raise ValueError(f"unknown language {lang!r}; expected one of {', '.join(LANGUAGES)}")
+    QtCore.QLocale.setDefault(number_locale())
     for t in _state["translators"]:
         app.removeTranslator(t)
     _state["translators"] = []
@@ -59,6 +60,20 @@ def install(app: QtCore.QCoreApplication, lang: str | None = None) -> str:
             _state["translators"].append(t)
     _state["lang"] = lang
     return lang
+
+
+def number_locale() -> QtCore.QLocale:
+    """How every widget writes and reads numbers: a decimal point, no group separator.
+
+    One convention in both languages and on every system locale, the one the scene files
+    (TOML), the GLSL and the command line write: a Croatian machine's locale would have the
+    spin boxes write ``0,5`` beside a lesson's ``k_d = (0.8, 0, 0)`` and a scene file's
+    ``[0.8, 0.0, 0.0]``, and a vector of decimal commas, ``(0,8, 0, 0)``, reads two ways.
+    """
+    loc = QtCore.QLocale.c()
+    loc.setNumberOptions(QtCore.QLocale.NumberOption.OmitGroupSeparator
+                         | QtCore.QLocale.NumberOption.RejectGroupSeparator)
+    return loc
 
 
 def language() -> str:

@@ -182,7 +182,7 @@ class QtColorEdit(QtWidgets.QWidget):
 
     def _on_swatch_click(self) -> None:
         r, g, b = (max(0, min(255, round(255 * x))) for x in self.value())
-        c = QtWidgets.QColorDialog.getColor(QtGui.QColor(r, g, b), self, "Colour")
+        c = QtWidgets.QColorDialog.getColor(QtGui.QColor(r, g, b), self, tr("Colour"))
         if c.isValid():
             v = [c.redF(), c.greenF(), c.blueF()]
             self.set_value(v)
@@ -248,15 +248,57 @@ class QtSliderEdit(QtWidgets.QWidget):
         self.value_changed.emit(v)
 
 
-def combo(items, parent=None) -> QtWidgets.QComboBox:
-    """A QComboBox holding ``items`` (strings)."""
-    c = QtWidgets.QComboBox(parent)
-    c.addItems(list(items))
-    return c
+class QtValueCombo(QtWidgets.QComboBox):
+    """A combo box of scene-file values, each shown in the GUI's language.
+
+    An item's data is the value the scene file holds (``"vertex"``); its text is the
+    value's name (:func:`~vislight_ui.value_names.value_name`: ``po vrhovima (vertex)`` in
+    Croatian), its tooltip the file's word. :meth:`value` and ``value_changed`` give the
+    value, never the text; :meth:`setCurrentText` takes a value (or a shown name).
+
+    Signals
+    -------
+    value_changed(str)
+        The user (or code) chose another item: its value.
+    """
+
+    value_changed = QtCore.Signal(str)
+
+    def __init__(self, values, parent=None):
+        from vislight_ui.value_names import value_name
+
+        super().__init__(parent)
+        # a long Croatian name does not widen the panel: the list shows it whole
+        self.setSizeAdjustPolicy(
+            QtWidgets.QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
+        self.setMinimumContentsLength(10)
+        for v in values:
+            self.addItem(value_name(v), v)
+            self.setItemData(self.count() - 1, tr("in a scene file: \"{0}\"").format(v),
+                             QtCore.Qt.ItemDataRole.ToolTipRole)
+        self.currentIndexChanged.connect(lambda _i: self.value_changed.emit(self.value()))
+
+    def value(self) -> str:
+        """The scene-file value of the current item."""
+        data = self.currentData()
+        return str(data) if data is not None else self.currentText()
+
+    def setCurrentText(self, text: str) -> None:  # noqa: N802 - Qt's name
+        """Select the item of the value ``text`` (or, failing that, the one showing it)."""
+        i = self.findData(text)
+        if i < 0:
+            i = self.findText(text)
+        if i >= 0:
+            self.setCurrentIndex(i)
+
+
+def combo(items, parent=None) -> QtValueCombo:
+    """A :class:`QtValueCombo` of the scene-file values ``items``."""
+    return QtValueCombo(list(items), parent)
 
 
 def set_combo(c: QtWidgets.QComboBox, text: str) -> None:
-    """Select ``text`` in a combo box without emitting signals."""
+    """Select the value ``text`` in a combo box without emitting signals."""
     set_silently(c, c.setCurrentText, str(text))
 
 

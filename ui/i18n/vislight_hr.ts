@@ -48,6 +48,14 @@
         <translation>Označeno dok je zadatak ispunjen</translation>
     </message>
     <message>
+        <source>show me</source>
+        <translation>pokaži</translation>
+    </message>
+    <message>
+        <source>Do this task for me: the edits that meet it, one undo step (Edit &gt; Undo takes them back)</source>
+        <translation>Riješi ovaj zadatak umjesto mene: izmjene koje ga ispunjavaju, jedan korak poništavanja (Uređivanje &gt; Poništi ih vraća)</translation>
+    </message>
+    <message>
         <source>Load the lesson's scene</source>
         <translation>Učitaj scenu lekcije</translation>
     </message>
@@ -105,7 +113,6 @@
     </message>
     <message>
         <source>&lt;b&gt;Known failure regimes&lt;/b&gt;</source>
-        <extracomment>the largest view (pixels) for which the error is recomputed after every change</extracomment>
         <translation>&lt;b&gt;Poznati slučajevi neuspjeha&lt;/b&gt;</translation>
     </message>
     <message>
@@ -135,6 +142,19 @@
         <translation type="vanished">ZASTARJELO: kamera se pomaknula
 (Usporedi ponovno)
 </translation>
+    </message>
+    <message>
+        <source>heatmap: vs the exact surface, lit the same way</source>
+        <extracomment>the largest view (pixels) for which the error is recomputed after every change the heatmap's choices (shown through tr()): index 0 "same", 1 "correct"</extracomment>
+        <translation>karta: prema točnoj plohi, osvijetljenoj na isti način</translation>
+    </message>
+    <message>
+        <source>heatmap: vs the correct lighting</source>
+        <translation>karta: prema ispravnom osvjetljenju</translation>
+    </message>
+    <message>
+        <source>the error the heatmap shows: against the exact surface lit the scene's way, or against the correct lighting (inverse-transpose normals)</source>
+        <translation>pogreška koju karta prikazuje: prema točnoj plohi osvijetljenoj kao u sceni ili prema ispravnom osvjetljenju (normale inverznom transponiranom)</translation>
     </message>
     <message>
         <source>not measured yet: Compare now</source>
@@ -181,6 +201,14 @@ prevođenja     {4}</translation>
     <message>
         <source>(tessellation, interpolation error):</source>
         <translation>(pogreška teselacije, interpolacije):</translation>
+    </message>
+    <message>
+        <source>pixel ({0}, {1}): not compared</source>
+        <translation>piksel ({0}, {1}): nije uspoređen</translation>
+    </message>
+    <message>
+        <source>pixel ({0}, {1}): error {2}/255</source>
+        <translation>piksel ({0}, {1}): pogreška {2}/255</translation>
     </message>
     <message>
         <source>view {0}x{1} is large: press Compare now</source>
@@ -280,11 +308,22 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>Add</source>
+        <extracomment>the side of a light list's colour swatch, in pixels
+----------
+an object's colour-by-data fields (a mesh file's array), dropped with the file</extracomment>
         <translation>Dodaj</translation>
     </message>
     <message>
         <source>Remove</source>
         <translation>Ukloni</translation>
+    </message>
+    <message>
+        <source>solo</source>
+        <translation>samo ovo</translation>
+    </message>
+    <message>
+        <source>light the scene with the selected light only (one undo step); off gives every light back its on/off state</source>
+        <translation>osvijetli scenu samo odabranim svjetlom (jedan korak za Poništi); isključeno vraća svakom svjetlu njegovo uključeno ili isključeno stanje</translation>
     </message>
     <message>
         <source>type</source>
@@ -315,6 +354,14 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
         <translation>prigušenje</translation>
     </message>
     <message>
+        <source>no more lights: a scene holds at most {0} (our shader's light arrays, as OpenGL's GL_MAX_LIGHTS and VTK's lights)</source>
+        <translation>nema više svjetala: scena ima najviše {0} (toliko drže nizovi svjetala našeg programa za sjenčanje, kao OpenGL-ov GL_MAX_LIGHTS i svjetla VTK-a)</translation>
+    </message>
+    <message>
+        <source>add a light, apart from the others and dimmed: a fill on the other side, then a rim behind, then where the others leave room</source>
+        <translation>dodaj svjetlo, odmaknuto od ostalih i prigušeno: popunjavajuće s druge strane, zatim rubno iza, zatim gdje ostala ostavljaju mjesta</translation>
+    </message>
+    <message>
         <source>attenuation kc kl kq</source>
         <translation type="vanished">prigušenje kc kl kq</translation>
     </message>
@@ -332,11 +379,11 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
     </message>
     <message>
         <source>global ambient</source>
-        <translation>globalna okolna svjetlost</translation>
+        <translation>globalna okolna</translation>
     </message>
     <message>
         <source>local viewer (off: at infinity)</source>
-        <translation>lokalni promatrač (isključeno: u beskonačnosti)</translation>
+        <translation>lokalni promatrač</translation>
     </message>
     <message>
         <source>two-sided</source>
@@ -494,6 +541,31 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
   inverzna transp.    {1} deg</translation>
     </message>
     <message>
+        <source>orthogonal (up to a uniform scale)</source>
+        <translation>ortogonalna (do na jednoliko skaliranje)</translation>
+    </message>
+    <message>
+        <source>mirrors</source>
+        <translation>zrcali</translation>
+    </message>
+    <message>
+        <source>flattens (rank {0})</source>
+        <translation>spljošćuje (rang {0})</translation>
+    </message>
+    <message>
+        <source>non-orthogonal: normals need the inverse transpose</source>
+        <translation>neortogonalna: normale trebaju inverznu transponiranu</translation>
+    </message>
+    <message>
+        <source>det {0}, condition {1}, {2}</source>
+        <translation>det {0}, uvjetovanost {1}, {2}</translation>
+    </message>
+    <message>
+        <source>e.g. show the lighting as a negative:</source>
+        <extracomment>the snippet box's first text: a GLSL comment, in the GUI's language (the code stays)</extracomment>
+        <translation>npr. prikaži osvjetljenje kao negativ:</translation>
+    </message>
+    <message>
         <source>Apply snippet</source>
         <translation>Primijeni isječak</translation>
     </message>
@@ -549,8 +621,16 @@ p99  {2}   max {3}   (1/255, {4} px)</translation>
         <translation>odaberi boju</translation>
     </message>
     <message>
+        <source>Colour</source>
+        <translation>Boja</translation>
+    </message>
+    <message>
+        <source>in a scene file: "{0}"</source>
+        <translation>u datoteci scene: "{0}"</translation>
+    </message>
+    <message>
         <source>object {0} ({1})   [{2}]</source>
-        <extracomment>the width of the terms table's row names (``" Is ks (r.v)^n"``)</extracomment>
+        <extracomment>changes that leave the probed surface point where it is: the same point is lit again the width of the terms table's row names (``" Is ks (r.v)^n"``)</extracomment>
         <translation>objekt {0} ({1})   [{2}]</translation>
     </message>
     <message>
@@ -632,6 +712,51 @@ boje interpolirane)</translation>
         <translation>(promašaj: tamo nema plohe)</translation>
     </message>
     <message>
+        <source>Distance attenuation, 1 / (kc + kl d + kq d^2)</source>
+        <extracomment>what the mouse does in the view (Help &gt; Keyboard shortcuts, after the menus' keys) the longest description File &gt; Open example shows (longer ones end at a clause) each shipped scene's description (:func:`scene_description` of its file), written here so that the translation tools find them; a test keeps them equal to the files'</extracomment>
+        <translation>Slabljenje s udaljenošću, 1 / (kc + kl d + kq d^2)</translation>
+    </message>
+    <message>
+        <source>resolution = "auto": vislight picks the coarsest tessellation whose error against…</source>
+        <translation>resolution = "auto": vislight bira najgrublju mrežu čija pogreška u odnosu na referencu…</translation>
+    </message>
+    <message>
+        <source>A cone: the side normal follows the slope; at the apex the normal is not unique</source>
+        <translation>Stožac: normala plašta prati nagib; u vrhu normala nije jednoznačna</translation>
+    </message>
+    <message>
+        <source>A cylinder: radial normals on the side, axial on the caps (rim vertices duplicated)</source>
+        <translation>Valjak: radijalne normale na plaštu, osne na bazama (vrhovi ruba udvostručeni)</translation>
+    </message>
+    <message>
+        <source>The default scene: one sphere, lit by a point light with the corrected Phong model</source>
+        <translation>Zadana scena: jedna kugla, točkasti izvor svjetla, ispravljeni Phongov model</translation>
+    </message>
+    <message>
+        <source>A sphere scaled (1, 1, 3): an ellipsoid</source>
+        <translation>Kugla skalirana s (1, 1, 3): elipsoid</translation>
+    </message>
+    <message>
+        <source>The lecture's shaders beside the corrected Phong model, on two stretched spheres</source>
+        <translation>Sjenčari iz predavanja uz ispravljeni Phongov model, na dvije izdužene kugle</translation>
+    </message>
+    <message>
+        <source>A narrow spot light on a plane: per fragment (left) against per vertex (right)</source>
+        <translation>Uski reflektor na ravnini: po fragmentu (lijevo) i po vrhu (desno)</translation>
+    </message>
+    <message>
+        <source>Three-point lighting: a warm key light</source>
+        <translation>Osvjetljenje u tri točke: toplo glavno svjetlo</translation>
+    </message>
+    <message>
+        <source>Flat | Gouraud | Phong: the same coarse sphere (16 segments) shaded three ways</source>
+        <translation>ravno | Gouraud | Phong: ista gruba kugla (16 segmenata) sjenčana na tri načina</translation>
+    </message>
+    <message>
+        <source>Open e&amp;xample</source>
+        <translation>Otvori pri&amp;mjer</translation>
+    </message>
+    <message>
         <source>Export &amp;window as PNG...</source>
         <translation>Izvezi &amp;prozor kao PNG...</translation>
     </message>
@@ -699,6 +824,10 @@ boje interpolirane)</translation>
     <message>
         <source>Material</source>
         <translation>Materijal</translation>
+    </message>
+    <message>
+        <source>Vectors</source>
+        <translation>Vektori</translation>
     </message>
     <message>
         <source>a left click on an object shows n, l, r, v there and the terms of I = Ia ka + Id kd (n.l) + Is ks (r.v)^n</source>
@@ -843,7 +972,7 @@ boje interpolirane)</translation>
     </message>
     <message>
         <source>the lecture model uses 0.5 kd, not the light's colour</source>
-        <translation>model iz predavanja koristi 0,5 kd, a ne boju svjetla</translation>
+        <translation>model iz predavanja koristi 0.5 kd, a ne boju svjetla</translation>
     </message>
     <message>
         <source>Ia: the ambient light intensity (per RGB channel), in Ia ka</source>
@@ -1096,7 +1225,7 @@ boje interpolirane)</translation>
     </message>
     <message>
         <source>Unsaved changes</source>
-        <extracomment>the left column's width at a first start (the Light panel's rows need about 352 px) the questions and answers of the "unsaved changes" dialogs (one place, for tr()) the dialogs' texts, marked for lupdate here and translated where they are shown</extracomment>
+        <extracomment>the questions and answers of the "unsaved changes" dialogs (one place, for tr()) the dialogs' texts, marked for lupdate here and translated where they are shown</extracomment>
         <translation>Nespremljene promjene</translation>
     </message>
     <message>
@@ -1166,9 +1295,13 @@ boje interpolirane)</translation>
         <translation>Odbačene ostaju dostupne jednim Poništi, a kopija se čuva za oporavak.</translation>
     </message>
     <message>
+        <source>error (deg)</source>
+        <translation>pogreška (°)</translation>
+    </message>
+    <message>
         <source>Lobe</source>
-        <extracomment>``ask_unsaved(text) -&gt; "save" | "discard" | "cancel"`` (a dialog by default)</extracomment>
-        <translation>Lobe</translation>
+        <extracomment>the left column: what the scene is and how it is lit, one panel at a time (each gets the column's whole height: nothing cut off at 1024x700); the right column: the transform and the measures above, the lobe below (the probe's vector figure behind it); the probe's table and the shader editor in a short strip under the view docks that share one place as tabs (the first is the group's anchor) the tab in front of each group at a first start the left column's width at a first start (the Light panel's rows need about 352 px) a window shorter than this (px) gets the compact layout the dock tabs' side padding (px) the smallest 3D view (px) the layout keeps at 1024x700 (docs/gui.md promises it) the Lessons dock's width: the most it takes, the least where the window is narrow a short window: the Transform panel and the lobe do not both fit the right column's height (the lobe joins the right tabs), and the strip under the view is too short for the probe's point and terms (about 20 lines in a column 360 px wide: it joins the left); the vector figure, a fifth tab the right column has no width for, takes the probe's place under the view (beside the shader editor)</extracomment>
+        <translation>Latica</translation>
     </message>
     <message>
         <source>&amp;File</source>
@@ -1225,7 +1358,7 @@ boje interpolirane)</translation>
     </message>
     <message>
         <source>Scene</source>
-        <extracomment>the docks' names (keys of ``QtMainWindow.docks``), shown through tr()</extracomment>
+        <extracomment>the docks' names (keys of ``DockLayout.docks``), shown through tr()</extracomment>
         <translation>Scena</translation>
     </message>
     <message>
@@ -1253,6 +1386,7 @@ Naše GLSL osvjetljavanje u VTK-u, točne referentne slike, normale i transforma
     </message>
     <message>
         <source>Errors and warnings of this session (View &gt; Messages)</source>
+        <extracomment>``ask_unsaved(text) -&gt; "save" | "discard" | "cancel"`` (a dialog by default) open / new / save / recovery: the rules, without Qt (the dialogs are callbacks)</extracomment>
         <translation>Pogreške i upozorenja ove sesije (Prikaz &gt; Poruke)</translation>
     </message>
     <message>
@@ -1358,6 +1492,307 @@ Naše GLSL osvjetljavanje u VTK-u, točne referentne slike, normale i transforma
     <message>
         <source>No errors or warnings so far.</source>
         <translation>Zasad nema pogrešaka ni upozorenja.</translation>
+    </message>
+    <message>
+        <source>error (1/255)</source>
+        <translation>pogreška (1/255)</translation>
+    </message>
+    <message>
+        <source>lambert</source>
+        <extracomment>every value a combo box of the panels offers, marked for lupdate</extracomment>
+        <translation>Lambert (lambert)</translation>
+    </message>
+    <message>
+        <source>phong</source>
+        <translation>Phong (phong)</translation>
+    </message>
+    <message>
+        <source>blinn-phong</source>
+        <translation>Blinn-Phong (blinn-phong)</translation>
+    </message>
+    <message>
+        <source>lecture</source>
+        <translation>s predavanja (lecture)</translation>
+    </message>
+    <message>
+        <source>vertex</source>
+        <translation>po vrhovima (vertex)</translation>
+    </message>
+    <message>
+        <source>fragment</source>
+        <translation>po fragmentima (fragment)</translation>
+    </message>
+    <message>
+        <source>inverse-transpose</source>
+        <translation>inverzna transponirana (inverse-transpose)</translation>
+    </message>
+    <message>
+        <source>ambient</source>
+        <translation>ambijentalni</translation>
+    </message>
+    <message>
+        <source>diffuse</source>
+        <translation>difuzni</translation>
+    </message>
+    <message>
+        <source>specular</source>
+        <translation>zrcalni</translation>
+    </message>
+    <message>
+        <source>sphere</source>
+        <translation>kugla (sphere)</translation>
+    </message>
+    <message>
+        <source>cylinder</source>
+        <translation>valjak (cylinder)</translation>
+    </message>
+    <message>
+        <source>cone</source>
+        <translation>stožac (cone)</translation>
+    </message>
+    <message>
+        <source>torus</source>
+        <translation>torus (torus)</translation>
+    </message>
+    <message>
+        <source>plane</source>
+        <translation>ravnina (plane)</translation>
+    </message>
+    <message>
+        <source>mesh</source>
+        <translation>mreža iz datoteke (mesh)</translation>
+    </message>
+    <message>
+        <source>analytic</source>
+        <translation>analitičke (analytic)</translation>
+    </message>
+    <message>
+        <source>computed</source>
+        <translation>izračunate (computed)</translation>
+    </message>
+    <message>
+        <source>file</source>
+        <translation>iz datoteke (file)</translation>
+    </message>
+    <message>
+        <source>shared</source>
+        <translation>zajednička (shared)</translation>
+    </message>
+    <message>
+        <source>split</source>
+        <translation>razdvojene (split)</translation>
+    </message>
+    <message>
+        <source>zero</source>
+        <translation>nul-normala (zero)</translation>
+    </message>
+    <message>
+        <source>both</source>
+        <translation>obje (both)</translation>
+    </message>
+    <message>
+        <source>vertices</source>
+        <translation>u vrhovima (vertices)</translation>
+    </message>
+    <message>
+        <source>faces</source>
+        <translation>na plohama (faces)</translation>
+    </message>
+    <message>
+        <source>brass</source>
+        <translation>mjed</translation>
+    </message>
+    <message>
+        <source>bronze</source>
+        <translation>bronca</translation>
+    </message>
+    <message>
+        <source>chrome</source>
+        <translation>krom</translation>
+    </message>
+    <message>
+        <source>copper</source>
+        <translation>bakar</translation>
+    </message>
+    <message>
+        <source>gold</source>
+        <translation>zlato</translation>
+    </message>
+    <message>
+        <source>silver</source>
+        <translation>srebro</translation>
+    </message>
+    <message>
+        <source>pewter</source>
+        <translation>kositar</translation>
+    </message>
+    <message>
+        <source>emerald</source>
+        <translation>smaragd</translation>
+    </message>
+    <message>
+        <source>jade</source>
+        <translation>žad</translation>
+    </message>
+    <message>
+        <source>obsidian</source>
+        <translation>opsidijan</translation>
+    </message>
+    <message>
+        <source>pearl</source>
+        <translation>biser</translation>
+    </message>
+    <message>
+        <source>ruby</source>
+        <translation>rubin</translation>
+    </message>
+    <message>
+        <source>turquoise</source>
+        <translation>tirkiz</translation>
+    </message>
+    <message>
+        <source>black_plastic</source>
+        <translation>crna plastika</translation>
+    </message>
+    <message>
+        <source>cyan_plastic</source>
+        <translation>cijan plastika</translation>
+    </message>
+    <message>
+        <source>green_plastic</source>
+        <translation>zelena plastika</translation>
+    </message>
+    <message>
+        <source>red_plastic</source>
+        <translation>crvena plastika</translation>
+    </message>
+    <message>
+        <source>white_plastic</source>
+        <translation>bijela plastika</translation>
+    </message>
+    <message>
+        <source>yellow_plastic</source>
+        <translation>žuta plastika</translation>
+    </message>
+    <message>
+        <source>black_rubber</source>
+        <translation>crna guma</translation>
+    </message>
+    <message>
+        <source>cyan_rubber</source>
+        <translation>cijan guma</translation>
+    </message>
+    <message>
+        <source>green_rubber</source>
+        <translation>zelena guma</translation>
+    </message>
+    <message>
+        <source>red_rubber</source>
+        <translation>crvena guma</translation>
+    </message>
+    <message>
+        <source>white_rubber</source>
+        <translation>bijela guma</translation>
+    </message>
+    <message>
+        <source>yellow_rubber</source>
+        <translation>žuta guma</translation>
+    </message>
+    <message>
+        <source>model (the model matrix M)</source>
+        <translation>matrica modela (model)</translation>
+    </message>
+    <message>
+        <source>point (light type)</source>
+        <translation>točkasto (point)</translation>
+    </message>
+    <message>
+        <source>directional (light type)</source>
+        <translation>usmjereno (directional)</translation>
+    </message>
+    <message>
+        <source>spot (light type)</source>
+        <translation>reflektor (spot)</translation>
+    </message>
+    <message>
+        <source>Probe a point (View &gt; Probe a point, or the key P) to see n, l, r, v and h there.</source>
+        <extracomment>the colours of the arrows: the probe's 3D arrows' (n white, l yellow, r cyan, v magenta), h green, the lobe red (the Specular lobe chart's curve) the figure's background: the 3D view's, so the arrows' colours are the same there a vector leaving the plane by less than this (degrees) is said to lie in it the lobe is drawn where the factor is above this</extracomment>
+        <translation>Odaberi točku sondom (Prikaz &gt; Sonda: točka plohe, ili tipka P) da vidiš n, l, r, v i h u njoj.</translation>
+    </message>
+    <message>
+        <source>light {0} is off: light {1} shown</source>
+        <translation>svjetlo {0} je isključeno: prikazano je svjetlo {1}</translation>
+    </message>
+    <message>
+        <source>lobe: Blinn-Phong (n·h)^n round n, the half-vector's exponent n = {0}; here {1}</source>
+        <translation>latica: Blinn-Phong (n·h)^n oko n, eksponent polovišnog vektora n = {0}; ovdje {1}</translation>
+    </message>
+    <message>
+        <source>lobe: the lecture's (r·v)^8 round r; here {0}</source>
+        <translation>latica: (r·v)^8 iz predavanja oko r; ovdje {0}</translation>
+    </message>
+    <message>
+        <source>lobe: Phong (r·v)^n round r, n = {0}; here {1}</source>
+        <translation>latica: Phong (r·v)^n oko r, n = {0}; ovdje {1}</translation>
+    </message>
+    <message>
+        <source>n·l ≤ 0: the light is behind the surface here</source>
+        <translation>n·l ≤ 0: svjetlo je ovdje iza plohe</translation>
+    </message>
+    <message>
+        <source>dashed {0}: projected onto the plane of n and l; v leaves it by {1}° (α is the angle in space)</source>
+        <translation>crtkano {0}: projicirano na ravninu n i l; v od nje odstupa za {1}° (α je kut u prostoru)</translation>
+    </message>
+    <message>
+        <source>v lies in the plane of n and l</source>
+        <translation>v leži u ravnini n i l</translation>
+    </message>
+    <message>
+        <source>The plane of n and l at the probed point, as the lecture draws it:
+the surface a line, n up, l towards the light, r its mirror image,
+v towards the viewer, h halfway between l and v.
+θ: between n and l (and n and r); α: between r and v.
+Dashed: a vector out of the plane, projected onto it.
+The red curve: the specular factor round r (Blinn-Phong: round n).</source>
+        <extracomment>where a label may go when its place is taken: offsets in label widths and heights</extracomment>
+        <translation>Ravnina vektora n i l u točki odabranoj sondom, kako je crta predavanje:
+ploha je pravac, n gleda gore, l prema svjetlu, r je njegova zrcalna slika,
+v prema promatraču, h na pola puta između l i v.
+θ: između n i l (i između n i r); α: između r i v.
+Crtkano: vektor izvan ravnine, projiciran na nju.
+Crvena krivulja: zrcalni faktor oko r (Blinn-Phong: oko n).</translation>
+    </message>
+    <message>
+        <source>no light on: no vectors to draw</source>
+        <translation>nijedno svjetlo nije uključeno: nema vektora za crtanje</translation>
+    </message>
+    <message>
+        <source>Colour the mesh by a point or cell array of its file: the mapped colour stands in for the colour of ka and kd (a grey material shows the map's own colours)</source>
+        <extracomment>the colormaps offered (matplotlib's names; a file's other one is added when shown)</extracomment>
+        <translation>Oboji mrežu poljem vrhova ili ćelija iz njezine datoteke: preslikana boja zamjenjuje boju od ka i kd (siv materijal pokazuje boje same mape)</translation>
+    </message>
+    <message>
+        <source>colour by</source>
+        <translation>boja prema</translation>
+    </message>
+    <message>
+        <source>The colormap the array is mapped through (matplotlib's names)</source>
+        <translation>Mapa boja kroz koju se polje preslikava (imena iz matplotliba)</translation>
+    </message>
+    <message>
+        <source>colormap</source>
+        <translation>mapa boja</translation>
+    </message>
+    <message>
+        <source>material colour</source>
+        <translation>boja materijala</translation>
+    </message>
+</context>
+<context>
+    <name>translation</name>
+    <message>
+        <source>first frame after {0} s</source>
+        <translation>prva slika nakon {0} s</translation>
     </message>
 </context>
 </TS>

@@ -123,9 +123,30 @@ class QtPanel(QtWidgets.QWidget):
         slider.value_changed.connect(on_value or (lambda v: self.edit(key_fn(), v)))
 
 
+#: the widest a form's label gets (px): a longer one wraps onto a second line, so a long
+#: Croatian label ("eksponent reflektora") does not squeeze the fields' numbers
+LABEL_WIDTH = 104
+
+
+class QtForm(QtWidgets.QFormLayout):
+    """A form whose text labels wrap at :data:`LABEL_WIDTH` instead of widening the column."""
+
+    def addRow(self, *args):  # noqa: N802 - Qt's name
+        """``addRow(text, field)`` makes a wrapping plain-text label; other forms as Qt's."""
+        if len(args) == 2 and isinstance(args[0], str):
+            from vislight_ui.widgets import plain_label
+
+            label = plain_label(args[0])
+            if label.fontMetrics().horizontalAdvance(args[0]) > LABEL_WIDTH:
+                label.setWordWrap(True)  # only a label too long for one line wraps
+                label.setFixedWidth(LABEL_WIDTH)
+            return super().addRow(label, args[1])
+        return super().addRow(*args)
+
+
 def form(parent: QtWidgets.QWidget) -> QtWidgets.QFormLayout:
-    """A compact form layout on ``parent``."""
-    lay = QtWidgets.QFormLayout(parent)
+    """A compact form layout on ``parent`` (labels wrap at :data:`LABEL_WIDTH`)."""
+    lay = QtForm(parent)
     lay.setContentsMargins(6, 6, 6, 6)
     lay.setFieldGrowthPolicy(QtWidgets.QFormLayout.FieldGrowthPolicy.AllNonFixedFieldsGrow)
     return lay

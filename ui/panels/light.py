@@ -9,19 +9,32 @@ The ``[lighting]`` group holds the global ambient light, the local or infinite v
 two-sided lighting. Every edit is a uniform: adding or removing a light compiles nothing.
 
 Each point or spot light's position can also be dragged with its handle in the 3D view
-(:class:`vislight_ui.light_handles.LightHandles`); both edit ``lights.<j>.position``.
+(:class:`vislight_ui.light_handles.LightHandles`); both edit ``lights.<j>.position``. A
+directional light's handle (an arrow on a sphere round the scene) and a spot's aim handle
+edit ``lights.<j>.direction``.
+
+Add places the new light by a key / fill / rim kit (:func:`vislight_ui.placement.kit_light`:
+apart from the others and dimmed, so the objects do not saturate). Each light of the list
+has a swatch of its diffuse colour. The **solo** switch lights the scene with the selected
+light only; it is a scene edit (the lights' ``enabled`` flags, one undo step), so what is
+drawn, probed, measured, checked by a lesson and saved is one scene; turning it off gives
+every light back the flag it had before (another step). The switch shows whether the
+flags are the solo's: an undo of the solo ends it, a redo (or an undo of turning it off)
+brings it back; a light switched on or off by hand, a light added or removed, or another
+scene ends it.
 """
 
 from __future__ import annotations
 
-from PySide6 import QtCore, QtWidgets
+from PySide6 import QtCore, QtGui, QtWidgets
 from PySide6.QtCore import QT_TR_NOOP
 from vislight_ui.model_notes import TOOLTIPS, ignored
 from vislight_ui.panels.base import QtPanel, form
+from vislight_ui.placement import kit_light
 from vislight_ui.translation import tr
 from vislight_ui.widgets import QtColorEdit, QtVectorEdit, combo, set_combo, set_silently
 
-from vislight.scene.changes import OF_AN_OBJECT, Kind
+from vislight.scene.changes import OF_AN_OBJECT, Change, Kind
 from vislight.scene.schema import IGNORED_BY_TYPE, LIGHT_TYPES, MAX_LIGHTS, Light
 
 TWO_SIDED = ("auto", QT_TR_NOOP("on"), QT_TR_NOOP("off"))  # shown through tr()
@@ -56,6 +69,26 @@ def _vec(v) -> str:
     return "(" + ", ".join(f"{x:.2g}" for x in v) + ")"
 
 
+#: the side of a light list's colour swatch, in pixels
+SWATCH_PX = 14
+
+
+def swatch(color) -> QtGui.QIcon:
+    """A square of a light's colour (each channel clipped to [0, 1]) with a grey frame."""
+    pix = QtGui.QPixmap(SWATCH_PX, SWATCH_PX)
+    pix.fill(QtGui.QColor(128, 128, 128))
+    painter = QtGui.QPainter(pix)
+    rgb = [max(0, min(255, round(255 * float(c)))) for c in color]
+    painter.fillRect(1, 1, SWATCH_PX - 2, SWATCH_PX - 2, QtGui.QColor(*rgb))
+    painter.end()
+    return QtGui.QIcon(pix)
+
+
+def soloed(flags: list[bool], j: int) -> bool:
+    """Whether ``flags`` (the lights' ``enabled``) light the scene with light ``j`` only."""
+    return 0 <= j < len(flags) and all(on == (i == j) for i, on in enumerate(flags))
+
+
 class QtLightPanel(QtPanel):
     """The scene's lights and light model."""
 
@@ -77,14 +110,20 @@ class QtLightPanel(QtPanel):
         self.add_button.clicked.connect(self.add_light)
         self.remove_button = QtWidgets.QPushButton(tr("Remove"))
         self.remove_button.clicked.connect(self.remove_light)
+        self.solo = QtWidgets.QCheckBox(tr("solo"))
+        self.solo.setToolTip(tr("light the scene with the selected light only (one undo step); "
+                                "off gives every light back its on/off state"))
+        self.solo.toggled.connect(self.set_solo)
+        self._solo: tuple[int, list[bool]] | None = None  # (light, the flags before solo)
         row.addWidget(self.add_button)
         row.addWidget(self.remove_button)
+        row.addWidget(self.solo)
         outer.addLayout(row)
 
         box = QtWidgets.QWidget()
         f = form(box)
         self.type = combo(LIGHT_TYPES)
-        self.type.currentTextChanged.connect(self._on_type_change)
+        self.type.value_changed.connect(self._on_type_change)
         f.addRow(tr("type"), self.type)
         self.position = QtVectorEdit(3, -1000, 1000, 0.1)
         self.position.value_changed.connect(lambda v: self._edit_light("position", v))
@@ -144,12 +183,12 @@ class QtLightPanel(QtPanel):
         self.current = max(0, min(self.current, len(lights) - 1))
         widgets = [self.list, self.type, self.position, self.direction, self.attenuation,
                    self.cutoff, self.exponent, self.global_ambient, self.local_viewer,
-                   self.two_sided, *self.colors.values()]
+                   self.two_sided, self.solo, *self.colors.values()]
         blocked = [w.blockSignals(True) for w in widgets]
         try:
             self.list.clear()
             for j, li in enumerate(lights):
-                item = QtWidgets.QListWidgetItem(describe(j, li))
+                item = QtWidgets.QListWidgetItem(swatch(li.diffuse), describe(j, li))
                 if li.type == "directional":
                     item.setToolTip(describe_l(li))
                 item.setFlags(item.flags() | QtCore.Qt.ItemFlag.ItemIsUserCheckable)
@@ -158,7 +197,15 @@ class QtLightPanel(QtPanel):
                 self.list.addItem(item)
             if lights:
                 self.list.setCurrentRow(self.current)
-            self.add_button.setEnabled(len(lights) < MAX_LIGHTS)
+            full = len(lights) >= MAX_LIGHTS
+            self.add_button.setEnabled(not full)
+            self.add_button.setToolTip(
+                tr("no more lights: a scene holds at most {0} (our shader's light arrays, "
+                   "as OpenGL's GL_MAX_LIGHTS and VTK's lights)").format(MAX_LIGHTS) if full
+                else tr("add a light, apart from the others and dimmed: a fill on the other "
+                        "side, then a rim behind, then where the others leave room"))
+            self.solo.setEnabled(len(lights) > 1 or self.is_solo())
+            self.solo.setChecked(self.is_solo() and self._solo[0] == self.current)
             self.remove_button.setEnabled(bool(lights))
             self.light_form.setEnabled(bool(lights))
             if lights:
@@ -193,6 +240,11 @@ class QtLightPanel(QtPanel):
             edit.setEnabled(why is None and bool(lights))
             tip = TOOLTIPS[f"light.{name}"]
             edit.setToolTip(f"{tip}\n(disabled: {why})" if why else tip)
+
+    def _on_doc_change(self, key: str) -> None:
+        if Change(key).whole_scene:  # another scene: a solo of the old one is no solo here
+            self._solo = None
+        super()._on_doc_change(key)
 
     # -- widgets -> model -------------------------------------------------------------
     def _key(self, name: str) -> str:
@@ -239,15 +291,48 @@ class QtLightPanel(QtPanel):
         if 0 <= j < len(self.doc.scene.lights) and self.doc.scene.lights[j].enabled != on:
             self.edit(f"lights.{j}.enabled", on)
 
+    def is_solo(self) -> bool:
+        """Whether the last solo is in force: the scene lit by its light alone.
+
+        The solo is remembered after it is turned off, so that an undo that brings its
+        flags back brings the switch back too (and turning it off again restores them).
+        """
+        if self._solo is None:
+            return False
+        j, before = self._solo
+        flags = [li.enabled for li in self.doc.scene.lights]
+        return len(before) == len(flags) and soloed(flags, j) and not soloed(before, j)
+
+    def set_solo(self, on: bool) -> None:
+        """Light the scene with the selected light only, or give the others back their state.
+
+        One undo step each way. Soloing another light while one is soloed keeps the state
+        from before the first solo to give back.
+        """
+        lights = [li.model_dump() for li in self.doc.scene.lights]
+        if not lights:
+            return
+        if on:
+            before = self._solo[1] if self.is_solo() else [li["enabled"] for li in lights]
+            for j, li in enumerate(lights):
+                li["enabled"] = j == self.current
+            self._solo = (self.current, before)
+        elif self.is_solo():
+            for li, was in zip(lights, self._solo[1]):
+                li["enabled"] = was
+        else:
+            self.refresh()
+            return
+        if not self.edit("lights", lights) and on:
+            self._solo = None
+        self.refresh()
+
     def add_light(self) -> None:
-        """Add a point light (a copy of the selected one's colours), and select it."""
+        """Add a light of the kit (:func:`~vislight_ui.placement.kit_light`), and select it."""
         lights = [li.model_dump() for li in self.doc.scene.lights]
         if len(lights) >= MAX_LIGHTS:
             return
-        new = Light().model_dump()
-        if lights:
-            new |= {k: lights[self.current][k] for k in ("ambient", "diffuse", "specular")}
-            new["position"] = [-x for x in new["position"][:2]] + [new["position"][2]]
+        new = kit_light(self.doc.scene)
         if self.edit("lights", [*lights, new]):
             self.current = len(lights)
             self.refresh()

@@ -25,7 +25,7 @@ class QtMaterialPanel(QtPanel):
         f = form(self)
         self.presets = load_presets()
         self.preset = combo([tr(CUSTOM), *self.presets])
-        self.preset.currentTextChanged.connect(self._on_preset_change)
+        self.preset.value_changed.connect(self._on_preset_change)
         f.addRow(tr("preset"), self.preset)
         self.colors = {}
         for name, label in (("ka", tr("ka ambient")), ("kd", tr("kd diffuse")),

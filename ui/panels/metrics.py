@@ -11,9 +11,10 @@ from __future__ import annotations
 from collections import deque
 
 from PySide6 import QtCore, QtWidgets
+from PySide6.QtCore import QT_TR_NOOP
 from vislight_ui.panels.base import QtPanel
 from vislight_ui.translation import tr
-from vislight_ui.widgets import mono_label, plain_label
+from vislight_ui.widgets import mono_label, plain_label, set_silently
 
 from vislight.core.errors import VislightError
 from vislight.core.regimes import regime_warnings
@@ -22,6 +23,9 @@ from vislight.scene.document import same_view
 
 #: the largest view (pixels) for which the error is recomputed after every change
 LIVE_PIXELS = 320 * 240
+#: the heatmap's choices (shown through tr()): index 0 "same", 1 "correct"
+MAP_CHOICES = (QT_TR_NOOP("heatmap: vs the exact surface, lit the same way"),
+               QT_TR_NOOP("heatmap: vs the correct lighting"))
 
 
 class QtMetricsPanel(QtPanel):
@@ -57,8 +61,23 @@ class QtMetricsPanel(QtPanel):
         row.addWidget(self.overlay_box)
         lay.addLayout(row)
         lay.addWidget(self.live)
+        # which error the heatmap and the overlay show: with the naive normal matrix the
+        # scene "lit the same way" is nearly exact (max 1/255) while the real damage, against
+        # the correct lighting, is tens of 1/255: the learner chooses, the real one first
+        self.map_choice = QtWidgets.QComboBox()
+        for text in MAP_CHOICES:
+            self.map_choice.addItem(tr(text))
+        self.map_choice.setToolTip(tr("the error the heatmap shows: against the exact surface "
+                                      "lit the scene's way, or against the correct lighting "
+                                      "(inverse-transpose normals)"))
+        self.map_choice.currentIndexChanged.connect(lambda _i: self._show_chosen_map())
+        self.map_choice.hide()  # shown when the two differ (some object's normals are naive)
+        lay.addWidget(self.map_choice)
         self.error_text = mono_label()
         lay.addWidget(self.error_text)
+        self.hover_text = mono_label()  # the pixel under the mouse, on the heatmap or the view
+        lay.addWidget(self.hover_text)
+        self.maps: dict[str, object] = {}  # "same" / "correct" -> the error image
         self.error_map = None  # made on the first comparison (it imports matplotlib)
         self._layout = lay
         lay.addStretch(1)
@@ -93,6 +112,8 @@ class QtMetricsPanel(QtPanel):
     def clear_error(self) -> None:
         """Forget the numbers and the heatmap measured (a new scene is shown)."""
         self.comparison = self.correct_comparison = None
+        self.maps = {}
+        self.hover_text.setText("")
         self._measured_pose = self._measured = None
         self._result_text = ""
         self._stale_shown = None
@@ -170,6 +191,7 @@ class QtMetricsPanel(QtPanel):
 
         if self.error_map is None:
             self.error_map = QtErrorMap()
+            self.error_map.hovered.connect(self._on_map_hover)
             self._layout.insertWidget(self._layout.count() - 1, self.error_map)
         self.error_map.show()
         if self.overlay is not None:
@@ -181,7 +203,8 @@ class QtMetricsPanel(QtPanel):
         try:
             err, comp = measure_view(view, max_pixels=limit)
             naive = uses_model_matrix(view.scene)
-            correct = measure_view(view, max_pixels=limit, correct=True)[1] if naive else None
+            err_correct, correct = (measure_view(view, max_pixels=limit, correct=True) if naive
+                                    else (None, None))
         except (VislightError, ValueError) as exc:
             msg = exc.one_line() if isinstance(exc, VislightError) else str(exc)
             self.error_text.setText(tr("no reference: {0}").format(msg))
@@ -206,11 +229,45 @@ class QtMetricsPanel(QtPanel):
         self._result_text = "\n".join(x for x in lines if x)
         self._stale_shown = None
         self.error_text.setText(self._result_text)
-        self.error_map.show_map(err, "max over channels")
-        if self.overlay_box.isChecked():
-            self._show_overlay(err)
+        self.maps = {"same": err}
+        if correct is not None:
+            self.maps["correct"] = err_correct
+        self._shrink = k
+        self.map_choice.setVisible(correct is not None)
+        if correct is not None and not self.map_choice.property("chosen"):
+            set_silently(self.map_choice, self.map_choice.setCurrentIndex, 1)  # the real error
+        self._show_chosen_map()
         self.viewport.request_render()
         return True
+
+    @property
+    def shown_map(self) -> str:
+        """Which error the heatmap shows: ``"same"`` or ``"correct"``."""
+        if "correct" in self.maps and self.map_choice.currentIndex() == 1:
+            return "correct"
+        return "same"
+
+    def _show_chosen_map(self) -> None:
+        if not self.maps or self.error_map is None:
+            return
+        if self.sender() is self.map_choice:
+            self.map_choice.setProperty("chosen", True)  # the user's choice is kept
+        err = self.maps[self.shown_map]
+        title = (tr("vs the correct lighting") if self.shown_map == "correct"
+                 else tr("vs the exact surface, lit the same way"))
+        self.error_map.show_map(err, title)
+        if self.overlay_box.isChecked():
+            self._show_overlay(err)
+
+    def pixel_text(self, row: int, col: int) -> str:
+        """The hover read-out of the shown map's pixel (row 0 at the top)."""
+        err = self.maps.get(self.shown_map)
+        if err is None or not (0 <= row < err.shape[0] and 0 <= col < err.shape[1]):
+            return ""
+        e = float(err[row, col])
+        if e != e:  # NaN: not compared (background, the silhouette band)
+            return tr("pixel ({0}, {1}): not compared").format(col, row)
+        return tr("pixel ({0}, {1}): error {2}/255").format(col, row, f"{e:.1f}")
 
     def _show_overlay(self, err) -> None:
         from vislight_ui.error_map import ViewHeatmapOverlay
@@ -218,6 +275,7 @@ class QtMetricsPanel(QtPanel):
         if self.overlay is None:
             self.overlay = ViewHeatmapOverlay(self.viewport)
             self.viewport.view.overlays.append(self.overlay)
+            self.overlay.hovered.append(self._on_view_hover)
         vmax = self.error_map._image.get_clim()[1] if self.error_map._image else 1.0
         self.overlay.show(err, float(vmax))
 
@@ -226,3 +284,20 @@ class QtMetricsPanel(QtPanel):
             self._show_overlay(self.error_map.last)
         elif not on and self.overlay is not None:
             self.overlay.hide()
+
+    def _on_map_hover(self, row: int, col: int) -> None:
+        self.hover_text.setText(self.pixel_text(row, col) if row >= 0 else "")
+
+    def _on_view_hover(self, x: float, y: float) -> None:
+        """The mouse over the view's overlay at (x, y) VTK display pixels (y up)."""
+        err = self.maps.get(self.shown_map)
+        if err is None:
+            return
+        k = getattr(self, "_shrink", 1)
+        h = self.viewport.view.plotter.ren_win.GetSize()[1]
+        text = self.pixel_text(int((h - 1 - y) // k), int(x // k))
+        self.hover_text.setText(text)
+        if text:
+            from PySide6 import QtGui
+
+            QtWidgets.QToolTip.showText(QtGui.QCursor.pos(), text, self.viewport)

@@ -5,6 +5,8 @@ from __future__ import annotations
 from PySide6 import QtWidgets
 from vislight_ui.model_notes import TOOLTIPS, object_name
 from vislight_ui.panels.base import QtPanel, form
+from vislight_ui.panels.data_colors import DataColorRows
+from vislight_ui.placement import place_in_view
 from vislight_ui.translation import tr
 from vislight_ui.widgets import QtVectorEdit, combo, plain_label, set_combo, set_silently, spin_box
 
@@ -13,6 +15,8 @@ from vislight.scene.load import scene_to_dict
 from vislight.scene.schema import APEX_MODES, NORMAL_SOURCES, SHAPES
 
 MESH_FILTER = "Meshes (*.stl *.obj *.ply *.vtk *.vtp);;All files (*)"
+#: an object's colour-by-data fields (a mesh file's array), dropped with the file
+DATA_COLOR_KEYS = ("scalars", "cmap", "clim")
 
 
 class QtScenePanel(QtPanel):
@@ -23,7 +27,8 @@ class QtScenePanel(QtPanel):
     """
 
     title = "Scene"
-    kinds = frozenset({Kind.GEOMETRY, Kind.VISIBILITY, Kind.LABEL})
+    kinds = frozenset({Kind.GEOMETRY, Kind.VISIBILITY, Kind.LABEL,
+                       Kind.MATERIAL})  # MATERIAL: the colour by data (scalars, cmap)
 
     def __init__(self, doc, selection, resolution_of=None, parent=None):
         super().__init__(doc, selection, parent)
@@ -48,7 +53,7 @@ class QtScenePanel(QtPanel):
         box = QtWidgets.QWidget()
         f = form(box)
         self.shape = combo(SHAPES)
-        self.shape.currentTextChanged.connect(self._on_shape_change)
+        self.shape.value_changed.connect(self._on_shape_change)
         f.addRow(tr("shape"), self.shape)
         self.label = QtWidgets.QLineEdit()
         self.label.setPlaceholderText(tr("(no label)"))
@@ -86,14 +91,15 @@ class QtScenePanel(QtPanel):
         res_row.addWidget(self.chosen, 1)
         f.addRow(tr("resolution"), res_row)
         self.normals = combo(NORMAL_SOURCES)
-        self.normals.currentTextChanged.connect(self._on_normals_change)
+        self.normals.value_changed.connect(self._on_normals_change)
         f.addRow(tr("normals"), self.normals)
         self.apex = combo(APEX_MODES)
-        self.apex.currentTextChanged.connect(self._on_apex_change)
+        self.apex.value_changed.connect(self._on_apex_change)
         f.addRow(tr("cone apex"), self.apex)
         self.path = plain_label("")
         self.path.setWordWrap(True)
         f.addRow(tr("mesh file"), self.path)
+        self.data_colors = DataColorRows(self, f)  # "colour by", "colormap"
         lay.addWidget(box)
         lay.addStretch(1)
         for name in ("center", "radius", "resolution", "auto", "normals", "label"):
@@ -138,6 +144,7 @@ class QtScenePanel(QtPanel):
         self.height.setEnabled(o.shape in ("cylinder", "cone"))
         self.size.setEnabled(o.shape == "plane")
         self.path.setText(o.path or "")
+        self.data_colors.refresh()
 
     # -- widgets -> model -------------------------------------------------------------
     def _on_current_change(self, row: int) -> None:
@@ -145,11 +152,18 @@ class QtScenePanel(QtPanel):
             self.selection.set(row)
 
     def _on_add_click(self) -> None:
+        """A copy of the current object beside it, in view (the camera steps back if need be).
+
+        The copy is one undo step; a step back of the camera is no undo step (no camera
+        move is, see ``SceneDocument.set_camera``).
+        """
         objs = scene_to_dict(self.doc.scene)["objects"]
         new = dict(objs[self.index])
-        new["center"] = beside(self.doc.scene)
+        new["center"], camera = place_in_view(self.doc.scene, self.index)
         new.pop("label", None)
         if self.edit("objects", [*objs, new]):
+            if camera is not None:
+                self.doc.set_camera(camera)
             self.selection.set(len(objs))
 
     def _on_remove_click(self) -> None:
@@ -169,6 +183,8 @@ class QtScenePanel(QtPanel):
         """Make the current object the mesh in ``path`` (computed normals unless it has some)."""
         obj = scene_to_dict(self.doc.scene)["objects"][self.index]
         obj.update(shape="mesh", path=str(path), normals="computed")
+        for key in DATA_COLOR_KEYS:  # another file: its own arrays
+            obj.pop(key, None)
         return self.edit(self.obj_key, obj)
 
     def _on_shape_change(self, shape: str) -> None:
@@ -180,6 +196,9 @@ class QtScenePanel(QtPanel):
         obj["shape"] = shape
         if shape != "mesh" and obj.get("normals") == "file":
             obj["normals"] = "analytic"
+        if shape != "mesh":
+            for key in DATA_COLOR_KEYS:  # only a mesh file has data arrays
+                obj.pop(key, None)
         self.edit(self.obj_key, obj)
 
     def _on_label_change(self) -> None:
@@ -216,20 +235,3 @@ class QtScenePanel(QtPanel):
     def _on_apex_change(self, v: str) -> None:
         self.edit(f"{self.obj_key}.apex", v)
 
-
-def beside(scene) -> list[float]:
-    """A centre for a new object: right of every object, by the widest one's size."""
-    from vislight.core.transforms import object_matrix
-
-    right, size = None, 0.0
-    for o in scene.objects:
-        m = object_matrix(o)
-        extent = max(o.radius, o.height / 2, *(s / 2 for s in o.size)) + o.tube_radius \
-            if o.shape != "mesh" else 1.0
-        reach = extent * max(abs(m[:3, :3]).sum(axis=1))
-        x = float(m[0, 3]) + reach
-        right = x if right is None else max(right, x)
-        size = max(size, reach)
-    y, z = (scene.objects[-1].center[1], scene.objects[-1].center[2]) if scene.objects \
-        else (0.0, 0.0)
-    return [round((right or 0.0) + size + 0.1, 3), y, z]

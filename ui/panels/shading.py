@@ -11,6 +11,7 @@ from PySide6.QtCore import QT_TR_NOOP
 from vislight_ui.model_notes import TOOLTIPS, ignored, object_name
 from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.translation import tr
+from vislight_ui.value_names import value_name
 from vislight_ui.widgets import combo, plain_label, set_combo, set_silently
 
 from vislight.scene.changes import OF_AN_OBJECT, Kind
@@ -33,21 +34,21 @@ class QtShadingPanel(QtPanel):
         self.scope.currentTextChanged.connect(lambda _t: self.refresh())
         f.addRow(tr("applies to"), self.scope)
         self.model = combo(MODELS)
-        self.model.currentTextChanged.connect(self._on_model_change)
+        self.model.value_changed.connect(self._on_model_change)
         f.addRow(tr("model"), self.model)
         self.interpolation = combo(INTERPOLATIONS)
-        self.interpolation.currentTextChanged.connect(self._on_interpolation_change)
+        self.interpolation.value_changed.connect(self._on_interpolation_change)
         f.addRow(tr("interpolation"), self.interpolation)
         self.terms = {}
         row = QtWidgets.QHBoxLayout()
         for t in TERMS:
-            cb = QtWidgets.QCheckBox(t)
+            cb = QtWidgets.QCheckBox(value_name(t))
             cb.toggled.connect(self._on_terms_change)
             row.addWidget(cb)
             self.terms[t] = cb
         f.addRow(tr("terms"), row)
         self.normal_matrix = combo(NORMAL_MATRICES)
-        self.normal_matrix.currentTextChanged.connect(self._on_normal_matrix_change)
+        self.normal_matrix.value_changed.connect(self._on_normal_matrix_change)
         f.addRow(tr("normal matrix"), self.normal_matrix)
         self.note = plain_label("")
         self.note.setWordWrap(True)

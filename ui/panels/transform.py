@@ -12,6 +12,7 @@ from PySide6 import QtCore, QtWidgets
 from vislight_ui.model_notes import TOOLTIPS
 from vislight_ui.panels.base import QtPanel, form
 from vislight_ui.translation import tr
+from vislight_ui.value_names import value_name
 from vislight_ui.widgets import QtSliderEdit, QtVectorEdit, mono_label
 
 from vislight.core.transforms import analyze, normal_matrix, object_matrix
@@ -125,8 +126,8 @@ class QtTransformPanel(QtPanel):
         except Exception as exc:  # noqa: BLE001 - a rank < 2 matrix has no normal matrix
             nm_text = f"N: {exc}"
         self.readout.setText(
-            f"{matrix_text('M', m)}\n{nm_text}\n    ({mode})\ndet(M) = {rep.det:.4g}\n"
-            f"{rep.summary()}"
+            f"{matrix_text('M', m)}\n{nm_text}\n    {value_name(mode)}\ndet(M) = {rep.det:.4g}\n"
+            f"{describe_matrix(rep)}"
         )
         self.readout.setWordWrap(True)
         self._error_timer.start()
@@ -171,3 +172,22 @@ class QtTransformPanel(QtPanel):
         self.edit(f"{self.obj_key}.transform",
                   {"scale": [1.0] * 3, "shear": [0.0] * 3, "rotate": [0.0] * 3,
                    "translate": [0.0] * 3})
+
+
+def describe_matrix(rep) -> str:
+    """A matrix report's summary line in the GUI's language.
+
+    The same facts as :meth:`vislight.core.transforms.MatrixReport.summary`: the
+    determinant, the condition number and what the matrix does to normals.
+    """
+    kind = []
+    if rep.orthogonal:
+        kind.append(tr("orthogonal (up to a uniform scale)"))
+    if rep.mirrors:
+        kind.append(tr("mirrors"))
+    if rep.flattens:
+        kind.append(tr("flattens (rank {0})").format(rep.rank))
+    if not kind:
+        kind.append(tr("non-orthogonal: normals need the inverse transpose"))
+    return tr("det {0}, condition {1}, {2}").format(f"{rep.det:.4g}", f"{rep.condition:.3g}",
+                                                    ", ".join(kind))

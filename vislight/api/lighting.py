@@ -24,6 +24,12 @@ import numpy as np
 
 from vislight import _vtk as vtk
 from vislight.core.errors import VislightError
+from vislight.rendering.data_color import DATA_DEFINES as _DATA_DEFINES
+from vislight.rendering.data_color import (  # noqa: F401 (DATA_KA, DATA_KD: re-exported)
+    DATA_KA,
+    DATA_KD,
+    data_color_path,
+)
 from vislight.rendering.shader import (
     MAX_LIGHTS,
     LightingUniforms,
@@ -292,44 +298,7 @@ def _model_dict(model) -> dict:
 
 
 # -- colour by data -------------------------------------------------------------------------------
-#: ka and kd of an actor coloured by data when no material colour is given: grey, so the
-#: colours show as mapped (the ambient and diffuse part of a face lit head-on is the colour)
-DATA_KA = (0.2, 0.2, 0.2)
-DATA_KD = (0.8, 0.8, 0.8)
-
-#: how VTK brings the data colour to the shader -> our defines (vislight/shaders/lighting.glsl)
-_DATA_DEFINES = {
-    None: "",
-    "vertex": "#define VL_DATA_COLOR\n",  # colours per point (scalarColor)
-    "texture": "#define VL_DATA_COLOR\n#define VL_DATA_COLOR_TEXTURE\n",  # colortexture
-    "cell": "#define VL_DATA_COLOR\n#define VL_DATA_COLOR_CELL\n",  # per cell (textureC)
-}
-
-
-def data_color_path(actor) -> str | None:
-    """How VTK colours ``actor`` by its data now, as its mapper decides it (None: it does not).
-
-    ``"texture"``: point scalars through the lookup table's colour texture (pyvista's
-    default, ``interpolate_before_map=True``); ``"vertex"``: colours per point (direct RGB,
-    ``rgb=True``, or ``interpolate_before_map=False``); ``"cell"``: colours per cell.
-    """
-    mapper = actor.GetMapper()
-    if mapper is None or not mapper.GetScalarVisibility():
-        return None
-    mapper.Update()
-    data = mapper.GetInput()
-    if data is None:
-        return None
-    cell = vtk.reference(0)
-    scalars = vtk.vtkMapper.GetScalars(data, mapper.GetScalarMode(), mapper.GetArrayAccessMode(),
-                                       mapper.GetArrayId(), mapper.GetArrayName(), cell)
-    if scalars is None:
-        return None
-    if int(cell):
-        return "cell"
-    return "texture" if mapper.CanUseTextureMapForColoring(data) else "vertex"
-
-
+# shared with the scene view (a mesh file's array): vislight.rendering.data_color
 def _vtk_material(actor, data: bool) -> dict:
     """ka, kd, ks and shininess as VTK lights the actor's property.
 

@@ -114,11 +114,29 @@ def check_mesh(
     MeshError
         For problems that cannot be repaired (see the module docstring).
     """
+    return check_mesh_arrays(points, faces, normals, file, max_triangles)[:4]
+
+
+def check_mesh_arrays(
+    points: np.ndarray,
+    faces: np.ndarray,
+    normals: np.ndarray | None,
+    file: str,
+    max_triangles: int,
+    cell_data: dict[str, np.ndarray] | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, list[str], dict[str, np.ndarray]]:
+    """:func:`check_mesh`, with the file's cell arrays following the faces kept.
+
+    ``cell_data``: name -> an array with one row per face of ``faces``. The points are
+    never dropped or re-ordered (point arrays need no help); the faces of zero area are
+    dropped, and their rows with them. Returns the cell arrays after the four values of
+    :func:`check_mesh`.
+    """
     with np.errstate(all="ignore"):  # huge coordinates: the results are checked below
-        return _check_mesh(points, faces, normals, file, max_triangles)
+        return _check_mesh(points, faces, normals, file, max_triangles, cell_data or {})
 
 
-def _check_mesh(points, faces, normals, file, max_triangles):
+def _check_mesh(points, faces, normals, file, max_triangles, cell_data):
     warnings: list[str] = []
     points = np.asarray(points, dtype=float).reshape(-1, 3)
     faces = np.asarray(faces, dtype=np.int64).reshape(-1, 3)
@@ -151,6 +169,7 @@ def _check_mesh(points, faces, normals, file, max_triangles):
         warnings.append(f"dropped {int(zero.sum()):,} of {len(faces):,} faces with zero area")
         faces = faces[~zero]
         fv, vol6 = fv[~zero], vol6[~zero]
+        cell_data = {name: values[~zero] for name, values in cell_data.items()}
     if normals is not None:
         normals = np.asarray(normals, dtype=float)
         if normals.shape != points.shape:
@@ -171,4 +190,4 @@ def _check_mesh(points, faces, normals, file, max_triangles):
             if np.einsum("ij,ij->", fv, corner) > 0:  # they follow the inward winding
                 normals = -normals
                 warnings.append("the file's normals pointed inward too; flipped")
-    return points, faces, normals, warnings
+    return points, faces, normals, warnings, cell_data

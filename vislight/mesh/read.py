@@ -6,6 +6,8 @@ silenced and its errors collected, then the triangles are checked and repaired
 (:mod:`vislight.mesh.checks`). Every failure is a one-line
 :class:`~vislight.core.errors.MeshError` naming the file; repairs (triangulated polygons,
 dropped zero-area faces, flipped inward winding) are listed in ``mesh.info["warnings"]``.
+The file's named numeric point and cell arrays come in ``mesh.info["point_data"]`` and
+``["cell_data"]`` (:data:`DATA_KEYS`): what a scene object's ``scalars`` colours by.
 """
 
 from __future__ import annotations
@@ -23,7 +25,7 @@ import numpy as np
 from vislight.core.errors import MeshError, show
 from vislight.core.geometry import TriMesh
 from vislight.core.input_files import check_input_file, read_input_bytes
-from vislight.mesh.checks import check_mesh
+from vislight.mesh.checks import check_mesh_arrays
 from vislight.mesh.headers import check_header
 
 LOG = logging.getLogger(__name__)
@@ -103,6 +105,53 @@ def read_mesh(path: str | Path, max_triangles: int | None = None) -> TriMesh:
         For a missing, unreadable, empty, truncated, non-finite or face-less mesh, or one
         over the limit.
     """
+    mesh, key = _read_cached(path, max_triangles)
+    if key not in _CACHE:  # too big to keep: nobody else holds it, no copy needed
+        return mesh
+    return TriMesh(
+        mesh.points.copy(),
+        mesh.faces.copy(),
+        None if mesh.normals is None else mesh.normals.copy(),
+        {**mesh.info, "warnings": list(mesh.info["warnings"]),
+         **{k: {name: a.copy() for name, a in mesh.info[k].items()} for k in DATA_KEYS}},
+    )
+
+
+def file_arrays(path: str | Path) -> dict[str, list[str]]:
+    """The names of a mesh file's point and cell arrays (what ``scalars`` may name).
+
+    Read as :func:`read_mesh` reads (and caches) the file, without copying its arrays; the
+    names are kept too (a mesh too big for the cache is not read again for them).
+
+    Raises
+    ------
+    MeshError
+        As :func:`read_mesh`.
+    """
+    try:
+        names = _NAMES.get(_cache_key(Path(path), None))
+    except OSError:  # no such file ...: read_mesh's error
+        names = None
+    if names is None:
+        mesh, key = _read_cached(path, None)
+        names = _NAMES[key] = {k: list(mesh.info.get(k, {})) for k in DATA_KEYS}
+        while len(_NAMES) > 64:
+            del _NAMES[next(iter(_NAMES))]
+    return {k: list(v) for k, v in names.items()}
+
+
+#: the array names of the files :func:`file_arrays` was asked about, by cache key
+_NAMES: dict[tuple, dict[str, list[str]]] = {}
+
+
+def _cache_key(path: Path, max_triangles: int | None) -> tuple:
+    limit = triangle_limit() if max_triangles is None else int(max_triangles)
+    st = path.stat()
+    return (str(path.resolve()), str(path), st.st_mtime_ns, st.st_size, limit)
+
+
+def _read_cached(path: str | Path, max_triangles: int | None) -> tuple[TriMesh, tuple]:
+    """The mesh of a file from the cache (read now if need be), and its cache key."""
     path = Path(path)
     file = str(path)
     limit = triangle_limit() if max_triangles is None else int(max_triangles)
@@ -114,7 +163,7 @@ def read_mesh(path: str | Path, max_triangles: int | None = None) -> TriMesh:
     st = path.stat()
     if st.st_size == 0:
         raise MeshError("the file is empty", file)
-    key = (str(path.resolve()), file, st.st_mtime_ns, st.st_size, limit)
+    key = _cache_key(path, limit)
     mesh = _CACHE.get(key)
     if mesh is None:
         t0 = time.perf_counter()
@@ -123,15 +172,12 @@ def read_mesh(path: str | Path, max_triangles: int | None = None) -> TriMesh:
                  f"{len(mesh.points):,}", ", with normals" if mesh.normals is not None else "",
                  1e3 * (time.perf_counter() - t0))
         _remember(key, mesh)
-        if key not in _CACHE:  # too big to keep: nobody else holds it, no copy needed
-            return mesh
-    return TriMesh(
-        mesh.points.copy(),
-        mesh.faces.copy(),
-        None if mesh.normals is None else mesh.normals.copy(),
-        {**mesh.info, "warnings": list(mesh.info["warnings"])},
-    )
+    return mesh, key
 
+
+#: the keys of ``TriMesh.info`` that hold a file's data arrays (name -> numpy array): one
+#: row per point, one row per face (following the triangulation and the faces dropped)
+DATA_KEYS = ("point_data", "cell_data")
 
 #: meshes read, newest last, kept while their arrays total at most CACHE_BYTES
 _CACHE: OrderedDict[tuple, TriMesh] = OrderedDict()
@@ -140,6 +186,7 @@ CACHE_BYTES = 256 * 2**20
 
 def _nbytes(mesh: TriMesh) -> int:
     n = mesh.points.nbytes + mesh.faces.nbytes
+    n += sum(a.nbytes for k in DATA_KEYS for a in mesh.info.get(k, {}).values())
     return n + (0 if mesh.normals is None else mesh.normals.nbytes)
 
 
@@ -161,6 +208,8 @@ def _read(resolved: str, file: str, _mtime: int, _size: int, limit: int) -> TriM
     if fast is not None:  # the common big file: read with numpy, as VTK would read it
         points, faces = fast
         normals, warnings = None, []
+        point_data: dict[str, np.ndarray] = {}  # x, y, z only: no other property
+        cell_data: dict[str, np.ndarray] = {}
         del fast, data
     else:
         if suffix == ".ply":  # VTK trusts the body's counts and indices: walk them first
@@ -173,10 +222,11 @@ def _read(resolved: str, file: str, _mtime: int, _size: int, limit: int) -> TriM
             check_legacy_cells(data, file)
         del data
         poly = _vtk_read(resolved, suffix, file)
-        points, faces, normals, warnings = _triangles(poly, file)
+        points, faces, normals, warnings, point_data, cell_data = _triangles(poly, file)
         del poly  # VTK's copy of the arrays: freed before the checks allocate theirs
     try:
-        points, faces, normals, more = check_mesh(points, faces, normals, file, limit)
+        points, faces, normals, more, cell_data = check_mesh_arrays(
+            points, faces, normals, file, limit, cell_data)
     except MeshError as exc:
         if "NaN or Inf" in exc.message and _overflowed(resolved, suffix, header):
             n = int(np.sum(~np.all(np.isfinite(points), axis=1)))
@@ -189,7 +239,8 @@ def _read(resolved: str, file: str, _mtime: int, _size: int, limit: int) -> TriM
         if big > 1e12:
             more.append(f"coordinates up to {big:.3g}: float32 on the GPU loses precision "
                         "far from the origin")
-    info = {"shape": "mesh", "path": file, "warnings": warnings + more}
+    info = {"shape": "mesh", "path": file, "warnings": warnings + more,
+            "point_data": point_data, "cell_data": cell_data}
     return TriMesh(points, faces, normals, info)
 
 
@@ -361,6 +412,9 @@ def _vtk_read(resolved: str, suffix: str, file: str):
     on_error.CallDataType = vtk.VTK_STRING
     reader = getattr(vtk, READERS[suffix])()
     reader.SetFileName(resolved)
+    # a legacy file's every SCALARS, VECTORS ... array, not only the first of each kind
+    for kind in ("Scalars", "Vectors", "Normals", "Tensors", "ColorScalars", "TCoords", "Fields"):
+        getattr(reader, f"ReadAll{kind}On", lambda: None)()
     reader.AddObserver(vtk.vtkCommand.ErrorEvent, on_error)
     with quiet_vtk():
         reader.Update()
@@ -377,8 +431,38 @@ def _vtk_read(resolved: str, suffix: str, file: str):
     return out
 
 
+def _data_arrays(attributes, rows: slice, skip=None) -> dict[str, np.ndarray]:
+    """The named numeric arrays of VTK point or cell data, as numpy copies.
+
+    ``rows``: the rows kept (a polydata's cell data holds its vertices and lines first);
+    ``skip``: an array left out (the normals, kept as the mesh's normals). String arrays and
+    unnamed ones are left out; an array with one component is 1-D.
+    """
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    out: dict[str, np.ndarray] = {}
+    for i in range(attributes.GetNumberOfArrays()):
+        array = attributes.GetArray(i)  # None for a string or other non-numeric array
+        if array is None or array is skip or not array.GetName():
+            continue
+        values = vtk_to_numpy(array)[rows]
+        out[array.GetName()] = np.array(values, copy=True)
+    return out
+
+
+def point_and_cell_data(poly, n_faces: int, first: int = 0,
+                        skip=None) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
+    """A polydata's point arrays and the cell arrays of ``n_faces`` cells from ``first``."""
+    return (_data_arrays(poly.GetPointData(), slice(None), skip),
+            _data_arrays(poly.GetCellData(), slice(first, first + n_faces)))
+
+
 def _triangles(poly, file: str):
-    """Triangulate a ``vtkPolyData``; return points, faces, normals and warnings."""
+    """Triangulate a ``vtkPolyData``.
+
+    Returns points, faces, normals, warnings, and the point and cell arrays (name ->
+    numpy array; the cell arrays one row per face returned, following the triangulation).
+    """
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
     from vislight import _vtk as vtk
@@ -404,12 +488,17 @@ def _triangles(poly, file: str):
         cells = vtk_to_numpy(poly.GetPolys().GetConnectivityArray()).astype(np.int64)
         points = vtk_to_numpy(poly.GetPoints().GetData()).astype(float)
         normals = poly.GetPointData().GetNormals()
+        # a polydata's cells are its vertices, then lines, then polygons: the polygons'
+        # rows of the cell data start after the others
+        data = point_and_cell_data(poly, n_polys, poly.GetNumberOfVerts()
+                                   + poly.GetNumberOfLines(), normals)
         normals = None if normals is None else vtk_to_numpy(normals).astype(float)
-        return points, cells.reshape(-1, 3), normals, warnings
+        return points, cells.reshape(-1, 3), normals, warnings, *data
     for cells in (poly.GetPolys(), poly.GetStrips()):  # before the filter walks them
         ids = vtk_to_numpy(cells.GetConnectivityArray()) if cells.GetNumberOfCells() else None
         if ids is not None and len(ids) and (ids.min() < 0 or ids.max() >= n):
             raise MeshError(f"faces refer to vertices that do not exist (the file has {n})", file)
+    # the filter passes the point data, and each cell's data to the triangles made of it
     tri = vtk.vtkTriangleFilter()
     tri.SetInputData(poly)
     tri.PassVertsOff()
@@ -422,5 +511,6 @@ def _triangles(poly, file: str):
     cells = vtk_to_numpy(out.GetPolys().GetConnectivityArray()).astype(np.int64)
     points = vtk_to_numpy(out.GetPoints().GetData()).astype(float)
     normals = out.GetPointData().GetNormals()
+    data = point_and_cell_data(out, out.GetNumberOfPolys(), 0, normals)
     normals = None if normals is None else vtk_to_numpy(normals).astype(float)
-    return points, cells.reshape(-1, 3), normals, warnings
+    return points, cells.reshape(-1, 3), normals, warnings, *data

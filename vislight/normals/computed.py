@@ -309,7 +309,7 @@ def compute_normals(
     # area weighting: each corner adds its face's un-normalised normal; no (M, 3, 3) array
     fn_raw = face_normals(pts_w, faces_w, normalize=False)
     w = corner_weights(pts_w, faces_w, weighting) if weighting != "area" else None
-    info = {**{k: v for k, v in mesh.info.items() if k not in ("part", "uv")},
+    info = {**{k: v for k, v in mesh.info.items() if k not in ("part", "uv", "point_data")},
             "normals": "computed", "weighting": weighting, "feature_angle": feature_angle}
     if feature_angle is None or feature_angle >= 180.0:
         feature_angle = 180.0
@@ -359,7 +359,35 @@ def compute_normals(
         acc = _accumulate(inv, w.reshape(-1, 3), len(rep))
     normals = unit(acc)
     info["source"] = src[corner_vertex[rep]]
-    return TriMesh(new_pts, inv.reshape(-1, 3).astype(np.int64), normals, info)
+    new_faces = inv.reshape(-1, 3).astype(np.int64)
+    if mesh.info.get("point_data"):
+        new_pts, new_faces, normals = _follow_point_data(mesh, faces, new_pts, new_faces,
+                                                         normals, info)
+    return TriMesh(new_pts, new_faces, normals, info)
+
+
+def _follow_point_data(mesh: TriMesh, faces, new_pts, new_faces, normals, info: dict):
+    """Carry a mesh file's point arrays (``info["point_data"]``) to the new vertices.
+
+    Welding merged coincident vertices whose data may differ (a seam of the data): each new
+    vertex is split again by the original vertices of its corners, every copy with the
+    same normal (the shading is unchanged) and its own vertex's data. Without point data
+    (or with nothing welded) the mesh is as it was.
+    """
+    data = mesh.info["point_data"]
+    n = len(mesh.points)
+    pair = new_faces * n + np.asarray(faces, np.int64)  # (new vertex, original vertex)
+    keys, inverse = np.unique(pair.ravel(), return_inverse=True)
+    vertex, original = keys // n, keys % n
+    if len(keys) != len(new_pts):
+        new_pts, normals = new_pts[vertex], normals[vertex]
+        new_faces = inverse.reshape(-1, 3).astype(np.int64)
+    else:  # one original vertex per new vertex: only the order of np.unique differs
+        original = np.empty(len(new_pts), np.int64)
+        original[vertex] = keys % n
+    info["source"] = original
+    info["point_data"] = {name: np.asarray(values)[original] for name, values in data.items()}
+    return new_pts, new_faces, normals
 
 
 # -- the analytic surfaces ---------------------------------------------------------------

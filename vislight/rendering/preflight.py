@@ -7,7 +7,8 @@ one :class:`~vislight.core.errors.SceneError` naming the scene file and the fiel
 - a transform that cannot be drawn (NaN/Inf after composing, rank < 2, projective);
 - a shape with nothing to draw (zero radius, a plane of zero or negative size);
 - a mesh file that cannot be read (see :mod:`vislight.mesh.read`), or ``normals = "file"``
-  for a mesh without normals;
+  for a mesh without normals, or ``scalars`` naming an array the file does not have (the
+  error lists the arrays it has);
 - a point light lying on an object's surface (the light direction is undefined there);
 - more triangles in the whole scene than the budget (``VISLIGHT_MAX_TRIANGLES``),
   estimated from shapes and resolutions before anything is built.
@@ -91,6 +92,12 @@ def check_scene(scene, file: str = "<scene>", base_dir: str | Path | None = None
             if obj.normals == "file" and mesh.normals is None:
                 raise SceneError(f'{show(obj.path, 120)}: {file_normals_problem(mesh)}; use '
                                  'normals = "computed"', file, field_name(("objects", i, "normals")))
+            if obj.scalars is not None:
+                from vislight.mesh.arrays import missing_array_message
+
+                why = missing_array_message(obj.scalars, mesh, obj.path)
+                if why is not None:
+                    raise SceneError(why, file, field_name(("objects", i, "scalars")))
             warnings += [f"{field}: {show(obj.path, 120)}: {w}"
                          for w in mesh.info.get("warnings", [])]
         else:

@@ -26,6 +26,7 @@ from vislight.core.transforms import check_renderable, object_matrix
 from vislight.mesh.checks import is_closed
 from vislight.mesh.read import file_normals_problem, read_mesh, resolve_path
 from vislight.normals.computed import compute_normals, weld
+from vislight.rendering.data_color import ColorBar, apply_data_color, follow_data_color
 from vislight.rendering.readback import read_pixels
 from vislight.rendering.shader import (
     PROGRAMS,
@@ -48,10 +49,17 @@ def object_mesh(obj, base_dir: Path | None = None, resolution: int | None = None
 
     ``normals = "computed"`` (and a mesh file without normals) gets angle-weighted normals
     from the faces, coincident vertices welded first and split again at edges sharper than
-    ``feature_angle``, so a tessellation's seams do not show.
+    ``feature_angle``, so a tessellation's seams do not show. A mesh file's array named by
+    ``scalars`` stays in ``info["point_data"]`` or ``info["cell_data"]`` (the others are
+    dropped).
     """
     if obj.shape == "mesh":
         mesh = read_mesh(resolve_path(obj.path, base_dir))
+        # only the array coloured by (``scalars``) is kept, and follows the vertices and
+        # faces of the normals computed below
+        for key in ("point_data", "cell_data"):
+            data = mesh.info.get(key, {})
+            mesh.info[key] = {k: v for k, v in data.items() if k == obj.scalars}
         if obj.normals == "file" and mesh.normals is None:
             why = file_normals_problem(mesh)
             raise VislightError(f'normals = "file" but {why}; use "computed"', obj.path)
@@ -168,6 +176,8 @@ class ObjectActor:
     """(scene, matrix, closed, mode, uniforms): the eye-independent uniforms last computed."""
     pick_cache: tuple | None = field(default=None, repr=False)
     """(mesh, matrix, world triangles) of the last pick (:mod:`vislight.rendering.pick`)."""
+    colored: tuple | None = field(default=None, repr=False)
+    """(mesh id, scalars, cmap, clim) the colours by data were last set for."""
 
 
 class SceneView:
@@ -184,14 +194,19 @@ class SceneView:
     resolutions : dict, optional
         Object index -> whole-number resolution for the objects whose ``resolution`` is
         ``"auto"`` (what :func:`vislight.lab.autores.auto_resolutions` chose).
+    color_bar : bool, optional
+        Draw a colour bar for an object coloured by data (``scalars``); by default in a
+        plotter given (the GUI's view, ``vl.plot``), not in the view's own offscreen one
+        (rendered files, ``vl.render``).
     """
 
     def __init__(self, scene, plotter: pv.Plotter | None = None, base_dir: Path | None = None,
-                 resolutions: dict[int, int] | None = None):
+                 resolutions: dict[int, int] | None = None, color_bar: bool | None = None):
         self.scene = scene
         self.base_dir = base_dir
         #: the chosen resolutions of the "auto" objects
         self.resolutions: dict[int, int] = dict(resolutions or {})
+        own_plotter = plotter is None
         if plotter is None:
             plotter = pv.Plotter(off_screen=True, window_size=list(scene.window.size))
         self.plotter = plotter
@@ -202,6 +217,8 @@ class SceneView:
         from vislight.rendering.arrows import NormalArrows  # the scene's [arrows] table
 
         self.overlays.append(NormalArrows())
+        if color_bar or (color_bar is None and not own_plotter):
+            self.overlays.append(ColorBar())
         self.frame_ms: list[float] = []
         self._eye_key = b""  # the camera the uniforms were last sent for
         #: objects with resolution = "auto" whose choice may be out of date: the owner
@@ -261,6 +278,7 @@ class SceneView:
         install_replacements(actor)
         closed = mesh_is_closed(mesh) if obj.shape == "mesh" else None
         oa = ObjectActor(i, mesh, mapper, actor, UniformUploader(actor), res, world, closed)
+        self._color_by_data(oa)
         self._upload(oa)
         self.builds.watch(mapper)
         self.renderer.AddActor(actor)
@@ -325,6 +343,29 @@ class SceneView:
         oa.resolution = res
         oa.mapper.SetInputData(to_polydata(oa.mesh))
         oa.closed = mesh_is_closed(oa.mesh) if obj.shape == "mesh" else None
+        oa.colored = None  # a new polydata: no colours on it yet
+        self._color_by_data(oa)
+
+    def _color_by_data(self, oa: ObjectActor) -> None:
+        """Colour object ``oa`` by its ``scalars`` (none: by its material), if that changed."""
+        from vislight.scene.load import field_name
+
+        obj = self.scene.objects[oa.index]
+        key = (id(oa.mesh), obj.scalars, obj.cmap, None if obj.clim is None else tuple(obj.clim))
+        if key == oa.colored:
+            return
+        apply_data_color(oa.actor, oa.mesh, obj, field_name(("objects", oa.index, "scalars")))
+        oa.colored = key
+
+    def _update_colors(self, i: int) -> None:
+        """Object ``i``'s colours by data, after a MATERIAL change (``scalars`` and co.)."""
+        oa = self.objects[i]
+        obj = self.scene.objects[i]
+        if obj.scalars is not None and obj.scalars not in (
+                *oa.mesh.info.get("point_data", {}), *oa.mesh.info.get("cell_data", {})):
+            self._update_geometry(i)  # another array: read (the cache) and follow the normals
+        else:
+            self._color_by_data(oa)
 
     def _update_transform(self, i: int) -> None:
         oa = self.objects[i]
@@ -361,6 +402,8 @@ class SceneView:
             self.objects[i].actor.SetVisibility(bool(self.scene.objects[i].visible))
         elif kind is Kind.GEOMETRY:
             self._update_geometry(i)
+        elif kind is Kind.MATERIAL and i is not None:
+            self._update_colors(i)  # scalars, cmap, clim: nothing to do when they stay
         if kind not in NO_UNIFORMS:  # the uniforms are a function of the scene: send the diff
             for oa in self.objects:
                 if change.is_of(oa.index):
@@ -420,6 +463,10 @@ class SceneView:
         return -np.asarray(self.renderer.GetActiveCamera().GetDirectionOfProjection(), float)
 
     def _on_render_start(self, *_args) -> None:
+        for oa in self.objects:
+            if oa.colored is not None and oa.colored[1] is not None:
+                # our defines follow how VTK colours it (a preview's polydata has no data)
+                follow_data_color(oa.actor)
         # per frame, only when the camera moved: the eye-relative uniforms (PER_EYE) change
         # (the view matrix too: a roll about the view direction turns vlViewToRel)
         key = self.eye().tobytes() + self._towards_viewer().tobytes() + self.view().tobytes()

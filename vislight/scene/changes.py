@@ -30,7 +30,7 @@ class Kind(StrEnum):
     TRANSFORM = "transform"
     """An object's model matrix (transform, centre)."""
     MATERIAL = "material"
-    """An object's material."""
+    """An object's material, or its colour by data (``scalars``, ``cmap``, ``clim``)."""
     OBJECT_SHADING = "object-shading"
     """An object's own shading override."""
     VISIBILITY = "visibility"
@@ -65,6 +65,8 @@ SECTIONS = {
 OBJECT_FIELDS = {
     "material": Kind.MATERIAL, "transform": Kind.TRANSFORM, "center": Kind.TRANSFORM,
     "shading": Kind.OBJECT_SHADING, "visible": Kind.VISIBILITY, "label": Kind.LABEL,
+    # colour by data: the colour that stands in for ka's and kd's (no vertex moves)
+    "scalars": Kind.MATERIAL, "cmap": Kind.MATERIAL, "clim": Kind.MATERIAL,
     **{f: Kind.GEOMETRY for f in ("shape", "radius", "height", "tube_radius", "size", "path",
                                   "resolution", "normals", "apex", "feature_angle")},
 }

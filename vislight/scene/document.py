@@ -216,9 +216,18 @@ class SceneDocument:
         old = self.get(key)
         if old == value:
             return
+        parent, _, leaf = canonical_key(key).rpartition(".")
+        old_parent = self.get(parent) if parent else None
         self._commit(key, value)
         if Change(key).camera:
             return  # out of the undo history (and out of a drag being recorded)
+        if isinstance(old_parent, dict):
+            # an edit that changes its neighbours too (a material preset fills ka, kd, ks
+            # and shininess) is recorded as the whole table, so Undo brings all of it back
+            new_parent = self.get(parent)
+            if ({k: v for k, v in old_parent.items() if k != leaf}
+                    != {k: v for k, v in new_parent.items() if k != leaf}):
+                key, old, value = parent, old_parent, new_parent
         if self._recording is not None:
             self._recording.append((key, old, value))
         elif record:

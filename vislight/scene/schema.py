@@ -372,8 +372,61 @@ class Transform(_Model):
         return self
 
 
+def _array_name(value: object) -> str:
+    if not isinstance(value, str):
+        raise ValueError(f"expected the name of a point or cell array of the mesh file (a "
+                         f"string), got {_describe(value)}")
+    if not value.strip():
+        raise ValueError("expected the name of a point or cell array of the mesh file, got an "
+                         "empty string")
+    if len(value) > 200:
+        raise ValueError(f"expected an array name of at most 200 characters, got {len(value)}")
+    return value
+
+
+#: the colormap of ``scalars`` when ``cmap`` is not given (pyvista's default too)
+DEFAULT_CMAP = "viridis"
+
+
+def colormap_names() -> list[str]:
+    """The colormap names ``cmap`` takes: matplotlib's registry (as pyvista takes them)."""
+    import matplotlib
+
+    return sorted(matplotlib.colormaps)
+
+
+def _cmap(value: object) -> str:
+    if not isinstance(value, str):
+        raise ValueError(f"expected a matplotlib colormap name (a string), got {_describe(value)}")
+    names = colormap_names()
+    if value in names:
+        return value
+    import difflib
+
+    near = difflib.get_close_matches(value, names, n=1, cutoff=0.6)
+    hint = f'; did you mean "{near[0]}"?' if near else ""
+    raise ValueError(f'unknown colormap "{show(value, 60)}"{hint} (matplotlib\'s names: '
+                     'viridis, plasma, inferno, magma, cividis, coolwarm, gray, turbo, ...; '
+                     '"_r" reverses one)')
+
+
+def _clim(value: object) -> list[float]:
+    if not isinstance(value, (list, tuple)):
+        raise ValueError(f"expected [lo, hi], two numbers, got {_describe(value)}")
+    lo, hi = _vector(2)(value)
+    if not lo < hi:
+        raise ValueError(f"expected [lo, hi] with lo < hi, got [{lo:g}, {hi:g}]")
+    if not math.isfinite(hi - lo):
+        raise ValueError(f"expected [lo, hi] whose span hi - lo is finite, got [{lo:g}, {hi:g}]")
+    return [lo, hi]
+
+
 class SceneObject(_Model):
-    """One object of the scene: a shape, its material, transform and shading."""
+    """One object of the scene: a shape, its material, transform and shading.
+
+    A mesh may be coloured by a data array of its file (``scalars``, through ``cmap`` over
+    ``clim``): the mapped colour stands in for the colour of ``ka`` and ``kd``.
+    """
 
     shape: Literal["sphere", "cylinder", "cone", "torus", "plane", "mesh"] = "sphere"
     label: str | None = Field(None, max_length=60)
@@ -388,6 +441,11 @@ class SceneObject(_Model):
     apex: Literal["shared", "split", "zero"] = "split"
     feature_angle: Finite = Field(30.0, ge=0.0, le=180.0)
     visible: StrictBool = True
+    scalars: Annotated[str | None,
+                       BeforeValidator(lambda v: v if v is None else _array_name(v))] = None
+    cmap: Annotated[str | None, BeforeValidator(lambda v: v if v is None else _cmap(v))] = None
+    clim: Annotated[list[float] | None,
+                    BeforeValidator(lambda v: v if v is None else _clim(v))] = None
     material: Material = Field(default_factory=Material)
     transform: Transform = Field(default_factory=Transform)
     shading: ShadingOverride = Field(default_factory=ShadingOverride)
@@ -399,6 +457,14 @@ class SceneObject(_Model):
                 raise ValueError('path: a shape = "mesh" object needs a path to a mesh file')
         elif self.normals == "file":
             raise ValueError(f'normals: "file" needs shape = "mesh", not "{self.shape}"')
+        elif self.scalars is not None:
+            raise ValueError(f'scalars: colouring by a data array needs shape = "mesh" (an '
+                             f'array of its file), not "{self.shape}"')
+        if self.scalars is None:
+            for name in ("cmap", "clim"):
+                if getattr(self, name) is not None:
+                    raise ValueError(f"{name}: only used with scalars (the name of a point "
+                                     "or cell array of the mesh file to colour by)")
         if self.shape == "torus" and self.tube_radius > self.radius > 0:
             raise ValueError(
                 f"tube_radius: {self.tube_radius:g} is larger than radius {self.radius:g}; "

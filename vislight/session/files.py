@@ -31,8 +31,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
-from vislight.core.errors import VislightError
-from vislight.core.resources import DEFAULT_SCENE
+from vislight.core.errors import OutputError, VislightError
+from vislight.core.resources import DATA_DIR, DEFAULT_SCENE
 from vislight.mesh.read import resolve_path
 from vislight.rendering.preflight import load_checked
 from vislight.scene import SceneDocument, autosave
@@ -196,11 +196,18 @@ class FileSession:
         files and the lesson's file may not be the target (an ``OutputError``).
         """
         target = path or self.doc.path
-        if target is None:
+        if target is None or (path is None and is_shipped(target)):
+            # an untitled scene, or a shipped example opened (File > Open example): Save
+            # asks where, as Save As does; the shipped file itself is never written
             target = self.save_as() if self.save_as is not None else None
             if not target:
                 return None
-        saved = self.doc.save(target, inputs=self.input_files(own_file=False))
+        inputs = self.input_files(own_file=False)
+        if is_shipped(target) and not any(_same_file(target, f) for f in inputs):
+            # (a file the scene reads gets the save's own "an input of this command" line)
+            raise OutputError("a scene shipped with vislight (the examples and lessons are "
+                              "read-only): save your copy somewhere else", str(target))
+        saved = self.doc.save(target, inputs=inputs)
         if self.recent is not None:
             self.recent.add(saved)
         return saved
@@ -264,6 +271,22 @@ class FileSession:
         # the work is in a file now: no recovery of it (under any name) is offered again
         self.forget_recoveries()
         autosave.discard(path)
+
+
+def is_shipped(path: str | os.PathLike) -> bool:
+    """Whether ``path`` is one of vislight's own data files (a shipped scene or lesson)."""
+    try:
+        p = Path(path).expanduser().resolve()
+        return p.is_relative_to(DATA_DIR.resolve())
+    except (OSError, RuntimeError, ValueError):
+        return False
+
+
+def _same_file(a: str | os.PathLike, b: str | os.PathLike) -> bool:
+    try:
+        return Path(a).resolve() == Path(b).resolve()
+    except (OSError, RuntimeError):
+        return False
 
 
 def describe_error(exc: BaseException) -> str:
