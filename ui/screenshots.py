@@ -3,7 +3,8 @@
     xvfb-run -a -s "-noreset -screen 0 1600x1000x24" .venv/bin/python -m vislight_ui.screenshots docs/images
 
 Writes ``gui_main.png`` and ``gui_main_1024.png`` (the window at 1400x900 and 1024x700 on
-flat | Gouraud | Phong, labels on), ``gui_split.png`` (flat | Gouraud | Phong, linked
+flat | Gouraud | Phong, labels on; ``gui_main_hr.png`` and ``gui_main_1024_hr.png`` the same
+in Croatian with lesson 6 open), ``gui_split.png`` (flat | Gouraud | Phong, linked
 cameras), ``gui_probe.png`` (the
 ellipsoid with both normal matrices' arrows and a probed point), ``gui_error.png`` (a coarse
 Gouraud sphere, its error against the exact reference over the view) and
@@ -41,14 +42,27 @@ def _close(win) -> None:
 
 
 def main_pictures(folder: Path) -> list[Path]:
-    """The plain window on flat | Gouraud | Phong at the default size and at 1024x700."""
+    """The plain window on flat | Gouraud | Phong at the default size and at 1024x700.
+
+    In English (``gui_main.png``, ``gui_main_1024.png``) and in Croatian (``..._hr.png``),
+    with the Lessons dock open on lesson 6 in the Croatian ones (a learner's window).
+    """
+    from vislight_ui import translation
+
     out = []
-    for size, name in (((1400, 900), "gui_main.png"), ((1024, 700), "gui_main_1024.png")):
-        win = _window(SCENES_DIR / "three_spheres.toml", size)
-        win.labels_action.trigger()
-        screenshot(win, folder / name)
-        _close(win)
-        out.append(folder / name)
+    for lang in ("en", "hr"):
+        translation.install(application(), lang)
+        suffix = "" if lang == "en" else "_hr"
+        for size, name in (((1400, 900), "gui_main"), ((1024, 700), "gui_main_1024")):
+            win = _window(SCENES_DIR / "three_spheres.toml", size)
+            win.labels_action.trigger()
+            if lang != "en":
+                win.show_lessons(6)
+                win.render_all()
+            screenshot(win, folder / f"{name}{suffix}.png")
+            _close(win)
+            out.append(folder / f"{name}{suffix}.png")
+    translation.install(application(), "en")
     return out
 
 
