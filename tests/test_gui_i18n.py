@@ -286,3 +286,18 @@ def test_no_english_left_in_any_panel_state(gui_window, name):
         assert win.doc.scene.shading.interpolation == want
     finally:
         translation.install(app, "en")
+
+
+def test_the_shortcuts_dialog_speaks_croatian(gui_window):
+    """Help > Keyboard shortcuts: the menus' actions and what the mouse does, in Croatian."""
+    from PySide6 import QtWidgets
+    from vislight_ui import translation
+
+    app = QtWidgets.QApplication.instance()
+    translation.install(app, "hr")
+    try:
+        text = gui_window().shortcuts_text()
+        assert "U prikazu:" in text and "klik na objekt" in text
+        assert "In the view" not in text and "left drag" not in text and "Undo" not in text
+    finally:
+        translation.install(app, "en")

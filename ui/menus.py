@@ -23,9 +23,12 @@ from vislight_ui.split_view import SPLIT_MODES
 from vislight_ui.translation import tr
 
 #: what the mouse does in the view (Help > Keyboard shortcuts, after the menus' keys)
-MOUSE = ("", "In the view:", "  left drag   rotate", "  wheel       zoom",
-         "  shift drag  pan", "  drag the yellow ball   move the light",
-         "  click (probe mode, P)   the equation's terms at that point")
+MOUSE = ("", QT_TR_NOOP("In the view:"), QT_TR_NOOP("  left drag   rotate"),
+         QT_TR_NOOP("  wheel       zoom"), QT_TR_NOOP("  shift drag  pan"),
+         QT_TR_NOOP("  click an object   select it"),
+         QT_TR_NOOP("  drag a light's disk   move the light (a directional one: round the scene)"),
+         QT_TR_NOOP("  drag a spot's orange disk   aim the spot"),
+         QT_TR_NOOP("  click (probe mode, P)   the equation's terms at that point"))
 
 
 #: the longest description File > Open example shows (longer ones end at a clause)
@@ -183,7 +186,7 @@ def shortcuts_text(win) -> str:
             key = act.shortcut().toString(QtGui.QKeySequence.SequenceFormat.NativeText)
             if key and not act.isSeparator():
                 rows.append(f"{key:>16}   {act.text().replace('&', '')}")
-    return "\n".join([*dict.fromkeys(rows), *MOUSE])
+    return "\n".join([*dict.fromkeys(rows), *(tr(m) if m else m for m in MOUSE)])
 
 
 def show_shortcuts(win) -> None:

@@ -712,8 +712,41 @@ boje interpolirane)</translation>
         <translation>(promašaj: tamo nema plohe)</translation>
     </message>
     <message>
+        <source>In the view:</source>
+        <extracomment>what the mouse does in the view (Help &gt; Keyboard shortcuts, after the menus' keys)</extracomment>
+        <translation>U prikazu:</translation>
+    </message>
+    <message>
+        <source>  left drag   rotate</source>
+        <translation>  lijevo povlačenje   okretanje</translation>
+    </message>
+    <message>
+        <source>  wheel       zoom</source>
+        <translation>  kotačić     zumiranje</translation>
+    </message>
+    <message>
+        <source>  shift drag  pan</source>
+        <translation>  shift + povlačenje   pomicanje</translation>
+    </message>
+    <message>
+        <source>  click an object   select it</source>
+        <translation>  klik na objekt   odabir</translation>
+    </message>
+    <message>
+        <source>  drag a light's disk   move the light (a directional one: round the scene)</source>
+        <translation>  povlačenje diska svjetla   pomicanje svjetla (usmjerenog: oko scene)</translation>
+    </message>
+    <message>
+        <source>  drag a spot's orange disk   aim the spot</source>
+        <translation>  povlačenje narančastog diska reflektora   usmjeravanje reflektora</translation>
+    </message>
+    <message>
+        <source>  click (probe mode, P)   the equation's terms at that point</source>
+        <translation>  klik (način sonde, P)   članovi jednadžbe u toj točki</translation>
+    </message>
+    <message>
         <source>Distance attenuation, 1 / (kc + kl d + kq d^2)</source>
-        <extracomment>what the mouse does in the view (Help &gt; Keyboard shortcuts, after the menus' keys) the longest description File &gt; Open example shows (longer ones end at a clause) each shipped scene's description (:func:`scene_description` of its file), written here so that the translation tools find them; a test keeps them equal to the files'</extracomment>
+        <extracomment>the longest description File &gt; Open example shows (longer ones end at a clause) each shipped scene's description (:func:`scene_description` of its file), written here so that the translation tools find them; a test keeps them equal to the files'</extracomment>
         <translation>Slabljenje s udaljenošću, 1 / (kc + kl d + kq d^2)</translation>
     </message>
     <message>
