@@ -74,8 +74,10 @@ def M(name, where, *patches):  # noqa: N802
     return Mutant(name, where, tuple(patches))
 
 
-BLINN4_GLSL = (GLSL, "pow(max(c, 0.0), vlShininess)",
-               "pow(max(c, 0.0), (blinn ? 4.0 : 1.0) * vlShininess)")
+BLINN4_GLSL = ((GLSL, "blinn ? 0.5 * vlShininess : vlShininess",
+                "blinn ? 2.0 * vlShininess : vlShininess"),
+               (GLSL, "pow(max(c, 0.0), vlShininess)",
+                "pow(max(c, 0.0), (blinn ? 4.0 : 1.0) * vlShininess)"))
 BLINN4_NP = (NUMPY, "np.maximum(cos, 0.0) ** p.shininess",
              "np.maximum(cos, 0.0) ** (p.shininess * (4.0 if p.model == 'blinn-phong' else 1.0))")
 UNGATED_GLSL = (GLSL, "ndl > ndlFloor", "ndl > ndlFloor - 2.0")
@@ -83,9 +85,12 @@ UNGATED_NP = (NUMPY, "np.maximum(cos, 0.0) ** p.shininess, 0.0)",
               "np.maximum(cos, 0.0) ** p.shininess, np.maximum(cos, 0.0) ** p.shininess)")
 DIFF97_GLSL = (GLSL, "max(ndl, ndlFloor)", "0.97 * max(ndl, ndlFloor)")
 DIFF97_NP = (NUMPY, "np.maximum(ndl, 0.0)", "0.97 * np.maximum(ndl, 0.0)")
-HALF_GLSL = (GLSL, "vlSafeNormalize(l + v)", "vlSafeNormalize(l - v)")
+HALF_GLSL = ((GLSL, "vec3 hv = l + v;", "vec3 hv = l - v;"),
+             (GLSL, "vlSafeNormalize(l + v)", "vlSafeNormalize(l - v)"))
 HALF_NP = (NUMPY, "unit(l_vec + v)", "unit(l_vec - v)")
-REFL_GLSL = (GLSL, "dot(reflect(-l, n), v)", "dot(reflect(l, n), v)")
+# reflect(l, n).v = l.v - 2 (n.l)(n.v): the sign of the dot-product form turned round
+REFL_GLSL = ((GLSL, "2.0 * ndl * dot(n, v) - dot(l, v)", "dot(l, v) - 2.0 * ndl * dot(n, v)"),
+             (GLSL, "dot(reflect(-l, n), v)", "dot(reflect(l, n), v)"))
 REFL_NP = (NUMPY, "cos = _dot(reflect(-l_vec, n), v)", "cos = _dot(reflect(l_vec, n), v)")
 LECT16_GLSL = (UNIFORMS_PY, "LECTURE_EXPONENT = LECTURE_SHININESS", "LECTURE_EXPONENT = 16.0")
 LECT16_NP = (NUMPY, "LECTURE_SHININESS = 8.0", "LECTURE_SHININESS = 16.0")

@@ -57,12 +57,15 @@
 // cone compiles nothing either.
 //
 // The lights are lit in a loop to the uniform count; the body has no branch (llvmpipe runs
-// both sides of every branch): the models share one reflect and one pow.
+// both sides of every branch): the models share one pow, and its base is a select of two
+// scalar expressions (docs/bench.md, "Fill-bound frames", has what each choice costs).
 
+// v / |v|, or 0 for a zero vector (the select is on the scalar, not on the vector: on
+// llvmpipe every vector op is three; measured 0.4-1.7% of a 10k-triangle frame)
 vec3 vlSafeNormalize(vec3 v)
 {
   float len2 = dot(v, v);
-  return len2 > 1e-30 ? v * inversesqrt(len2) : vec3(0.0);
+  return v * (len2 > 1e-30 ? inversesqrt(len2) : 0.0);
 }
 
 // Light i's share at p (n, v as vlShadeParts has them), added to the two sums: ad, the
@@ -85,9 +88,17 @@ void vlAddLight(int i, vec3 n, vec3 p, vec3 v, float ndlFloor, bool blinn,
 #endif
   float f = spot / (g[2].x + d * (g[2].y + d * g[2].z));
   float ndl = dot(n, l);
-  float c = blinn ? dot(n, vlSafeNormalize(l + v)) : dot(reflect(-l, n), v);
+  // the highlight's base from dot products, no reflect and no normalised half vector:
+  //   phong, lecture: r.v = dot(reflect(-l, n), v) = 2 (n.l)(n.v) - l.v   (any length of n)
+  //   blinn-phong: (n.h)^s = ((n.(l+v))^2 / |l+v|^2)^(s/2), so no square root (measured:
+  //   2.3-2.7% of a 10k-triangle frame); the exponent halves instead (a uniform select)
+  vec3 hv = l + v;
+  float nh = max(dot(n, hv), 0.0);
+  float hh = dot(hv, hv);
+  float c = blinn ? (hh > 1e-30 ? nh * nh / hh : 0.0)
+                  : max(2.0 * ndl * dot(n, v) - dot(l, v), 0.0);
   // ndlFloor: 0, or -1e30 for the lecture (n.l neither clamped nor gating the highlight)
-  float s = ndl > ndlFloor ? pow(max(c, 0.0), vlShininess) : 0.0;
+  float s = ndl > ndlFloor ? pow(c, blinn ? 0.5 * vlShininess : vlShininess) : 0.0;
   float dn = max(ndl, ndlFloor);
   mat4 k = vlLightColor[i];
   ad += f * (k[0].xyz + dn * k[1].xyz);
