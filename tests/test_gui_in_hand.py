@@ -385,3 +385,26 @@ def test_add_object_puts_the_copy_in_view(gui_window, qtbot, path, selected):
         x, y, _ = to_display(ren, objs[i].center)
         r_px = abs(to_display(ren, np.add(objs[i].center, [0, objs[i].radius, 0]))[1] - y)
         assert mask.sum() > 0.8 * np.pi * r_px ** 2, i
+
+
+def test_a_click_in_a_split_pane_selects_too(gui_window):
+    """Split view: a click on an object in any pane selects it; back to one view, the
+    panes' click tools are gone with them."""
+    from vislight_ui.light_handles import to_display
+
+    win = gui_window(path=SCENES_DIR / "three_spheres.toml", size=(1200, 500))
+    win.set_split_mode("flat | Gouraud | Phong")
+    pane = win.split.panes[1]
+    pane.render_now()
+    ren = pane.view.renderer
+    at = [vtk_to_qt(pane.interactor, *to_display(ren, o.center)[:2])
+          for o in win.doc.scene.objects]
+    assert win.selection.index == 0 and len(win._pane_clicks) == len(win.split.panes)
+    _click(pane.interactor, at[2])
+    assert win.selection.index == 2 and win.scene_panel.objects.currentRow() == 2
+    win.set_split_mode("single")
+    assert win._pane_clicks == []
+    _click(win.viewport.interactor, vtk_to_qt(
+        win.viewport.interactor, *to_display(win.viewport.view.renderer,
+                                             win.doc.scene.objects[1].center)[:2]))
+    assert win.selection.index == 1

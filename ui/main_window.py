@@ -105,6 +105,7 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.stack.addWidget(self.viewport)
         self._home_camera = doc.get("camera")  # View > Reset camera: the file's camera
         self.split: QtSplitView | None = None
+        self._pane_clicks: list = []  # the split panes' click-to-select (view_select.py)
         self.split_mode = "single"
         # every SceneView carries its normals overlay, driven by the scene's [arrows] table
         self.arrows = NormalArrows.of(self.viewport.view)
@@ -579,6 +580,9 @@ class QtMainWindow(QtWidgets.QMainWindow):
             return
         if self.split is not None:
             self.probe.set_views([self.viewport])  # off the panes before they close
+            for click in self._pane_clicks:
+                click.close()
+            self._pane_clicks = []
             self.stack.removeWidget(self.split)
             self.split.close_views()
             self.split.deleteLater()
@@ -593,6 +597,10 @@ class QtMainWindow(QtWidgets.QMainWindow):
             self.stack.addWidget(self.split)
             self.stack.setCurrentWidget(self.split)
             self.probe.set_views(self.split.panes)  # a click probes the pane clicked
+            from vislight_ui.view_select import ClickSelect
+
+            # a click on an object in any pane selects it, as in the single view
+            self._pane_clicks = [ClickSelect(p, self.selection) for p in self.split.panes]
             self.split.request_render()
         else:
             self.stack.setCurrentWidget(self.viewport)
@@ -711,6 +719,8 @@ class QtMainWindow(QtWidgets.QMainWindow):
         self.doc.checks.clear()
         for p in self.panels:
             p.detach()
+        for click in self._pane_clicks:
+            click.close()
         if self.split is not None:
             self.split.close_views()
         self.light_handles.close()
