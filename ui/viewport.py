@@ -20,14 +20,14 @@ from vtkmodules.vtkRenderingCore import vtkTextActor
 
 from vislight.core.errors import VislightError
 from vislight.lab.autores import auto_resolutions
-from vislight.lab.lod import TRIANGLE_BUDGET, PreviewLOD
+from vislight.lab.lod import TRIANGLE_BUDGET, FrameTimes, PreviewLOD
 from vislight.rendering.scene_view import SceneView, read_pixels
 from vislight.scene.changes import Change
 
 #: how long after the last edit "auto" resolutions are re-chosen (ms)
 AUTO_PAUSE_MS = 500
-#: how long after a drag ends the full meshes come back (ms; the issue's bound is 300 ms,
-#: the full frame drawn then takes its own time on top)
+#: how long after the last wheel notch the full meshes come back (ms: notches come in
+#: bursts); a button or slider release brings them back in the frame drawn at the release
 PREVIEW_RELEASE_MS = 100
 
 
@@ -55,7 +55,8 @@ class QtViewport(QtWidgets.QWidget):
         After a pause in editing, the objects whose ``"auto"`` resolution was re-chosen.
     preview_changed(bool)
         The coarser level of detail went on (a drag on a scene above
-        :data:`vislight.lab.lod.TRIANGLE_BUDGET` triangles) or off (after the drag).
+        :data:`vislight.lab.lod.TRIANGLE_BUDGET` triangles whose full frame is slower than
+        :data:`vislight.lab.lod.FRAME_TARGET_S`) or off (after the drag).
     camera_moved()
         A camera interaction ended (a drag, a wheel notch): the owner stores
         :meth:`camera_value` in the document, the camera's one owner. VTK's camera runs
@@ -183,7 +184,10 @@ class QtViewport(QtWidgets.QWidget):
 
     # -- level of detail while dragging ---------------------------------------------------
     def _init_preview(self) -> None:
-        self.lod = PreviewLOD(self.view, self.preview_budget)
+        self.frame_times = FrameTimes()  # this view's frames, kept across scenes
+        self.lod = PreviewLOD(self.view, self.preview_budget, self.frame_times)
+        self._wheel = False  # the camera interaction under way is a wheel notch
+        self._drag_frame_end = 0.0  # perf_counter() at the end of the drag's last frame
         self._lod_sig: tuple = ()
         self._lod_ready = False
         self._drags: set[str] = set()  # what is being dragged: "camera", "slider"
@@ -196,11 +200,19 @@ class QtViewport(QtWidgets.QWidget):
             style.AddObserver(vtkCommand.StartInteractionEvent,
                               lambda *_a: self.begin_drag("camera"))
             style.AddObserver(vtkCommand.EndInteractionEvent, self._on_camera_interaction_end)
+        iren = self.interactor.iren.interactor
+        for event in (vtkCommand.MouseWheelForwardEvent, vtkCommand.MouseWheelBackwardEvent):
+            iren.AddObserver(event, self._on_wheel, 1.0)  # before the style's own observer
         self._sync_preview()
 
+    def _on_wheel(self, *_a) -> None:
+        self._wheel = True
+
     def _on_camera_interaction_end(self, *_a) -> None:
-        # the interactor style ends every drag and every wheel notch with this event
-        self.end_drag("camera")
+        # the interactor style ends every drag and every wheel notch with this event; a
+        # drag's release then renders a still frame (StopState), which has the full meshes
+        wheel, self._wheel = self._wheel, False
+        self.end_drag("camera", wait=wheel)
         self.camera_moved.emit()
 
     def camera_value(self) -> dict:
@@ -224,12 +236,10 @@ class QtViewport(QtWidgets.QWidget):
         sig = tuple((id(oa), id(oa.mesh), oa.mesh.n_faces) for oa in self.view.objects)
         if sig == self._lod_sig:
             return
-        old = self.lod
-        for oa in self.view.objects:  # an unchanged object still drawn coarse: full again
-            full, coarse = old._full.get(oa.index), old.previews.get(oa.index)
-            if full is not None and coarse is not None and oa.mapper.GetInput() is coarse:
-                oa.mapper.SetInputData(full)
-        self.lod = PreviewLOD(self.view, self.preview_budget)
+        old, was_active = self.lod, self.lod.active
+        old.cancel()
+        old.stop()  # an unchanged object still drawn coarse: full again
+        self.lod = PreviewLOD(self.view, self.preview_budget, self.frame_times)
         self._lod_sig = sig
         self._lod_ready = False
         if self.lod.needed:  # build the previews before the first drag (meshes: a thread)
@@ -238,7 +248,7 @@ class QtViewport(QtWidgets.QWidget):
                 self._prepare_preview()
                 if self.lod.start():
                     self.preview_changed.emit(True)
-        elif old.active:
+        elif was_active:
             self.preview_changed.emit(False)
 
     def _prepare_preview(self) -> None:
@@ -250,7 +260,13 @@ class QtViewport(QtWidgets.QWidget):
                 self.error.emit(exc.one_line())
 
     def begin_drag(self, what: str = "slider") -> None:
-        """A drag began (camera or slider): draw the previews if the scene is above budget."""
+        """A drag began (camera or slider): draw a preview if the full frame is too slow.
+
+        The level is the one :meth:`PreviewLOD.choose` sizes from the measured frame
+        times; after each frame of the drag it adapts (:meth:`PreviewLOD.adapt`).
+        """
+        if not self._drags:
+            self._drag_frame_end = 0.0  # a new drag: no frame of it yet
         self._drags.add(what)
         self._lod_timer.stop()
         if not self.lod.needed:
@@ -259,19 +275,29 @@ class QtViewport(QtWidgets.QWidget):
         if self.lod.start():
             self.preview_changed.emit(True)
 
-    def end_drag(self, what: str = "slider") -> None:
-        """A drag ended: the full meshes come back :data:`PREVIEW_RELEASE_MS` later."""
-        self._drags.discard(what)
-        if not self._drags and self.lod.active:
-            self._lod_timer.start()
+    def end_drag(self, what: str = "slider", wait: bool = False) -> None:
+        """A drag ended: the full meshes are back in the next frame.
 
-    def _end_preview(self) -> None:
+        ``wait``: a wheel notch; the full meshes come back :data:`PREVIEW_RELEASE_MS`
+        after the last one. A camera drag's release is drawn by the interactor style
+        (its still frame); a slider's here.
+        """
+        self._drags.discard(what)
+        if self._drags or not self.lod.active:
+            return
+        if wait:
+            self._lod_timer.start()
+        else:
+            self._end_preview(render=what != "camera")
+
+    def _end_preview(self, render: bool = True) -> None:
         if self._drags or not self.lod.active:
             return
         self.lod.stop()
         self.preview_stopped_at = time.perf_counter()
         self.preview_changed.emit(False)
-        self.render_now()
+        if render:
+            self.render_now()
 
     @property
     def previewing(self) -> bool:
@@ -280,8 +306,8 @@ class QtViewport(QtWidgets.QWidget):
 
     @property
     def drawn_triangles(self) -> int:
-        """Triangles the view's mappers hold now (fewer than the scene's while previewing)."""
-        return sum(oa.mapper.GetInput().GetNumberOfCells()
+        """Triangles the view's actors draw now (fewer than the scene's while previewing)."""
+        return sum(oa.actor.GetMapper().GetInput().GetNumberOfCells()
                    for oa, o in zip(self.view.objects, self.view.scene.objects) if o.visible)
 
     def fit_camera(self) -> None:
@@ -326,9 +352,17 @@ class QtViewport(QtWidgets.QWidget):
         self._t_start = time.perf_counter()
 
     def _on_render_end(self, *_a) -> None:
-        self.last_ms = (time.perf_counter() - self._t_start) * 1e3
+        now = time.perf_counter()
+        self.last_ms = (now - self._t_start) * 1e3
         self._render_count += 1
+        # what the previews are sized by: each frame's render, and during a drag the time
+        # since the drag's previous frame ended (the rest of it is the event loop's)
+        interval = (now - self._drag_frame_end) * 1e3 if self._drag_frame_end else None
+        self._drag_frame_end = now if self._drags else 0.0
+        self.lod.record(self.drawn_triangles, self.last_ms, interval)
         self.rendered.emit(self.last_ms)
+        if self._drags and self.lod.adapt():  # too slow (or room for more): the next frame
+            self.preview_changed.emit(True)
 
     @property
     def render_count(self) -> int:
