@@ -260,3 +260,22 @@ def test_labels_light_handles_and_the_probe_work_while_a_preview_is_drawn(gui_wi
     assert sphere_p[1] == sphere_f[1]
     assert spot_p == pytest.approx(spot_f) and spot_p != pytest.approx(spot, abs=1.0)
     release()
+
+
+def test_a_light_handle_drag_above_the_budget_previews_too(gui_window, qtbot):
+    """Dragging a light's handle over a big scene draws the preview, as a camera drag does."""
+    from gui_support import vtk_to_qt
+
+    win = gui_window(BIG)
+    vp = win.viewport
+    win.render_all()
+    full = vp.view.triangles
+    _slow(vp, 1000.0)
+    handle = win.light_handle
+    widget = vp.interactor
+    at = vtk_to_qt(widget, *handle.spot)
+    before = list(win.doc.scene.lights[0].position)
+    release = _press_move(qtbot, widget, steps=4, at=at)
+    assert handle.dragging and vp.previewing and vp.drawn_triangles <= TRIANGLE_BUDGET
+    _release_to_full(qtbot, vp, release, full)
+    assert list(win.doc.scene.lights[0].position) != before  # the drag moved the light

@@ -353,6 +353,9 @@ class LightHandle:
         if not self._hit(x, y):
             return
         self.dragging = True
+        begin = getattr(self.viewport, "begin_drag", None)
+        if begin is not None:  # a big scene draws its preview while the light moves
+            begin("light")
         self._press, self._moved = (x, y), False
         # grabbed off centre: keep that offset (none on the edge: the light jumps in view)
         self._grab = (0.0, 0.0) if self.on_edge else (x - self.spot[0], y - self.spot[1])
@@ -393,6 +396,9 @@ class LightHandle:
             self._drag_to(*xy)
         self.dragging = False
         self.on_move(self.value(), True)
+        end = getattr(self.viewport, "end_drag", None)
+        if end is not None:  # the full meshes back in the next frame
+            end("light")
         self._abort(vtkCommand.LeftButtonReleaseEvent)
 
     def _drag_to(self, x: float, y: float) -> None:
