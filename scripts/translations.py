@@ -11,6 +11,7 @@ numbers, so a moved string changes nothing); ``release`` its ``pyside6-lrelease`
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 import sys
@@ -54,9 +55,19 @@ def update(ts: Path = TS) -> None:
 
 
 def release(ts: Path = TS, qm: Path = QM) -> None:
-    """Compile ``ts`` into ``qm``."""
-    subprocess.run([tool("lrelease"), str(ts), "-qm", str(qm)], check=True,
-                   stdout=subprocess.DEVNULL)
+    """Compile ``ts`` into ``qm``, replacing the old file in one step.
+
+    lrelease writes into a new file beside it, which then takes the old one's name: a
+    running GUI has the old ``.qm`` mapped into memory (QTranslator maps the file), and
+    rewriting that file in place under it can crash it with a signal.
+    """
+    tmp = qm.with_name(f".{qm.name}.{os.getpid()}.tmp")
+    try:
+        subprocess.run([tool("lrelease"), str(ts), "-qm", str(tmp)], check=True,
+                       stdout=subprocess.DEVNULL)
+        os.replace(tmp, qm)
+    finally:
+        tmp.unlink(missing_ok=True)
 
 
 def messages(ts: Path = TS) -> dict[str, str | None]:
