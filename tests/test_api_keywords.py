@@ -169,6 +169,11 @@ def test_unknown_attributes_raise_and_returned_values_are_read_only():
     lit.light = lit.light  # a frozen copy goes back in
     lit.material = lit.material
     assert lit.light.position == (1.0, 2.0, 3.0)
+    # a bad value for a setting: one ValueError naming the field, as the keyword gives
+    with pytest.raises(ValueError, match=r"\[shading\]\.terms: expected a list of terms"):
+        lit.terms = 5  # was a raw TypeError ("'int' object is not iterable")
+    lit.terms = np.array(["diffuse", "specular"])  # numpy's strings are a list too
+    assert lit.terms == ("diffuse", "specular")
     pl.close()
 
 

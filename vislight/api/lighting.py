@@ -456,8 +456,11 @@ class LitActor:
                              lambda self, v: self._set("shading.normal_matrix", v),
                              doc="How normals are transformed: the inverse transpose or M itself.")
     terms = property(lambda self: tuple(self._get_shading("terms")),
-                     lambda self, v: self._set("shading.terms", v if isinstance(v, str)
-                                               else list(_plain(v))),
+                     # a list of terms (numpy's too); anything else goes to the schema, which
+                     # names it in one line (``lit.terms = 5`` was a raw TypeError)
+                     lambda self, v: self._set("shading.terms", list(_plain(v))
+                                               if not isinstance(v, str) and hasattr(v, "__iter__")
+                                               else v),
                      doc="The terms drawn (ambient, diffuse, specular).")
     ka = property(lambda self: tuple(self._scene.objects[0].material.ka),
                   lambda self, v: self._set_coefficient("ka", v),
