@@ -433,17 +433,22 @@ def test_auto_resolution_is_rechosen_when_the_edits_pause(gui_window, qtbot):
     assert after != before and f"chose {after}" in win.scene_panel.chosen.text()
 
 
+def _naive_stretched_sphere() -> dict:
+    """A sphere scaled (1, 1, 3), its normals by the naive model matrix."""
+    return dict(GUI_SCENE, shading={"normal_matrix": "model"},
+                camera={"position": [2.6, 0.0, 0.0], "view_up": [0.0, 0.0, 1.0]},
+                light={"position": [1.5, -2.0, 2.5]},
+                objects=[{"shape": "sphere", "resolution": 64, "radius": 0.3,
+                          "transform": {"scale": [1.0, 1.0, 3.0]}}])
+
+
 def test_the_reference_panel_shows_both_errors_marks_stale_and_runs_live(gui_window, qtbot):
     """A sphere scaled (1, 1, 3) lit with the naive model matrix: against the exact surface
     lit the same way it is close; against the correct (inverse-transpose) lighting it is
     far off."""
     from PySide6 import QtCore
 
-    scene = dict(GUI_SCENE, shading={"normal_matrix": "model"},
-                 camera={"position": [2.6, 0.0, 0.0], "view_up": [0.0, 0.0, 1.0]},
-                 light={"position": [1.5, -2.0, 2.5]},
-                 objects=[{"shape": "sphere", "resolution": 64, "radius": 0.3,
-                           "transform": {"scale": [1.0, 1.0, 3.0]}}])
+    scene = _naive_stretched_sphere()
     win = gui_window(scene, size=(1040, 500))
     mp = win.metrics_panel
     win.docks["Metrics"].raise_()
@@ -567,11 +572,7 @@ def test_the_heatmap_shows_the_real_error_of_naive_normals_and_reads_out_a_pixel
     picks that; hovering the heatmap and the view reads out the pixel under the mouse."""
     from PySide6 import QtCore
 
-    scene = dict(GUI_SCENE, shading={"normal_matrix": "model"},
-                 camera={"position": [2.6, 0.0, 0.0], "view_up": [0.0, 0.0, 1.0]},
-                 light={"position": [1.5, -2.0, 2.5]},
-                 objects=[{"shape": "sphere", "resolution": 64, "radius": 0.3,
-                           "transform": {"scale": [1.0, 1.0, 3.0]}}])
+    scene = _naive_stretched_sphere()
     win = gui_window(scene, size=(1040, 500))
     mp = win.metrics_panel
     win.docks["Metrics"].raise_()

@@ -537,22 +537,28 @@ class LightHandles:
                 m.SetElement(i, 3, float(start[i]))
             actor.SetUserMatrix(m)
 
-    def _make_cone(self) -> tuple[vtkConeSource, vtkActor]:
-        src = vtkConeSource()
-        src.SetResolution(16)
-        src.CappingOff()
+    def _guide_actor(self, src, opacity: float = 1.0, wireframe: bool = False) -> vtkActor:
+        """An unlit, unpickable actor in the handles' colour drawing ``src``, added to the view."""
         mapper = vtkPolyDataMapper()
         mapper.SetInputConnection(src.GetOutputPort())
         actor = vtkActor()
         actor.SetMapper(mapper)
         actor.PickableOff()
         prop = actor.GetProperty()
-        prop.SetRepresentationToWireframe()
+        if wireframe:
+            prop.SetRepresentationToWireframe()
         prop.SetColor(*HANDLE_COLOR)
         prop.LightingOff()
-        prop.SetOpacity(0.4)
+        if opacity < 1.0:
+            prop.SetOpacity(opacity)
         self._renderer().AddActor(actor)
-        return src, actor
+        return actor
+
+    def _make_cone(self) -> tuple[vtkConeSource, vtkActor]:
+        src = vtkConeSource()
+        src.SetResolution(16)
+        src.CappingOff()
+        return src, self._guide_actor(src, opacity=0.4, wireframe=True)
 
     def _make_arrow(self) -> vtkActor:
         src = vtkArrowSource()
@@ -561,16 +567,7 @@ class LightHandles:
         src.SetTipLength(0.35)
         src.SetTipRadius(0.12)
         src.SetShaftRadius(0.04)
-        mapper = vtkPolyDataMapper()
-        mapper.SetInputConnection(src.GetOutputPort())
-        actor = vtkActor()
-        actor.SetMapper(mapper)
-        actor.PickableOff()
-        prop = actor.GetProperty()
-        prop.SetColor(*HANDLE_COLOR)
-        prop.LightingOff()
-        self._renderer().AddActor(actor)
-        return actor
+        return self._guide_actor(src)
 
     def _make_sphere(self) -> vtkActor:
         """The handle sphere as a faint wireframe, shown while a directional light is dragged."""
@@ -578,18 +575,8 @@ class LightHandles:
         src.SetThetaResolution(24)
         src.SetPhiResolution(12)
         src.SetRadius(1.0)
-        mapper = vtkPolyDataMapper()
-        mapper.SetInputConnection(src.GetOutputPort())
-        actor = vtkActor()
-        actor.SetMapper(mapper)
-        actor.PickableOff()
-        prop = actor.GetProperty()
-        prop.SetRepresentationToWireframe()
-        prop.SetColor(*HANDLE_COLOR)
-        prop.LightingOff()
-        prop.SetOpacity(0.12)
+        actor = self._guide_actor(src, opacity=0.12, wireframe=True)
         actor.VisibilityOff()
-        self._renderer().AddActor(actor)
         return actor
 
     def _place_sphere(self, sphere) -> None:

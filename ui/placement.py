@@ -22,6 +22,7 @@ import math
 
 import numpy as np
 
+from vislight.core.geometry import bounding_radius
 from vislight.core.transforms import object_matrix
 
 #: the kit's colour factors, of the key's diffuse and specular colours
@@ -43,15 +44,8 @@ def local_radius(obj) -> float:
     >>> local_radius(SceneObject(shape="cylinder", radius=0.3, height=0.8))
     0.5
     """
-    if obj.shape == "sphere":
-        return float(obj.radius)
-    if obj.shape in ("cylinder", "cone"):
-        return float(math.hypot(obj.radius, obj.height / 2.0))
-    if obj.shape == "torus":
-        return float(obj.radius + obj.tube_radius)
-    if obj.shape == "plane":
-        return float(math.hypot(obj.size[0] / 2.0, obj.size[1] / 2.0))
-    return MESH_RADIUS
+    # a mesh file's extent is not known without reading it: an assumed radius
+    return MESH_RADIUS if obj.shape == "mesh" else bounding_radius(obj)
 
 
 def bounding_sphere(obj) -> tuple[np.ndarray, float]:

@@ -95,7 +95,12 @@ def _square_up(up: Any, d: list[float]) -> list[float]:
 
 def get_value(scene: Scene, key: str) -> Any:
     """Return the value at a dotted key (``objects.0.material.kd``) as plain data."""
-    node: Any = scene_to_dict(scene)
+    return _lookup(scene_to_dict(scene), key)
+
+
+def _lookup(data: Any, key: str) -> Any:
+    """The value at a dotted key in a scene's plain data (:func:`scene_to_dict`)."""
+    node = data
     for part in canonical_key(key).split("."):
         node = node[int(part)] if part.isascii() and part.isdigit() else node.get(part)
     return node
@@ -213,11 +218,12 @@ class SceneDocument:
             If the new value is not valid (:class:`~vislight.core.errors.SceneError`) or
             a check refuses it; the document and its history are left unchanged.
         """
-        old = self.get(key)
+        before = scene_to_dict(self.scene)  # one conversion for the value and its table
+        old = _lookup(before, key)
         if old == value:
             return
         parent, _, leaf = canonical_key(key).rpartition(".")
-        old_parent = self.get(parent) if parent else None
+        old_parent = _lookup(before, parent) if parent else None
         self._commit(key, value)
         if Change(key).camera:
             return  # out of the undo history (and out of a drag being recorded)
