@@ -108,6 +108,16 @@ def test_controls_the_model_ignores_are_disabled_and_say_why(gui_window, qtbot):
     win.lobe.flush()
     assert "no specular" in win.lobe.label.get_text() and not win.lobe.line.get_visible()
     assert not mp.shininess.isEnabled() and mp.colors["ka"].isEnabled()
+    # Blinn-Phong's lobe is of the angle between n and h: the axis says so, the caption fits
+    choose(qtbot, sp.model, "blinn-phong")
+    win.lobe.flush()
+    assert win.lobe.ax.get_xlabel() == "angle between n and h (degrees)"
+    win.lobe.canvas.draw()
+    text = win.lobe.label.get_window_extent(win.lobe.canvas.get_renderer())
+    assert 0 <= text.x0 and text.x1 <= win.lobe.figure.bbox.x1, (text, win.lobe.figure.bbox)
+    choose(qtbot, sp.model, "phong")
+    win.lobe.flush()
+    assert win.lobe.ax.get_xlabel() == "angle between r and v (degrees)"
 
 
 def test_all_terms_off_says_so_in_the_view(gui_window, qtbot):

@@ -90,3 +90,31 @@ def test_the_lessons_question_names_a_hostile_file_as_text(gui_window, tmp_path,
         assert texts and any("line two" in lab.text() for lab in texts)
         for lab in texts:
             assert _rendered_as_text(lab), f"dialog label {lab.text()!r} is rich text"
+
+
+def test_a_hostile_data_array_name_is_data(gui_window, tmp_path):
+    """A mesh file whose array's name holds markup, quotes, a backslash, a newline and an
+    emoji: the "colour by" combo lists the name as it is, choosing it colours the mesh,
+    and the scene file saved keeps the name as a TOML string."""
+    import pyvista as pv
+    import tomllib
+
+    name = 'el<b>ev</b> "q" \'\'\' a\\N\nline 😀'
+    mesh = pv.Icosphere(radius=0.5, nsub=3)
+    mesh.point_data[name] = mesh.points[:, 2]
+    path = tmp_path / "mesh.vtk"  # (VTK's XML writer does not escape a name's quotes)
+    mesh.save(path)
+    scene = tmp_path / "s.toml"
+    scene.write_text('[window]\nsize = [320, 240]\n[[objects]]\nshape = "mesh"\n'
+                     'path = "mesh.vtk"\n')
+    win = gui_window(path=scene)
+    combo = win.scene_panel.data_colors.scalars
+    texts = [combo.itemText(i) for i in range(combo.count())]
+    assert name in texts, texts
+    before = win.viewport.image()
+    combo.setCurrentIndex(texts.index(name))
+    assert win.doc.scene.objects[0].scalars == name
+    assert (win.viewport.image() != before).any()  # coloured by it
+    out = tmp_path / "saved.toml"
+    assert win.save_file(out)
+    assert tomllib.loads(out.read_text())["objects"][0]["scalars"] == name

@@ -34,8 +34,8 @@ def caption(n: float, model: str) -> str:
         return tr("Lambert: no specular term, no lobe")
     if model == "blinn-phong":
         w = highlight_width_deg(n, "blinn-phong")
-        return tr("Blinn-Phong (n.h)^n, n = {0}: angle between n and h; half-max {1} deg").format(
-            f"{n:g}", f"{w:.1f}")
+        # short enough for the lobe's column (the axis says the angle is n to h)
+        return tr("Blinn-Phong (n.h)^n, n = {0}: half-max {1} deg").format(f"{n:g}", f"{w:.1f}")
     w = highlight_width_deg(n, "phong") * 2.0  # full width in r-v angle
     who = tr("lecture: n fixed at 8") if model == "lecture" else f"n = {n:g}"
     return tr("cos^n ({0}): half-maximum width {1} deg").format(who, f"{w:.1f}")
@@ -116,6 +116,10 @@ class QtLobePlot(QtPanel):
             self.doc.scene.objects[self.index].material.shininess)
         if (n, model) == (self.shininess, self.model):
             return
+        if model != self.model:  # the axis names the angle the model's lobe is of
+            self.ax.set_xlabel(tr("angle between n and h (degrees)") if model == "blinn-phong"
+                               else tr("angle between r and v (degrees)"), fontsize=8)
+            self._background = None  # the axes change: a full draw
         self.shininess, self.model = n, model
         self.line.set_ydata(lobe(self.angles, n))
         self.line.set_visible(model != "lambert")

@@ -1429,7 +1429,11 @@ Naše GLSL osvjetljavanje u VTK-u, točne referentne slike, normale i transforma
     </message>
     <message>
         <source>Blinn-Phong (n.h)^n, n = {0}: angle between n and h; half-max {1} deg</source>
-        <translation>Blinn-Phong (n.h)^n, n = {0}: kut između n i h; poluširina {1}°</translation>
+        <translation type="vanished">Blinn-Phong (n.h)^n, n = {0}: kut između n i h; poluširina {1}°</translation>
+    </message>
+    <message>
+        <source>Blinn-Phong (n.h)^n, n = {0}: half-max {1} deg</source>
+        <translation>Blinn-Phong (n.h)^n, n = {0}: poluširina {1}°</translation>
     </message>
     <message>
         <source>lecture: n fixed at 8</source>
@@ -1442,6 +1446,10 @@ Naše GLSL osvjetljavanje u VTK-u, točne referentne slike, normale i transforma
     <message>
         <source>angle between r and v (degrees)</source>
         <translation>kut između r i v (stupnjevi)</translation>
+    </message>
+    <message>
+        <source>angle between n and h (degrees)</source>
+        <translation>kut između n i h (stupnjevi)</translation>
     </message>
     <message>
         <source>cos^n for n = {0}: half-maximum width {1} deg</source>
