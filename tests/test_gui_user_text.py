@@ -96,8 +96,9 @@ def test_a_hostile_data_array_name_is_data(gui_window, tmp_path):
     """A mesh file whose array's name holds markup, quotes, a backslash, a newline and an
     emoji: the "colour by" combo lists the name as it is, choosing it colours the mesh,
     and the scene file saved keeps the name as a TOML string."""
-    import pyvista as pv
     import tomllib
+
+    import pyvista as pv
 
     name = 'el<b>ev</b> "q" \'\'\' a\\N\nline 😀'
     mesh = pv.Icosphere(radius=0.5, nsub=3)
