@@ -11,6 +11,7 @@ scene file holds, which stay as they are written).
 from __future__ import annotations
 
 import importlib.util
+import os
 import re
 import shutil
 import sys
@@ -301,3 +302,42 @@ def test_the_shortcuts_dialog_speaks_croatian(gui_window):
         assert "In the view" not in text and "left drag" not in text and "Undo" not in text
     finally:
         translation.install(app, "en")
+
+
+def test_recompiling_the_translations_does_not_crash_a_running_gui(tmp_path):
+    """``translations.py release`` while a GUI runs: the .qm is replaced in one step.
+
+    Qt maps the .qm into memory; lrelease writing it in place under a running process
+    crashed it (SIGBUS here; the one SIGSEGV of ``make lessons`` seen while it was
+    recompiled). The running process keeps translating through 20 releases.
+    """
+    import subprocess
+
+    ts, qm = tmp_path / "t.ts", tmp_path / "t.qm"
+    shutil.copy(translations.TS, ts)
+    translations.release(ts, qm)
+    code = f"""
+import sys, threading
+sys.path.insert(0, {str(Path(translations.__file__).parent)!r})
+import translations
+from PySide6 import QtCore
+app = QtCore.QCoreApplication([])
+tr = QtCore.QTranslator()
+assert tr.load({str(qm)!r})
+app.installTranslator(tr)
+done = []
+def rewrite():
+    for _ in range(20):
+        translations.release(translations.Path({str(ts)!r}), translations.Path({str(qm)!r}))
+    done.append(1)
+threading.Thread(target=rewrite).start()
+n = 0
+while not done:
+    assert QtCore.QCoreApplication.translate("", "Light") == "Svjetlo"
+    n += 1
+print(n)
+"""
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300,
+                       env={**os.environ, "QT_QPA_PLATFORM": "offscreen"})
+    assert r.returncode == 0, (r.returncode, r.stderr[-2000:])
+    assert int(r.stdout) > 1000  # it was translating while the file was replaced
