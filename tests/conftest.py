@@ -109,10 +109,11 @@ def render():
 
     views = []
 
-    def _render(scene, base_dir=None):
+    def _render(scene, base_dir=None, **options):
         if not isinstance(scene, Scene):
             scene = parse_scene(scene)
-        view = SceneView(scene, base_dir=base_dir, resolutions=auto_resolutions(scene))
+        view = SceneView(scene, base_dir=base_dir, resolutions=auto_resolutions(scene),
+                         **options)
         views.append(view)
         img = view.image()
         return img, view

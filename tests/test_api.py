@@ -74,23 +74,35 @@ def test_attributes_change_uniforms_only_the_program_count_stays():
     lit.interpolation = "fragment"
     _shot(pl)
     assert counter.programs == 2
+    # each model and interpolation drawn for the first time: the program written for it
+    # (and for the lights' kinds), once; going back to one is VTK's cache
     frames = []
-    for model in ("lambert", "blinn-phong", "lecture", "phong"):
-        for interp in ("flat", "vertex", "fragment"):
-            lit.model, lit.interpolation = model, interp
-            frames.append(_shot(pl))
+    combos = [(m, i) for m in ("lambert", "blinn-phong", "lecture", "phong")
+              for i in ("flat", "vertex", "fragment")]
+    for model, interp in combos:
+        lit.model, lit.interpolation = model, interp
+        frames.append(_shot(pl))
+    # flat and vertex share the Gouraud-and-flat program: 4 models x 2 programs
+    assert counter.programs == 8
+    for model, interp in combos:  # again: all built
+        lit.model, lit.interpolation = model, interp
+        _shot(pl)
+    assert counter.programs == 8
+    # the material, the terms, the normal matrix and where the lights are: uniforms only
     lit.shininess = 3.0
     lit.kd = [0.9, 0.1, 0.1]
     lit.terms = ["diffuse", "specular"]
     lit.normal_matrix = "model"
     lit.material = "gold"
-    lit.light = {"type": "point", "position": [1.0, 2.0, 3.0]}
+    lit.light = {"type": "directional", "direction": [1.0, 0.0, -1.0]}
     frames.append(_shot(pl))
+    assert counter.programs == 8
+    # two lights of other kinds: one more program, for them
     lit.lights = [{"type": "point", "position": [1.0, 2.0, 3.0]},
                   {"type": "directional", "direction": [1.0, 0.0, -1.0], "diffuse": [0, 0, 1]}]
     frames.append(_shot(pl))
     assert len(lit.lights) == 2 and lit.light.position == (1.0, 2.0, 3.0)
-    assert counter.programs == 2
+    assert counter.programs == 9
     # and they did change the picture: every (model, interpolation) pair looks different
     assert len({f.tobytes() for f in frames}) == len(frames)
     pl.close()

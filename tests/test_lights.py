@@ -229,7 +229,7 @@ def test_glsl_matches_vtks_own_spot_and_attenuated_lights(render):
 @pytest.mark.render
 def test_adding_removing_and_editing_lights_never_compiles_a_shader(render):
     scene = parse_scene({"window": {"size": [120, 90]}, "objects": [{"resolution": 24}]})
-    img0, view = render(scene)
+    img0, view = render(scene, interactive=True)  # as the GUI draws
     programs = view.builds.programs
     assert programs == 4  # built in the first frame: with and without the spot test
     images = []

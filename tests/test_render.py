@@ -34,9 +34,9 @@ def test_shipped_scene_baselines(name, render, image_baseline):
 
 def test_switching_lighting_choices_never_rebuilds_the_shader(render):
     scene = parse_scene({**SMALL, "objects": [{"resolution": 24}]})
-    img0, view = render(scene)
-    # all four programs (Phong shading; Gouraud and flat; each also with spot lights) are
-    # built in the first frame
+    img0, view = render(scene, interactive=True)  # as the GUI draws
+    # all four programs for any lights (Phong shading; Gouraud and flat; each also with
+    # spot lights) are built in the first frame
     assert view.builds.builds == 4 and view.builds.programs == 4
     edits = [
         ("shading.model", "blinn-phong"), ("shading.model", "lambert"), ("shading.model", "phong"),

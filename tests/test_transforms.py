@@ -479,7 +479,7 @@ def test_ellipsoid_inverse_transpose_matches_the_exact_ellipsoid_and_naive_does_
     # darker and wrong, though the directions are right
     assert unnorm.mean > 3.0
     assert img_un.astype(float).mean() < img_good.astype(float).mean()
-    assert builds == 4  # the programs built in the first frame: the normal matrix is a uniform
+    assert builds == 1  # one program for all three modes: the normal matrix is a uniform
 
 
 @pytest.mark.render

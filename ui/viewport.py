@@ -29,6 +29,10 @@ AUTO_PAUSE_MS = 500
 #: how long after the last wheel notch the full meshes come back (ms: notches come in
 #: bursts); a button or slider release brings them back in the frame drawn at the release
 PREVIEW_RELEASE_MS = 100
+#: how long the view is left alone (no edit, no drag) before the programs written for the
+#: scene's models and lights are built (ms): an edit draws at once with a program for any
+#: lights, and the compile (about 0.1 s each) waits for a pause
+PLAN_PAUSE_MS = 400
 
 
 class QtViewport(QtWidgets.QWidget):
@@ -84,7 +88,7 @@ class QtViewport(QtWidgets.QWidget):
         self._scene = scene  # the last scene shown, before the variant
         shown = self.variant(scene)
         self.view = SceneView(shown, plotter=self.interactor, base_dir=base_dir,
-                              resolutions=auto_resolutions(shown))
+                              resolutions=auto_resolutions(shown), interactive=True)
         self.interactor.enable_trackball_style()
         # the window's menus own the keyboard: no pyvista keys ("q" closes the plotter) and
         # no VTK style keys ("w" wireframe, "e"/"q" exit, "r" fit bounds)
@@ -104,6 +108,9 @@ class QtViewport(QtWidgets.QWidget):
         # tenths of a second: not on every slider event)
         self._auto_timer = QtCore.QTimer(self, singleShot=True, interval=AUTO_PAUSE_MS)
         self._auto_timer.timeout.connect(self._on_auto_pause)
+        self._plan_timer = QtCore.QTimer(self, singleShot=True, interval=PLAN_PAUSE_MS)
+        self._plan_timer.timeout.connect(self._on_plan_pause)
+        self._building_plans = False  # the frame under way compiles: not a frame to size by
         self.last_ms = 0.0
         self._render_count = 0
         # time every frame, also those VTK's interactor renders for a camera drag: the
@@ -181,6 +188,15 @@ class QtViewport(QtWidgets.QWidget):
             self._sync_preview()
             self.request_render()
             self.auto_changed.emit(changed)
+
+    def _on_plan_pause(self) -> None:
+        """The view was left alone: build the programs written for its models and lights."""
+        if self._drags or QtWidgets.QApplication.mouseButtons() != QtCore.Qt.MouseButton.NoButton:
+            self._plan_timer.start()  # not while the user holds something
+            return
+        if self.view.build_plans():
+            self._building_plans = True
+            self.render_now()
 
     # -- level of detail while dragging ---------------------------------------------------
     def _init_preview(self) -> None:
@@ -359,7 +375,12 @@ class QtViewport(QtWidgets.QWidget):
         # since the drag's previous frame ended (the rest of it is the event loop's)
         interval = (now - self._drag_frame_end) * 1e3 if self._drag_frame_end else None
         self._drag_frame_end = now if self._drags else 0.0
-        self.lod.record(self.drawn_triangles, self.last_ms, interval)
+        if self._building_plans:  # a frame that compiled says nothing about frame times
+            self._building_plans = False
+        else:
+            self.lod.record(self.drawn_triangles, self.last_ms, interval)
+        if self.view.plans_pending:  # restarted by every frame: runs once they stop
+            self._plan_timer.start()
         self.rendered.emit(self.last_ms)
         if self._drags and self.lod.adapt():  # too slow (or room for more): the next frame
             self.preview_changed.emit(True)
@@ -379,6 +400,7 @@ class QtViewport(QtWidgets.QWidget):
         self._timer.stop()
         self._auto_timer.stop()
         self._lod_timer.stop()
+        self._plan_timer.stop()
         for ov in list(self.view.overlays):
             close = getattr(ov, "detach", None) or getattr(ov, "close", None)
             if close:

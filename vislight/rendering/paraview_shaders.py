@@ -117,13 +117,14 @@ def _light_geometry_in_view(name: str, kind: str, args: tuple, view: np.ndarray)
     """``vlLightGeom[N]`` with its positions and directions in the camera's view space.
 
     Per light, the columns are: position (w = 1) or direction (w = 0); spot axis and cos
-    cutoff; attenuation and spot exponent.
+    cutoff; attenuation and spot exponent; a directional light's unit vector to it.
     """
     count, flat = int(args[0]), np.asarray(args[1], float).reshape(-1, 4, 4).copy()
     rot = view[:3, :3]
     for g in flat[:count]:
         g[0] = view @ g[0]  # a position (w = 1) moves and turns; a direction (w = 0) turns
         g[1, :3] = rot @ g[1, :3]
+        g[3, :3] = rot @ g[3, :3]
     return _declaration(name, "Matrix4x4v", (count, flat.ravel()))[1]
 
 
@@ -144,8 +145,9 @@ def world_light_code(kinds):
     ParaView light with ``Coords = "Scene"`` stays where it is in the world as the camera
     turns, and VTK's uniforms follow the camera for it. So ``vlLightGeom`` becomes a global
     that this code fills from them: column 0 the position (w = 1), or a point ``FAR`` back
-    along the direction (w = 0); for a spot, column 1's axis; the rest (cone, attenuation,
-    exponent) as ``vlLightGeomBaked`` holds them.
+    along the direction (w = 0), and for a directional light column 3, the unit vector to
+    it; for a spot, column 1's axis; the rest (cone, attenuation, exponent) as
+    ``vlLightGeomBaked`` holds them.
 
     Self-contained (builtins only): the ParaView macro (:mod:`vislight.rendering.paraview_macro`)
     carries this function's source and runs it in ParaView's Python.
@@ -173,6 +175,7 @@ def world_light_code(kinds):
             uniforms.append(f"uniform vec3 lightPositionVC{i};")
         if kind == "directional":
             fill.append(f"vlLightGeom[{i}][0] = vec4(lightDirectionVC{i} * -1e+15, 0.0);")
+            fill.append(f"vlLightGeom[{i}][3] = vec4(-lightDirectionVC{i}, 0.0);")
         else:
             fill.append(f"vlLightGeom[{i}][0] = vec4(lightPositionVC{i}, 1.0);")
         if kind == "spot":

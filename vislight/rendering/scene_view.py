@@ -32,7 +32,9 @@ from vislight.rendering.shader import (
     PROGRAMS,
     ShaderBuildCounter,
     UniformUploader,
+    actor_defines,
     install_replacements,
+    installed,
 )
 from vislight.scene import Scene
 from vislight.scene.changes import Change, Kind
@@ -178,6 +180,8 @@ class ObjectActor:
     """(mesh, matrix, world triangles) of the last pick (:mod:`vislight.rendering.pick`)."""
     colored: tuple | None = field(default=None, repr=False)
     """(mesh id, scalars, cmap, clim) the colours by data were last set for."""
+    drawn_with: set = field(default_factory=set, repr=False)
+    """(program, snippet, defines) the actor has drawn with: built, in VTK's cache."""
 
 
 class SceneView:
@@ -198,11 +202,24 @@ class SceneView:
         Draw a colour bar for an object coloured by data (``scalars``); by default in a
         plotter given (the GUI's view, ``vl.plot``), not in the view's own offscreen one
         (rendered files, ``vl.render``).
+    interactive : bool, optional
+        A view a person edits (the GUI's): no edit waits for a shader to compile. The
+        four programs for any lights (:data:`~vislight.rendering.shader.PROGRAMS`) are
+        built in the first frame and draw an object until :meth:`build_plans` (which the
+        GUI calls once the edits pause) has built the program written for its model and
+        the scene's lights (:func:`~vislight.scene.uniforms.program_name` ``planned``);
+        after that, going back to a plan drawn before is free. Not interactive (renders,
+        the tests, the benchmarks): the written program draws from the first frame, built
+        when first needed, as VTK builds its own lighting for the lights it has.
     """
 
     def __init__(self, scene, plotter: pv.Plotter | None = None, base_dir: Path | None = None,
-                 resolutions: dict[int, int] | None = None, color_bar: bool | None = None):
+                 resolutions: dict[int, int] | None = None, color_bar: bool | None = None,
+                 interactive: bool = False):
         self.scene = scene
+        self.interactive = interactive
+        #: some object draws with a program for any lights until :meth:`build_plans`
+        self.plans_pending = False
         self.base_dir = base_dir
         #: the chosen resolutions of the "auto" objects
         self.resolutions: dict[int, int] = dict(resolutions or {})
@@ -228,7 +245,7 @@ class SceneView:
         self._setup_light()
         self.renderer.AddObserver(vtk.vtkCommand.StartEvent, self._on_render_start)
         self.rebuild()
-        self._warmers = self._warm_programs()
+        self._warmers = self._warm_programs() if interactive else []
         self.renderer.AddObserver(vtk.vtkCommand.EndEvent, self._on_render_end)
 
     # -- building ---------------------------------------------------------------------
@@ -281,6 +298,8 @@ class SceneView:
         self._color_by_data(oa)
         self._upload(oa)
         self.builds.watch(mapper)
+        mapper.AddObserver(vtk.vtkCommand.UpdateShaderEvent,
+                           lambda *_a, oa=oa: oa.drawn_with.add(SceneView._program_key(oa)))
         self.renderer.AddActor(actor)
         return oa
 
@@ -303,7 +322,38 @@ class SceneView:
                             view=self.view())
 
     def _upload(self, oa: ObjectActor, eye: dict | None = None) -> int:
-        return oa.uniforms.upload(self._uniforms(oa, eye), program_name(self.scene, oa.index))
+        return oa.uniforms.upload(self._uniforms(oa, eye), self._program(oa))
+
+    @staticmethod
+    def _program_key(oa: ObjectActor, program: str | None = None) -> tuple:
+        now, snippet = installed(oa.actor) or ("phong", "")
+        return (program or now, snippet, actor_defines(oa.actor))
+
+    def _program(self, oa: ObjectActor, build: bool = False) -> str:
+        """The program object ``oa`` draws with now (see ``interactive``)."""
+        planned = program_name(self.scene, oa.index, planned=True)
+        if (not self.interactive or self._program_key(oa, planned) in oa.drawn_with
+                or (build and oa.actor.GetVisibility())):
+            return planned
+        self.plans_pending = True
+        return program_name(self.scene, oa.index)
+
+    def build_plans(self) -> bool:
+        """Switch every object to the program written for its model and lights.
+
+        The next frame builds those not built before (about 0.1 s each on llvmpipe); an
+        interactive view's owner calls this when the edits pause. A hidden object keeps
+        its program (a frame would not build the new one). Returns whether any object
+        switched (the owner then renders).
+        """
+        self.plans_pending = False
+        switched = False
+        for oa in self.objects:
+            program = self._program(oa, build=True)
+            if (installed(oa.actor) or ("", ""))[0] != program:
+                oa.uniforms.upload({}, program)  # the uniforms are the same
+                switched = True
+        return switched
 
     def set_normal_mode(self, i: int, mode: str | None) -> None:
         """Draw object ``i``'s normals with ``mode`` in place of the scene's (None: the scene's).

@@ -36,14 +36,18 @@ import weakref
 import numpy as np
 
 from vislight import _vtk as vtk
+from vislight.core.lighting import MODEL_CODES
 from vislight.core.resources import SHADER_DIR
 from vislight.scene.uniforms import (  # noqa: F401 (the shader's names, re-exported)
     FAR,
     LECTURE_EXPONENT,
     MAX_LIGHTS,
+    PLAN_LETTERS,
     Uniform,
     has_spots,
+    light_plan,
     light_products,
+    plan_of,
     program_for,
     program_name,
     uniforms_for,
@@ -66,13 +70,43 @@ def _program(prefix: str) -> tuple:
     )
 
 
-#: program name -> (stage, VTK tag, replace_first, GLSL files) in the order they are applied;
-#: each program also comes with spot lights (``*_spot``: the cone test compiled in)
+#: program name -> (stage, VTK tag, replace_first, GLSL files) in the order they are applied:
+#: the four programs for any lights (the loop), each also with spot lights (``*_spot``: the
+#: cone test compiled in); a program written for a plan of lights (``"phong:ddp"``,
+#: :func:`~vislight.scene.uniforms.light_plan`) has its base's replacements
 PROGRAMS = {name: _program(base) for base in ("phong", "gouraud_flat")
             for name in (base, f"{base}_spot")}
-#: what a program defines before ``lighting.glsl`` (at ``//VTK::Normal::Dec``)
-DEFINES = {f"{base}_spot": "#define VL_SPOT_LIGHTS\n" for base in ("phong", "gouraud_flat")}
 NORMAL_DEC = "//VTK::Normal::Dec"
+
+
+def program_stages(program: str) -> tuple:
+    """The replacements of a program: one of :data:`PROGRAMS`, or ``BASE:PLAN``."""
+    base, planned, _plan = program.partition(":")
+    if planned and base not in ("phong", "gouraud_flat"):
+        raise KeyError(program)
+    return PROGRAMS[base]
+
+
+def program_defines(program: str) -> str:
+    """What ``program`` defines before ``lighting.glsl`` (at ``//VTK::Normal::Dec``).
+
+    >>> print(program_defines("phong_spot"), end="")
+    #define VL_SPOT_LIGHTS
+    >>> print(program_defines("gouraud_flat:blinn-phong:dps"), end="")
+    #define VL_MODEL 2
+    #define VL_LIGHT_PLAN VL_D(0) VL_P(1) VL_S(2)
+    """
+    base, planned, plan = program.partition(":")
+    if planned:
+        model, _, lights = plan.partition(":")
+        if (model not in MODEL_CODES or len(lights) > MAX_LIGHTS
+                or set(lights) - set(PLAN_LETTERS.values())):
+            raise ValueError(f"program {program!r}: expected BASE:MODEL:LIGHTS, a model of "
+                             f"{sorted(MODEL_CODES)} and up to {MAX_LIGHTS} of d, p, s")
+        calls = " ".join(f"VL_{letter.upper()}({i})" for i, letter in enumerate(lights))
+        # an empty plan (no light on) adds nothing
+        return f"#define VL_MODEL {MODEL_CODES[model]}\n#define VL_LIGHT_PLAN {calls}\n"
+    return "#define VL_SPOT_LIGHTS\n" if base.endswith("_spot") else ""
 
 
 def stage_code(program: str, tag: str, files: tuple[str, ...], defines: str = "") -> str:
@@ -83,7 +117,7 @@ def stage_code(program: str, tag: str, files: tuple[str, ...], defines: str = ""
     """
     code = replacement_code(files)
     if tag == NORMAL_DEC:
-        return DEFINES.get(program, "") + defines + code
+        return program_defines(program) + defines + code
     if tag == "//VTK::Light::Dec" and defines:  # the geometry stage's declarations
         return defines + code
     return code
@@ -183,7 +217,7 @@ def install_replacements(
     remove_replacements(actor)
     sp = actor.GetShaderProperty()
     defines = actor_defines(actor)
-    for stage, tag, first, files in PROGRAMS[program]:
+    for stage, tag, first, files in program_stages(program):
         code = stage_code(program, tag, files, defines)
         if stage == "fragment" and tag == LIGHT_IMPL and extra_fragment:
             code += "\n  // user snippet\n" + extra_fragment + "\n"
@@ -251,7 +285,7 @@ class LightingUniforms(UniformUploader):
         ``view``: the camera's world-to-view matrix VTK draws with.
         """
         return self.upload(uniforms_for(scene, index, eye, world=world, closed=closed,
-                                        view=view), program_name(scene, index))
+                                        view=view), program_name(scene, index, planned=True))
 
 
 class ShaderBuildCounter:

@@ -67,15 +67,60 @@ def has_spots(lights) -> bool:
     return any(li.enabled and li.type == "spot" and li.spot_cutoff != NO_CONE for li in lights)
 
 
-def program_for(interpolation: str, spots: bool = False) -> str:
-    """The program that draws an interpolation mode (``spots``: some light has a cone)."""
+#: :func:`light_plan`'s letter for each kind of light (a spot without a cone lights as a point)
+PLAN_LETTERS = {"directional": "d", "point": "p", "spot": "s"}
+
+
+def light_plan(lights) -> str:
+    """What each enabled light is, a letter each: ``"d"`` directional, ``"p"`` point, ``"s"`` spot.
+
+    A program written for a plan lights each light with the code its kind needs, with no
+    loop (``VL_LIGHT_PLAN`` in ``lighting.glsl``); a spot without a cone is a ``"p"``.
+
+    >>> from vislight.scene.schema import Light
+    >>> spot = Light(type="spot", direction=[0, 0, -1], spot_cutoff=30)
+    >>> light_plan([Light(type="directional"), Light(enabled=False), spot])
+    'ds'
+    """
+    return "".join(
+        PLAN_LETTERS["point" if li.type == "spot" and li.spot_cutoff == NO_CONE else li.type]
+        for li in enabled_lights(lights))
+
+
+def program_for(interpolation: str, spots: bool = False, plan: str | None = None) -> str:
+    """The program that draws an interpolation mode.
+
+    Without ``plan``, one of the four for any lights and model (``spots``: some light has
+    a cone, the ``*_spot`` programs); with it, the one written for a model and its lights
+    (``"MODEL:LIGHTS"``, :func:`plan_of`): ``"phong:blinn-phong:ddd"``,
+    ``"gouraud_flat:lecture:ps"``, ``"phong:phong:"`` (no light on).
+    """
     base = "phong" if interpolation == "fragment" else "gouraud_flat"
+    if plan is not None:
+        return f"{base}:{plan}"
     return f"{base}_spot" if spots else base
 
 
-def program_name(scene, index: int) -> str:
-    """The program that draws object ``index`` of ``scene`` (see :func:`program_for`)."""
-    return program_for(scene.shading_for(index).interpolation, has_spots(scene.lights))
+def plan_of(scene, index: int) -> str:
+    """``"MODEL:LIGHTS"``: object ``index``'s model and :func:`light_plan` of the lights.
+
+    >>> from vislight.scene.schema import Scene
+    >>> plan_of(Scene(), 0)
+    'phong:p'
+    """
+    return f"{scene.shading_for(index).model}:{light_plan(scene.lights)}"
+
+
+def program_name(scene, index: int, planned: bool = False) -> str:
+    """The program that draws object ``index`` of ``scene`` (see :func:`program_for`).
+
+    ``planned``: the one written for its model and the scene's lights (:func:`plan_of`),
+    else the one for any.
+    """
+    interpolation = scene.shading_for(index).interpolation
+    if planned:
+        return program_for(interpolation, plan=plan_of(scene, index))
+    return program_for(interpolation, has_spots(scene.lights))
 
 
 def light_products(model: str, terms, material, lights, global_ambient) -> tuple:
@@ -102,19 +147,30 @@ def light_products(model: str, terms, material, lights, global_ambient) -> tuple
     Returns
     -------
     base : ndarray, shape (3,)
-        ``E = e + Ga*ka`` (0 with the ambient term off, and for the lecture model).
+        ``E = e + Ga*ka + sum A_i`` over the directional lights (0 with the ambient term
+        off, and for the lecture model): a directional light's ``f_i`` is 1, so its ambient
+        is a constant, added here once rather than per fragment (measured: 11% of a
+        frame with pyvista's five-light kit).
+    ambient : ndarray, shape (3,)
+        The part of ``base`` a data colour multiplies: ``Ga*ka + sum A_i`` (``base``
+        without the emission).
     colors : ndarray, shape (MAX_LIGHTS, 4, 4)
-        ``vlLightColor``: columns ``A_i = Ia_i*ka``, ``D_i = Id_i*kd``, ``S_i = Is_i*ks``
-        (each 0 with its term off; lambert has no specular). The lecture model ignores
-        the lights' colours: ``A_i = 0``, ``D_i = S_i = 0.5*kd``.
+        ``vlLightColor``: columns ``A_i = Ia_i*ka`` (0 for a directional light: it is in
+        ``base``), ``D_i = Id_i*kd``, ``S_i = Is_i*ks`` (each 0 with its term off; lambert
+        has no specular). The lecture model ignores the lights' colours: ``A_i = 0``,
+        ``D_i = S_i = 0.5*kd``.
 
     Examples
     --------
     >>> from vislight.scene.schema import Light, Material
     >>> m = Material(ka=[0.1, 0.1, 0.1], kd=[0.8, 0.4, 0.2], ks=[1, 1, 1])
-    >>> base, colors = light_products("phong", ["diffuse"], m, [Light()], [0.2, 0.2, 0.2])
+    >>> base, ambient, colors = light_products("phong", ["diffuse"], m, [Light()], [0.2] * 3)
     >>> base.tolist(), colors[0, 1, :3].tolist(), colors[0, 2, :3].tolist()
     ([0.0, 0.0, 0.0], [0.8, 0.4, 0.2], [0.0, 0.0, 0.0])
+    >>> sun = Light(type="directional", ambient=[0.5, 0.5, 0.5])
+    >>> base, ambient, colors = light_products("phong", ["ambient"], m, [sun], [0.2] * 3)
+    >>> base.round(3).tolist(), colors[0, 0, :3].tolist()
+    ([0.07, 0.07, 0.07], [0.0, 0.0, 0.0])
     """
     on = {t: float(t in terms) for t in ("ambient", "diffuse", "specular")}
     ka, kd, ks = (np.asarray(x, float) for x in (material.ka, material.kd, material.ks))
@@ -123,15 +179,19 @@ def light_products(model: str, terms, material, lights, global_ambient) -> tuple
         for i in range(len(lights)):
             colors[i, 1, :3] = on["diffuse"] * 0.5 * kd
             colors[i, 2, :3] = on["specular"] * 0.5 * kd
-        return np.zeros(3), colors
+        return np.zeros(3), np.zeros(3), colors
     spec = on["specular"] * (model != "lambert")
+    ambient = on["ambient"] * np.asarray(global_ambient, float) * ka
     for i, li in enumerate(lights):
-        colors[i, 0, :3] = on["ambient"] * np.asarray(li.ambient, float) * ka
+        a = on["ambient"] * np.asarray(li.ambient, float) * ka
+        if li.type == "directional":
+            ambient = ambient + a
+        else:
+            colors[i, 0, :3] = a
         colors[i, 1, :3] = on["diffuse"] * np.asarray(li.diffuse, float) * kd
         colors[i, 2, :3] = spec * np.asarray(li.specular, float) * ks
-    base = on["ambient"] * (np.asarray(material.emission, float)
-                            + np.asarray(global_ambient, float) * ka)
-    return base, colors
+    base = on["ambient"] * np.asarray(material.emission, float) + ambient
+    return base, ambient, colors
 
 
 def light_geometry(lights, eye: np.ndarray) -> np.ndarray:
@@ -139,7 +199,8 @@ def light_geometry(lights, eye: np.ndarray) -> np.ndarray:
 
     Column 0: the position relative to the eye (w = 1), or ``FAR`` times the direction the
     light comes from (w = 0); column 1: the spot axis and the cosine of the cut-off (-2: no
-    cone); column 2: the attenuation ``kc, kl, kq`` and the spot exponent.
+    cone); column 2: the attenuation ``kc, kl, kq`` and the spot exponent; column 3: a
+    directional light's unit vector towards it (0 for the others).
     """
     geom = np.zeros((MAX_LIGHTS, 4, 4))
     geom[:, 1, 3] = -2.0  # no cone
@@ -149,6 +210,7 @@ def light_geometry(lights, eye: np.ndarray) -> np.ndarray:
         d = d / np.linalg.norm(d)
         if li.type == "directional":
             geom[i, 0] = [*(-d * FAR), 0.0]
+            geom[i, 3, :3] = -d
             continue
         geom[i, 0] = [*(np.asarray(li.position, float) - eye), 1.0]
         geom[i, 2, :3] = li.attenuation
@@ -265,8 +327,8 @@ def surface_uniforms(scene, index: int, *, world: np.ndarray | None = None,
     mode = normal_mode or sh.normal_matrix
     lights = enabled_lights(scene.lights)
     lighting = scene.lighting
-    base, colors = light_products(sh.model, sh.terms, obj.material, lights,
-                                  lighting.global_ambient)
+    base, base_ambient, colors = light_products(sh.model, sh.terms, obj.material, lights,
+                                                lighting.global_ambient)
     if mode not in NORMAL_MATRIX_MODES:
         raise ValueError(f"unknown normal matrix mode {mode!r}; expected {NORMAL_MATRIX_MODES}")
     nm = normal_matrix(world, mode)
@@ -281,9 +343,6 @@ def surface_uniforms(scene, index: int, *, world: np.ndarray | None = None,
     # a flattened object (rank 2: scale 0 on an axis) is an open, flat surface: both of its
     # sides can face the eye (the decision is shading_point's, shared with the reference)
     both_sides = two_sided(lighting.two_sided, surface_closed(obj.shape, flattens, closed))
-    on_ambient = "ambient" in sh.terms and sh.model != "lecture"
-    base_ambient = (np.asarray(lighting.global_ambient, float) * np.asarray(obj.material.ka, float)
-                    if on_ambient else np.zeros(3))
     return {
         "vlModel": ("i", (MODEL_CODES[sh.model],)),
         "vlInterp": ("i", (INTERPOLATION_CODES[sh.interpolation],)),
