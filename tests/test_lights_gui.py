@@ -125,3 +125,37 @@ def test_direction_boxes_keep_what_the_user_did_not_touch(gui_window, qtbot):
     assert win.doc.scene.lights[0].direction == [0.5, -1.5, -0.123456]
     # the attenuation boxes are named as the equation names them
     assert [b.prefix() for b in win.light_panel.attenuation.boxes] == ["kc ", "kl ", "kq "]
+
+
+def test_the_written_programs_wait_for_a_pause_and_no_click_waits_for_one(gui_window, qtbot):
+    """The view draws with a program written for the scene's model and lights once the
+    edits pause (ui/viewport.py, PLAN_PAUSE_MS); an edit that needs a new one draws at once
+    with the loop program built in the first frame, so the click compiles nothing, and the
+    written one follows after the pause, with the same picture."""
+    from vislight.rendering.shader import installed
+    from vislight.scene.uniforms import program_name
+
+    win = gui_window()
+    view = win.viewport.view
+
+    def drawn():
+        return installed(view.objects[0].actor)[0]
+
+    def written():
+        return program_name(view.scene, 0, planned=True)
+
+    qtbot.waitUntil(lambda: drawn() == written(), timeout=10_000)
+    first = drawn()
+    programs = view.builds.programs
+    win.light_panel.add_light()
+    clicked = win.viewport.image().astype(int)
+    assert ":" not in drawn() and view.plans_pending  # the loop, for any lights
+    assert view.builds.programs == programs, "the click compiled a shader"
+    qtbot.waitUntil(lambda: drawn() == written() != first, timeout=10_000)
+    assert view.builds.programs == programs + 1  # built after the pause
+    assert np.abs(win.viewport.image().astype(int) - clicked).max() <= 1
+    # back to lights drawn before: their program is built, so it draws at once
+    win.undo_action.trigger()
+    win.viewport.image()
+    assert drawn() == first and not view.plans_pending
+    assert view.builds.programs == programs + 1

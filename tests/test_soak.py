@@ -87,10 +87,22 @@ def program_log(monkeypatch):
     """Record every shader program VTK draws with, and its source, for all views."""
     import vtk
 
+    import vislight.rendering.shader as shader
     from vislight.rendering.shader import ShaderBuildCounter
 
-    log = {"programs": set(), "sources": set(), "views": []}
+    log = {"programs": set(), "sources": set(), "views": [], "names": set()}
     original = ShaderBuildCounter.watch
+    install = shader.install_replacements
+
+    def install_and_log(actor, extra_fragment="", program=None):
+        install(actor, extra_fragment, program)
+        log["names"].add(shader.installed(actor)[0])
+
+    import vislight.rendering.scene_view as scene_view
+    import vislight.rendering.snippets as snippets
+
+    for module in (shader, scene_view, snippets):
+        monkeypatch.setattr(module, "install_replacements", install_and_log)
 
     def watch(self, mapper):
         # one counter per SceneView, so per render window (GL context): programs are
@@ -276,9 +288,9 @@ def test_long_session(gui_window, program_log, tmp_path, capsys):
     assert growth <= limit, (f"resident memory grew by {growth:.1f} MB over "
                              f"{ACTIONS - WARMUP} actions (allowed {limit:.0f} MB)")
     assert programs == sources > 0, f"{programs} programs for {sources} distinct sources"
-    # at most every program (with and without spots; Phong; Gouraud and flat) with each
-    # snippet the session applies, per view
-    from vislight.rendering.shader import PROGRAMS
-
-    bound = len(PROGRAMS) * len(Session.GOOD_SNIPPETS) * views
+    # at most every program installed (the four for any lights, and those written for the
+    # models and lights the session drew) with each snippet the session applies, per view
+    names = program_log["names"]
+    assert {"phong", "phong_spot", "gouraud_flat", "gouraud_flat_spot"} <= names
+    bound = len(names) * len(Session.GOOD_SNIPPETS) * views
     assert sources <= bound, f"{sources} shader sources in {views} views: rebuilds?"
