@@ -463,18 +463,21 @@ def _packed(rgb: np.ndarray) -> np.ndarray:
     return (rgb[..., 0] << 16) | (rgb[..., 1] << 8) | rgb[..., 2]
 
 
-def _watch_the_gui(args, env, tmp_path, batch_png, screenshot=None, timeout=120):
+def _watch_the_gui(args, env, tmp_path, batch_png, screenshot=None, timeout=120,
+                   prefix=()):
     """Start ``paraview ARGS`` and grab the X screen until it shows the object lit as
     pvbatch drew it: at least half as many screen pixels in the colours of pvbatch's
     object pixels as pvbatch has object pixels (the GUI's view is smaller than the scene's
     window: 844x527 on a 1280x1024 screen, 0.77 of them). A black view, or a view in no
-    layout, shows none. Returns the last screen grab."""
+    layout, shows none. ``prefix``: a command that execs ParaView (the same process, so
+    the test stops ParaView itself), e.g. into a pvserver's network namespace. Returns the
+    last screen grab."""
     from PIL import ImageGrab
 
     batch = np.asarray(Image.open(batch_png).convert("RGB"), np.int64)
     drawn = batch.sum(2) > 0
     colours = np.unique(_packed(batch)[drawn])
-    proc = subprocess.Popen([PARAVIEW, *args], env=env, cwd=tmp_path,
+    proc = subprocess.Popen([*prefix, PARAVIEW, *args], env=env, cwd=tmp_path,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     hits, screen = 0, None
     try:
@@ -496,6 +499,28 @@ def _watch_the_gui(args, env, tmp_path, batch_png, screenshot=None, timeout=120)
     assert hits >= 0.5 * drawn.sum(), (f"the GUI shows {hits} pixels of the object's colours "
                                        f"(pvbatch: {drawn.sum()})", log[-3000:])
     return screen
+
+
+def _view_on_screen(screen: np.ndarray) -> np.ndarray:
+    """The active render view's pixels in a screen grab of the GUI: inside its frame, which
+    ParaView 5.11 draws as 2 px of pure blue and 1 px of the widget's grey."""
+    blue = (screen[..., 0] == 0) & (screen[..., 1] == 0) & (screen[..., 2] == 255)
+    ys, xs = np.nonzero(blue)
+    assert len(ys), "no active view's frame on the screen"
+    y0, y1, x0, x1 = ys.min(), ys.max(), xs.min(), xs.max()
+    # a frame: blue all round (a stray blue pixel would make a box of no frame)
+    assert (blue[[y0, y0 + 1, y1 - 1, y1], x0:x1 + 1].all()
+            and blue[y0:y1 + 1, [x0, x0 + 1, x1 - 1, x1]].all()), (y0, y1, x0, x1)
+    return screen[y0 + 3:y1 - 2, x0 + 3:x1 - 2]
+
+
+def _render_at_view_size(scene_path, view, out_png, *extra) -> np.ndarray:
+    """``vislight render`` of the scene at the size of the GUI's view (ParaView's view
+    angle is vertical, as vislight's: the same camera at another aspect)."""
+    size = f"{view.shape[1]}x{view.shape[0]}"
+    assert cli_main(["render", str(scene_path), "-o", str(out_png), "--size", size,
+                     *extra]) == 0
+    return np.asarray(Image.open(out_png).convert("RGB"), int)
 
 
 @needs_paraview
@@ -550,6 +575,86 @@ def test_the_gui_writes_no_screenshot_unless_asked(tmp_path):
     env.pop("VISLIGHT_PARAVIEW_SCREENSHOT", None)
     _watch_the_gui([f"--script={script}"], env, tmp_path, batch_png)
     assert mine.read_bytes() == b"mine"
+
+
+@needs_paraview
+@pytest.mark.slow
+@pytest.mark.parametrize("renders", ["client", "server"])
+def test_the_paraview_gui_opens_the_export_through_a_pvserver(renders, tmp_path):
+    """A ParaView user's GUI connected to a running pvserver (``paraview
+    --server-url=cs://HOST:PORT --script=OUT.py``): the data are read on the server (the
+    GUI is started with the export's data folder hidden from it by an empty tmpfs in a
+    mount namespace of its own), the shaders by the GUI, which sets them on the
+    representation. ``client``: ParaView's default for small data, the geometry is sent to
+    the GUI and drawn there; ``server``: remote rendering (``RemoteRenderThreshold`` 0),
+    the server draws and sends the image, as on a cluster (its log says which). The GUI's
+    own view on the screen is ``vislight render``'s picture at that view's size, and the
+    screenshot the script writes when asked is pvbatch's and ``vislight render``'s: max
+    1/255. Server and GUI share a private network namespace, as in the pvpython test."""
+    _needs_the_gui()
+    unshare, nsenter = shutil.which("unshare"), shutil.which("nsenter")
+    pvserver = shutil.which("pvserver")
+    if unshare is None or nsenter is None or pvserver is None:
+        pytest.skip("needs unshare, nsenter (util-linux) and pvserver")
+    if subprocess.run([unshare, "-n", "-m", "true"], capture_output=True).returncode != 0:
+        pytest.skip("unshare -n -m is not permitted here (needs root)")
+    t0 = time.perf_counter()
+    scene = SCENES_DIR / "default.toml"
+    export = tmp_path / "export"
+    export.mkdir()
+    script = _generate(scene, export)
+    batch_png = tmp_path / "batch.png"
+    _pvbatch([PVBATCH, script, "--screenshot", str(batch_png)], tmp_path)
+    gui_png = tmp_path / "gui.png"
+    env = _gui_env(tmp_path, VISLIGHT_PARAVIEW_SCREENSHOT=str(gui_png))
+    if renders == "server":  # a vtkSMSettings file: the GUI's Settings > Render View
+        (tmp_path / "config" / "ParaView" / "ParaView-UserSettings.json").write_text(
+            json.dumps({"settings": {"RenderViewSettings": {"RemoteRenderThreshold": 0.0}}}))
+    server_env = {**_pv_env(), "PARAVIEW_LOG_RENDERING_VERBOSITY": "INFO"}  # logs renders
+    log = tmp_path / "server.log"
+    with open(log, "wb") as out:  # unshare and sh exec: server.pid is pvserver's
+        server = subprocess.Popen(
+            [unshare, "-n", "sh", "-c", 'ip link set lo up && exec "$0" --server-port=11173',
+             pvserver], stdout=out, stderr=subprocess.STDOUT, env=server_env, cwd=tmp_path)
+    try:
+        for _ in range(600):
+            if "Accepting" in log.read_text(errors="replace") or server.poll() is not None:
+                break
+            time.sleep(0.1)
+        assert server.poll() is None, log.read_text(errors="replace")[-3000:]
+        # the GUI in the server's network namespace, the data folder hidden from it; each
+        # command execs the next, so the process the test stops is ParaView
+        into = [nsenter, f"--net=/proc/{server.pid}/ns/net", unshare, "-m", "sh", "-c",
+                'mount -t tmpfs vislight "$0" && exec "$@"', str(export / "default_data")]
+        screen = _watch_the_gui(["--server-url=cs://localhost:11173", f"--script={script}"],
+                                env, tmp_path, batch_png, screenshot=gui_png, prefix=into)
+    finally:
+        try:  # the server exits when its client goes
+            server.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            server.terminate()
+            server.wait(timeout=30)
+    text = log.read_text(errors="replace")
+    assert "Client connected" in text, text[-3000:]
+    assert ("use_distributed_rendering=1" in text) == (renders == "server"), text[-3000:]
+    # the data stayed where they were written (the tmpfs hid them from the GUI alone)
+    assert (export / "default_data" / "object0.pvtp").is_file()
+    view = _view_on_screen(screen)
+    ours = _render_at_view_size(scene, view, tmp_path / "ours_view.png")
+    off = np.abs(view - ours).max(axis=2)
+    assert off.max() <= 1, f"the GUI's view: max {off.max()}/255, {(off > 1).sum()} pixels"
+    a = np.asarray(Image.open(batch_png).convert("RGB"), int)
+    b = np.asarray(Image.open(gui_png).convert("RGB"), int)
+    ours_png = tmp_path / "ours.png"
+    assert cli_main(["render", str(scene), "-o", str(ours_png)]) == 0
+    c = np.asarray(Image.open(ours_png).convert("RGB"), int)
+    assert a.shape == b.shape and np.abs(a - b).max() <= 1, np.abs(a - b).max()
+    assert np.abs(b - c).max() <= 1, np.abs(b - c).max()
+    print(f"\nthe GUI through a pvserver ({renders} renders), default scene: view "
+          f"{view.shape[1]}x{view.shape[0]} max {off.max()}/255, mean "
+          f"{np.abs(view - ours).mean():.6f}/255; screenshot against pvbatch max "
+          f"{np.abs(a - b).max()}/255, against vislight render max {np.abs(b - c).max()}/255; "
+          f"{time.perf_counter() - t0:.1f} s", file=sys.stderr)
 
 
 # -- the macro: vislight's lighting on the user's own pipeline -------------------------------
@@ -726,3 +831,85 @@ def test_the_macro_lights_a_paraview_sphere_as_vislight_does(tmp_path):
     default = np.asarray(Image.open(tmp_path / "pv_default.png").convert("RGB"), int)
     phong = np.asarray(Image.open(tmp_path / "pv_phong.png").convert("RGB"), int)
     assert np.abs(default - phong).mean() > 20
+
+
+MACRO_GUI_PIPELINE = """\
+from paraview.simple import *
+view = GetActiveViewOrCreate("RenderView")
+view.OrientationAxesVisibility = 0
+view.UseColorPaletteForBackground = 0
+view.Background = [0.0, 0.0, 0.0]
+sphere = Sphere(Radius=0.5, ThetaResolution=96, PhiResolution=96)  # the user's pipeline
+SaveData("sphere.vtp", proxy=sphere)
+Show(sphere, view)
+Render(view)
+view.CameraPosition = [0.3, 0.4, 2.5]
+view.CameraFocalPoint = [0.0, 0.0, 0.0]
+view.CameraViewUp = [0.0, 1.0, 0.0]
+view.CameraViewAngle = 30.0
+Render(view)
+"""
+#: QtTesting's playback (``paraview --test-script``) of a click on the first button of the
+#: Macros toolbar: the one macro installed. QtTesting names an unnamed visible widget
+#: "1" + its class + its index among its unnamed visible siblings of that class
+MACRO_CLICK = """\
+<?xml version="1.0" ?>
+<pqevents>
+  <pqevent object="pqClientMainWindow/MacrosToolbar/1QToolButton0" command="activate"
+           arguments="" />
+</pqevents>
+"""
+
+
+@needs_paraview
+@pytest.mark.slow
+def test_the_macro_clicked_in_the_gui_lights_the_users_sphere(tmp_path):
+    """The macro as a ParaView user runs it: installed where the GUI finds macros
+    (``$XDG_CONFIG_HOME/ParaView/Macros/``, what *Import new macro...* does), the GUI
+    started on a pipeline of the user's own (a ``Sphere`` source shown in the default
+    view, ParaView's light kit on, no light of its own), and the macro's button in the
+    Macros toolbar clicked by ParaView's test playback. The GUI's view on the screen is
+    then ``vislight render``'s picture of the same triangles and normals, the material and
+    shading of the macro's defaults (``default.toml``'s) and the light the macro adds (a
+    Scene light at the camera), at the view's size: max 1/255.
+
+    ParaView 5.11 runs a macro with ``__name__ == "__vtkconsole__"``: the macro's guard
+    once asked for ``"__main__"``, and the click did nothing."""
+    _needs_the_gui()
+    t0 = time.perf_counter()
+    env = _gui_env(tmp_path)
+    macros = tmp_path / "config" / "ParaView" / "Macros"
+    macros.mkdir()
+    assert cli_main(["paraview", "default", "--macro", str(macros / "vislight_lighting.py")]) == 0
+    (tmp_path / "pipeline.py").write_text(MACRO_GUI_PIPELINE)
+    (tmp_path / "click.xml").write_text(MACRO_CLICK)
+    # the scene that says what the macro does (the view's size is known once it is shown)
+    (tmp_path / "eq.toml").write_text(
+        '[window]\nsize = [844, 527]\nbackground = [0.0, 0.0, 0.0]\n'
+        '[camera]\nposition = [0.3, 0.4, 2.5]\nfocal_point = [0.0, 0.0, 0.0]\n'
+        'view_up = [0.0, 1.0, 0.0]\nview_angle = 30.0\n'
+        '[light]\ntype = "point"\nposition = [0.3, 0.4, 2.5]\nambient = [0.0, 0.0, 0.0]\n'
+        '[lighting]\ntwo_sided = true\n'
+        '[[objects]]\nshape = "mesh"\npath = "sphere.vtp"\nnormals = "file"\n'
+        '[objects.material]\nka = [0.2, 0.1, 0.1]\nkd = [0.8, 0.3, 0.2]\n'
+        'ks = [0.6, 0.6, 0.6]\nshininess = 20.0\n')
+    # the colours to wait for: ParaView's own lighting of the sphere (white) has none
+    # of them. The sphere is the same source, saved here by pvbatch first
+    (tmp_path / "save.py").write_text(
+        'from paraview.simple import *\nimport json\n'
+        'SaveData("sphere.vtp", proxy=Sphere(Radius=0.5, ThetaResolution=96, '
+        'PhiResolution=96))\nprint(json.dumps({}))\n')
+    _pvbatch([PVBATCH, str(tmp_path / "save.py")], tmp_path)
+    lit = tmp_path / "ours_844.png"
+    assert cli_main(["render", str(tmp_path / "eq.toml"), "-o", str(lit)]) == 0
+    screen = _watch_the_gui([f"--script={tmp_path / 'pipeline.py'}",
+                             f"--test-script={tmp_path / 'click.xml'}"], env, tmp_path, lit,
+                            timeout=90)
+    view = _view_on_screen(screen)
+    ours = _render_at_view_size(tmp_path / "eq.toml", view, tmp_path / "ours_view.png")
+    assert (ours.sum(2) > 0).sum() > 50000  # the sphere is drawn, big
+    off = np.abs(view - ours).max(axis=2)
+    assert off.max() <= 1, f"the GUI's view: max {off.max()}/255, {(off > 1).sum()} pixels"
+    print(f"\nthe macro clicked in the GUI: view {view.shape[1]}x{view.shape[0]} max "
+          f"{off.max()}/255, mean {np.abs(view - ours).mean():.6f}/255, "
+          f"{time.perf_counter() - t0:.1f} s", file=sys.stderr)

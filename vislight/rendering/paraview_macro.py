@@ -321,7 +321,10 @@ def apply(representation=None, view=None, **properties):
     return representation
 
 
-if __name__ == "__main__":  # run as a macro (or a script): the active source
+# run as a script, or as a macro (ParaView 5.11's GUI runs a macro in its console's
+# namespace, "__vtkconsole__"): the active source is lit; imported (import
+# vislight_lighting), the module only defines apply()
+if __name__ in ("__main__", "__vtkconsole__"):
     import sys
 
     try:
