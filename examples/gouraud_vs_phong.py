@@ -18,7 +18,7 @@ for col, interpolation in enumerate(["flat", "vertex", "fragment"]):
     pl.subplot(0, col)
     actor = pl.add_mesh(pv.Sphere(theta_resolution=12, phi_resolution=12))
     lit = vl.apply_lighting(actor, pl, preset="red_plastic", shininess=60)
-    lit.interpolation = interpolation  # a uniform: no shader is compiled for it
+    lit.interpolation = interpolation  # a program per interpolation, compiled on its first frame
     pl.add_text(interpolation, position=(0.04, 0.86), viewport=True, font_size=9)
 pl.link_views()
 pl.camera.zoom(1.3)

@@ -106,6 +106,8 @@ def test_a_renamed_script_says_what_it_misses(tmp_path):
                        timeout=120, env=env)
     assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
     assert "q_object0_shaders.json" in r.stderr and "is missing" in r.stderr
+    # what it looks for, each name quoted whole
+    assert "'q_data/' and 'q_objectI_shaders.json' beside it" in r.stderr, r.stderr
 
 
 def test_without_file_the_script_finds_itself_where_it_was_written(tmp_path):

@@ -2,9 +2,10 @@
 
 The handle, :class:`LitActor`, keeps everything it needs (the lighting as a one-object
 :class:`~vislight.scene.Scene`, the uniforms, the observer that follows the camera) and
-writes no attribute onto VTK objects. Changing one of its attributes sets uniforms only;
-VTK compiles each of our programs (per-fragment; per-vertex and flat; each with and without
-spot lights) once, the first time it draws with it.
+writes no attribute onto VTK objects. Changing one of its attributes sets uniforms; the
+program is written for the interpolation, the model and the kinds of the lights on
+(:func:`~vislight.scene.uniforms.program_name` ``planned``), and VTK compiles each once,
+the first time it draws with it, as it does its own lighting.
 
 Everything is checked before anything is drawn: a bad argument raises one ``TypeError`` or
 ``ValueError`` line that starts with the function's name and names the argument, and
@@ -328,7 +329,8 @@ def _with_material(scene: Scene, values: dict, where: str) -> Scene:
 class LitActor:
     """The handle :func:`apply_lighting` returns: our lighting on one actor.
 
-    Setting an attribute changes uniforms only (no shader is compiled for it); call
+    Setting an attribute changes uniforms; the first frame with a new interpolation, model
+    or kind of light compiles the program written for it (once: VTK keeps it); call
     ``plotter.render()`` (or ``show``) to see the change. Values are checked like the keys
     of a scene file; a bad one raises ``ValueError`` and changes nothing. An attribute not
     listed here raises ``AttributeError`` (``lit.shinyness = 5`` is a typo, not a new

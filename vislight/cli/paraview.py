@@ -168,8 +168,8 @@ def check_files(data_root, remote):
     missing = [p for p in wanted if not os.path.isfile(p)]
     if missing:
         fail("%s is missing: the script finds its files by its own name, "
-             "%s_data/ and %s_objectI_shaders.json beside it"
-             % (ascii(missing[0]), ascii(STEM), ascii(STEM)))
+             "%s and %s beside it"
+             % (ascii(missing[0]), ascii(STEM + "_data/"), ascii(STEM + "_objectI_shaders.json")))
 
 
 def gui_view(pvs):

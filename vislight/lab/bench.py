@@ -184,6 +184,8 @@ class _Runner:
         view.scene = scene
         for k in key_changes:
             view.apply(k)
+        if not view.programs_built():  # a model or light count drawn first: its program
+            view.render()  # compiles here, outside the timings
         view.apply("objects.0.resolution")  # fresh geometry: first frame includes the upload
         times = [view.render() for _ in range(max(2, self.config.frames))]
         img, mask = read_frame(view.plotter.ren_win)
@@ -260,7 +262,7 @@ class _Runner:
 
 
     def lights_sweep(self, rows: list[dict]) -> None:
-        """The sphere, each interpolation, with 1 .. 8 lights (uniforms only)."""
+        """The sphere, each interpolation, with 1 .. 8 lights (a program written for each count)."""
         from vislight.rendering.scene_view import SceneView
 
         cfg = self.config

@@ -338,6 +338,11 @@ class SceneView:
         self.plans_pending = True
         return program_name(self.scene, oa.index)
 
+    def programs_built(self) -> bool:
+        """Whether every shown object's program has been drawn before (is in VTK's cache)."""
+        return all(self._program_key(oa) in oa.drawn_with
+                   for oa in self.objects if oa.actor.GetVisibility())
+
     def build_plans(self) -> bool:
         """Switch every object to the program written for its model and lights.
 

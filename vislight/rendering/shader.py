@@ -14,17 +14,26 @@ against 1.13x without it). So:
 
 and each again with the spot-light test compiled in (``"phong_spot"``,
 ``"gouraud_flat_spot"``), used while some enabled light has a cone: the same branch rule
-made every light pay for a cone test otherwise (7% of a frame at 10k triangles).
+made every light pay for a cone test otherwise (7% of a frame at 10k triangles). These four
+light any lights in a loop, with the model a uniform.
 
-Everything else (model, terms, normal matrix, material, the lights, flat vs vertex) is a
-uniform; what does not vary over the surface is multiplied once, on the CPU, not per
-fragment (:func:`~vislight.scene.uniforms.light_products`: on llvmpipe each uniform a
-fragment reads costs more than the arithmetic done with it, measured). The lights are
-uniform arrays of :data:`MAX_LIGHTS` with a count, so adding, removing, enabling or editing
-a light never compiles a shader.
-Going from one program to the other swaps the replacements; the scene view has VTK build
-both in its first frame, and VTK's program cache (keyed by source) makes every swap free:
-:class:`ShaderBuildCounter` counts the distinct programs used, four per snippet.
+Beside them, the programs written for an object's model and the kinds of the scene's
+lights (``"phong:blinn-phong:ddp"``: ``VL_MODEL`` and ``VL_LIGHT_PLAN``, see
+:func:`program_defines`), as VTK writes its own lighting for the lights it has: no loop,
+each light lit by the code its kind needs at a constant index (with pyvista's five-light
+kit, 1.01-1.03x VTK's frame where the loop took 1.47x; docs/bench.md).
+
+Everything else (terms, normal matrix, material, the lights' colours and places, flat vs
+vertex) is a uniform; what does not vary over the surface is multiplied once, on the CPU,
+not per fragment (:func:`~vislight.scene.uniforms.light_products`: on llvmpipe each uniform
+a fragment reads costs more than the arithmetic done with it, measured). The lights are
+uniform arrays of :data:`MAX_LIGHTS` with a count.
+Going from one program to another swaps the replacements, and VTK's program cache (keyed by
+source) makes a swap to a program built before free. The GUI's view has VTK build the four
+loop programs in its first frame and draws every edit with one of them at once, so no click
+compiles; the written program follows when the edits pause
+(:class:`~vislight.rendering.scene_view.SceneView` ``interactive``). :class:`ShaderBuildCounter`
+counts the distinct programs used.
 """
 
 from __future__ import annotations
