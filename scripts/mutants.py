@@ -41,7 +41,8 @@ TESTS = ["tests/test_hand_derived.py", "tests/test_lighting.py", "tests/test_pov
          "tests/test_render.py", "tests/test_reference.py", "tests/test_transforms.py",
          "tests/test_baselines.py", "tests/test_failure_regimes.py",
          "tests/test_gouraud_vertices.py", "tests/test_shading_point.py",
-         "tests/test_change_kinds.py", "tests/test_api_scalars.py"]
+         "tests/test_change_kinds.py", "tests/test_api_scalars.py",
+         "tests/test_light_plans.py"]
 
 
 @dataclass(frozen=True)
@@ -85,11 +86,14 @@ UNGATED_NP = (NUMPY, "np.maximum(cos, 0.0) ** p.shininess, 0.0)",
               "np.maximum(cos, 0.0) ** p.shininess, np.maximum(cos, 0.0) ** p.shininess)")
 DIFF97_GLSL = (GLSL, "max(ndl, ndlFloor)", "0.97 * max(ndl, ndlFloor)")
 DIFF97_NP = (NUMPY, "np.maximum(ndl, 0.0)", "0.97 * np.maximum(ndl, 0.0)")
-HALF_GLSL = ((GLSL, "vec3 hv = l + v;", "vec3 hv = l - v;"),
+HALF_GLSL = ((GLSL, "float nh = max(ndl + ndv, 0.0);\n  float hh = 2.0 + 2.0 * ldv;",
+              "float nh = max(ndl - ndv, 0.0);\n  float hh = 2.0 - 2.0 * ldv;"),
+             (GLSL, "vec3 hv = l + v;", "vec3 hv = l - v;"),
              (GLSL, "vlSafeNormalize(l + v)", "vlSafeNormalize(l - v)"))
 HALF_NP = (NUMPY, "unit(l_vec + v)", "unit(l_vec - v)")
 # reflect(l, n).v = l.v - 2 (n.l)(n.v): the sign of the dot-product form turned round
-REFL_GLSL = ((GLSL, "2.0 * ndl * dot(n, v) - dot(l, v)", "dot(l, v) - 2.0 * ndl * dot(n, v)"),
+REFL_GLSL = ((GLSL, "2.0 * ndl * ndv - ldv", "ldv - 2.0 * ndl * ndv"),
+             (GLSL, "2.0 * ndl * dot(n, v) - dot(l, v)", "dot(l, v) - 2.0 * ndl * dot(n, v)"),
              (GLSL, "dot(reflect(-l, n), v)", "dot(reflect(l, n), v)"))
 REFL_NP = (NUMPY, "cos = _dot(reflect(-l_vec, n), v)", "cos = _dot(reflect(l_vec, n), v)")
 LECT16_GLSL = (UNIFORMS_PY, "LECTURE_EXPONENT = LECTURE_SHININESS", "LECTURE_EXPONENT = 16.0")
@@ -112,7 +116,16 @@ MUTANTS = [
     M("uniforms.py: specular uses kd", "glsl",
       (UNIFORMS_PY, "* np.asarray(li.specular, float) * ks", "* np.asarray(li.specular, float) * kd")),
     M("glsl: directional light sign (l = direction of travel)", "glsl",
+      (UNIFORMS_PY, "geom[i, 3, :3] = -d", "geom[i, 3, :3] = d")),
+    M("glsl: directional light sign in the loop programs only", "glsl",
       (UNIFORMS_PY, "geom[i, 0] = [*(-d * FAR), 0.0]", "geom[i, 0] = [*(d * FAR), 0.0]")),
+    # the programs written for the model and the lights
+    M("glsl: a written program's Blinn-Phong lit as Phong", "glsl",
+      (GLSL, "bool blinn = VL_MODEL == 2;", "bool blinn = VL_MODEL == 1;")),
+    M("glsl: a written spot lit without its cone", "glsl",
+      (GLSL, "#define VL_S(i) vlAddPlaced(i, true,", "#define VL_S(i) vlAddPlaced(i, false,")),
+    M("uniforms.py: a directional light's ambient left out of the base colour", "glsl",
+      (UNIFORMS_PY, "ambient = ambient + a", "ambient = ambient + 0.0 * a")),
     # the lecture model
     M("glsl: lecture normal re-normalised", "glsl",
       (UNIFORMS_PY, 'normal_code = (-1.0 if sh.model == "lecture"',
@@ -172,7 +185,9 @@ MUTANTS = [
       (UNIFORMS_PY, 'return f"{base}_spot" if spots else base', "return base")),
     # the products light_products multiplies on the CPU for the shader
     M("uniforms.py: global ambient not times ka", "glsl",
-      (UNIFORMS_PY, "+ np.asarray(global_ambient, float) * ka)", "+ np.asarray(global_ambient, float))")),
+      ((UNIFORMS_PY, 'ambient = on["ambient"] * np.asarray(global_ambient, float) * ka',
+        'ambient = on["ambient"] * np.asarray(global_ambient, float)'),
+       (UNIFORMS_PY, "+ np.asarray(global_ambient, float) * ka)", "+ np.asarray(global_ambient, float))"))),
     M("uniforms.py: lambert gets the specular term", "glsl",
       (UNIFORMS_PY, 'spec = on["specular"] * (model != "lambert")', 'spec = on["specular"]')),
     M("uniforms.py: a term switched off still drawn (diffuse)", "glsl",
