@@ -2,9 +2,10 @@
 
 A view draws with the program written for each object's model and the kinds of its lights
 (``VL_MODEL``, ``VL_LIGHT_PLAN`` in ``lighting.glsl``: no loop, each light lit by the code
-its kind needs); an interactive view (the GUI's) draws with the loop over any lights until
-the edits pause. The oracle tests (POV-Ray, fixed-function GL, the exact reference) run on
-the written programs, since an offscreen view draws with them from its first frame; these
+its kind needs); an interactive view (the GUI's) opens a scene with the written ones and
+draws a later edit that needs a new one with the loop over any lights until the edits
+pause. The oracle tests (POV-Ray, fixed-function GL, the exact reference) run on the
+written programs, since an offscreen view draws with them from its first frame; these
 tests hold the programs for any lights to the same pictures, so both are checked against
 the oracles.
 
@@ -39,8 +40,16 @@ KINDS = [
 ]
 
 
-def _both(view) -> tuple[np.ndarray, np.ndarray, list, list]:
-    """The view's picture with the programs for any lights, then with the written ones."""
+def _both(render, scene, **kw) -> tuple[np.ndarray, np.ndarray, list, list]:
+    """``scene`` drawn as the GUI draws an edit: with the programs for any lights, then
+    (after the pause) with the written ones.
+
+    The interactive view opens the scene with no light on (its first frame builds that
+    written program and the four loop programs); turning the scene's lights on is then an
+    edit, drawn at once with a loop program.
+    """
+    _, view = render(apply_override(scene, "lights", []), interactive=True, **kw)
+    view.set_scene(scene, "lights")
     before = view.image().astype(int)
     loops = [installed(oa.actor)[0] for oa in view.objects]
     assert view.plans_pending and view.build_plans()
@@ -54,9 +63,9 @@ def test_each_shipped_scene_is_the_same_picture_with_its_written_program(name, r
     scene = load_scene(SCENES_DIR / f"{name}.toml")
     w, h = scene.window.size
     k = 240 / max(w, h)
-    img, view = render(apply_override(scene, "window.size", [int(w * k), int(h * k)]),
-                       base_dir=SCENES_DIR, interactive=True)
-    before, after, loops, planned = _both(view)
+    before, after, loops, planned = _both(
+        render, apply_override(scene, "window.size", [int(w * k), int(h * k)]),
+        base_dir=SCENES_DIR)
     assert all(":" not in p for p in loops) and all(":" in p for p in planned), (loops, planned)
     assert before.max() > 60
     d = np.abs(before - after)
@@ -73,8 +82,7 @@ def test_every_model_and_kind_of_light_is_the_same_picture(model, interpolation,
         "objects": [{"resolution": 40, "material": {"ka": [0.3, 0.4, 0.5], "kd": [0.7, 0.5, 0.3],
                                                     "ks": [0.9, 0.9, 0.9], "shininess": 30}}],
     })
-    _, view = render(scene, interactive=True)
-    before, after, loops, planned = _both(view)
+    before, after, loops, planned = _both(render, scene)
     base = "phong" if interpolation == "fragment" else "gouraud_flat"
     assert loops == [f"{base}_spot"] and planned == [f"{base}:{model}:dpsd"]
     assert before.max() > 60
@@ -94,8 +102,7 @@ def test_the_directional_ambient_is_in_the_base_colour_once(render):
                          "lighting": {"global_ambient": [0.1, 0.0, 0.0]},
                          "shading": {"terms": ["ambient"]},
                          "objects": [{"resolution": 24, "material": {"ka": [0.5, 0, 0]}}]})
-    _, view = render(scene, interactive=True)
-    before, after, _, planned = _both(view)
+    before, after, _, planned = _both(render, scene)
     assert planned == ["phong:phong:dd"]
     for img in (before, after):
         red = img[..., 0][img[..., 0] > 0]

@@ -231,7 +231,8 @@ def test_adding_removing_and_editing_lights_never_compiles_a_shader(render):
     scene = parse_scene({"window": {"size": [120, 90]}, "objects": [{"resolution": 24}]})
     img0, view = render(scene, interactive=True)  # as the GUI draws
     programs = view.builds.programs
-    assert programs == 4  # built in the first frame: with and without the spot test
+    # built in the first frame: the one written for the scene, and the four for any lights
+    assert programs == 5
     images = []
     edits = [("lights", MANY), ("lights.1.spot_cutoff", 8.0), ("lights.0.enabled", False),
              ("lights", [{"type": "point", "position": [0, 2, 2]}] * 8), ("lights", []),

@@ -35,9 +35,9 @@ def test_shipped_scene_baselines(name, render, image_baseline):
 def test_switching_lighting_choices_never_rebuilds_the_shader(render):
     scene = parse_scene({**SMALL, "objects": [{"resolution": 24}]})
     img0, view = render(scene, interactive=True)  # as the GUI draws
-    # all four programs for any lights (Phong shading; Gouraud and flat; each also with
-    # spot lights) are built in the first frame
-    assert view.builds.builds == 4 and view.builds.programs == 4
+    # built in the first frame: the program written for the scene's model and light, and
+    # all four for any lights (Phong shading; Gouraud and flat; each also with spot lights)
+    assert view.builds.builds == 5 and view.builds.programs == 5
     edits = [
         ("shading.model", "blinn-phong"), ("shading.model", "lambert"), ("shading.model", "phong"),
         ("shading.interpolation", "vertex"), ("shading.interpolation", "flat"),
@@ -52,12 +52,12 @@ def test_switching_lighting_choices_never_rebuilds_the_shader(render):
         scene = apply_override(scene, key, value)
         view.set_scene(scene, key)
         images.append(view.image())
-    assert view.builds.builds == 4 and view.builds.programs == 4, "a switch built a program"
+    assert view.builds.builds == 5 and view.builds.programs == 5, "a switch built a program"
     for key, value in edits:  # a second round: every program is in VTK's cache now
         scene = apply_override(scene, key, "phong" if value == "lecture" else value)
         view.set_scene(scene, key)
         view.image()
-    assert view.builds.builds == 4 and view.builds.programs == 4, "a switch rebuilt a program"
+    assert view.builds.builds == 5 and view.builds.programs == 5, "a switch rebuilt a program"
     # and each edit changed the picture
     for (key, _), a, b in zip(edits, images, images[1:]):
         assert np.abs(a.astype(int) - b.astype(int)).max() > 3, key

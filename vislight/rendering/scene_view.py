@@ -204,11 +204,13 @@ class SceneView:
         (rendered files, ``vl.render``).
     interactive : bool, optional
         A view a person edits (the GUI's): no edit waits for a shader to compile. The
-        four programs for any lights (:data:`~vislight.rendering.shader.PROGRAMS`) are
-        built in the first frame and draw an object until :meth:`build_plans` (which the
-        GUI calls once the edits pause) has built the program written for its model and
-        the scene's lights (:func:`~vislight.scene.uniforms.program_name` ``planned``);
-        after that, going back to a plan drawn before is free. Not interactive (renders,
+        first frame of a scene (at the start, and after a ``Kind.SCENE`` change: a file
+        opened) draws with the programs written for its models and lights
+        (:func:`~vislight.scene.uniforms.program_name` ``planned``) and also builds the
+        four programs for any lights (:data:`~vislight.rendering.shader.PROGRAMS`). An
+        edit that needs a written program not built yet draws with one of the four until
+        :meth:`build_plans` (which the GUI calls once the edits pause) builds it; going
+        back to a plan drawn before is free. Not interactive (renders,
         the tests, the benchmarks): the written program draws from the first frame, built
         when first needed, as VTK builds its own lighting for the lights it has.
     """
@@ -220,6 +222,9 @@ class SceneView:
         self.interactive = interactive
         #: some object draws with a program for any lights until :meth:`build_plans`
         self.plans_pending = False
+        #: a scene being opened: its first frame builds the written programs (it is slow
+        #: anyway, and no click waits on it), interactive or not
+        self._opening = True
         self.base_dir = base_dir
         #: the chosen resolutions of the "auto" objects
         self.resolutions: dict[int, int] = dict(resolutions or {})
@@ -332,7 +337,8 @@ class SceneView:
     def _program(self, oa: ObjectActor, build: bool = False) -> str:
         """The program object ``oa`` draws with now (see ``interactive``)."""
         planned = program_name(self.scene, oa.index, planned=True)
-        if (not self.interactive or self._program_key(oa, planned) in oa.drawn_with
+        if (not self.interactive or self._opening
+                or self._program_key(oa, planned) in oa.drawn_with
                 or (build and oa.actor.GetVisibility())):
             return planned
         self.plans_pending = True
@@ -443,6 +449,8 @@ class SceneView:
         """
         change = Change(key)
         kind, i = change.kind, change.index
+        if kind is Kind.SCENE:
+            self._opening = True  # until its first frame is drawn
         if kind in (Kind.SCENE, Kind.OBJECTS, Kind.OTHER) or len(self.scene.objects) != len(
                 self.objects):
             self._setup_window()
@@ -508,6 +516,7 @@ class SceneView:
         return warmers
 
     def _on_render_end(self, *_args) -> None:
+        self._opening = False
         if self._warmers:
             for actor in self._warmers:
                 self.renderer.RemoveActor(actor)

@@ -30,8 +30,9 @@ a fragment reads costs more than the arithmetic done with it, measured). The lig
 uniform arrays of :data:`MAX_LIGHTS` with a count.
 Going from one program to another swaps the replacements, and VTK's program cache (keyed by
 source) makes a swap to a program built before free. The GUI's view has VTK build the four
-loop programs in its first frame and draws every edit with one of them at once, so no click
-compiles; the written program follows when the edits pause
+loop programs in its first frame (beside the scene's written ones) and draws an edit that
+needs a written program not built yet with one of them at once, so no click compiles; the
+written program follows when the edits pause
 (:class:`~vislight.rendering.scene_view.SceneView` ``interactive``). :class:`ShaderBuildCounter`
 counts the distinct programs used.
 """
