@@ -140,3 +140,19 @@ def test_plan_names_and_defines():
     for bad in ("phong:gouraud:p", "phong:phong:x", "phong:phong:" + "p" * 9):
         with pytest.raises(ValueError, match="BASE:MODEL:LIGHTS"):
             program_defines(bad)
+
+
+def test_a_slow_view_builds_the_written_program_in_the_edits_own_frame(render):
+    """After a frame of COMPILE_IN_FRAME_MS or more (a big mesh), the compile is a fraction
+    of the frame the edit waits for anyway: no second full frame after the pause."""
+    from vislight.rendering.scene_view import COMPILE_IN_FRAME_MS
+
+    scene = parse_scene({"window": {"size": [80, 60]}, "objects": [{"resolution": 24}]})
+    _, view = render(scene, interactive=True)
+    view.set_scene(apply_override(view.scene, "shading.model", "lambert"), "shading.model")
+    assert installed(view.objects[0].actor)[0] == "phong" and view.plans_pending
+    view.frame_ms.append(COMPILE_IN_FRAME_MS)  # as if the last frame had been that slow
+    view.plans_pending = False
+    view.set_scene(apply_override(view.scene, "shading.model", "lecture"), "shading.model")
+    assert installed(view.objects[0].actor)[0] == "phong:lecture:p"
+    assert not view.plans_pending

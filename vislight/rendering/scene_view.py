@@ -40,6 +40,12 @@ from vislight.scene import Scene
 from vislight.scene.changes import Change, Kind
 from vislight.scene.uniforms import eye_uniforms, program_name, surface_uniforms, uniforms_for
 
+#: an interactive view whose last frame took this long (ms) builds a written program in the
+#: edit's own frame: the compile (0.1-0.2 s on llvmpipe) is then a fraction of a frame the
+#: edit waits for anyway, where a frame of its own after the pause would cost a whole
+#: frame again (on a 5M-triangle mesh, 0.6 s of frame for 0.15 s of compile)
+COMPILE_IN_FRAME_MS = 300.0
+
 #: the kinds of change that leave every uniform as it is
 NO_UNIFORMS = frozenset({Kind.CAMERA, Kind.WINDOW, Kind.ARROWS, Kind.LABEL, Kind.QUALITY,
                          Kind.VISIBILITY})
@@ -209,8 +215,9 @@ class SceneView:
         (:func:`~vislight.scene.uniforms.program_name` ``planned``) and also builds the
         four programs for any lights (:data:`~vislight.rendering.shader.PROGRAMS`). An
         edit that needs a written program not built yet draws with one of the four until
-        :meth:`build_plans` (which the GUI calls once the edits pause) builds it; going
-        back to a plan drawn before is free. Not interactive (renders,
+        :meth:`build_plans` (which the GUI calls once the edits pause) builds it, unless
+        the last frame took :data:`COMPILE_IN_FRAME_MS` or more (a big mesh: the edit's
+        frame builds it); going back to a plan drawn before is free. Not interactive (renders,
         the tests, the benchmarks): the written program draws from the first frame, built
         when first needed, as VTK builds its own lighting for the lights it has.
     """
@@ -339,7 +346,8 @@ class SceneView:
         planned = program_name(self.scene, oa.index, planned=True)
         if (not self.interactive or self._opening
                 or self._program_key(oa, planned) in oa.drawn_with
-                or (build and oa.actor.GetVisibility())):
+                or (build and oa.actor.GetVisibility())
+                or (self.frame_ms and self.frame_ms[-1] >= COMPILE_IN_FRAME_MS)):
             return planned
         self.plans_pending = True
         return program_name(self.scene, oa.index)
