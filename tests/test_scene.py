@@ -185,3 +185,16 @@ def test_undo_of_a_preset_brings_back_the_colours_it_filled():
     doc.set("objects.0.material.kd", [1.0, 0.0, 0.0])  # a plain edit: still its own key
     assert doc._undo[-1] == [("objects.0.material.kd", [0.75164, 0.60648, 0.22648],
                               [1.0, 0.0, 0.0])]
+
+
+def test_a_mesh_object_says_its_normals_are_computed_not_analytic():
+    """A mesh has no analytic surface: "analytic" (the shapes' default) was drawn as computed
+    normals and shown as "analytic" in the Scene panel; the object now says "computed"."""
+    def obj(**kw):
+        return parse_scene({"objects": [kw]}).objects[0]
+
+    assert obj(shape="mesh", path="m.ply").normals == "computed"
+    assert obj(shape="mesh", path="m.ply", normals="analytic").normals == "computed"
+    assert obj(shape="mesh", path="m.ply", normals="file").normals == "file"
+    assert obj(shape="sphere").normals == "analytic"
+    assert obj(shape="cone", normals="computed").normals == "computed"

@@ -7,7 +7,7 @@ format is documented in ``docs/scene-format.md``. Field names are the TOML keys.
 from __future__ import annotations
 
 import math
-from typing import Annotated, Literal, get_args
+from typing import Annotated, Any, Literal, get_args
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, StrictBool, model_validator
 
@@ -449,6 +449,16 @@ class SceneObject(_Model):
     material: Material = Field(default_factory=Material)
     transform: Transform = Field(default_factory=Transform)
     shading: ShadingOverride = Field(default_factory=ShadingOverride)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _mesh_normals(cls, data: Any) -> Any:
+        # a mesh has no analytic surface: its normals are the file's or computed, and
+        # "analytic" (the default for the shapes) has always meant computed there; say so
+        if (isinstance(data, dict) and data.get("shape") == "mesh"
+                and data.get("normals", "analytic") == "analytic"):
+            return {**data, "normals": "computed"}
+        return data
 
     @model_validator(mode="after")
     def _check_shape(self) -> SceneObject:
