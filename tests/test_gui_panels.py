@@ -268,6 +268,11 @@ def test_load_a_mesh_file_and_a_bad_one_leaves_no_dead_undo_step(gui_window, tmp
     assert win.scene_panel.load_mesh(str(path))
     obj = doc.scene.objects[0]
     assert obj.shape == "mesh" and obj.path == str(path) and obj.normals == "computed"
+    # a mesh's normals: computed or the file's; there is no analytic surface to offer
+    offered = {win.scene_panel.normals.itemData(r):
+               win.scene_panel.normals.model().item(r).isEnabled()
+               for r in range(win.scene_panel.normals.count())}
+    assert offered == {"analytic": False, "computed": True, "file": True}
     assert win.viewport.view.triangles == pv.read(path).n_cells
     assert win.scene_panel.path.text() == str(path)
     assert not win.scene_panel.resolution.isEnabled()
@@ -283,6 +288,8 @@ def test_load_a_mesh_file_and_a_bad_one_leaves_no_dead_undo_step(gui_window, tmp
     assert not doc.can_redo
     # undo goes back past the good mesh to the sphere; redo brings the good mesh back
     win.undo_action.trigger()
+    assert not win.scene_panel.normals.model().item(
+        win.scene_panel.normals.findData("file")).isEnabled()  # a sphere has no file
     assert doc.scene.objects[0].shape == "sphere" and win.viewport.view.triangles > 0
     win.redo_action.trigger()
     assert doc.scene.objects[0].path == str(path)

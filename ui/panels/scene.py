@@ -138,6 +138,11 @@ class QtScenePanel(QtPanel):
             set_silently(self.resolution, self.resolution.setValue, int(chosen))
         self.chosen.setText(tr("(chose {0})").format(chosen) if auto and chosen else "")
         set_combo(self.normals, o.normals)
+        # a mesh has no analytic surface; only a mesh file can carry normals
+        offered = {"analytic": o.shape != "mesh", "file": o.shape == "mesh"}
+        for row in range(self.normals.count()):
+            item = self.normals.model().item(row)
+            item.setEnabled(offered.get(self.normals.itemData(row), True))
         set_combo(self.apex, o.apex)
         self.apex.setEnabled(o.shape == "cone")
         self.tube_radius.setEnabled(o.shape == "torus")
