@@ -273,6 +273,9 @@ def test_load_a_mesh_file_and_a_bad_one_leaves_no_dead_undo_step(gui_window, tmp
                win.scene_panel.normals.model().item(r).isEnabled()
                for r in range(win.scene_panel.normals.count())}
     assert offered == {"analytic": False, "computed": True, "file": True}
+    # the Transform panel's angle errors say what a mesh's are measured against
+    win.transform_panel.update_errors()
+    assert "no exact surface" in win.transform_panel.errors.text()
     assert win.viewport.view.triangles == pv.read(path).n_cells
     assert win.scene_panel.path.text() == str(path)
     assert not win.scene_panel.resolution.isEnabled()

@@ -532,6 +532,16 @@ an object's colour-by-data fields (a mesh file's array), dropped with the file</
     </message>
     <message>
         <source>max angle error of the normals
+(vs its faces' normals; no exact surface)
+  model matrix M      {0} deg
+  inverse transpose   {1} deg</source>
+        <translation>najveća pogreška kuta normala
+(prema normalama trokuta; nema točne plohe)
+  matrica modela M    {0} deg
+  inverzna transp.    {1} deg</translation>
+    </message>
+    <message>
+        <source>max angle error of the normals
 (vs the exact surface; vislight normals)
   model matrix M      {0} deg
   inverse transpose   {1} deg</source>

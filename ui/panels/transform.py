@@ -144,11 +144,16 @@ class QtTransformPanel(QtPanel):
         except Exception as exc:  # noqa: BLE001
             self.errors.setText(tr("angle error: {0}").format(exc))
             return
-        self.errors.setText(
-            tr("max angle error of the normals\n(vs the exact surface; vislight normals)\n"
-               "  model matrix M      {0} deg\n  inverse transpose   {1} deg").format(
-                f"{err['model']:9.4f}", f"{err['inverse-transpose']:9.4f}")
-        )
+        numbers = (f"{err['model']:9.4f}", f"{err['inverse-transpose']:9.4f}")
+        if obj.shape == "mesh":
+            # a mesh has no exact surface: the reference is its faces' area-weighted
+            # normals, so even the identity shows how far the mesh's own normals are
+            text = tr("max angle error of the normals\n(vs its faces' normals; no exact surface)\n"
+                      "  model matrix M      {0} deg\n  inverse transpose   {1} deg")
+        else:
+            text = tr("max angle error of the normals\n(vs the exact surface; vislight normals)\n"
+                      "  model matrix M      {0} deg\n  inverse transpose   {1} deg")
+        self.errors.setText(text.format(*numbers))
         self.last_errors = err
 
     def _key(self, field: str) -> str:
