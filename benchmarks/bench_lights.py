@@ -23,6 +23,7 @@ import numpy as np  # noqa: E402
 import pyvista as pv  # noqa: E402
 import vtk  # noqa: E402
 
+from vislight.rendering.builtin import set_vtk_material  # noqa: E402
 from vislight.rendering.scene_view import SceneView, to_polydata, vtk_matrix  # noqa: E402
 from vislight.scene import parse_scene  # noqa: E402
 
@@ -49,13 +50,7 @@ def builtin_actor(view: SceneView) -> vtk.vtkActor:
     prop = actor.GetProperty()
     prop.SetInterpolationToPhong()
     m = view.scene.objects[0].material
-    prop.SetAmbient(1.0)
-    prop.SetAmbientColor(*m.ka)
-    prop.SetDiffuse(1.0)
-    prop.SetDiffuseColor(*m.kd)
-    prop.SetSpecular(1.0)
-    prop.SetSpecularColor(*m.ks)
-    prop.SetSpecularPower(m.shininess)
+    set_vtk_material(prop, m.ka, m.kd, m.ks, m.shininess)
     return actor
 
 

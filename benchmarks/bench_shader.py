@@ -35,6 +35,7 @@ os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 import pyvista as pv  # noqa: E402
 import vtk  # noqa: E402
 
+from vislight.rendering.builtin import set_vtk_material  # noqa: E402
 from vislight.rendering.scene_view import SceneView, to_polydata, vtk_matrix  # noqa: E402
 from vislight.scene import parse_scene  # noqa: E402
 
@@ -51,13 +52,7 @@ def builtin_actor(view: SceneView) -> vtk.vtkActor:
     prop = actor.GetProperty()
     prop.SetInterpolationToPhong()
     m = view.scene.objects[0].material
-    prop.SetAmbient(1.0)
-    prop.SetAmbientColor(*m.ka)
-    prop.SetDiffuse(1.0)
-    prop.SetDiffuseColor(*m.kd)
-    prop.SetSpecular(1.0)
-    prop.SetSpecularColor(*m.ks)
-    prop.SetSpecularPower(m.shininess)
+    set_vtk_material(prop, m.ka, m.kd, m.ks, m.shininess)
     return actor
 
 
@@ -254,13 +249,7 @@ def _pair_api(resolution: int, w: int, h: int, before: str | None = None,
     actor = other.add_mesh(mesh, smooth_shading=True)
     prop = actor.GetProperty()
     prop.SetInterpolationToPhong()
-    prop.SetAmbient(1.0)
-    prop.SetAmbientColor(*material["ka"])
-    prop.SetDiffuse(1.0)
-    prop.SetDiffuseColor(*material["kd"])
-    prop.SetSpecular(1.0)
-    prop.SetSpecularColor(*material["ks"])
-    prop.SetSpecularPower(material["shininess"])
+    set_vtk_material(prop, material["ka"], material["kd"], material["ks"], material["shininess"])
     other.renderer.GetActiveCamera().DeepCopy(ours.renderer.GetActiveCamera())
     frames = {"ours": _timed(ours), "vtk": _timed(other)}
     owners = [ours, other]

@@ -36,6 +36,7 @@ from bench_shader import glsl_from  # noqa: E402
 
 import vislight as vl  # noqa: E402
 from vislight.core.resources import SHADER_DIR  # noqa: E402
+from vislight.rendering.builtin import set_vtk_material  # noqa: E402
 
 MATERIAL = {"ka": [0.1] * 3, "kd": [0.8, 0.3, 0.2], "ks": [1.0] * 3, "shininess": 20.0}
 WHERE = (2.0, 2.0, 3.0)
@@ -109,13 +110,7 @@ def theirs(mesh, kit: bool) -> pv.Plotter:
     pl = _plotter(kit)
     prop = pl.add_mesh(mesh, smooth_shading=True).GetProperty()
     prop.SetInterpolationToPhong()
-    prop.SetAmbient(1.0)
-    prop.SetAmbientColor(*MATERIAL["ka"])
-    prop.SetDiffuse(1.0)
-    prop.SetDiffuseColor(*MATERIAL["kd"])
-    prop.SetSpecular(1.0)
-    prop.SetSpecularColor(*MATERIAL["ks"])
-    prop.SetSpecularPower(MATERIAL["shininess"])
+    set_vtk_material(prop, MATERIAL["ka"], MATERIAL["kd"], MATERIAL["ks"], MATERIAL["shininess"])
     pl.reset_camera()
     pl.ren_win.Render()
     return pl

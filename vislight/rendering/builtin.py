@@ -88,6 +88,22 @@ def material_colors(scene, index: int) -> dict[str, list[float]]:
     }
 
 
+def set_vtk_material(prop, ambient, diffuse, specular, shininess: float) -> None:
+    """Give a ``vtkProperty`` these colours as VTK's own lighting reads them.
+
+    Each coefficient is 1 and the colour carries the value (VTK multiplies the two), so
+    ``ambient``, ``diffuse`` and ``specular`` are the material's ``ka``, ``kd``, ``ks``
+    (times whatever the caller folded in).
+    """
+    prop.SetAmbient(1.0)
+    prop.SetAmbientColor(*ambient)
+    prop.SetDiffuse(1.0)
+    prop.SetDiffuseColor(*diffuse)
+    prop.SetSpecular(1.0)
+    prop.SetSpecularColor(*specular)
+    prop.SetSpecularPower(float(shininess))
+
+
 def vtk_light(li) -> vtk.vtkLight:
     """A scene light as a VTK scene light (VTK's colour: the light's diffuse colour)."""
     light = vtk.vtkLight()
@@ -151,13 +167,8 @@ class BuiltinView:
             _mapper, actor = mesh_actor(mesh, object_matrix(obj))
             prop = actor.GetProperty()
             colors = material_colors(scene, i)
-            prop.SetAmbient(1.0)
-            prop.SetAmbientColor(*colors["ambient"])
-            prop.SetDiffuse(1.0)
-            prop.SetDiffuseColor(*colors["diffuse"])
-            prop.SetSpecular(1.0)
-            prop.SetSpecularColor(*colors["specular"])
-            prop.SetSpecularPower(float(obj.material.shininess))
+            set_vtk_material(prop, colors["ambient"], colors["diffuse"], colors["specular"],
+                             obj.material.shininess)
             if scene.shading_for(i).interpolation == "flat":
                 prop.SetInterpolationToFlat()
             else:
