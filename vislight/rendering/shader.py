@@ -21,7 +21,7 @@ Beside them, the programs written for an object's model and the kinds of the sce
 lights (``"phong:blinn-phong:ddp"``: ``VL_MODEL`` and ``VL_LIGHT_PLAN``, see
 :func:`program_defines`), as VTK writes its own lighting for the lights it has: no loop,
 each light lit by the code its kind needs at a constant index (with pyvista's five-light
-kit, 1.01-1.03x VTK's frame where the loop took 1.47x; docs/bench.md).
+kit, 1.01-1.05x VTK's frame where the loop took 1.47x; docs/bench.md).
 
 Everything else (terms, normal matrix, material, the lights' colours and places, flat vs
 vertex) is a uniform; what does not vary over the surface is multiplied once, on the CPU,
