@@ -111,6 +111,13 @@ vl.add_lit_mesg(pl, pv.Sphere())
 vl.load_scene(42)
 lit = vl.add_lit_mesh(pl, pv.Sphere(), model="blinn-phong", interpolation="vertex")
 reveal_type(lit)
+reveal_type(lit.model)
+reveal_type(lit.kd)
+lit.kd = [1.0, 0.0, 0.0]
+lit.ka = "red"
+lit.shininess = 40.0
+for mode in ["flat", "vertex"]:
+    lit.interpolation = mode
 '''
 
 
@@ -131,8 +138,13 @@ def test_mypy_sees_the_signatures_and_flags_a_bad_literal(tmp_path, mypy_cache):
     assert revealed[8].endswith('"def () -> list[str]"')
     assert "-> numpy.ndarray" in revealed[9] and revealed[10].endswith('"str"')
     assert "vislight.api.lighting.LitActor" in revealed[17]
+    # the handle's attributes are typed too: the choices as the schema's literals
+    assert "Literal['lambert']" in revealed[18] and "Literal['lecture']" in revealed[18]
+    assert revealed[19].endswith('"tuple[float, float, float]"')
     assert not any(text.endswith('"Any"') for text in revealed.values()), revealed
     errors = {n: " ".join(v) for n, v in by_line.items() if n not in revealed}
+    # 20-24 are fine: the attributes take what the user has (a str from a list too; a
+    # wrong one is the run-time ValueError that names the choices)
     assert set(errors) == {11, 12, 13, 14, 15}, out
     assert 'Argument "model" to "add_lit_mesh" has incompatible type "Literal[\'phongg\']"' in errors[11]
     assert "Literal['gouraud']" in errors[12] and "Literal['naive']" in errors[13]

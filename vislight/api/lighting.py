@@ -19,6 +19,7 @@ import difflib
 import functools
 import warnings
 import weakref
+from collections.abc import Iterable, Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -43,6 +44,10 @@ from vislight.scene.schema import InterpolationName, ModelName, NormalMatrixName
 
 if TYPE_CHECKING:  # for type checkers only: pyvista is imported on first use
     import pyvista as pv
+
+    #: what ``ka``, ``kd`` and ``ks`` take: numbers per RGB channel (numpy's too), or a
+    #: colour as pyvista names one (``"red"``, ``"#ff0000"``, a ``pyvista.Color``)
+    Coefficient = Sequence[float] | np.ndarray | str | pv.Color
 
 #: actor -> a weak reference to its handle: one lighting per actor (a second apply_lighting
 #: replaces the first). The renderer's observer owns the handle, and the handle its actor.
@@ -450,33 +455,82 @@ class LitActor:
     def _set_coefficient(self, name: str, value) -> None:
         self._set(f"objects.0.material.{name}", _coefficient(value, name, _WHERE))
 
-    model = property(lambda self: self._get_shading("model"),
-                     lambda self, v: self._set("shading.model", v), doc="The lighting model.")
-    interpolation = property(lambda self: self._get_shading("interpolation"),
-                             lambda self, v: self._set("shading.interpolation", v),
-                             doc="Where the lighting is computed: per face, vertex or fragment.")
-    normal_matrix = property(lambda self: self._get_shading("normal_matrix"),
-                             lambda self, v: self._set("shading.normal_matrix", v),
-                             doc="How normals are transformed: the inverse transpose or M itself.")
-    terms = property(lambda self: tuple(self._get_shading("terms")),
-                     # a list of terms (numpy's too); anything else goes to the schema, which
-                     # names it in one line (``lit.terms = 5`` was a raw TypeError)
-                     lambda self, v: self._set("shading.terms", list(_plain(v))
-                                               if not isinstance(v, str) and hasattr(v, "__iter__")
-                                               else v),
-                     doc="The terms drawn (ambient, diffuse, specular).")
-    ka = property(lambda self: tuple(self._scene.objects[0].material.ka),
-                  lambda self, v: self._set_coefficient("ka", v),
-                  doc="Ambient reflectance, RGB.")
-    kd = property(lambda self: tuple(self._scene.objects[0].material.kd),
-                  lambda self, v: self._set_coefficient("kd", v),
-                  doc="Diffuse reflectance, RGB.")
-    ks = property(lambda self: tuple(self._scene.objects[0].material.ks),
-                  lambda self, v: self._set_coefficient("ks", v),
-                  doc="Specular reflectance, RGB.")
-    shininess = property(lambda self: self._scene.objects[0].material.shininess,
-                         lambda self, v: self._set("objects.0.material.shininess", v),
-                         doc="The specular exponent.")
+    @property
+    def model(self) -> ModelName:
+        """The lighting model."""
+        return self._get_shading("model")
+
+    # the setters take any str (pyvista's idiom: ``for m in ["phong", ...]: lit.model = m``
+    # type-checks); a wrong one is the schema's one-line ValueError, with a suggestion
+    @model.setter
+    def model(self, value: ModelName | str) -> None:
+        self._set("shading.model", value)
+
+    @property
+    def interpolation(self) -> InterpolationName:
+        """Where the lighting is computed: per face, vertex or fragment."""
+        return self._get_shading("interpolation")
+
+    @interpolation.setter
+    def interpolation(self, value: InterpolationName | str) -> None:
+        self._set("shading.interpolation", value)
+
+    @property
+    def normal_matrix(self) -> NormalMatrixName:
+        """How normals are transformed: the inverse transpose or M itself."""
+        return self._get_shading("normal_matrix")
+
+    @normal_matrix.setter
+    def normal_matrix(self, value: NormalMatrixName | str) -> None:
+        self._set("shading.normal_matrix", value)
+
+    @property
+    def terms(self) -> tuple[str, ...]:
+        """The terms drawn (ambient, diffuse, specular)."""
+        return tuple(self._get_shading("terms"))
+
+    @terms.setter
+    def terms(self, value: Iterable[str]) -> None:
+        # a list of terms (numpy's too); anything else goes to the schema, which names it
+        # in one line (``lit.terms = 5`` was a raw TypeError)
+        self._set("shading.terms", list(_plain(value))
+                  if not isinstance(value, str) and hasattr(value, "__iter__") else value)
+
+    @property
+    def ka(self) -> tuple[float, float, float]:
+        """Ambient reflectance, RGB."""
+        return tuple(self._scene.objects[0].material.ka)
+
+    @ka.setter
+    def ka(self, value: Coefficient) -> None:
+        self._set_coefficient("ka", value)
+
+    @property
+    def kd(self) -> tuple[float, float, float]:
+        """Diffuse reflectance, RGB."""
+        return tuple(self._scene.objects[0].material.kd)
+
+    @kd.setter
+    def kd(self, value: Coefficient) -> None:
+        self._set_coefficient("kd", value)
+
+    @property
+    def ks(self) -> tuple[float, float, float]:
+        """Specular reflectance, RGB."""
+        return tuple(self._scene.objects[0].material.ks)
+
+    @ks.setter
+    def ks(self, value: Coefficient) -> None:
+        self._set_coefficient("ks", value)
+
+    @property
+    def shininess(self) -> float:
+        """The specular exponent."""
+        return self._scene.objects[0].material.shininess
+
+    @shininess.setter
+    def shininess(self, value: float) -> None:
+        self._set("objects.0.material.shininess", value)
 
     @property
     def material(self) -> Material:
