@@ -27,6 +27,19 @@ def _slow(vp, ms: float) -> None:
         vp.frame_times.add(vp.view.triangles, ms)
 
 
+def _big_window(gui_window, ms: float = 1000.0):
+    """The 489,300-triangle sphere in a window, its full frame measured at ``ms``.
+
+    Returns (window, viewport, the full mesh's triangles).
+    """
+    win = gui_window(BIG)
+    vp = win.viewport
+    win.render_all()
+    full = vp.view.triangles
+    _slow(vp, ms)
+    return win, vp, full
+
+
 def _press_move(qtbot, widget, steps: int = 6, at=None):
     """Press the left button at ``at`` (the middle) of ``widget`` and move it (no release)."""
     from PySide6 import QtCore, QtGui, QtWidgets
@@ -67,12 +80,8 @@ def _release_to_full(qtbot, vp, release, full: int) -> float:
 
 
 def test_a_camera_drag_above_the_budget_draws_the_preview_then_the_full_mesh(gui_window, qtbot):
-    win = gui_window(BIG)
-    vp = win.viewport
-    win.render_all()
-    full = vp.view.triangles
+    win, vp, full = _big_window(gui_window)
     assert full > TRIANGLE_BUDGET and vp.drawn_triangles == full
-    _slow(vp, 1000.0)
     builds, programs = vp.view.builds.builds, vp.view.builds.programs
     cam = vp.view.renderer.GetActiveCamera()
     pose = cam.GetPosition()
@@ -94,11 +103,7 @@ def test_a_camera_drag_above_the_budget_draws_the_preview_then_the_full_mesh(gui
 
 
 def test_a_slider_drag_above_the_budget_previews_too(gui_window, qtbot):
-    win = gui_window(BIG)
-    vp = win.viewport
-    win.render_all()
-    full = vp.view.triangles
-    _slow(vp, 1000.0)
+    win, vp, full = _big_window(gui_window)
     from PySide6 import QtWidgets
 
     slider = win.material_panel.shininess.slider
@@ -115,11 +120,7 @@ def test_a_slider_drag_above_the_budget_previews_too(gui_window, qtbot):
 
 
 def test_a_full_frame_within_the_target_draws_no_preview(gui_window, qtbot):
-    win = gui_window(BIG)
-    vp = win.viewport
-    win.render_all()
-    full = vp.view.triangles
-    _slow(vp, 0.5 * 1e3 * FRAME_TARGET_S)  # the big scene is fast enough here
+    win, vp, full = _big_window(gui_window, 0.5 * 1e3 * FRAME_TARGET_S)  # fast enough
     release = _press_move(qtbot, vp.interactor, steps=0)
     assert not vp.previewing and vp.drawn_triangles == full
     release()
@@ -129,11 +130,7 @@ def test_a_full_frame_within_the_target_draws_no_preview(gui_window, qtbot):
 def test_a_wheel_notch_keeps_the_preview_until_the_notches_stop(gui_window, qtbot):
     from gui_support import wheel
 
-    win = gui_window(BIG)
-    vp = win.viewport
-    win.render_all()
-    full = vp.view.triangles
-    _slow(vp, 1000.0)
+    win, vp, full = _big_window(gui_window)
     wheel(vp.interactor, 1)
     assert vp.previewing and vp.drawn_triangles < full  # a burst of notches stays coarse
     qtbot.waitUntil(lambda: not vp.previewing, timeout=PREVIEW_RELEASE_MS + 2000)
@@ -266,11 +263,7 @@ def test_a_light_handle_drag_above_the_budget_previews_too(gui_window, qtbot):
     """Dragging a light's handle over a big scene draws the preview, as a camera drag does."""
     from gui_support import vtk_to_qt
 
-    win = gui_window(BIG)
-    vp = win.viewport
-    win.render_all()
-    full = vp.view.triangles
-    _slow(vp, 1000.0)
+    win, vp, full = _big_window(gui_window)
     handle = win.light_handle
     widget = vp.interactor
     at = vtk_to_qt(widget, *handle.spot)

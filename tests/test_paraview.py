@@ -736,17 +736,12 @@ def test_the_macro_carries_our_glsl_and_refuses_bad_properties(tmp_path):
             macro.replacements([], **bad)
 
 
-MACRO_USER = '''\
-import json, os, sys
-sys.path.insert(0, os.getcwd())
-from paraview.simple import *
-import vislight_lighting
-view = CreateView("RenderView")
-view.ViewSize = [400, 300]
+#: the user's own pipeline, as the macro tests build it in pvbatch and in the GUI: a black
+#: background, a Sphere source shown and a camera on it (``view`` is defined before)
+USER_SPHERE = """\
 view.OrientationAxesVisibility = 0
 view.UseColorPaletteForBackground = 0
 view.Background = [0.0, 0.0, 0.0]
-view.UseFXAA = 0
 sphere = Sphere(Radius=0.5, ThetaResolution=96, PhiResolution=96)  # the user's pipeline
 SaveData("sphere.vtp", proxy=sphere)
 rep = Show(sphere, view)
@@ -756,6 +751,17 @@ view.CameraFocalPoint = [0.0, 0.0, 0.0]
 view.CameraViewUp = [0.0, 1.0, 0.0]
 view.CameraViewAngle = 30.0
 Render(view)
+"""
+
+MACRO_USER = '''\
+import json, os, sys
+sys.path.insert(0, os.getcwd())
+from paraview.simple import *
+import vislight_lighting
+view = CreateView("RenderView")
+view.ViewSize = [400, 300]
+view.UseFXAA = 0
+''' + USER_SPHERE + '''\
 SaveScreenshot("pv_default.png", view, ImageResolution=[400, 300])
 light = AddLight(view=view)
 light.Coords = "Scene"
@@ -836,19 +842,7 @@ def test_the_macro_lights_a_paraview_sphere_as_vislight_does(tmp_path):
 MACRO_GUI_PIPELINE = """\
 from paraview.simple import *
 view = GetActiveViewOrCreate("RenderView")
-view.OrientationAxesVisibility = 0
-view.UseColorPaletteForBackground = 0
-view.Background = [0.0, 0.0, 0.0]
-sphere = Sphere(Radius=0.5, ThetaResolution=96, PhiResolution=96)  # the user's pipeline
-SaveData("sphere.vtp", proxy=sphere)
-Show(sphere, view)
-Render(view)
-view.CameraPosition = [0.3, 0.4, 2.5]
-view.CameraFocalPoint = [0.0, 0.0, 0.0]
-view.CameraViewUp = [0.0, 1.0, 0.0]
-view.CameraViewAngle = 30.0
-Render(view)
-"""
+""" + USER_SPHERE
 #: QtTesting's playback (``paraview --test-script``) of a click on the first button of the
 #: Macros toolbar: the one macro installed. QtTesting names an unnamed visible widget
 #: "1" + its class + its index among its unnamed visible siblings of that class

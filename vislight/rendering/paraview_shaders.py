@@ -31,10 +31,14 @@ from __future__ import annotations
 import numpy as np
 
 from vislight import _vtk as vtk
-from vislight.core.lighting import NO_CONE
 from vislight.rendering.shader import LIGHT_IMPL, PROGRAMS, has_spots, program_for, stage_code
 from vislight.scene.uniforms import PER_EYE as EYE_RELATIVE
-from vislight.scene.uniforms import enabled_lights, program_name, uniforms_for
+from vislight.scene.uniforms import (
+    PLAN_LETTERS,
+    light_plan,
+    program_name,
+    uniforms_for,
+)
 
 #: mat3 uniforms that take a vector into world space: composed with world -> view
 TO_WORLD = ("vlNormalMatrix", "vlFaceNormalMatrix")
@@ -190,9 +194,8 @@ def light_kinds(lights) -> list[str]:
     The lights are :func:`~vislight.scene.uniforms.enabled_lights`'; a spot without a cone
     lights as a point.
     """
-    return ["directional" if li.type == "directional"
-            else "spot" if li.type == "spot" and li.spot_cutoff != NO_CONE else "point"
-            for li in enabled_lights(lights)]
+    kind = {letter: name for name, letter in PLAN_LETTERS.items()}
+    return [kind[letter] for letter in light_plan(lights)]
 
 
 #: the eye-relative uniforms, and how each goes into view space (the
