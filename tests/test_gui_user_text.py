@@ -119,3 +119,22 @@ def test_a_hostile_data_array_name_is_data(gui_window, tmp_path):
     out = tmp_path / "saved.toml"
     assert win.save_file(out)
     assert tomllib.loads(out.read_text())["objects"][0]["scalars"] == name
+
+
+def test_a_mesh_file_with_a_hostile_name_loads_and_shows_as_text(gui_window, tmp_path):
+    """Markup, quotes, a backslash, an emoji and a newline in a mesh file's name: loaded,
+    drawn, its angle errors computed, and every label that names it shows the characters."""
+    import pyvista as pv
+
+    path = tmp_path / f"{MARK}\nline two.ply"
+    pv.Sphere(radius=0.4, theta_resolution=20, phi_resolution=16).save(path)
+    win = gui_window(size=(1200, 800), hide=())
+    assert win.scene_panel.load_mesh(str(path))
+    assert win.doc.scene.objects[0].path == str(path)
+    assert win.viewport.view.triangles > 0
+    win.transform_panel.update_errors()
+    assert "no exact surface" in win.transform_panel.errors.text()
+    shown = _labels_showing(win, MARK)
+    assert shown, "no label shows the mesh file's name: nothing was checked"
+    for lab in shown:
+        assert _rendered_as_text(lab), f"{lab.text()!r} is rich text"
