@@ -42,7 +42,7 @@ TESTS = ["tests/test_hand_derived.py", "tests/test_lighting.py", "tests/test_pov
          "tests/test_baselines.py", "tests/test_failure_regimes.py",
          "tests/test_gouraud_vertices.py", "tests/test_shading_point.py",
          "tests/test_change_kinds.py", "tests/test_api_scalars.py",
-         "tests/test_light_plans.py"]
+         "tests/test_light_plans.py", "tests/test_api.py"]
 
 
 @dataclass(frozen=True)
@@ -204,6 +204,11 @@ MUTANTS = [
       (GLSL, "(vlModel == 3 ? c * sp : sp)", "c * sp")),
     M("glsl: a data colour leaves the global ambient untinted", "glsl",
       (GLSL, "vlBaseColor - vlBaseAmbient + c * (vlBaseAmbient + ad)", "vlBaseColor + c * ad")),
+    # the Python API's per-frame check (modified times before values)
+    M("api: the per-frame check never sees the camera or the lights move", "glsl",
+      ("vislight/api/lighting.py",
+       "return (camera.GetMTime(), self.actor.GetMTime(), self._lit_as_closed(), *stamp)",
+       "return (0,)")),
     M("render: the view keeps an object's uniforms after the scene changed", "glsl",
       (SCENE_VIEW, "s is None or s[0] is not self.scene or ", "s is None or ")),
 ]
